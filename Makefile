@@ -1,0 +1,128 @@
+# shimmy - post-flight analysis of landing-gear shimmy.
+#
+#   make            build build/shimmy (warnings of DESIGN.md section 8)
+#   make deps       install the Debian packages the project needs (as root)
+#   make check      deps, build with -Werror, run every test; ends with a summary
+#   make check-asan the suite under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make demo       deps, build, run the main job on the bundled recording
+#   make bench      the benchmarks, side by side with the reference tools
+#   make clean
+#
+# Libraries are found with pkg-config; libcsv and UDUNITS-2 ship no .pc file,
+# so their flags are variables (CSV_CFLAGS/CSV_LIBS, UDUNITS_CFLAGS/UDUNITS_LIBS).
+
+BUILD    ?= build
+CC       ?= cc
+OPT      ?= -O2 -g
+WERROR   ?=
+SAN      ?=
+# Debian's interpreter with NumPy/SciPy/pandas (the first python3 on PATH may lack them).
+PYTHON   ?= /usr/bin/python3
+
+PKGS           = fftw3 matio inih plplot lapacke jansson
+CSV_CFLAGS    ?=
+CSV_LIBS      ?= -lcsv
+UDUNITS_CFLAGS ?=
+UDUNITS_LIBS  ?= -ludunits2
+
+WARN      = -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wvla -Wmissing-prototypes
+PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+PKG_LIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null)
+ALL_CPPFLAGS = -I. -D_DEFAULT_SOURCE $(CPPFLAGS)
+ALL_CFLAGS   = $(OPT) $(WARN) $(WERROR) $(SAN) -pthread $(PKG_CFLAGS) $(CSV_CFLAGS) \
+               $(UDUNITS_CFLAGS) $(CFLAGS)
+ALL_LDFLAGS  = $(SAN) -pthread $(LDFLAGS)
+ALL_LDLIBS   = $(PKG_LIBS) $(CSV_LIBS) $(UDUNITS_LIBS) -lm $(LDLIBS)
+
+# Every library folder is compiled into one archive; cli/ is the command layer.
+LIB_DIRS  = common ingest dsp identify report testdata
+LIB_SRCS  = $(foreach d,$(LIB_DIRS),$(wildcard $(d)/*.c))
+CLI_SRCS  = $(wildcard cli/*.c)
+LIB_OBJS  = $(LIB_SRCS:%.c=$(BUILD)/obj/%.o)
+CLI_OBJS  = $(CLI_SRCS:%.c=$(BUILD)/obj/%.o)
+LIBSHIMMY = $(BUILD)/libshimmy.a
+SHIMMY    = $(BUILD)/shimmy
+
+# One cmocka test program per folder: tests/<folder>/*.c -> build/tests/test_<folder>.
+TEST_DIRS  = $(patsubst tests/%/,%,$(sort $(dir $(wildcard tests/*/main.c))))
+TEST_BINS  = $(TEST_DIRS:%=$(BUILD)/tests/test_%)
+TEST_SUPPORT_SRCS = $(wildcard tests/support/*.c)
+TEST_SUPPORT_OBJS = $(TEST_SUPPORT_SRCS:%.c=$(BUILD)/obj/%.o)
+
+# Bundled recording for `make demo`.
+DEMO_RECORDING ?= testdata/flight228.csv
+DEMO_GEAR      ?= testdata/flight228.gear
+
+DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-dev \
+                  libinih-dev libudunits2-dev libplplot-dev plplot-driver-cairo \
+                  liblapacke-dev libcmocka-dev libjansson-dev \
+                  python3-numpy python3-scipy python3-pandas poppler-utils
+
+.PHONY: all deps check check-asan demo bench clean tests FORCE
+all: $(SHIMMY)
+
+# Rebuild everything when the flags change (e.g. `make check` adds -Werror).
+FLAGS_STAMP = $(BUILD)/.flags
+$(FLAGS_STAMP): FORCE
+	@mkdir -p $(BUILD)
+	@echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(ALL_LDFLAGS)' | cmp -s - $@ || \
+	  echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(ALL_LDFLAGS)' > $@
+
+$(BUILD)/obj/%.o: %.c $(FLAGS_STAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+
+$(LIBSHIMMY): $(LIB_OBJS)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(SHIMMY): $(CLI_OBJS) $(LIBSHIMMY)
+	$(CC) $(ALL_LDFLAGS) -o $@ $(CLI_OBJS) $(LIBSHIMMY) $(ALL_LDLIBS)
+
+.SECONDEXPANSION:
+test_objs = $(patsubst %.c,$(BUILD)/obj/%.o,$(wildcard tests/$(1)/*.c))
+$(BUILD)/tests/test_%: $$(call test_objs,$$*) $(TEST_SUPPORT_OBJS) $(LIBSHIMMY)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIBSHIMMY) -lcmocka $(ALL_LDLIBS)
+
+tests: $(SHIMMY) $(TEST_BINS)
+
+deps:
+	@missing=""; \
+	for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' \
+	    || missing="$$missing $$p"; \
+	done; \
+	if [ -z "$$missing" ]; then echo "deps: every Debian package is installed"; exit 0; fi; \
+	echo "deps: missing:$$missing"; \
+	if [ "$$(id -u)" != 0 ]; then \
+	  echo "deps: run as root, or: sudo apt-get install -y$$missing"; exit 1; \
+	fi; \
+	export DEBIAN_FRONTEND=noninteractive; \
+	apt-get install -y --no-install-recommends $$missing \
+	  || { apt-get update && apt-get install -y --no-install-recommends $$missing; }
+
+check: deps
+	$(MAKE) WERROR=-Werror tests
+	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/run.sh $(TEST_BINS)
+
+check-asan: deps
+	$(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" WERROR=-Werror \
+	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" tests
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	  SHIMMY=build-asan/shimmy BUILD=build-asan PYTHON=$(PYTHON) sh tests/run.sh \
+	  $(TEST_DIRS:%=build-asan/tests/test_%)
+
+demo: deps
+	$(MAKE) all
+	$(SHIMMY) info $(DEMO_RECORDING) --gear $(DEMO_GEAR)
+
+bench: deps
+	$(MAKE) all
+	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/bench/run.sh
+
+clean:
+	rm -rf build build-asan out
+
+-include $(LIB_OBJS:.o=.d) $(CLI_OBJS:.o=.d) $(TEST_SUPPORT_OBJS:.o=.d) \
+         $(wildcard $(BUILD)/obj/tests/*/*.d)

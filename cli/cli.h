@@ -1,0 +1,47 @@
+/*
+ * cli.h - the command layer: one function per subcommand, and the small
+ * helpers they share. Only this layer prints to the user and chooses exit
+ * codes (DESIGN.md section 5): 0 success, 1 input or processing error,
+ * 2 usage error. Errors go to stderr as "shimmy: FILE:LINE: message".
+ */
+#ifndef SHIMMY_CLI_H
+#define SHIMMY_CLI_H
+
+#include "common/common.h"
+
+enum { CLI_EXIT_OK = 0, CLI_EXIT_ERROR = 1, CLI_EXIT_USAGE = 2 };
+
+/* A subcommand: argv[0] is the subcommand's name. Returns the exit code. */
+typedef int (*cli_command_fn)(int argc, char **argv);
+
+typedef struct cli_command {
+    const char *name;
+    cli_command_fn run;
+    const char *summary; /* one line for `shimmy --help` */
+} cli_command;
+
+/* Prints "shimmy: <message>\n" on stderr. */
+void cli_error(const char *fmt, ...) SHIMMY_PRINTF(1, 2);
+
+/* Prints "shimmy <cmd>: <message>\n" and "Try 'shimmy <cmd> --help'." on
+ * stderr and returns CLI_EXIT_USAGE. */
+int cli_usage_error(const char *cmd, const char *fmt, ...) SHIMMY_PRINTF(2, 3);
+
+/* Maps a library status to an exit code: invalid arguments are 1 here too,
+ * since they come from input files; usage errors are decided by the caller. */
+int cli_exit_for(shimmy_status status);
+
+/*
+ * Parses a length in metres, or a multiple of the half contact length a
+ * ("3a", "0.5a", "a"). a_m may be NAN when no a is known: then "3a" is an
+ * error. Returns 0 on success, -1 on a malformed or non-finite value.
+ */
+int cli_parse_length(const char *text, double a_m, double *out_m);
+
+/* Parses a finite double (whole string). Returns 0 on success. */
+int cli_parse_double(const char *text, double *out);
+
+/* The subcommands (each in its own cmd_*.c). */
+int cli_cmd_info(int argc, char **argv);
+
+#endif /* SHIMMY_CLI_H */

@@ -1,0 +1,73 @@
+/* util.c - helpers shared by the subcommands: messages, number parsing. */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+
+void cli_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("shimmy: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+int cli_usage_error(const char *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "shimmy %s: ", cmd);
+    vfprintf(stderr, fmt, ap);
+    fprintf(stderr, "\nTry 'shimmy %s --help'.\n", cmd);
+    va_end(ap);
+    return CLI_EXIT_USAGE;
+}
+
+int cli_exit_for(shimmy_status status)
+{
+    return status == SHIMMY_OK ? CLI_EXIT_OK : CLI_EXIT_ERROR;
+}
+
+int cli_parse_double(const char *text, double *out)
+{
+    if (text == NULL || *text == '\0')
+        return -1;
+    char *end = NULL;
+    errno = 0;
+    double v = strtod(text, &end);
+    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v))
+        return -1;
+    *out = v;
+    return 0;
+}
+
+int cli_parse_length(const char *text, double a_m, double *out_m)
+{
+    if (text == NULL || *text == '\0')
+        return -1;
+    size_t n = strlen(text);
+    if (text[n - 1] != 'a')
+        return cli_parse_double(text, out_m);
+    if (!isfinite(a_m))
+        return -1;
+    if (n == 1) {
+        *out_m = a_m;
+        return 0;
+    }
+    char buf[64];
+    if (n - 1 >= sizeof buf)
+        return -1;
+    memcpy(buf, text, n - 1);
+    buf[n - 1] = '\0';
+    double k;
+    if (cli_parse_double(buf, &k) != 0)
+        return -1;
+    *out_m = k * a_m;
+    return 0;
+}

@@ -1,0 +1,108 @@
+/* atomic_file.c - outputs written to a temporary file, then renamed. */
+#include "common/common.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+char *shimmy_temp_path_for(const char *path, char *err, size_t errlen)
+{
+    const char *slash = strrchr(path, '/');
+    size_t dirlen = slash ? (size_t)(slash - path) + 1 : 0;
+    const char *base = path + dirlen;
+    size_t n = dirlen + 1 + strlen(base) + strlen(".tmpXXXXXX") + 1;
+    char *tmp = malloc(n);
+    if (tmp == NULL) {
+        shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+        return NULL;
+    }
+    snprintf(tmp, n, "%.*s.%s.tmpXXXXXX", (int)dirlen, path, base);
+    int fd = mkstemp(tmp);
+    if (fd < 0) {
+        shimmy_errf(err, errlen, SHIMMY_ERR_IO,
+                    "%s: cannot create a temporary file beside it: %s", path,
+                    strerror(errno));
+        free(tmp);
+        return NULL;
+    }
+    close(fd);
+    return tmp;
+}
+
+shimmy_status shimmy_rename_into(const char *tmp_path, const char *path,
+                                 char *err, size_t errlen)
+{
+    if (rename(tmp_path, path) != 0) {
+        int e = errno;
+        remove(tmp_path);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot rename into place: %s",
+                           path, strerror(e));
+    }
+    return SHIMMY_OK;
+}
+
+shimmy_status shimmy_afile_open(shimmy_afile *af, const char *path, char *err,
+                                size_t errlen)
+{
+    memset(af, 0, sizeof *af);
+    if (strcmp(path, "-") == 0) {
+        af->fp = stdout;
+        return SHIMMY_OK;
+    }
+    af->path = shimmy_strdup(path);
+    af->tmp_path = shimmy_temp_path_for(path, err, errlen);
+    if (af->path == NULL || af->tmp_path == NULL) {
+        shimmy_status st = af->path == NULL
+                               ? shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory")
+                               : SHIMMY_ERR_IO;
+        shimmy_afile_abort(af);
+        return st;
+    }
+    af->fp = fopen(af->tmp_path, "wb");
+    if (af->fp == NULL) {
+        shimmy_status st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot write: %s",
+                                       path, strerror(errno));
+        shimmy_afile_abort(af);
+        return st;
+    }
+    return SHIMMY_OK;
+}
+
+shimmy_status shimmy_afile_commit(shimmy_afile *af, char *err, size_t errlen)
+{
+    if (af->tmp_path == NULL) { /* stdout */
+        int bad = fflush(af->fp) != 0 || ferror(af->fp);
+        af->fp = NULL;
+        if (bad)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "standard output: write failed");
+        return SHIMMY_OK;
+    }
+    int bad = fflush(af->fp) != 0 || ferror(af->fp) || fsync(fileno(af->fp)) != 0;
+    int e = errno;
+    bad |= fclose(af->fp) != 0;
+    af->fp = NULL;
+    shimmy_status st = SHIMMY_OK;
+    if (bad) {
+        remove(af->tmp_path);
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed: %s", af->path,
+                         strerror(e));
+    } else {
+        st = shimmy_rename_into(af->tmp_path, af->path, err, errlen);
+    }
+    free(af->tmp_path);
+    free(af->path);
+    af->tmp_path = af->path = NULL;
+    return st;
+}
+
+void shimmy_afile_abort(shimmy_afile *af)
+{
+    if (af->fp != NULL && af->fp != stdout)
+        fclose(af->fp);
+    if (af->tmp_path != NULL)
+        remove(af->tmp_path);
+    free(af->tmp_path);
+    free(af->path);
+    memset(af, 0, sizeof *af);
+}

@@ -1,0 +1,104 @@
+/*
+ * common.h - what every shimmy library shares: the project-wide status enum,
+ * the error-buffer convention, atomic output files and the version string.
+ *
+ * Conventions (DESIGN.md section 8):
+ *  - Library functions return a shimmy_status and, on failure, fill a
+ *    caller-supplied buffer `err` of `errlen` bytes with a message that names
+ *    the place (`file.csv:12: column 3: 'x' is not a number`). `err` may be
+ *    NULL when the caller does not want the text; the buffer is always
+ *    NUL-terminated when errlen > 0.
+ *  - Only the command layer (cli/) prints and exits.
+ */
+#ifndef SHIMMY_COMMON_H
+#define SHIMMY_COMMON_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#define SHIMMY_VERSION "0.1.0"
+
+/* Suggested size of an error buffer; messages are truncated, never overflow. */
+#define SHIMMY_ERRLEN 1024
+
+#if defined(__GNUC__)
+#define SHIMMY_PRINTF(fmt_index, first_arg) \
+    __attribute__((format(printf, fmt_index, first_arg)))
+#else
+#define SHIMMY_PRINTF(fmt_index, first_arg)
+#endif
+
+/* Project-wide status codes. SHIMMY_OK is 0; every failure is non-zero. */
+typedef enum shimmy_status {
+    SHIMMY_OK = 0,
+    SHIMMY_ERR_IO,          /* a file cannot be opened, read or written */
+    SHIMMY_ERR_FORMAT,      /* the input is malformed (bad cell, corrupt file) */
+    SHIMMY_ERR_INVALID,     /* a parameter or value is out of its valid range */
+    SHIMMY_ERR_NOT_FOUND,   /* a named channel, variable or key does not exist */
+    SHIMMY_ERR_UNSUPPORTED, /* valid input that this version cannot handle */
+    SHIMMY_ERR_NUMERIC,     /* a numerical failure: singular system, no convergence */
+    SHIMMY_ERR_NOMEM        /* an allocation failed */
+} shimmy_status;
+
+/* A short English name of a status ("format error"); never NULL. */
+const char *shimmy_status_str(shimmy_status status);
+
+/*
+ * Formats a message into err (if err != NULL and errlen > 0) and returns
+ * `status`, so that a failure path reads `return shimmy_errf(err, errlen,
+ * SHIMMY_ERR_FORMAT, "%s:%zu: ...", path, line);`.
+ */
+shimmy_status shimmy_errf(char *err, size_t errlen, shimmy_status status,
+                          const char *fmt, ...) SHIMMY_PRINTF(4, 5);
+
+/* Prepends "prefix: " to the message already in err (for adding context). */
+void shimmy_err_prefix(char *err, size_t errlen, const char *fmt, ...)
+    SHIMMY_PRINTF(3, 4);
+
+/*
+ * Atomic output file: data are written to a temporary file in the same
+ * directory as `path` and renamed over `path` on commit, so a reader never
+ * sees a half-written file and a failed run leaves any previous file intact.
+ * A path of "-" writes to stdout directly (commit flushes, abort is a no-op).
+ *
+ * Usage:
+ *   shimmy_afile af;
+ *   if (shimmy_afile_open(&af, path, err, errlen)) return ...;
+ *   fprintf(af.fp, ...);
+ *   return shimmy_afile_commit(&af, err, errlen);  // or shimmy_afile_abort(&af)
+ */
+typedef struct shimmy_afile {
+    FILE *fp;        /* stream to write to; owned by the afile */
+    char *path;      /* final path (owned copy) */
+    char *tmp_path;  /* temporary path, NULL for stdout (owned) */
+} shimmy_afile;
+
+shimmy_status shimmy_afile_open(shimmy_afile *af, const char *path, char *err,
+                                size_t errlen);
+/* Flushes, fsyncs, closes and renames; on any failure removes the temporary. */
+shimmy_status shimmy_afile_commit(shimmy_afile *af, char *err, size_t errlen);
+/* Closes and removes the temporary file; accepts an afile that was never opened
+ * successfully (all fields NULL). */
+void shimmy_afile_abort(shimmy_afile *af);
+
+/* Creates a temporary path next to `path` (for libraries that write files by
+ * name, such as matio or the plot driver): returns an owned string
+ * "<dir>/.<base>.tmpXXXXXX" made unique with mkstemp (the empty file exists
+ * afterwards), or NULL with err filled. Rename it with shimmy_rename_into. */
+char *shimmy_temp_path_for(const char *path, char *err, size_t errlen);
+shimmy_status shimmy_rename_into(const char *tmp_path, const char *path,
+                                 char *err, size_t errlen);
+
+/* Owned copy of s (NULL for NULL). */
+char *shimmy_strdup(const char *s);
+
+/*
+ * Progress on stderr, only when stderr is a terminal (long work shows
+ * progress; pipes and CI logs stay clean). `what` names the stage; fraction
+ * in [0, 1]. shimmy_progress_done ends the line.
+ */
+void shimmy_progress(const char *what, double fraction);
+void shimmy_progress_done(const char *what);
+
+#endif /* SHIMMY_COMMON_H */

@@ -1,0 +1,232 @@
+/*
+ * ingest.h - the recording model, the readers and writers of recordings
+ * (CSV, MAT v4/v5/v7/v7.3), the gear file, unit conversion and validation.
+ *
+ * A recording is a set of channels. Each channel has a name, the unit as
+ * written in the file, the unit its samples are in now (SI once converted),
+ * its samples as double, and a time base (uniform rate and start, or explicit
+ * times). Channels may have different time bases (rates). NaN marks a missing
+ * sample. The source file and format are kept for the report.
+ *
+ * Ownership: an ingest_recording owns every pointer inside it; initialise it
+ * with ingest_recording_init and free it with ingest_recording_release.
+ * Functions taking `char *err, size_t errlen` fill err on failure (common.h).
+ */
+#ifndef SHIMMY_INGEST_H
+#define SHIMMY_INGEST_H
+
+#include <stddef.h>
+
+#include "common/common.h"
+
+/* ---------------------------------------------------------------- model -- */
+
+/* A time base shared by one or more channels. */
+typedef struct ingest_timebase {
+    size_t n;        /* number of samples */
+    double rate_hz;  /* nominal sample rate (Hz), > 0; for explicit times the
+                        rate estimated from the median interval; 0 when unknown
+                        (no time column and no rate given: samples are indexed) */
+    double t0_s;     /* time of the first sample (s) */
+    double *t_s;     /* explicit sample times (s), n entries, owned; NULL when
+                        the base is uniform by construction: t_i = t0_s + i / rate_hz */
+    char *source;    /* where the time came from: the time column's or variable's
+                        name, "rate" (given rate), or "index" (none); owned */
+} ingest_timebase;
+
+/* Per-sample flags (ingest_channel.flags). */
+enum {
+    INGEST_FLAG_MISSING = 1u, /* NaN in the file (empty cell, NaN/NA/NULL token) */
+    INGEST_FLAG_CLIPPED = 2u  /* part of a run stuck at the channel's extreme */
+};
+
+typedef struct ingest_channel {
+    char *name;          /* as in the file (owned, never NULL) */
+    char *unit_file;     /* unit text found in the file, "" when none (owned) */
+    char *unit;          /* unit of samples[] now: SI after conversion, else a
+                            copy of unit_file (owned) */
+    int converted;       /* 1 once samples[] are in SI (unit is an SI unit) */
+    double *samples;     /* timebase's n values (owned); NaN = missing */
+    size_t timebase;     /* index into ingest_recording.timebases */
+    size_t nan_count;    /* number of NaN samples as read */
+    unsigned char *flags;/* per-sample INGEST_FLAG_* bits, or NULL when none
+                            have been computed (owned) */
+} ingest_channel;
+
+typedef enum ingest_format {
+    INGEST_FORMAT_UNKNOWN = 0,
+    INGEST_FORMAT_CSV,
+    INGEST_FORMAT_MAT_V4,
+    INGEST_FORMAT_MAT_V5,   /* v5/v6/v7 (v7 = v5 with compression) */
+    INGEST_FORMAT_MAT_V73   /* HDF5 */
+} ingest_format;
+
+typedef struct ingest_recording {
+    char *source_path;        /* file the recording was read from (owned) */
+    ingest_format format;
+    char *format_detail;      /* e.g. "CSV, ';' delimiter, decimal comma" (owned) */
+    size_t n_channels;
+    ingest_channel *channels; /* owned array */
+    size_t n_timebases;
+    ingest_timebase *timebases; /* owned array */
+    size_t n_notes;
+    char **notes;             /* things the reader skipped or repaired, one
+                                 sentence each ("column 'Status' is text:
+                                 skipped"); owned */
+} ingest_recording;
+
+void ingest_recording_init(ingest_recording *rec);
+void ingest_recording_release(ingest_recording *rec);
+
+/* Short name of a format ("csv", "mat-v4", "mat-v5", "mat-v7.3"). */
+const char *ingest_format_name(ingest_format format);
+
+/*
+ * Adds a time base; takes ownership of t_s (may be NULL for uniform).
+ * On success *index_out is its index. On failure t_s is freed.
+ */
+shimmy_status ingest_recording_add_timebase(ingest_recording *rec, size_t n,
+                                            double rate_hz, double t0_s,
+                                            double *t_s, const char *source,
+                                            size_t *index_out, char *err,
+                                            size_t errlen);
+
+/*
+ * Adds a channel on time base `timebase` (which must exist; the channel has
+ * that base's n samples). Takes ownership of `samples` (malloc'ed, n values),
+ * also on failure (then it is freed). unit_file may be NULL (= "").
+ * nan_count is computed here.
+ */
+shimmy_status ingest_recording_add_channel(ingest_recording *rec, const char *name,
+                                           const char *unit_file, double *samples,
+                                           size_t timebase, char *err,
+                                           size_t errlen);
+
+/* Appends a note (printf-style). Out of memory drops the note silently. */
+void ingest_recording_note(ingest_recording *rec, const char *fmt, ...)
+    SHIMMY_PRINTF(2, 3);
+
+/* The channel with exactly this name, or NULL. */
+ingest_channel *ingest_find_channel(const ingest_recording *rec, const char *name);
+
+/* Time of sample i of channel ch (s). */
+double ingest_channel_time(const ingest_recording *rec, const ingest_channel *ch,
+                           size_t i);
+
+/* Number of samples of a channel (its time base's n). */
+size_t ingest_channel_length(const ingest_recording *rec, const ingest_channel *ch);
+
+/* ------------------------------------------------------------- readers -- */
+
+typedef struct ingest_read_options {
+    const char *time_name;  /* name of the time channel/variable (from the gear
+                               file); NULL: detect ("time", "t", "Time [s]", ...) */
+    double rate_hz;         /* > 0: the gear file gives a uniform rate instead
+                               of a time channel; 0: not given */
+    double start_s;         /* start time with rate_hz (s) */
+    const char *const *used_names; /* channels the gear file uses: a text column
+                               among them is an error, not a skipped note */
+    size_t n_used_names;
+    int threads;            /* worker threads for large files; 0 = all cores */
+} ingest_read_options;
+
+/* Defaults: detect the time channel, no rate, all cores. */
+void ingest_read_options_init(ingest_read_options *opt);
+
+/* Reads a recording, choosing the reader from the file's content (MAT header
+ * or HDF5 signature) and then its extension. opt may be NULL (defaults).
+ * rec must be initialised; on failure it is left empty (released). */
+shimmy_status ingest_read(const char *path, const ingest_read_options *opt,
+                          ingest_recording *rec, char *err, size_t errlen);
+shimmy_status ingest_read_csv(const char *path, const ingest_read_options *opt,
+                              ingest_recording *rec, char *err, size_t errlen);
+shimmy_status ingest_read_mat(const char *path, const ingest_read_options *opt,
+                              ingest_recording *rec, char *err, size_t errlen);
+
+/* ------------------------------------------------------------- writers -- */
+
+/* CSV: a time column `time [s]` then `name [unit]` columns, values printed
+ * with %.17g (they read back to the same doubles), NaN as empty cells.
+ * Requires all channels on one time base. Written atomically. */
+shimmy_status ingest_write_csv(const ingest_recording *rec, const char *path,
+                               char *err, size_t errlen);
+
+/* MAT v5 (uncompressed) or v7.3 (HDF5), readable by MATLAB, Octave, SciPy
+ * and ingest_read_mat; layout documented in mat_writer.c. Written atomically. */
+shimmy_status ingest_write_mat(const ingest_recording *rec, const char *path,
+                               ingest_format version, char *err, size_t errlen);
+
+/* ---------------------------------------------------------- gear file -- */
+
+typedef enum ingest_role {
+    INGEST_ROLE_NONE = 0,
+    INGEST_ROLE_ACCELERATION,
+    INGEST_ROLE_DISPLACEMENT,
+    INGEST_ROLE_ANGLE,
+    INGEST_ROLE_GROUND_SPEED,
+    INGEST_ROLE_WHEEL_SPEED,
+    INGEST_ROLE_STRUT_DEFLECTION,
+    INGEST_ROLE_STRUT_PRESSURE
+} ingest_role;
+
+/* "acceleration", ...; "none" for INGEST_ROLE_NONE. */
+const char *ingest_role_name(ingest_role role);
+
+typedef struct ingest_gear_channel {
+    char *name;            /* section name = channel name in the recording (owned) */
+    ingest_role role;
+    int has_position;
+    double position_m[3];  /* x y z (m), gear frame: origin at the wheel-axle
+                              centre, x forward, y left, z up (DESIGN.md 3) */
+    int has_axis;
+    double axis[3];        /* sensing direction, unit vector, gear frame */
+    char *unit;            /* unit override, NULL when the file's unit is used (owned) */
+    double scale;          /* calibration gain, raw -> unit; default 1 */
+    double offset;         /* in the channel's unit; default 0 */
+    unsigned line;         /* line of the [channel ...] header in the gear file */
+} ingest_gear_channel;
+
+typedef struct ingest_gear {
+    char *path;                 /* gear file path (owned) */
+    char *time_channel;         /* [recording] time, NULL when rate is given (owned) */
+    double rate_hz;             /* [recording] rate (Hz), 0 when a time channel is used */
+    double start_s;             /* [recording] start (s), default 0 */
+    double loaded_radius_m;     /* [gear] loaded_radius R (m), NAN when absent */
+    double rolling_radius_m;    /* [gear] rolling_radius R_e (m), NAN when absent */
+    double half_contact_length_m; /* [tyre] a (m), NAN when absent */
+    double relaxation_length_m;   /* [tyre] sigma (m), NAN when absent */
+    double pneumatic_trail_m;     /* [tyre] t_p (m), NAN when absent */
+    size_t n_channels;
+    ingest_gear_channel *channels; /* owned array, in file order */
+} ingest_gear;
+
+void ingest_gear_init(ingest_gear *gear);
+void ingest_gear_release(ingest_gear *gear);
+
+/* Parses a gear file (INI). Unknown sections or keys, bad numbers, positions
+ * or axes are errors naming the file and line. */
+shimmy_status ingest_gear_read(const char *path, ingest_gear *gear, char *err,
+                               size_t errlen);
+
+/* Writes a gear file that ingest_gear_read reads back identically. */
+shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
+                                char *err, size_t errlen);
+
+/* Read options (time channel or rate, names used) for reading the recording
+ * that this gear file describes. The returned options point into gear. */
+void ingest_gear_read_options(const ingest_gear *gear, ingest_read_options *opt);
+
+/*
+ * Applies the gear file to a recording read with its options: checks that
+ * every gear channel exists (else lists the available names and the closest
+ * match), applies scale and offset, converts units to SI in the context of the
+ * role (UDUNITS-2; `g` is standard gravity for accelerations), and checks that
+ * the accelerometers observe lateral translation and yaw of the axle.
+ */
+shimmy_status ingest_gear_apply(const ingest_gear *gear, ingest_recording *rec,
+                                char *err, size_t errlen);
+
+/* The gear entry for a channel name, or NULL. */
+const ingest_gear_channel *ingest_gear_find(const ingest_gear *gear, const char *name);
+
+#endif /* SHIMMY_INGEST_H */

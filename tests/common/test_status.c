@@ -1,0 +1,51 @@
+/* Tests of the error-buffer helpers. */
+#include <string.h>
+
+#include "common/common.h"
+#include "tests/common/tests.h"
+
+static void errf_fills_and_returns_status(void **state)
+{
+    (void)state;
+    char err[64];
+    shimmy_status st = shimmy_errf(err, sizeof err, SHIMMY_ERR_FORMAT, "%s:%d: bad", "f.csv", 12);
+    assert_int_equal(st, SHIMMY_ERR_FORMAT);
+    assert_string_equal(err, "f.csv:12: bad");
+}
+
+static void errf_truncates_without_overflow(void **state)
+{
+    (void)state;
+    char err[8];
+    memset(err, 'x', sizeof err);
+    shimmy_errf(err, sizeof err, SHIMMY_ERR_IO, "%s", "a very long message");
+    assert_int_equal(err[7], '\0');
+    assert_string_equal(err, "a very ");
+    assert_int_equal(shimmy_errf(NULL, 0, SHIMMY_ERR_IO, "x"), SHIMMY_ERR_IO);
+}
+
+static void prefix_adds_context(void **state)
+{
+    (void)state;
+    char err[64] = "column 3: 'x' is not a number";
+    shimmy_err_prefix(err, sizeof err, "%s:%d", "a.csv", 4);
+    assert_string_equal(err, "a.csv:4: column 3: 'x' is not a number");
+}
+
+static void every_status_has_a_name(void **state)
+{
+    (void)state;
+    for (int s = SHIMMY_OK; s <= SHIMMY_ERR_NOMEM; s++)
+        assert_string_not_equal(shimmy_status_str((shimmy_status)s), "unknown status");
+}
+
+int test_common_status(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(errf_fills_and_returns_status),
+        cmocka_unit_test(errf_truncates_without_overflow),
+        cmocka_unit_test(prefix_adds_context),
+        cmocka_unit_test(every_status_has_a_name),
+    };
+    return cmocka_run_group_tests_name("common/status", tests, NULL, NULL);
+}
