@@ -43,8 +43,9 @@ CLI_OBJS  = $(CLI_SRCS:%.c=$(BUILD)/obj/%.o)
 LIBSHIMMY = $(BUILD)/libshimmy.a
 SHIMMY    = $(BUILD)/shimmy
 
-# One cmocka test program per folder: tests/<folder>/*.c -> build/tests/test_<folder>.
-TEST_DIRS  = $(patsubst tests/%/,%,$(sort $(dir $(wildcard tests/*/main.c))))
+# One cmocka test program per folder: tests/<folder>/*.c -> build/tests/test_<folder>
+# (support/ holds helpers linked into every program).
+TEST_DIRS  = $(filter-out support e2e bench golden data,$(patsubst tests/%/,%,$(sort $(dir $(wildcard tests/*/*.c)))))
 TEST_BINS  = $(TEST_DIRS:%=$(BUILD)/tests/test_%)
 TEST_SUPPORT_SRCS = $(wildcard tests/support/*.c)
 TEST_SUPPORT_OBJS = $(TEST_SUPPORT_SRCS:%.c=$(BUILD)/obj/%.o)
@@ -68,6 +69,12 @@ $(FLAGS_STAMP): FORCE
 	@echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(ALL_LDFLAGS)' | cmp -s - $@ || \
 	  echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(ALL_LDFLAGS)' > $@
 
+# Test files define their groups without separate prototypes (the generated
+# main declares them), so -Wmissing-prototypes is relaxed for tests/ only.
+$(BUILD)/obj/tests/%.o: tests/%.c $(FLAGS_STAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -Wno-missing-prototypes -MMD -MP -c $< -o $@
+
 $(BUILD)/obj/%.o: %.c $(FLAGS_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
@@ -80,8 +87,18 @@ $(SHIMMY): $(CLI_OBJS) $(LIBSHIMMY)
 	$(CC) $(ALL_LDFLAGS) -o $@ $(CLI_OBJS) $(LIBSHIMMY) $(ALL_LDLIBS)
 
 .SECONDEXPANSION:
-test_objs = $(patsubst %.c,$(BUILD)/obj/%.o,$(wildcard tests/$(1)/*.c))
-$(BUILD)/tests/test_%: $$(call test_objs,$$*) $(TEST_SUPPORT_OBJS) $(LIBSHIMMY)
+# Each test file defines its groups as `int test_<name>(void)` at the start of
+# a line (returning the number of failures); the program's main, generated
+# here, runs every group of the folder in file order.
+test_srcs = $(wildcard tests/$(1)/*.c)
+test_objs = $(patsubst %.c,$(BUILD)/obj/%.o,$(call test_srcs,$(1)))
+$(BUILD)/tests/%_main.c: $$(call test_srcs,$$*) tests/gen_test_main.sh
+	@mkdir -p $(dir $@)
+	sh tests/gen_test_main.sh $(call test_srcs,$*) > $@.tmp && mv $@.tmp $@
+$(BUILD)/tests/%_main.o: $(BUILD)/tests/%_main.c
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -Wno-missing-prototypes -c $< -o $@
+$(BUILD)/tests/test_%: $$(call test_objs,$$*) $(BUILD)/tests/%_main.o $(TEST_SUPPORT_OBJS) \
+                       $(LIBSHIMMY)
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIBSHIMMY) -lcmocka $(ALL_LDLIBS)
 

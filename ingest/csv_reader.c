@@ -9,11 +9,3 @@ shimmy_status ingest_read_csv(const char *path, const ingest_read_options *opt,
     return shimmy_errf(err, errlen, SHIMMY_ERR_UNSUPPORTED,
                        "%s: the CSV reader is not built yet", path);
 }
-
-shimmy_status ingest_write_csv(const ingest_recording *rec, const char *path,
-                               char *err, size_t errlen)
-{
-    (void)rec;
-    return shimmy_errf(err, errlen, SHIMMY_ERR_UNSUPPORTED,
-                       "%s: the CSV writer is not built yet", path);
-}

@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "common/common.h"
-#include "tests/common/tests.h"
+#include "tests/support/test_support.h"
 
 static int count_entries(const char *dir)
 {

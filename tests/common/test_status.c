@@ -2,7 +2,7 @@
 #include <string.h>
 
 #include "common/common.h"
-#include "tests/common/tests.h"
+#include "tests/support/test_support.h"
 
 static void errf_fills_and_returns_status(void **state)
 {
