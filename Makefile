@@ -104,6 +104,13 @@ $(BUILD)/tests/test_%: $$(call test_objs,$$*) $(BUILD)/tests/%_main.o $(TEST_SUP
 
 tests: $(SHIMMY) $(TEST_BINS)
 
+# Benchmark programs: tests/bench/bench_<name>.c -> build/bench/bench_<name>.
+BENCH_SRCS = $(wildcard tests/bench/*.c)
+BENCH_BINS = $(BENCH_SRCS:tests/bench/%.c=$(BUILD)/bench/%)
+$(BUILD)/bench/%: $(BUILD)/obj/tests/bench/%.o $(LIBSHIMMY)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_LDFLAGS) -o $@ $< $(LIBSHIMMY) $(ALL_LDLIBS)
+
 deps:
 	@missing=""; \
 	for p in $(DEBIAN_PACKAGES); do \
@@ -135,7 +142,7 @@ demo: deps
 	$(SHIMMY) info $(DEMO_RECORDING) --gear $(DEMO_GEAR)
 
 bench: deps
-	$(MAKE) all
+	$(MAKE) all $(BENCH_BINS)
 	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/bench/run.sh
 
 clean:
