@@ -1,11 +1,499 @@
-/* csv_reader.c - placeholder until the CSV reader lands. */
-#include "ingest/ingest.h"
+/*
+ * csv_reader.c - ingest_read_csv: a recording from a CSV export.
+ *
+ * What the reader accepts, and how it decides (the files: csv_internal.h):
+ *
+ * Encoding. UTF-8, with or without a byte-order mark (EF BB BF, skipped).
+ *   A UTF-16 byte-order mark (FF FE, FE FF), a NUL byte anywhere (UTF-16
+ *   without mark, binary data) and bytes that are not UTF-8 (Latin-1,
+ *   Windows-1252) in the header or in any cell that is not a number are
+ *   errors naming the file and line. Number cells are ASCII by definition,
+ *   so every byte that is used is checked.
+ *
+ * Lines. LF, CRLF or CR alone, from the first line end in the file (line
+ *   numbers in messages count that kind); blank lines are skipped anywhere;
+ *   the last line needs no line end. Lines before the header that are blank
+ *   or start with '#' (after spaces) are comments and skipped.
+ *
+ * Fields (libcsv, csv_lexer.c). Fields in double quotes may hold delimiters,
+ *   doubled quotes and line ends; spaces around unquoted fields (spaces after
+ *   delimiters) are trimmed.
+ *
+ * Delimiter. The one of ',' ';' tab found most often (outside quotes) in the
+ *   header line; a tie goes to the one found as often in the next line, then
+ *   to the order , ; tab. With ';' a decimal comma is accepted ("1,5" and
+ *   "1.5" both read 1.5).
+ *
+ * Header. The first row gives the channel names. A cell "name [unit]" or
+ *   "name (unit)" gives the unit too. A header that ends with a delimiter
+ *   (an empty last field) has that field dropped. Empty names become
+ *   column_<N>, repeated names get _2, _3 (with a note).
+ *
+ * Units row. The second row holds units when at least one of its cells is
+ *   text (not a number, not a missing-value token) and none is a number.
+ *   Its cells may be bare ("m/s^2") or bracketed ("[m/s^2]"); a unit given
+ *   in the header wins.
+ *
+ * Rows. Every row has as many fields as the header has columns, or one more
+ *   that is empty (a trailing delimiter); anything else is an error with the
+ *   line ("file.csv:12: 4 fields, but the header (line 1) has 3 columns").
+ *
+ * Cells. A number is what strtod reads in the C locale (decimal, with
+ *   exponent; inf and infinity too), converted to exactly the same double
+ *   (csv_number.c). Empty cells and missing-value tokens (nan, -nan, na, n/a,
+ *   #n/a, null, none, <na>, ..., any case: pandas' list) are NaN; each
+ *   channel with NaN gets a note with the count.
+ *
+ * Text columns. The first cell of a column that is neither empty nor a
+ *   missing-value token decides: if it is not a number, the column is text
+ *   and is skipped with a note (its cells are still checked to be UTF-8);
+ *   a text column that the gear file uses (opt->used_names) is an error.
+ *   If it is a number, the column is numeric, and any later cell that is not
+ *   a number is an error naming file, line, column and the text:
+ *   "file.csv:12: column 3 ('ACC_Y'): 'abc' is not a number".
+ *
+ * Time base, in this order:
+ *   1. opt->time_name: that column (its name, or "name [unit]" as written);
+ *      absent is an error listing the columns; text is an error.
+ *   2. opt->rate_hz > 0: uniform, rate_hz from opt->start_s; every column
+ *      is a channel.
+ *   3. The time column by name (case ignored), the first numeric column of
+ *      the first tier that matches: (a) time, t, timestamp, time_s,
+ *      time_sec; (b) starting with "timestamp", or with "time" not followed
+ *      by a lower-case letter (Time_GPS, time_ms, TimeUS; not timer);
+ *      (c) ending in " time" or "_time" (GPS Time, elapsed_time).
+ *   4. None: the samples are indexed (rate 0), with a note.
+ *   The time column becomes the time base (explicit times, rate from the
+ *   median interval, t0 the first time), not a channel. It must have no
+ *   empty or missing cell. Its unit, from the header or units row, else from
+ *   the name's suffix (time_ms, TimeUS, timestamp_ns), converts it to
+ *   seconds: s, ms, us, ns, min, h (and long forms). Without a unit, a time
+ *   column of integers from 1e17 up is taken as nanoseconds since an epoch
+ *   (1e17 ns is 1973; seconds, ms or us since 1970 are far smaller). Every
+ *   conversion is noted.
+ *
+ * Speed and memory (csv_parse.c): the file is read in blocks by up to
+ * opt->threads workers (0: all cores), each on its own byte range split at
+ * line beginnings, unless a quoted field spans a line end; the row count is
+ * found first, so that each column is allocated once at its final size.
+ * Memory is the decoded doubles plus one block per worker.
+ */
+#include "ingest/csv_internal.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* Integers at least this large, without a unit, are nanoseconds (above). */
+#define NS_TIMESTAMP_MIN 1e17
+
+typedef struct csv_job {
+    const char *path;
+    const ingest_read_options *opt;
+    int fd;
+    off_t size;
+    ingest_csv_layout lay;
+    ingest_csv_data data;
+    ingest_recording *rec;
+    char *err;
+    size_t errlen;
+} csv_job;
+
+/* 1 when want names column c: its name, or its header text with the unit. */
+static int column_is(const ingest_csv_layout *lay, size_t c, const char *want)
+{
+    if (strcmp(lay->names[c], want) == 0)
+        return 1;
+    if (lay->units[c][0] == '\0')
+        return 0;
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s [%s]", lay->names[c], lay->units[c]);
+    if (strcmp(buf, want) == 0)
+        return 1;
+    snprintf(buf, sizeof buf, "%s (%s)", lay->names[c], lay->units[c]);
+    return strcmp(buf, want) == 0;
+}
+
+static int is_used(const ingest_read_options *opt, const ingest_csv_layout *lay, size_t c)
+{
+    for (size_t i = 0; i < opt->n_used_names; i++)
+        if (opt->used_names[i] != NULL && column_is(lay, c, opt->used_names[i]))
+            return 1;
+    return 0;
+}
+
+/* "a, b, c" (shortened to fit) for messages. */
+static void list_columns(const ingest_csv_layout *lay, char *buf, size_t len)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (size_t c = 0; c < lay->n_cols && used + 1 < len; c++) {
+        int k = snprintf(buf + used, len - used, "%s%s", c > 0 ? ", " : "", lay->names[c]);
+        if (k < 0 || (size_t)k >= len - used) {
+            if (len > 4)
+                memcpy(buf + len - 4, "...", 4);
+            return;
+        }
+        used += (size_t)k;
+    }
+}
+
+/* ---------------------------------------------------------- time base -- */
+
+/* The k-th smallest of v[0..n) (Wirth's selection). Reorders v so that
+ * v[0..k) <= v[k] <= v[k+1..n). */
+static double select_kth(double *v, size_t n, size_t k)
+{
+    ptrdiff_t lo = 0, hi = (ptrdiff_t)n - 1, kk = (ptrdiff_t)k;
+    while (lo < hi) {
+        double x = v[kk];
+        ptrdiff_t i = lo, j = hi;
+        do {
+            while (v[i] < x)
+                i++;
+            while (x < v[j])
+                j--;
+            if (i <= j) {
+                double t = v[i];
+                v[i] = v[j];
+                v[j] = t;
+                i++;
+                j--;
+            }
+        } while (i <= j);
+        if (j < kk)
+            lo = i;
+        if (kk < i)
+            hi = j;
+    }
+    return v[kk];
+}
+
+/* Median of the n - 1 intervals of t (NaN when n < 2 or out of memory). */
+static double median_interval(const double *t, size_t n)
+{
+    if (n < 2)
+        return NAN;
+    size_t m = n - 1;
+    double *d = malloc(m * sizeof *d);
+    if (d == NULL)
+        return NAN;
+    for (size_t i = 0; i < m; i++)
+        d[i] = t[i + 1] - t[i];
+    double med = select_kth(d, m, m / 2);
+    if (m % 2 == 0) {
+        double below = d[0];
+        for (size_t i = 1; i < m / 2; i++)
+            below = d[i] > below ? d[i] : below;
+        med = 0.5 * (med + below);
+    }
+    free(d);
+    return med;
+}
+
+static int all_integers_from(const double *t, size_t n, double min)
+{
+    if (n == 0 || !(fabs(t[0]) >= min))
+        return 0;
+    for (size_t i = 0; i < n; i++)
+        if (t[i] != floor(t[i]))
+            return 0;
+    return 1;
+}
+
+/* Converts the time column to seconds (see the file comment). */
+static void time_to_seconds(csv_job *job, size_t tc, double *t, size_t n)
+{
+    const char *name = job->lay.names[tc], *unit = job->lay.units[tc], *what;
+    int known;
+    double factor = ingest_csv_time_factor(name, unit, &known, &what);
+    if (!known)
+        ingest_recording_note(job->rec,
+                              "time column '%s' has the unit '%s', which is not a time "
+                              "unit (s, ms, us, ns, min, h): taken as seconds",
+                              name, unit);
+    else if (what[0] == '\0' && all_integers_from(t, n, NS_TIMESTAMP_MIN)) {
+        factor = 1e-9;
+        what = "ns";
+        ingest_recording_note(job->rec,
+                              "time column '%s' has no unit and holds integers from %.0f: "
+                              "taken as nanoseconds",
+                              name, t[0]);
+    }
+    if (factor == 1.0)
+        return;
+    for (size_t i = 0; i < n; i++)
+        t[i] *= factor;
+    ingest_recording_note(job->rec, "time column '%s' is in %s: converted to seconds", name,
+                          what);
+}
+
+static shimmy_status time_from_column(csv_job *job, size_t tc, size_t *tb)
+{
+    size_t n = job->data.n_rows;
+    double *t = job->data.values[tc];
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(t[i]))
+            return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                               "%s:%zu: time column %zu ('%s') has an empty, missing or "
+                               "infinite cell (data row %zu)",
+                               job->path,
+                               ingest_csv_line_of_row(job->fd, job->size, &job->lay, i),
+                               tc + 1, job->lay.names[tc], i + 1);
+    time_to_seconds(job, tc, t, n);
+    double dt = median_interval(t, n), rate = 0.0;
+    if (dt > 0.0 && isfinite(1.0 / dt))
+        rate = 1.0 / dt;
+    else if (n > 1)
+        ingest_recording_note(job->rec,
+                              "time column '%s' does not increase (median interval %g s): "
+                              "rate unknown",
+                              job->lay.names[tc], dt);
+    job->data.values[tc] = NULL; /* the time base owns it now */
+    return ingest_recording_add_timebase(job->rec, n, rate, t[0], t, job->lay.names[tc], tb,
+                                         job->err, job->errlen);
+}
+
+/* The time column under the rule of the file comment; -1 when none. */
+static shimmy_status choose_time_column(csv_job *job, long *tc)
+{
+    const ingest_csv_layout *lay = &job->lay;
+    const ingest_read_options *opt = job->opt;
+    *tc = -1;
+    if (opt->time_name != NULL) {
+        for (size_t c = 0; c < lay->n_cols && *tc < 0; c++)
+            if (column_is(lay, c, opt->time_name))
+                *tc = (long)c;
+        char cols[400];
+        list_columns(lay, cols, sizeof cols);
+        if (*tc < 0)
+            return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOT_FOUND,
+                               "%s: no column '%s' for the time; the columns are: %s",
+                               job->path, opt->time_name, cols);
+        if (job->data.is_text[*tc])
+            return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                               "%s:%zu: the time column %ld ('%s') holds text ('%s')",
+                               job->path, job->data.text_line[*tc], *tc + 1,
+                               lay->names[*tc], job->data.text_example[*tc]);
+        return SHIMMY_OK;
+    }
+    if (opt->rate_hz > 0.0)
+        return SHIMMY_OK;
+    int *usable = malloc(lay->n_cols * sizeof *usable);
+    if (usable == NULL)
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    for (size_t c = 0; c < lay->n_cols; c++)
+        usable[c] = 1;
+    long any = ingest_csv_find_time_column(lay->names, usable, lay->n_cols);
+    for (size_t c = 0; c < lay->n_cols; c++)
+        usable[c] = !job->data.is_text[c];
+    *tc = ingest_csv_find_time_column(lay->names, usable, lay->n_cols);
+    free(usable);
+    if (any >= 0 && any != *tc && job->data.is_text[any])
+        ingest_recording_note(job->rec,
+                              "column '%s' looks like the time but holds text ('%s', line "
+                              "%zu): not used as the time",
+                              lay->names[any], job->data.text_example[any],
+                              job->data.text_line[any]);
+    return SHIMMY_OK;
+}
+
+static shimmy_status add_time_base(csv_job *job, long tc, size_t *tb)
+{
+    const ingest_read_options *opt = job->opt;
+    size_t n = job->data.n_rows;
+    if (tc >= 0)
+        return time_from_column(job, (size_t)tc, tb);
+    if (opt->time_name == NULL && opt->rate_hz > 0.0)
+        return ingest_recording_add_timebase(job->rec, n, opt->rate_hz, opt->start_s, NULL,
+                                             "rate", tb, job->err, job->errlen);
+    ingest_recording_note(job->rec,
+                          "no time column (looked for time, t, timestamp, time..., ... time) "
+                          "and no rate given: the samples are indexed; name the time column "
+                          "or give the rate in the gear file");
+    return ingest_recording_add_timebase(job->rec, n, 0.0, 0.0, NULL, "index", tb, job->err,
+                                         job->errlen);
+}
+
+/* ----------------------------------------------------------- channels -- */
+
+static shimmy_status add_channels(csv_job *job, long tc, size_t tb)
+{
+    const ingest_csv_layout *lay = &job->lay;
+    for (size_t c = 0; c < lay->n_cols; c++) {
+        if ((long)c == tc)
+            continue;
+        if (job->data.is_text[c]) {
+            if (is_used(job->opt, lay, c))
+                return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                                   "%s:%zu: column %zu ('%s'), used by the gear file, "
+                                   "holds text: '%s' is not a number",
+                                   job->path, job->data.text_line[c], c + 1, lay->names[c],
+                                   job->data.text_example[c]);
+            const char *ex = job->data.text_example[c];
+            double v;
+            int comma = lay->delim != ';' && ingest_csv_parse_number(ex, strlen(ex), 1, &v) == 1;
+            ingest_recording_note(job->rec, "column %zu ('%s') is text ('%s', line %zu): skipped%s",
+                                  c + 1, lay->names[c], ex, job->data.text_line[c],
+                                  comma ? " (a decimal comma is read only when ';' is the "
+                                          "delimiter)"
+                                        : "");
+            continue;
+        }
+        double *v = job->data.values[c];
+        job->data.values[c] = NULL;
+        shimmy_status st = ingest_recording_add_channel(job->rec, lay->names[c], lay->units[c],
+                                                        v, tb, job->err, job->errlen);
+        if (st != SHIMMY_OK)
+            return st;
+        const ingest_channel *ch = &job->rec->channels[job->rec->n_channels - 1];
+        if (ch->nan_count > 0)
+            ingest_recording_note(job->rec,
+                                  "column '%s': %zu of %zu cells empty or missing (NaN)",
+                                  ch->name, ch->nan_count, job->data.n_rows);
+    }
+    if (job->rec->n_channels == 0) {
+        size_t t = 0;
+        while (t < lay->n_cols && !job->data.is_text[t])
+            t++;
+        if (t == lay->n_cols)
+            return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                               "%s: no numeric column besides the time", job->path);
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                           "%s:%zu: no numeric column%s: column %zu ('%s') holds text "
+                           "('%s'), and so do the others",
+                           job->path, job->data.text_line[t],
+                           tc >= 0 ? " besides the time" : "", t + 1, lay->names[t],
+                           job->data.text_example[t]);
+    }
+    return SHIMMY_OK;
+}
+
+static shimmy_status describe(csv_job *job)
+{
+    const ingest_csv_layout *lay = &job->lay;
+    char buf[256];
+    snprintf(buf, sizeof buf, "CSV, %s delimiter, %s line ends%s%s%s",
+             lay->delim == '\t' ? "tab" : lay->delim == ';' ? "';'" : "','",
+             lay->term == '\r' ? "CR" : lay->crlf ? "CRLF" : "LF",
+             lay->decimal_comma ? ", decimal comma" : "",
+             lay->bom ? ", UTF-8 byte-order mark" : "",
+             lay->units_row ? ", units in the second row" : "");
+    job->rec->format = INGEST_FORMAT_CSV;
+    job->rec->source_path = shimmy_strdup(job->path);
+    job->rec->format_detail = shimmy_strdup(buf);
+    if (lay->n_comments > 0)
+        ingest_recording_note(job->rec, "%zu comment or blank line%s before the header skipped",
+                              lay->n_comments, lay->n_comments == 1 ? "" : "s");
+    if (lay->header_trailing)
+        ingest_recording_note(job->rec,
+                              "the header ends with a delimiter: its empty last field is "
+                              "ignored");
+    if (job->rec->source_path == NULL || job->rec->format_detail == NULL)
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    return SHIMMY_OK;
+}
+
+static shimmy_status build_recording(csv_job *job)
+{
+    if (job->data.n_rows == 0)
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                           "%s:%zu: no data rows after the header", job->path,
+                           job->lay.data_line);
+    long tc;
+    size_t tb;
+    shimmy_status st = choose_time_column(job, &tc);
+    if (st == SHIMMY_OK)
+        st = add_time_base(job, tc, &tb);
+    if (st == SHIMMY_OK)
+        st = add_channels(job, tc, tb);
+    if (st == SHIMMY_OK)
+        st = describe(job);
+    return st;
+}
+
+/* ------------------------------------------------------------- entry -- */
+
+static shimmy_status open_input(csv_job *job, unsigned char **head, size_t *n)
+{
+    job->fd = open(job->path, O_RDONLY | O_CLOEXEC);
+    if (job->fd < 0)
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_IO, "%s: cannot open: %s",
+                           job->path, strerror(errno));
+    struct stat sb;
+    if (fstat(job->fd, &sb) != 0 || !S_ISREG(sb.st_mode))
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_IO,
+                           "%s: not a regular file", job->path);
+    job->size = sb.st_size;
+    size_t want = (off_t)INGEST_CSV_HEAD_BYTES < sb.st_size ? INGEST_CSV_HEAD_BYTES
+                                                             : (size_t)sb.st_size;
+    *head = malloc(want > 0 ? want : 1);
+    if (*head == NULL)
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    size_t got = 0;
+    while (got < want) {
+        ssize_t r = pread(job->fd, *head + got, want - got, (off_t)got);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r <= 0)
+            return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_IO, "%s: read error: %s",
+                               job->path, r < 0 ? strerror(errno) : "unexpected end");
+        got += (size_t)r;
+    }
+    *n = got;
+    return SHIMMY_OK;
+}
+
+static int worker_count(const ingest_read_options *opt)
+{
+    if (opt->threads > 0)
+        return opt->threads;
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n > 0 ? (int)(n < 64 ? n : 64) : 1;
+}
 
 shimmy_status ingest_read_csv(const char *path, const ingest_read_options *opt,
                               ingest_recording *rec, char *err, size_t errlen)
 {
-    (void)opt;
-    (void)rec;
-    return shimmy_errf(err, errlen, SHIMMY_ERR_UNSUPPORTED,
-                       "%s: the CSV reader is not built yet", path);
+    ingest_csv_tuning tune;
+    ingest_csv_tuning_default(&tune);
+    return ingest_csv_read_tuned(path, opt, &tune, rec, err, errlen);
+}
+
+shimmy_status ingest_csv_read_tuned(const char *path, const ingest_read_options *opt,
+                                    const ingest_csv_tuning *tune, ingest_recording *rec,
+                                    char *err, size_t errlen)
+{
+    ingest_read_options defaults;
+    if (opt == NULL) {
+        ingest_read_options_init(&defaults);
+        opt = &defaults;
+    }
+    ingest_recording_release(rec);
+    csv_job job = {.path = path, .opt = opt, .fd = -1, .rec = rec, .err = err,
+                   .errlen = errlen};
+    unsigned char *head = NULL;
+    size_t n = 0;
+    shimmy_status st = open_input(&job, &head, &n);
+    if (st == SHIMMY_OK)
+        st = ingest_csv_sniff(path, head, n, (off_t)n == job.size, rec, &job.lay, err, errlen);
+    free(head);
+    if (st == SHIMMY_OK) {
+        st = ingest_csv_parse_data(path, job.fd, job.size, &job.lay, worker_count(opt), tune,
+                                   &job.data, err, errlen);
+        if (st == SHIMMY_OK)
+            st = build_recording(&job);
+        ingest_csv_data_release(&job.data);
+        ingest_csv_layout_release(&job.lay);
+    }
+    if (job.fd >= 0)
+        close(job.fd);
+    if (st != SHIMMY_OK)
+        ingest_recording_release(rec);
+    return st;
 }

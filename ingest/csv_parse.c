@@ -1,0 +1,693 @@
+/* csv_parse.c - the data rows of a CSV file into one array of doubles per
+ * column, with several workers when the file allows it.
+ *
+ * Two passes over the data, each split into byte ranges (chunks) that start
+ * at line beginnings, one worker per chunk, each reading its range in blocks
+ * (ingest_csv_tuning) with pread (memory stays bounded: the file is
+ * never held whole):
+ *   1. count: line ends per chunk (an upper bound of its rows, so that the
+ *      column arrays are allocated once at their final size), and whether a
+ *      quoted field spans a line end (then a split at a line beginning could
+ *      fall inside a field, so the parse runs as one chunk);
+ *   2. parse: each worker has its own libcsv parser (csv_lexer.c) and writes
+ *      its rows at its own offset in the shared column arrays.
+ * Column types are decided per chunk and merged in file order afterwards:
+ * the first non-empty, non-missing cell of a column decides whether it is
+ * numeric or text (csv_reader.c). */
+#include "ingest/csv_internal.h"
+
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+enum { COL_UNDECIDED = 0, COL_NUMERIC, COL_TEXT };
+
+#define TEXT_KEEP 48 /* bytes of a bad cell kept for the message */
+
+typedef struct col_state {
+    int state;
+    size_t decided_line;      /* line of the cell that made the column text */
+    char decided_text[TEXT_KEEP];
+    size_t mixed_line;        /* first text cell after numbers (0: none) */
+    char mixed_text[TEXT_KEEP];
+} col_state;
+
+/* Quote state of the spanning-field scan (a copy of libcsv's states). */
+enum { Q_FIELD_START = 0, Q_UNQUOTED, Q_QUOTED, Q_MAYBE_END };
+
+typedef struct chunk {
+    const char *path;
+    int fd;
+    off_t begin, end;
+    const ingest_csv_layout *lay;
+    int is_first;             /* starts at the first data row */
+    int progress;             /* report progress (the calling thread) */
+    size_t block;             /* bytes per read */
+    char *buf;                /* block bytes */
+    /* pass 1 */
+    size_t n_lf, n_cr, n_crlf;
+    int prev_cr;
+    int qstate;
+    int spanning;             /* a quoted field spans a line end */
+    /* pass 2 */
+    double **cols;
+    size_t row0, cap, first_line;
+    size_t rows;
+    int extra;                /* current row: a non-empty field after the last column */
+    col_state *cs;
+    ingest_csv_lexer lx;
+    shimmy_status st;
+    size_t err_line;
+    char err[SHIMMY_ERRLEN];
+} chunk;
+
+void ingest_csv_data_release(ingest_csv_data *data)
+{
+    if (data == NULL)
+        return;
+    for (size_t c = 0; c < data->n_cols; c++) {
+        if (data->values != NULL)
+            free(data->values[c]);
+        if (data->text_example != NULL)
+            free(data->text_example[c]);
+    }
+    free(data->values);
+    free(data->is_text);
+    free(data->text_example);
+    free(data->text_line);
+    memset(data, 0, sizeof *data);
+}
+
+/* Bytes to read at from: a block, or what is left before to. */
+static size_t block_want(off_t from, off_t to, size_t block)
+{
+    return (size_t)(to - from) < block ? (size_t)(to - from) : block;
+}
+
+/* Reads up to want bytes at off; returns the count (0 at end), or -1. */
+static ssize_t read_at(int fd, char *buf, size_t want, off_t off)
+{
+    size_t got = 0;
+    while (got < want) {
+        ssize_t r = pread(fd, buf + got, want - got, off + (off_t)got);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r < 0)
+            return -1;
+        if (r == 0)
+            break;
+        got += (size_t)r;
+    }
+    return (ssize_t)got;
+}
+
+static void chunk_fail(chunk *ck, shimmy_status st, size_t line, const char *fmt, ...)
+    SHIMMY_PRINTF(4, 5);
+static void chunk_fail(chunk *ck, shimmy_status st, size_t line, const char *fmt, ...)
+{
+    if (ck->st != SHIMMY_OK)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(ck->err, sizeof ck->err, fmt, ap);
+    va_end(ap);
+    ck->st = st;
+    ck->err_line = line;
+    ck->lx.stop = 1;
+}
+
+/* ------------------------------------------------------------ pass 1 -- */
+
+static void count_char(const char *b, size_t n, char c, size_t *count)
+{
+    const char *end = b + n;
+    for (const char *p = b; (p = memchr(p, c, (size_t)(end - p))) != NULL; p++)
+        (*count)++;
+}
+
+/* Follows libcsv's quote states through a block (only blocks holding a quote,
+ * or entered inside a quoted field, need it); a line end inside a quoted
+ * field marks the chunk as spanning. */
+static void scan_quotes(chunk *ck, const unsigned char *b, size_t n)
+{
+    unsigned char delim = ck->lay->delim;
+    int s = ck->qstate;
+    for (size_t i = 0; i < n && !ck->spanning; i++) {
+        unsigned char c = b[i];
+        if (c == '"')
+            s = s == Q_FIELD_START ? Q_QUOTED
+                : s == Q_UNQUOTED  ? Q_UNQUOTED
+                : s == Q_QUOTED    ? Q_MAYBE_END
+                                   : Q_QUOTED;
+        else if (c == '\r' || c == '\n') {
+            if (s == Q_QUOTED)
+                ck->spanning = 1;
+            s = Q_FIELD_START;
+        } else if (c == delim)
+            s = s == Q_QUOTED ? Q_QUOTED : Q_FIELD_START;
+        else if (c == ' ' || c == '\t')
+            continue;
+        else if (s == Q_FIELD_START)
+            s = Q_UNQUOTED;
+        else if (s == Q_MAYBE_END)
+            s = Q_QUOTED;
+    }
+    ck->qstate = s;
+}
+
+/* After a block without quotes the state is that of its last character. */
+static void settle_quote_state(chunk *ck, const unsigned char *b, size_t n)
+{
+    for (size_t i = n; i-- > 0;) {
+        if (b[i] == ' ' || b[i] == '\t')
+            continue;
+        ck->qstate = (b[i] == '\r' || b[i] == '\n' || b[i] == ck->lay->delim)
+                         ? Q_FIELD_START
+                         : Q_UNQUOTED;
+        return;
+    }
+}
+
+static void count_block(chunk *ck, const char *b, size_t n)
+{
+    count_char(b, n, '\n', &ck->n_lf);
+    const char *end = b + n;
+    for (const char *p = b; (p = memchr(p, '\r', (size_t)(end - p))) != NULL; p++) {
+        ck->n_cr++;
+        ck->n_crlf += p + 1 < end && p[1] == '\n';
+    }
+    if (ck->prev_cr && n > 0 && b[0] == '\n')
+        ck->n_crlf++;
+    ck->prev_cr = n > 0 && b[n - 1] == '\r';
+    if (ck->spanning)
+        return;
+    if (ck->qstate == Q_QUOTED || ck->qstate == Q_MAYBE_END || memchr(b, '"', n) != NULL)
+        scan_quotes(ck, (const unsigned char *)b, n);
+    else
+        settle_quote_state(ck, (const unsigned char *)b, n);
+}
+
+static void *count_chunk(void *arg)
+{
+    chunk *ck = arg;
+    for (off_t off = ck->begin; off < ck->end;) {
+        size_t want = block_want(off, ck->end, ck->block);
+        ssize_t got = read_at(ck->fd, ck->buf, want, off);
+        if (got <= 0) {
+            chunk_fail(ck, SHIMMY_ERR_IO, 0, "%s: read error: %s", ck->path,
+                       got < 0 ? strerror(errno) : "file shrank while reading");
+            break;
+        }
+        count_block(ck, ck->buf, (size_t)got);
+        off += got;
+    }
+    return NULL;
+}
+
+/* Line ends of any kind (CR LF counted once): at most this many rows end. */
+static size_t chunk_breaks(const chunk *ck)
+{
+    return ck->n_lf + ck->n_cr - ck->n_crlf;
+}
+
+/* ------------------------------------------------------------ pass 2 -- */
+
+/* A bad cell's text for a message: control characters escaped (\\n, \\r,
+ * \\t, \\xNN), shortened to TEXT_KEEP bytes without cutting a UTF-8
+ * sequence. */
+static void keep_text(char *dst, const char *text, size_t len)
+{
+    size_t o = 0;
+    for (size_t i = 0; i < len;) {
+        unsigned char c = (unsigned char)text[i];
+        char piece[8];
+        size_t k, used = 1;
+        if (c < 0x20) {
+            const char *named = c == '\n' ? "\\n" : c == '\r' ? "\\r" : c == '\t' ? "\\t" : NULL;
+            if (named != NULL)
+                snprintf(piece, sizeof piece, "%s", named);
+            else
+                snprintf(piece, sizeof piece, "\\x%02X", c);
+            k = strlen(piece);
+        } else {
+            while (c >= 0xC0 && used < 4 && i + used < len &&
+                   ((unsigned char)text[i + used] & 0xC0) == 0x80)
+                used++;
+            memcpy(piece, text + i, used);
+            k = used;
+        }
+        if (o + k + 4 > TEXT_KEEP) {
+            memcpy(dst + o, "...", 4);
+            return;
+        }
+        memcpy(dst + o, piece, k);
+        o += k;
+        i += used;
+    }
+    dst[o] = '\0';
+}
+
+static void fail_not_number(chunk *ck, size_t col, const char *text, size_t line)
+{
+    chunk_fail(ck, SHIMMY_ERR_FORMAT, line, "%s:%zu: column %zu ('%s'): '%s' is not a number",
+               ck->path, line, col + 1, ck->lay->names[col], text);
+}
+
+/* A cell that is neither a number nor a missing-value token. */
+static void text_cell(chunk *ck, col_state *cs, size_t col, const char *text, size_t len,
+                      size_t line)
+{
+    size_t bad;
+    if (ingest_csv_utf8_invalid(text, len, &bad)) {
+        if (text[bad] == '\0')
+            chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
+                       "%s:%zu: column %zu ('%s'): NUL byte: the file is binary or UTF-16 "
+                       "text, not UTF-8 CSV",
+                       ck->path, line, col + 1, ck->lay->names[col]);
+        else
+            chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
+                       "%s:%zu: column %zu ('%s'): byte 0x%02X is not UTF-8 (Latin-1 or "
+                       "Windows-1252 text?): save the file as UTF-8",
+                       ck->path, line, col + 1, ck->lay->names[col],
+                       (unsigned char)text[bad]);
+        return;
+    }
+    if (cs->state == COL_TEXT)
+        return;
+    if (cs->state == COL_UNDECIDED) {
+        cs->state = COL_TEXT;
+        cs->decided_line = line;
+        keep_text(cs->decided_text, text, len);
+        return;
+    }
+    /* A numeric column: in the first chunk that is final; later chunks
+     * cannot know yet whether an earlier chunk made the column text. */
+    if (cs->mixed_line != 0)
+        return;
+    cs->mixed_line = line;
+    keep_text(cs->mixed_text, text, len);
+    if (ck->is_first)
+        fail_not_number(ck, col, cs->mixed_text, line);
+}
+
+static void data_field(void *ctx, const char *text, size_t len, size_t col, size_t line)
+{
+    chunk *ck = ctx;
+    if (ck->st != SHIMMY_OK)
+        return;
+    if (col >= ck->lay->n_cols) {
+        if (len > 0 || col > ck->lay->n_cols)
+            ck->extra = 1;
+        return;
+    }
+    if (ck->rows >= ck->cap) {
+        chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
+                   "%s:%zu: more rows than line ends (mixed CR and LF line ends?)",
+                   ck->path, line);
+        return;
+    }
+    col_state *cs = &ck->cs[col];
+    if (cs->state != COL_TEXT) {
+        double *dst = &ck->cols[col][ck->row0 + ck->rows];
+        int r = len > 0 ? ingest_csv_parse_number(text, len, ck->lay->decimal_comma, dst) : 0;
+        if (r == 1) {
+            cs->state = cs->state == COL_UNDECIDED ? COL_NUMERIC : cs->state;
+            return;
+        }
+        if (r < 0) {
+            chunk_fail(ck, SHIMMY_ERR_NOMEM, line, "%s: out of memory", ck->path);
+            return;
+        }
+        if (ingest_csv_is_nan_token(text, len)) {
+            *dst = NAN;
+            return;
+        }
+    }
+    text_cell(ck, cs, col, text, len, line);
+}
+
+static void data_row(void *ctx, size_t n_fields, size_t line)
+{
+    chunk *ck = ctx;
+    if (ck->st != SHIMMY_OK)
+        return;
+    size_t n_cols = ck->lay->n_cols;
+    int ok = n_fields == n_cols || (n_fields == n_cols + 1 && !ck->extra);
+    ck->extra = 0;
+    if (!ok) {
+        chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
+                   "%s:%zu: %zu field%s, but the header (line %zu) has %zu column%s",
+                   ck->path, line, n_fields, n_fields == 1 ? "" : "s", ck->lay->header_line,
+                   n_cols, n_cols == 1 ? "" : "s");
+        return;
+    }
+    ck->rows++;
+}
+
+static void *parse_chunk(void *arg)
+{
+    chunk *ck = arg;
+    if (ingest_csv_lexer_init(&ck->lx, ck->lay->delim, ck->lay->term, ck->first_line,
+                              data_field, data_row, ck) != SHIMMY_OK) {
+        chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
+        return NULL;
+    }
+    off_t total = ck->end - ck->begin;
+    for (off_t off = ck->begin; off < ck->end && ck->st == SHIMMY_OK;) {
+        size_t want = block_want(off, ck->end, ck->block);
+        ssize_t got = read_at(ck->fd, ck->buf, want, off);
+        if (got <= 0) {
+            chunk_fail(ck, SHIMMY_ERR_IO, 0, "%s: read error: %s", ck->path,
+                       got < 0 ? strerror(errno) : "file shrank while reading");
+            break;
+        }
+        if (ingest_csv_lexer_feed(&ck->lx, ck->buf, (size_t)got, NULL) != SHIMMY_OK)
+            chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
+        off += got;
+        if (ck->progress)
+            shimmy_progress("reading CSV", (double)(off - ck->begin) / (double)total);
+    }
+    if (ck->st == SHIMMY_OK && ingest_csv_lexer_finish(&ck->lx) != SHIMMY_OK)
+        chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
+    ingest_csv_lexer_release(&ck->lx);
+    if (ck->progress)
+        shimmy_progress_done("reading CSV");
+    return NULL;
+}
+
+/* ------------------------------------------------------------ workers -- */
+
+/* Runs fn on every chunk: chunk 0 in the calling thread, the others in
+ * threads (or here, after chunk 0, when a thread cannot be started). */
+static void run_all(chunk *cks, size_t n, void *(*fn)(void *))
+{
+    pthread_t tid[64];
+    int started[64] = {0};
+    for (size_t k = 1; k < n; k++)
+        started[k] = pthread_create(&tid[k], NULL, fn, &cks[k]) == 0;
+    fn(&cks[0]);
+    for (size_t k = 1; k < n; k++) {
+        if (started[k])
+            pthread_join(tid[k], NULL);
+        else
+            fn(&cks[k]);
+    }
+}
+
+/* Chunk boundaries: near equal byte ranges, each moved to the start of the
+ * next line. A range may come out empty (a very long line). */
+static shimmy_status split_chunks(chunk *cks, size_t n, off_t begin, off_t end)
+{
+    cks[0].begin = begin;
+    for (size_t k = 1; k < n; k++) {
+        off_t pos = begin + (off_t)((double)(end - begin) * (double)k / (double)n);
+        if (pos < cks[k - 1].begin)
+            pos = cks[k - 1].begin;
+        off_t at = end;
+        while (pos < end) {
+            size_t want = block_want(pos, end, cks[0].block);
+            ssize_t got = read_at(cks[0].fd, cks[0].buf, want, pos);
+            if (got <= 0)
+                return SHIMMY_ERR_IO;
+            const char *eol = memchr(cks[0].buf, cks[0].lay->term, (size_t)got);
+            if (eol != NULL) {
+                at = pos + (off_t)(eol - cks[0].buf) + 1;
+                break;
+            }
+            pos += got;
+        }
+        cks[k - 1].end = at;
+        cks[k].begin = at;
+    }
+    cks[n - 1].end = end;
+    return SHIMMY_OK;
+}
+
+/* ------------------------------------------------------------- merge -- */
+
+/* The earliest error in file order: a worker's own, or a text cell in a
+ * column that turned out numeric. Returns 1 and fills err if there is one. */
+static int first_error(chunk *cks, size_t n, size_t n_cols, char *err, size_t errlen,
+                       shimmy_status *st)
+{
+    size_t best_line = (size_t)-1;
+    int found = 0;
+    for (size_t k = 0; k < n; k++)
+        if (cks[k].st != SHIMMY_OK && (!found || cks[k].err_line < best_line)) {
+            found = 1;
+            best_line = cks[k].err_line;
+            *st = cks[k].st;
+            shimmy_errf(err, errlen, cks[k].st, "%s", cks[k].err);
+        }
+    for (size_t c = 0; c < n_cols; c++) {
+        size_t k0 = 0;
+        while (k0 < n && cks[k0].cs[c].state == COL_UNDECIDED)
+            k0++;
+        if (k0 == n || cks[k0].cs[c].state != COL_NUMERIC)
+            continue;
+        for (size_t k = k0; k < n; k++) {
+            const col_state *cs = &cks[k].cs[c];
+            size_t line = cs->state == COL_TEXT ? cs->decided_line : cs->mixed_line;
+            if ((cs->state == COL_TEXT || cs->mixed_line != 0) && line < best_line) {
+                found = 1;
+                best_line = line;
+                *st = SHIMMY_ERR_FORMAT;
+                shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                            "%s:%zu: column %zu ('%s'): '%s' is not a number", cks[k].path,
+                            line, c + 1, cks[k].lay->names[c],
+                            cs->state == COL_TEXT ? cs->decided_text : cs->mixed_text);
+                break;
+            }
+        }
+    }
+    return found;
+}
+
+/* Column types, then the rows of every chunk moved together (only needed
+ * when a chunk had fewer rows than line ends: blank lines). */
+static shimmy_status merge(chunk *cks, size_t n, ingest_csv_data *data)
+{
+    for (size_t c = 0; c < data->n_cols; c++) {
+        size_t k0 = 0;
+        while (k0 < n && cks[k0].cs[c].state == COL_UNDECIDED)
+            k0++;
+        if (k0 < n && cks[k0].cs[c].state == COL_TEXT) {
+            data->is_text[c] = 1;
+            data->text_line[c] = cks[k0].cs[c].decided_line;
+            data->text_example[c] = shimmy_strdup(cks[k0].cs[c].decided_text);
+            if (data->text_example[c] == NULL)
+                return SHIMMY_ERR_NOMEM;
+            free(data->values[c]);
+            data->values[c] = NULL;
+        }
+    }
+    size_t rows = 0;
+    for (size_t k = 0; k < n; k++) {
+        if (cks[k].row0 != rows && cks[k].rows > 0)
+            for (size_t c = 0; c < data->n_cols; c++)
+                if (data->values[c] != NULL)
+                    memmove(data->values[c] + rows, data->values[c] + cks[k].row0,
+                            cks[k].rows * sizeof(double));
+        rows += cks[k].rows;
+    }
+    data->n_rows = rows;
+    for (size_t c = 0; c < data->n_cols && rows > 0; c++) {
+        if (data->values[c] == NULL)
+            continue;
+        double *shrunk = realloc(data->values[c], rows * sizeof(double));
+        if (shrunk != NULL)
+            data->values[c] = shrunk;
+    }
+    return SHIMMY_OK;
+}
+
+/* ------------------------------------------------------------ driver -- */
+
+/* A column array (malloc-compatible: free and realloc work on it). Large
+ * ones are aligned to 2 MiB and marked for transparent huge pages where the
+ * system offers them: each row is written once, and touching 144 MB in 4 KiB
+ * pages costs tens of thousands of page faults. */
+static double *alloc_column(size_t n)
+{
+    size_t bytes = n * sizeof(double);
+#if defined(MADV_HUGEPAGE)
+    const size_t huge = (size_t)2 << 20;
+    if (bytes >= 4 * huge) {
+        void *p = NULL;
+        if (posix_memalign(&p, huge, bytes) != 0)
+            return NULL;
+        madvise(p, bytes, MADV_HUGEPAGE); /* advice only: failure is harmless */
+        return p;
+    }
+#endif
+    return malloc(bytes);
+}
+
+static shimmy_status allocate(ingest_csv_data *data, size_t n_cols, size_t total)
+{
+    data->n_cols = n_cols;
+    data->values = calloc(n_cols, sizeof *data->values);
+    data->is_text = calloc(n_cols, sizeof *data->is_text);
+    data->text_example = calloc(n_cols, sizeof *data->text_example);
+    data->text_line = calloc(n_cols, sizeof *data->text_line);
+    if (data->values == NULL || data->is_text == NULL || data->text_example == NULL ||
+        data->text_line == NULL)
+        return SHIMMY_ERR_NOMEM;
+    for (size_t c = 0; c < n_cols; c++)
+        if ((data->values[c] = alloc_column(total > 0 ? total : 1)) == NULL)
+            return SHIMMY_ERR_NOMEM;
+    return SHIMMY_OK;
+}
+
+/* After pass 1: one chunk for the whole range if a quoted field spans a
+ * line end; then row offsets, capacities and first lines of the chunks. */
+static size_t plan_rows(chunk *cks, size_t *n, const ingest_csv_layout *lay)
+{
+    int spanning = 0;
+    for (size_t k = 0; k < *n; k++)
+        spanning |= cks[k].spanning;
+    if (spanning && *n > 1) {
+        for (size_t k = 1; k < *n; k++) {
+            cks[0].n_lf += cks[k].n_lf;
+            cks[0].n_cr += cks[k].n_cr;
+            cks[0].n_crlf += cks[k].n_crlf;
+        }
+        cks[0].end = cks[*n - 1].end;
+        *n = 1;
+    }
+    size_t total = 0, line = lay->data_line;
+    for (size_t k = 0; k < *n; k++) {
+        /* A chunk other than the last ends just after a line end, so every
+         * row it holds ends at one of its line ends; the last may end
+         * without one. */
+        cks[k].cap = chunk_breaks(&cks[k]) + (k + 1 == *n ? 1 : 0);
+        cks[k].row0 = total;
+        cks[k].first_line = line;
+        total += cks[k].cap;
+        line += lay->term == '\r' ? cks[k].n_cr : cks[k].n_lf;
+    }
+    return total;
+}
+
+static void free_chunks(chunk *cks, size_t n)
+{
+    for (size_t k = 0; k < n; k++) {
+        free(cks[k].buf);
+        free(cks[k].cs);
+    }
+    free(cks);
+}
+
+void ingest_csv_tuning_default(ingest_csv_tuning *tune)
+{
+    tune->block_bytes = INGEST_CSV_BLOCK_BYTES;
+    tune->min_chunk_bytes = INGEST_CSV_MIN_CHUNK_BYTES;
+}
+
+shimmy_status ingest_csv_parse_data(const char *path, int fd, off_t file_size,
+                                    const ingest_csv_layout *lay, int threads,
+                                    const ingest_csv_tuning *tune, ingest_csv_data *data,
+                                    char *err, size_t errlen)
+{
+    memset(data, 0, sizeof *data);
+    off_t begin = lay->data_offset, end = file_size > begin ? file_size : begin;
+    size_t n = threads < 1 ? 1 : threads > 64 ? 64 : (size_t)threads;
+    while (n > 1 && (end - begin) / (off_t)n < tune->min_chunk_bytes)
+        n--;
+    size_t n_alloc = n;
+    chunk *cks = calloc(n, sizeof *cks);
+    if (cks == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    shimmy_status st = SHIMMY_OK;
+    for (size_t k = 0; k < n && st == SHIMMY_OK; k++) {
+        cks[k] = (chunk){.path = path, .fd = fd, .lay = lay, .is_first = k == 0,
+                         .progress = k == 0 && end - begin > ((off_t)64 << 20),
+                         .block = tune->block_bytes};
+        cks[k].buf = malloc(tune->block_bytes);
+        cks[k].cs = calloc(lay->n_cols, sizeof *cks[k].cs);
+        if (cks[k].buf == NULL || cks[k].cs == NULL)
+            st = SHIMMY_ERR_NOMEM;
+    }
+    if (st == SHIMMY_OK && split_chunks(cks, n, begin, end) != SHIMMY_OK)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: read error: %s", path,
+                         strerror(errno));
+    else if (st != SHIMMY_OK)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    if (st == SHIMMY_OK) {
+        run_all(cks, n, count_chunk);
+        if (!first_error(cks, n, 0, err, errlen, &st)) {
+            size_t total = plan_rows(cks, &n, lay);
+            if (allocate(data, lay->n_cols, total) != SHIMMY_OK)
+                st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+            for (size_t k = 0; k < n && st == SHIMMY_OK; k++)
+                cks[k].cols = data->values;
+        }
+    }
+    if (st == SHIMMY_OK) {
+        run_all(cks, n, parse_chunk);
+        data->threads = (int)n;
+        if (!first_error(cks, n, lay->n_cols, err, errlen, &st) &&
+            merge(cks, n, data) != SHIMMY_OK)
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    }
+    free_chunks(cks, n_alloc);
+    if (st != SHIMMY_OK)
+        ingest_csv_data_release(data);
+    return st;
+}
+
+/* ------------------------------------------------- line of a data row -- */
+
+typedef struct row_finder {
+    size_t want, rows, line;
+    ingest_csv_lexer *lx;
+} row_finder;
+
+static void finder_field(void *ctx, const char *text, size_t len, size_t col, size_t line)
+{
+    row_finder *f = ctx;
+    (void)text;
+    (void)len;
+    if (col == 0 && f->rows == f->want) {
+        f->line = line;
+        f->lx->stop = 1;
+    }
+}
+
+static void finder_row(void *ctx, size_t n_fields, size_t line)
+{
+    (void)n_fields;
+    (void)line;
+    ((row_finder *)ctx)->rows++;
+}
+
+size_t ingest_csv_line_of_row(int fd, off_t file_size, const ingest_csv_layout *lay,
+                              size_t row)
+{
+    row_finder f = {.want = row};
+    ingest_csv_lexer lx;
+    f.lx = &lx;
+    char *buf = malloc(INGEST_CSV_BLOCK_BYTES);
+    if (buf == NULL || ingest_csv_lexer_init(&lx, lay->delim, lay->term, lay->data_line,
+                                             finder_field, finder_row, &f) != SHIMMY_OK) {
+        free(buf);
+        return 0;
+    }
+    for (off_t off = lay->data_offset; off < file_size && f.line == 0;) {
+        size_t want = block_want(off, file_size, INGEST_CSV_BLOCK_BYTES);
+        ssize_t got = read_at(fd, buf, want, off);
+        if (got <= 0 || ingest_csv_lexer_feed(&lx, buf, (size_t)got, NULL) != SHIMMY_OK)
+            break;
+        off += got;
+    }
+    if (f.line == 0)
+        ingest_csv_lexer_finish(&lx);
+    ingest_csv_lexer_release(&lx);
+    free(buf);
+    return f.line;
+}

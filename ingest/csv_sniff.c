@@ -1,0 +1,439 @@
+/* csv_sniff.c - the layout of a CSV file from its first bytes: encoding
+ * (UTF-8 with or without byte-order mark; UTF-16 and NUL bytes refused),
+ * line ends, comment lines before the header, the delimiter, the header
+ * (names and "name [unit]" / "name (unit)"), and whether the second row
+ * holds units. The rules are documented in csv_reader.c. */
+#include "ingest/csv_internal.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void ingest_csv_layout_release(ingest_csv_layout *lay)
+{
+    if (lay == NULL)
+        return;
+    for (size_t c = 0; c < lay->n_cols; c++) {
+        if (lay->names != NULL)
+            free(lay->names[c]);
+        if (lay->units != NULL)
+            free(lay->units[c]);
+    }
+    free(lay->names);
+    free(lay->units);
+    memset(lay, 0, sizeof *lay);
+}
+
+/* 1-based line of byte offset `off` in head: line ends counted before it. */
+static size_t line_of_offset(const unsigned char *head, size_t off)
+{
+    size_t line = 1;
+    for (size_t i = 0; i < off; i++)
+        if (head[i] == '\n' || (head[i] == '\r' && (i + 1 >= off || head[i + 1] != '\n')))
+            line++;
+    return line;
+}
+
+static shimmy_status check_encoding(const char *path, const unsigned char *head, size_t n,
+                                    char *err, size_t errlen)
+{
+    if (n >= 2 && ((head[0] == 0xFF && head[1] == 0xFE) || (head[0] == 0xFE && head[1] == 0xFF)))
+        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                           "%s:1: UTF-16 text (byte-order mark %02X %02X): save the file "
+                           "as UTF-8",
+                           path, head[0], head[1]);
+    const unsigned char *nul = memchr(head, 0, n);
+    if (nul != NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                           "%s:%zu: NUL byte at offset %zu: the file is binary or UTF-16 "
+                           "text, not UTF-8 CSV",
+                           path, line_of_offset(head, (size_t)(nul - head)),
+                           (size_t)(nul - head));
+    return SHIMMY_OK;
+}
+
+/* Offset just after the line that starts at pos (or n). */
+static size_t next_line(const unsigned char *s, size_t n, size_t pos, unsigned char term)
+{
+    const unsigned char *eol = memchr(s + pos, term, n - pos);
+    return eol != NULL ? (size_t)(eol - s) + 1 : n;
+}
+
+/* Line ends from the first one in the file: LF, CRLF or CR alone. */
+static void detect_line_ends(const unsigned char *s, size_t n, size_t pos,
+                             ingest_csv_layout *lay)
+{
+    lay->term = '\n';
+    for (size_t i = pos; i < n; i++) {
+        if (s[i] == '\n')
+            return;
+        if (s[i] == '\r') {
+            if (i + 1 < n && s[i + 1] == '\n')
+                lay->crlf = 1;
+            else
+                lay->term = '\r';
+            return;
+        }
+    }
+}
+
+/* Skips blank lines and lines whose first non-blank character is '#'.
+ * Returns the offset of the header line. */
+static size_t skip_comments(const unsigned char *s, size_t n, size_t pos,
+                            ingest_csv_layout *lay, size_t *line)
+{
+    while (pos < n) {
+        size_t i = pos;
+        while (i < n && (s[i] == ' ' || s[i] == '\t'))
+            i++;
+        if (i < n && s[i] != '#' && s[i] != '\r' && s[i] != '\n')
+            return pos;
+        pos = next_line(s, n, pos, lay->term);
+        lay->n_comments++;
+        (*line)++;
+    }
+    return pos;
+}
+
+/* Occurrences of ',' ';' and tab outside double quotes in one line. */
+static void count_delimiters(const unsigned char *s, size_t n, size_t pos,
+                             unsigned char term, size_t counts[3])
+{
+    counts[0] = counts[1] = counts[2] = 0;
+    int quoted = 0;
+    for (size_t i = pos; i < n && s[i] != term; i++) {
+        if (s[i] == '"')
+            quoted = !quoted;
+        else if (!quoted) {
+            counts[0] += s[i] == ',';
+            counts[1] += s[i] == ';';
+            counts[2] += s[i] == '\t';
+        }
+    }
+}
+
+/* The candidate found most often in the header line; a tie goes to the one
+ * found as often in the next line, then to the order , ; tab. No candidate
+ * at all: a single column (',' is then as good as any). */
+static unsigned char choose_delimiter(const unsigned char *s, size_t n, size_t pos,
+                                      unsigned char term)
+{
+    static const unsigned char candidates[3] = {',', ';', '\t'};
+    size_t h[3], d[3];
+    count_delimiters(s, n, pos, term, h);
+    count_delimiters(s, n, next_line(s, n, pos, term), term, d);
+    int best = -1;
+    for (int i = 0; i < 3; i++) {
+        if (h[i] == 0)
+            continue;
+        if (best < 0 || h[i] > h[best] ||
+            (h[i] == h[best] && d[i] == h[i] && d[best] != h[best]))
+            best = i;
+    }
+    return best < 0 ? ',' : candidates[best];
+}
+
+/* ------------------------------------------------ header and units rows */
+
+typedef struct head_rows {
+    char **cells[2];
+    size_t n_cells[2];
+    size_t line[2];
+    size_t rows;
+    int nomem;
+    size_t bad_line, bad_col; /* a cell that is not UTF-8 (bad_line 0: none) */
+    unsigned bad_byte;
+} head_rows;
+
+static void head_field(void *ctx, const char *text, size_t len, size_t col, size_t line)
+{
+    head_rows *h = ctx;
+    if (h->rows >= 2 || h->nomem)
+        return;
+    size_t bad;
+    if (h->bad_line == 0 && ingest_csv_utf8_invalid(text, len, &bad)) {
+        h->bad_line = line;
+        h->bad_col = col + 1;
+        h->bad_byte = (unsigned char)text[bad];
+    }
+    size_t r = h->rows;
+    char **cells = realloc(h->cells[r], (h->n_cells[r] + 1) * sizeof *cells);
+    char *copy = malloc(len + 1);
+    if (cells == NULL || copy == NULL) {
+        if (cells != NULL)
+            h->cells[r] = cells;
+        free(copy);
+        h->nomem = 1;
+        return;
+    }
+    memcpy(copy, text, len + 1);
+    h->cells[r] = cells;
+    cells[h->n_cells[r]++] = copy;
+}
+
+static void head_row(void *ctx, size_t n_fields, size_t line)
+{
+    (void)n_fields;
+    head_rows *h = ctx;
+    if (h->rows < 2)
+        h->line[h->rows++] = line;
+}
+
+static void head_rows_release(head_rows *h)
+{
+    for (int r = 0; r < 2; r++) {
+        for (size_t i = 0; i < h->n_cells[r]; i++)
+            free(h->cells[r][i]);
+        free(h->cells[r]);
+    }
+}
+
+/* Feeds the lexer until `want` rows are complete (or the head ends: then a
+ * whole file is finished, so that a last row without line end counts). */
+static shimmy_status feed_rows(ingest_csv_lexer *lx, head_rows *h, size_t want,
+                               const unsigned char *s, size_t n, size_t *pos, int whole)
+{
+    while (h->rows < want && *pos < n) {
+        lx->stop = 0;
+        size_t used = 0;
+        shimmy_status st = ingest_csv_lexer_feed(lx, (const char *)s + *pos, n - *pos, &used);
+        *pos += used;
+        if (st != SHIMMY_OK)
+            return st;
+        if (lx->stop == 0)
+            break; /* the head ended inside the row */
+    }
+    if (h->rows < want && whole && *pos >= n)
+        return ingest_csv_lexer_finish(lx);
+    return h->nomem ? SHIMMY_ERR_NOMEM : SHIMMY_OK;
+}
+
+
+typedef struct stop_ctx {
+    head_rows rows;
+    ingest_csv_lexer *lx;
+} stop_ctx;
+
+static void stop_field(void *ctx, const char *text, size_t len, size_t col, size_t line)
+{
+    head_field(&((stop_ctx *)ctx)->rows, text, len, col, line);
+}
+
+/* A row has ended: stop feeding after this line (one row at a time). */
+static void stop_at_rows(void *ctx, size_t n_fields, size_t line)
+{
+    stop_ctx *sc = ctx;
+    head_row(&sc->rows, n_fields, line);
+    sc->lx->stop = 1;
+}
+
+static char *trimmed_copy(const char *s, size_t len)
+{
+    while (len > 0 && (*s == ' ' || *s == '\t'))
+        s++, len--;
+    while (len > 0 && (s[len - 1] == ' ' || s[len - 1] == '\t'))
+        len--;
+    char *copy = malloc(len + 1);
+    if (copy != NULL) {
+        memcpy(copy, s, len);
+        copy[len] = '\0';
+    }
+    return copy;
+}
+
+int ingest_csv_split_name_unit(const char *cell, char **name, char **unit)
+{
+    size_t len = strlen(cell);
+    while (len > 0 && (cell[len - 1] == ' ' || cell[len - 1] == '\t'))
+        len--;
+    *name = *unit = NULL;
+    if (len > 2 && (cell[len - 1] == ']' || cell[len - 1] == ')')) {
+        char open = cell[len - 1] == ']' ? '[' : '(';
+        const char *o = NULL;
+        for (const char *p = cell; p < cell + len - 1; p++)
+            if (*p == open)
+                o = p;
+        if (o != NULL && o > cell) {
+            *name = trimmed_copy(cell, (size_t)(o - cell));
+            *unit = trimmed_copy(o + 1, (size_t)(cell + len - 1 - (o + 1)));
+            if (*name != NULL && (*name)[0] == '\0') {
+                free(*name);
+                free(*unit);
+                *name = *unit = NULL;
+            } else
+                return *name != NULL && *unit != NULL ? 0 : -1;
+        }
+    }
+    *name = trimmed_copy(cell, len);
+    *unit = trimmed_copy("", 0);
+    return *name != NULL && *unit != NULL ? 0 : -1;
+}
+
+/* Starts like a number: a digit, or '+' '-' '.' before a digit. */
+static int starts_like_number(const char *s)
+{
+    if (*s == '+' || *s == '-')
+        s++;
+    if (*s == '.' || *s == ',')
+        s++;
+    return *s >= '0' && *s <= '9';
+}
+
+/* Units row rule: at least one cell is not empty, and no cell is a number,
+ * a missing-value token or starts like a number ("1,7" in a ',' file). */
+static int is_units_row(char **cells, size_t n, int decimal_comma)
+{
+    int text = 0;
+    for (size_t i = 0; i < n; i++) {
+        size_t len = strlen(cells[i]);
+        double v;
+        if (len == 0)
+            continue;
+        if (ingest_csv_parse_number(cells[i], len, decimal_comma, &v) == 1 ||
+            ingest_csv_is_nan_token(cells[i], len) || starts_like_number(cells[i]))
+            return 0;
+        text = 1;
+    }
+    return text;
+}
+
+/* A unit cell of a units row, without surrounding [] or (). */
+static char *unit_cell(const char *cell)
+{
+    size_t len = strlen(cell);
+    if (len >= 2 && ((cell[0] == '[' && cell[len - 1] == ']') ||
+                     (cell[0] == '(' && cell[len - 1] == ')')))
+        return trimmed_copy(cell + 1, len - 2);
+    return trimmed_copy(cell, len);
+}
+
+/* Empty names become column_<N>; a repeated name gets _2, _3, ... */
+static int fix_names(ingest_csv_layout *lay, ingest_recording *rec)
+{
+    for (size_t c = 0; c < lay->n_cols; c++) {
+        char buf[300];
+        if (lay->names[c][0] == '\0') {
+            snprintf(buf, sizeof buf, "column_%zu", c + 1);
+            ingest_recording_note(rec, "column %zu has no name in the header: named '%s'",
+                                  c + 1, buf);
+        } else {
+            int repeats = 1;
+            for (size_t k = 0; k < c; k++)
+                repeats += strcmp(lay->names[k], lay->names[c]) == 0;
+            if (repeats == 1)
+                continue;
+            snprintf(buf, sizeof buf, "%s_%d", lay->names[c], repeats);
+            ingest_recording_note(rec, "column %zu repeats the name '%s': named '%s'", c + 1,
+                                  lay->names[c], buf);
+        }
+        char *copy = shimmy_strdup(buf);
+        if (copy == NULL)
+            return -1;
+        free(lay->names[c]);
+        lay->names[c] = copy;
+    }
+    return 0;
+}
+
+static shimmy_status build_columns(const char *path, head_rows *h, ingest_recording *rec,
+                                   ingest_csv_layout *lay, char *err, size_t errlen)
+{
+    size_t n = h->n_cells[0];
+    if (n > 1 && h->cells[0][n - 1][0] == '\0') {
+        n--; /* a trailing delimiter in the header */
+        lay->header_trailing = 1;
+    }
+    lay->names = calloc(n, sizeof *lay->names);
+    lay->units = calloc(n, sizeof *lay->units);
+    if (lay->names == NULL || lay->units == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    lay->n_cols = n;
+    for (size_t c = 0; c < n; c++)
+        if (ingest_csv_split_name_unit(h->cells[0][c], &lay->names[c], &lay->units[c]) != 0)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    if (h->rows >= 2 && is_units_row(h->cells[1], h->n_cells[1], lay->decimal_comma)) {
+        lay->units_row = 1;
+        for (size_t c = 0; c < n && c < h->n_cells[1]; c++) {
+            if (lay->units[c][0] != '\0' || h->cells[1][c][0] == '\0')
+                continue;
+            char *u = unit_cell(h->cells[1][c]);
+            if (u == NULL)
+                return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+            free(lay->units[c]);
+            lay->units[c] = u;
+        }
+    }
+    if (fix_names(lay, rec) != 0)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    return SHIMMY_OK;
+}
+
+/* Reads the header row and the row after it with the lexer; decides the
+ * units row and where the data start. */
+static shimmy_status read_header(const char *path, const unsigned char *s, size_t n,
+                                 size_t pos, int whole, ingest_recording *rec,
+                                 ingest_csv_layout *lay, char *err, size_t errlen)
+{
+    stop_ctx sc = {0};
+    ingest_csv_lexer lx;
+    sc.lx = &lx;
+    if (ingest_csv_lexer_init(&lx, lay->delim, lay->term, lay->header_line, stop_field,
+                              stop_at_rows, &sc) != SHIMMY_OK)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    shimmy_status st = feed_rows(&lx, &sc.rows, 1, s, n, &pos, whole);
+    size_t after_header = pos, line_after_header = lx.line;
+    if (st == SHIMMY_OK && sc.rows.rows == 1)
+        st = feed_rows(&lx, &sc.rows, 2, s, n, &pos, whole);
+    size_t after_units = pos, line_after_units = lx.line;
+    ingest_csv_lexer_release(&lx);
+    head_rows *h = &sc.rows;
+    if (st != SHIMMY_OK)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    else if (h->bad_line != 0)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                         "%s:%zu: header field %zu: byte 0x%02X is not UTF-8 (Latin-1 or "
+                         "Windows-1252 text?): save the file as UTF-8",
+                         path, h->bad_line, h->bad_col, h->bad_byte);
+    else if (h->rows == 0 || (h->rows == 1 && !whole))
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                         "%s:%zu: %s row does not end within the first %zu bytes", path,
+                         h->rows == 0 ? lay->header_line : line_after_header,
+                         h->rows == 0 ? "the header" : "the second", INGEST_CSV_HEAD_BYTES);
+    else
+        st = build_columns(path, h, rec, lay, err, errlen);
+    if (st == SHIMMY_OK) {
+        lay->data_offset = (off_t)(lay->units_row ? after_units : after_header);
+        lay->data_line = lay->units_row ? line_after_units : line_after_header;
+    }
+    head_rows_release(h);
+    return st;
+}
+
+shimmy_status ingest_csv_sniff(const char *path, const unsigned char *head, size_t n,
+                               int whole, ingest_recording *rec,
+                               ingest_csv_layout *lay, char *err, size_t errlen)
+{
+    memset(lay, 0, sizeof *lay);
+    shimmy_status st = check_encoding(path, head, n, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    size_t pos = 0, line = 1;
+    if (n >= 3 && head[0] == 0xEF && head[1] == 0xBB && head[2] == 0xBF) {
+        lay->bom = 1;
+        pos = 3;
+    }
+    detect_line_ends(head, n, pos, lay);
+    pos = skip_comments(head, n, pos, lay, &line);
+    if (pos >= n)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                           "%s: no header row: the file is empty or holds only blank or "
+                           "comment lines",
+                           path);
+    lay->header_line = line;
+    lay->delim = choose_delimiter(head, n, pos, lay->term);
+    lay->decimal_comma = lay->delim == ';';
+    st = read_header(path, head, n, pos, whole, rec, lay, err, errlen);
+    if (st != SHIMMY_OK)
+        ingest_csv_layout_release(lay);
+    return st;
+}
