@@ -28,6 +28,7 @@
 enum { COL_UNDECIDED = 0, COL_NUMERIC, COL_TEXT };
 
 #define TEXT_KEEP 48 /* bytes of a bad cell kept for the message */
+#define SHRINK_MIN_ROWS 4096 /* fewer unused rows than this stay allocated */
 
 typedef struct col_state {
     int state;
@@ -496,6 +497,9 @@ static shimmy_status merge(chunk *cks, size_t n, ingest_csv_data *data)
         rows += cks[k].rows;
     }
     data->n_rows = rows;
+    size_t capacity = cks[n - 1].row0 + cks[n - 1].cap;
+    if (capacity - rows < SHRINK_MIN_ROWS) /* not worth a realloc */
+        return SHIMMY_OK;
     for (size_t c = 0; c < data->n_cols && rows > 0; c++) {
         if (data->values[c] == NULL)
             continue;

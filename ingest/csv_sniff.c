@@ -269,18 +269,22 @@ int ingest_csv_split_name_unit(const char *cell, char **name, char **unit)
     return *name != NULL && *unit != NULL ? 0 : -1;
 }
 
-/* Starts like a number: a digit, or '+' '-' '.' before a digit. */
-static int starts_like_number(const char *s)
+/* A malformed number ("1,7" in a ',' file, "200.000.000"): only digits,
+ * signs, points, commas and spaces. Units such as "1/s" are not. */
+static int is_number_like(const char *s)
 {
-    if (*s == '+' || *s == '-')
-        s++;
-    if (*s == '.' || *s == ',')
-        s++;
-    return *s >= '0' && *s <= '9';
+    int digit = 0;
+    for (; *s != '\0'; s++) {
+        if (*s >= '0' && *s <= '9')
+            digit = 1;
+        else if (strchr("+-., ", *s) == NULL)
+            return 0;
+    }
+    return digit;
 }
 
 /* Units row rule: at least one cell is not empty, and no cell is a number,
- * a missing-value token or starts like a number ("1,7" in a ',' file). */
+ * a missing-value token or a malformed number. */
 static int is_units_row(char **cells, size_t n, int decimal_comma)
 {
     int text = 0;
@@ -290,7 +294,7 @@ static int is_units_row(char **cells, size_t n, int decimal_comma)
         if (len == 0)
             continue;
         if (ingest_csv_parse_number(cells[i], len, decimal_comma, &v) == 1 ||
-            ingest_csv_is_nan_token(cells[i], len) || starts_like_number(cells[i]))
+            ingest_csv_is_nan_token(cells[i], len) || is_number_like(cells[i]))
             return 0;
         text = 1;
     }

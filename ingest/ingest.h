@@ -143,6 +143,20 @@ shimmy_status ingest_read_csv(const char *path, const ingest_read_options *opt,
 shimmy_status ingest_read_mat(const char *path, const ingest_read_options *opt,
                               ingest_recording *rec, char *err, size_t errlen);
 
+/* ---------------------------------------------------------- CSV reader -- */
+/*
+ * ingest_read_csv detects the delimiter (, ; tab), line ends, a UTF-8
+ * byte-order mark, '#' comment lines before the header, units in the header
+ * ("name [unit]", "name (unit)") or in a second row, and the time column by
+ * name; the rules are documented at the top of ingest/csv_reader.c. Numbers
+ * convert to exactly the double strtod gives. Empty cells and NaN/NA/NULL
+ * tokens are NaN; text columns are skipped with a note (an error for names in
+ * opt->used_names). Errors name the file and line ("f.csv:12: column 3
+ * ('ACC_Y'): 'abc' is not a number"). opt->threads workers (0: all cores)
+ * share large files; memory is the decoded doubles plus 1 MiB per worker.
+ * The path must name a regular file.
+ */
+
 /* ------------------------------------------------------------- writers -- */
 
 /* CSV: a time column `time [s]` then `name [unit]` columns, values printed

@@ -69,9 +69,11 @@ static void bad_files_fail_with_their_message(void **state)
     /* the byte-order mark is not part of the first name; the last cell is
      * text in a numeric column */
     read_fails("csvkit_test_utf8_bom.csv", ":3: column 3 ('baz'): '\xca\xa4' is not a number");
+    /* one column of text (no known delimiter): its second row passes for
+     * units, the third is text */
     read_fails("csvparser_backtick.csv",
-               ":2: no numeric column: column 1 ('pokemon_id`p_desc') holds text "
-               "('1`Bulbasaur can be seen napping'), and so do the others");
+               ":3: no numeric column: column 1 ('pokemon_id`p_desc') holds text "
+               "('2`There is a bud on this'), and so do the others");
     read_fails("csvparser_bad-data.csv",
                ":3: no numeric column: column 1 ('column_1') holds text ('yes'), and so do "
                "the others");

@@ -143,6 +143,10 @@ static void units_row(void **state)
     assert_string_equal(channel(&rec, "T")->unit_file, "degC"); /* the header's unit wins */
     assert_int_equal(rec.timebases[0].n, 2);
     ingest_recording_release(&rec);
+    read_ok(put("u1.csv", "t;w;x\ns;1/s;-\n0;1,5;2\n", 0), NULL, &rec);
+    assert_string_equal(channel(&rec, "w")->unit_file, "1/s");
+    assert_string_equal(channel(&rec, "x")->unit_file, "-");
+    ingest_recording_release(&rec);
     /* a row with a number is data, even with text in it ... */
     read_ok(put("u2.csv", "t,a,b\n0,x,1\n1,y,2\n", 0), NULL, &rec);
     assert_int_equal(rec.timebases[0].n, 2);
