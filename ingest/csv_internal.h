@@ -6,7 +6,8 @@
  *   csv_lexer.c   field splitting on libcsv, fed line by line (line numbers)
  *   csv_sniff.c   encoding, line ends, comments, delimiter, header and units
  *   csv_time.c    the time-column rule and the time unit
- *   csv_parse.c   counting and parsing the data rows into columns (threads)
+ *   csv_chunk.c   byte ranges for the workers: block reads, line-end counts
+ *   csv_parse.c   parsing the data rows into columns (threads)
  *   csv_reader.c  ingest_read_csv: the steps above, then the recording
  *
  * Not part of the public API (ingest.h); the tests use it to check the
@@ -193,6 +194,53 @@ shimmy_status ingest_csv_parse_data(const char *path, int fd, off_t file_size,
                                     const ingest_csv_layout *lay, int threads,
                                     const ingest_csv_tuning *tune, ingest_csv_data *data,
                                     char *err, size_t errlen);
+
+/* ------------------------------------------ csv_chunk.c, csv_parse.c -- */
+
+/* One worker's byte range [begin, end) of the data and its results. */
+typedef struct ingest_csv_chunk {
+    const char *path;
+    int fd;
+    off_t begin, end;
+    const ingest_csv_layout *lay;
+    int is_first;             /* starts at the first data row */
+    int progress;             /* report progress (the calling thread) */
+    size_t block;             /* bytes per read */
+    char *buf;                /* block bytes */
+    /* pass 1 */
+    size_t n_lf, n_cr, n_crlf;
+    int prev_cr;
+    int qstate;
+    int spanning;             /* a quoted field spans a line end */
+    /* pass 2 */
+    double **cols;
+    size_t row0, cap, first_line;
+    size_t rows;
+    int extra;                /* current row: a non-empty field after the last column */
+    struct ingest_csv_colstate *cs; /* per column (csv_parse.c) */
+    ingest_csv_lexer lx;
+    shimmy_status st;
+    size_t err_line;
+    char err[SHIMMY_ERRLEN];
+} ingest_csv_chunk;
+
+/* Bytes to read at from: a block, or what is left before to. */
+size_t ingest_csv_block_want(off_t from, off_t to, size_t block);
+/* Reads up to want bytes at off (retrying short reads); the count read (0 at
+ * the end of the file), or -1 with errno set. */
+ssize_t ingest_csv_read_at(int fd, char *buf, size_t want, off_t off);
+/* Records the chunk's first error (later ones are ignored) and stops its
+ * lexer; line 0 when no line applies. */
+void ingest_csv_chunk_fail(ingest_csv_chunk *ck, shimmy_status st, size_t line,
+                           const char *fmt, ...) SHIMMY_PRINTF(4, 5);
+/* Pass 1 on one chunk (a thread function, arg = ingest_csv_chunk *). */
+void *ingest_csv_count_chunk(void *arg);
+/* Line ends of any kind in the chunk (CR LF counted once). */
+size_t ingest_csv_chunk_breaks(const ingest_csv_chunk *ck);
+/* Sets begin/end of n chunks: near equal ranges of [begin, end), each moved
+ * to the next line beginning; uses cks[0].buf. */
+shimmy_status ingest_csv_split_chunks(ingest_csv_chunk *cks, size_t n, off_t begin,
+                                      off_t end);
 
 /* The 1-based line of data row `row` (0-based), by parsing again from the
  * first data row; 0 when it cannot be found. For error messages only. */

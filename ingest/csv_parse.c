@@ -1,5 +1,6 @@
 /* csv_parse.c - the data rows of a CSV file into one array of doubles per
- * column, with several workers when the file allows it.
+ * column, with several workers when the file allows it (the byte ranges and
+ * pass 1 are in csv_chunk.c).
  *
  * Two passes over the data, each split into byte ranges (chunks) that start
  * at line beginnings, one worker per chunk, each reading its range in blocks
@@ -30,7 +31,7 @@ enum { COL_UNDECIDED = 0, COL_NUMERIC, COL_TEXT };
 #define TEXT_KEEP 48 /* bytes of a bad cell kept for the message */
 #define SHRINK_MIN_ROWS 4096 /* fewer unused rows than this stay allocated */
 
-typedef struct col_state {
+typedef struct ingest_csv_colstate {
     int state;
     size_t decided_line;      /* line of the cell that made the column text */
     char decided_text[TEXT_KEEP];
@@ -38,34 +39,7 @@ typedef struct col_state {
     char mixed_text[TEXT_KEEP];
 } col_state;
 
-/* Quote state of the spanning-field scan (a copy of libcsv's states). */
-enum { Q_FIELD_START = 0, Q_UNQUOTED, Q_QUOTED, Q_MAYBE_END };
-
-typedef struct chunk {
-    const char *path;
-    int fd;
-    off_t begin, end;
-    const ingest_csv_layout *lay;
-    int is_first;             /* starts at the first data row */
-    int progress;             /* report progress (the calling thread) */
-    size_t block;             /* bytes per read */
-    char *buf;                /* block bytes */
-    /* pass 1 */
-    size_t n_lf, n_cr, n_crlf;
-    int prev_cr;
-    int qstate;
-    int spanning;             /* a quoted field spans a line end */
-    /* pass 2 */
-    double **cols;
-    size_t row0, cap, first_line;
-    size_t rows;
-    int extra;                /* current row: a non-empty field after the last column */
-    col_state *cs;
-    ingest_csv_lexer lx;
-    shimmy_status st;
-    size_t err_line;
-    char err[SHIMMY_ERRLEN];
-} chunk;
+typedef ingest_csv_chunk chunk;
 
 void ingest_csv_data_release(ingest_csv_data *data)
 {
@@ -82,138 +56,6 @@ void ingest_csv_data_release(ingest_csv_data *data)
     free(data->text_example);
     free(data->text_line);
     memset(data, 0, sizeof *data);
-}
-
-/* Bytes to read at from: a block, or what is left before to. */
-static size_t block_want(off_t from, off_t to, size_t block)
-{
-    return (size_t)(to - from) < block ? (size_t)(to - from) : block;
-}
-
-/* Reads up to want bytes at off; returns the count (0 at end), or -1. */
-static ssize_t read_at(int fd, char *buf, size_t want, off_t off)
-{
-    size_t got = 0;
-    while (got < want) {
-        ssize_t r = pread(fd, buf + got, want - got, off + (off_t)got);
-        if (r < 0 && errno == EINTR)
-            continue;
-        if (r < 0)
-            return -1;
-        if (r == 0)
-            break;
-        got += (size_t)r;
-    }
-    return (ssize_t)got;
-}
-
-static void chunk_fail(chunk *ck, shimmy_status st, size_t line, const char *fmt, ...)
-    SHIMMY_PRINTF(4, 5);
-static void chunk_fail(chunk *ck, shimmy_status st, size_t line, const char *fmt, ...)
-{
-    if (ck->st != SHIMMY_OK)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(ck->err, sizeof ck->err, fmt, ap);
-    va_end(ap);
-    ck->st = st;
-    ck->err_line = line;
-    ck->lx.stop = 1;
-}
-
-/* ------------------------------------------------------------ pass 1 -- */
-
-static void count_char(const char *b, size_t n, char c, size_t *count)
-{
-    const char *end = b + n;
-    for (const char *p = b; (p = memchr(p, c, (size_t)(end - p))) != NULL; p++)
-        (*count)++;
-}
-
-/* Follows libcsv's quote states through a block (only blocks holding a quote,
- * or entered inside a quoted field, need it); a line end inside a quoted
- * field marks the chunk as spanning. */
-static void scan_quotes(chunk *ck, const unsigned char *b, size_t n)
-{
-    unsigned char delim = ck->lay->delim;
-    int s = ck->qstate;
-    for (size_t i = 0; i < n && !ck->spanning; i++) {
-        unsigned char c = b[i];
-        if (c == '"')
-            s = s == Q_FIELD_START ? Q_QUOTED
-                : s == Q_UNQUOTED  ? Q_UNQUOTED
-                : s == Q_QUOTED    ? Q_MAYBE_END
-                                   : Q_QUOTED;
-        else if (c == '\r' || c == '\n') {
-            if (s == Q_QUOTED)
-                ck->spanning = 1;
-            s = Q_FIELD_START;
-        } else if (c == delim)
-            s = s == Q_QUOTED ? Q_QUOTED : Q_FIELD_START;
-        else if (c == ' ' || c == '\t')
-            continue;
-        else if (s == Q_FIELD_START)
-            s = Q_UNQUOTED;
-        else if (s == Q_MAYBE_END)
-            s = Q_QUOTED;
-    }
-    ck->qstate = s;
-}
-
-/* After a block without quotes the state is that of its last character. */
-static void settle_quote_state(chunk *ck, const unsigned char *b, size_t n)
-{
-    for (size_t i = n; i-- > 0;) {
-        if (b[i] == ' ' || b[i] == '\t')
-            continue;
-        ck->qstate = (b[i] == '\r' || b[i] == '\n' || b[i] == ck->lay->delim)
-                         ? Q_FIELD_START
-                         : Q_UNQUOTED;
-        return;
-    }
-}
-
-static void count_block(chunk *ck, const char *b, size_t n)
-{
-    count_char(b, n, '\n', &ck->n_lf);
-    const char *end = b + n;
-    for (const char *p = b; (p = memchr(p, '\r', (size_t)(end - p))) != NULL; p++) {
-        ck->n_cr++;
-        ck->n_crlf += p + 1 < end && p[1] == '\n';
-    }
-    if (ck->prev_cr && n > 0 && b[0] == '\n')
-        ck->n_crlf++;
-    ck->prev_cr = n > 0 && b[n - 1] == '\r';
-    if (ck->spanning)
-        return;
-    if (ck->qstate == Q_QUOTED || ck->qstate == Q_MAYBE_END || memchr(b, '"', n) != NULL)
-        scan_quotes(ck, (const unsigned char *)b, n);
-    else
-        settle_quote_state(ck, (const unsigned char *)b, n);
-}
-
-static void *count_chunk(void *arg)
-{
-    chunk *ck = arg;
-    for (off_t off = ck->begin; off < ck->end;) {
-        size_t want = block_want(off, ck->end, ck->block);
-        ssize_t got = read_at(ck->fd, ck->buf, want, off);
-        if (got <= 0) {
-            chunk_fail(ck, SHIMMY_ERR_IO, 0, "%s: read error: %s", ck->path,
-                       got < 0 ? strerror(errno) : "file shrank while reading");
-            break;
-        }
-        count_block(ck, ck->buf, (size_t)got);
-        off += got;
-    }
-    return NULL;
-}
-
-/* Line ends of any kind (CR LF counted once): at most this many rows end. */
-static size_t chunk_breaks(const chunk *ck)
-{
-    return ck->n_lf + ck->n_cr - ck->n_crlf;
 }
 
 /* ------------------------------------------------------------ pass 2 -- */
@@ -255,7 +97,7 @@ static void keep_text(char *dst, const char *text, size_t len)
 
 static void fail_not_number(chunk *ck, size_t col, const char *text, size_t line)
 {
-    chunk_fail(ck, SHIMMY_ERR_FORMAT, line, "%s:%zu: column %zu ('%s'): '%s' is not a number",
+    ingest_csv_chunk_fail(ck, SHIMMY_ERR_FORMAT, line, "%s:%zu: column %zu ('%s'): '%s' is not a number",
                ck->path, line, col + 1, ck->lay->names[col], text);
 }
 
@@ -266,12 +108,12 @@ static void text_cell(chunk *ck, col_state *cs, size_t col, const char *text, si
     size_t bad;
     if (ingest_csv_utf8_invalid(text, len, &bad)) {
         if (text[bad] == '\0')
-            chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
+            ingest_csv_chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
                        "%s:%zu: column %zu ('%s'): NUL byte: the file is binary or UTF-16 "
                        "text, not UTF-8 CSV",
                        ck->path, line, col + 1, ck->lay->names[col]);
         else
-            chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
+            ingest_csv_chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
                        "%s:%zu: column %zu ('%s'): byte 0x%02X is not UTF-8 (Latin-1 or "
                        "Windows-1252 text?): save the file as UTF-8",
                        ck->path, line, col + 1, ck->lay->names[col],
@@ -307,7 +149,7 @@ static void data_field(void *ctx, const char *text, size_t len, size_t col, size
         return;
     }
     if (ck->rows >= ck->cap) {
-        chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
+        ingest_csv_chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
                    "%s:%zu: more rows than line ends (mixed CR and LF line ends?)",
                    ck->path, line);
         return;
@@ -321,7 +163,7 @@ static void data_field(void *ctx, const char *text, size_t len, size_t col, size
             return;
         }
         if (r < 0) {
-            chunk_fail(ck, SHIMMY_ERR_NOMEM, line, "%s: out of memory", ck->path);
+            ingest_csv_chunk_fail(ck, SHIMMY_ERR_NOMEM, line, "%s: out of memory", ck->path);
             return;
         }
         if (ingest_csv_is_nan_token(text, len)) {
@@ -341,7 +183,7 @@ static void data_row(void *ctx, size_t n_fields, size_t line)
     int ok = n_fields == n_cols || (n_fields == n_cols + 1 && !ck->extra);
     ck->extra = 0;
     if (!ok) {
-        chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
+        ingest_csv_chunk_fail(ck, SHIMMY_ERR_FORMAT, line,
                    "%s:%zu: %zu field%s, but the header (line %zu) has %zu column%s",
                    ck->path, line, n_fields, n_fields == 1 ? "" : "s", ck->lay->header_line,
                    n_cols, n_cols == 1 ? "" : "s");
@@ -355,26 +197,26 @@ static void *parse_chunk(void *arg)
     chunk *ck = arg;
     if (ingest_csv_lexer_init(&ck->lx, ck->lay->delim, ck->lay->term, ck->first_line,
                               data_field, data_row, ck) != SHIMMY_OK) {
-        chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
+        ingest_csv_chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
         return NULL;
     }
     off_t total = ck->end - ck->begin;
     for (off_t off = ck->begin; off < ck->end && ck->st == SHIMMY_OK;) {
-        size_t want = block_want(off, ck->end, ck->block);
-        ssize_t got = read_at(ck->fd, ck->buf, want, off);
+        size_t want = ingest_csv_block_want(off, ck->end, ck->block);
+        ssize_t got = ingest_csv_read_at(ck->fd, ck->buf, want, off);
         if (got <= 0) {
-            chunk_fail(ck, SHIMMY_ERR_IO, 0, "%s: read error: %s", ck->path,
+            ingest_csv_chunk_fail(ck, SHIMMY_ERR_IO, 0, "%s: read error: %s", ck->path,
                        got < 0 ? strerror(errno) : "file shrank while reading");
             break;
         }
         if (ingest_csv_lexer_feed(&ck->lx, ck->buf, (size_t)got, NULL) != SHIMMY_OK)
-            chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
+            ingest_csv_chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
         off += got;
         if (ck->progress)
             shimmy_progress("reading CSV", (double)(off - ck->begin) / (double)total);
     }
     if (ck->st == SHIMMY_OK && ingest_csv_lexer_finish(&ck->lx) != SHIMMY_OK)
-        chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
+        ingest_csv_chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
     ingest_csv_lexer_release(&ck->lx);
     if (ck->progress)
         shimmy_progress_done("reading CSV");
@@ -402,33 +244,6 @@ static void run_all(chunk *cks, size_t n, void *(*fn)(void *))
 
 /* Chunk boundaries: near equal byte ranges, each moved to the start of the
  * next line. A range may come out empty (a very long line). */
-static shimmy_status split_chunks(chunk *cks, size_t n, off_t begin, off_t end)
-{
-    cks[0].begin = begin;
-    for (size_t k = 1; k < n; k++) {
-        off_t pos = begin + (off_t)((double)(end - begin) * (double)k / (double)n);
-        if (pos < cks[k - 1].begin)
-            pos = cks[k - 1].begin;
-        off_t at = end;
-        while (pos < end) {
-            size_t want = block_want(pos, end, cks[0].block);
-            ssize_t got = read_at(cks[0].fd, cks[0].buf, want, pos);
-            if (got <= 0)
-                return SHIMMY_ERR_IO;
-            const char *eol = memchr(cks[0].buf, cks[0].lay->term, (size_t)got);
-            if (eol != NULL) {
-                at = pos + (off_t)(eol - cks[0].buf) + 1;
-                break;
-            }
-            pos += got;
-        }
-        cks[k - 1].end = at;
-        cks[k].begin = at;
-    }
-    cks[n - 1].end = end;
-    return SHIMMY_OK;
-}
-
 /* ------------------------------------------------------------- merge -- */
 
 /* The earliest error in file order: a worker's own, or a text cell in a
@@ -569,7 +384,7 @@ static size_t plan_rows(chunk *cks, size_t *n, const ingest_csv_layout *lay)
         /* A chunk other than the last ends just after a line end, so every
          * row it holds ends at one of its line ends; the last may end
          * without one. */
-        cks[k].cap = chunk_breaks(&cks[k]) + (k + 1 == *n ? 1 : 0);
+        cks[k].cap = ingest_csv_chunk_breaks(&cks[k]) + (k + 1 == *n ? 1 : 0);
         cks[k].row0 = total;
         cks[k].first_line = line;
         total += cks[k].cap;
@@ -617,13 +432,13 @@ shimmy_status ingest_csv_parse_data(const char *path, int fd, off_t file_size,
         if (cks[k].buf == NULL || cks[k].cs == NULL)
             st = SHIMMY_ERR_NOMEM;
     }
-    if (st == SHIMMY_OK && split_chunks(cks, n, begin, end) != SHIMMY_OK)
+    if (st == SHIMMY_OK && ingest_csv_split_chunks(cks, n, begin, end) != SHIMMY_OK)
         st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: read error: %s", path,
                          strerror(errno));
     else if (st != SHIMMY_OK)
         st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
     if (st == SHIMMY_OK) {
-        run_all(cks, n, count_chunk);
+        run_all(cks, n, ingest_csv_count_chunk);
         if (!first_error(cks, n, 0, err, errlen, &st)) {
             size_t total = plan_rows(cks, &n, lay);
             if (allocate(data, lay->n_cols, total) != SHIMMY_OK)
@@ -683,8 +498,8 @@ size_t ingest_csv_line_of_row(int fd, off_t file_size, const ingest_csv_layout *
         return 0;
     }
     for (off_t off = lay->data_offset; off < file_size && f.line == 0;) {
-        size_t want = block_want(off, file_size, INGEST_CSV_BLOCK_BYTES);
-        ssize_t got = read_at(fd, buf, want, off);
+        size_t want = ingest_csv_block_want(off, file_size, INGEST_CSV_BLOCK_BYTES);
+        ssize_t got = ingest_csv_read_at(fd, buf, want, off);
         if (got <= 0 || ingest_csv_lexer_feed(&lx, buf, (size_t)got, NULL) != SHIMMY_OK)
             break;
         off += got;
