@@ -1,4 +1,4 @@
-/* gear.c - placeholder until the gear-file reader lands. */
+/* gear.c - the gear model: init/release, roles, lookups, read options. */
 #include "ingest/ingest.h"
 
 #include <math.h>
@@ -24,30 +24,109 @@ void ingest_gear_release(ingest_gear *gear)
         free(gear->channels[i].unit);
     }
     free(gear->channels);
+    free(gear->used_names);
     free(gear->path);
     free(gear->time_channel);
     ingest_gear_init(gear);
 }
 
+static const char *const role_names[] = {
+    [INGEST_ROLE_NONE] = "none",
+    [INGEST_ROLE_ACCELERATION] = "acceleration",
+    [INGEST_ROLE_DISPLACEMENT] = "displacement",
+    [INGEST_ROLE_ANGLE] = "angle",
+    [INGEST_ROLE_GROUND_SPEED] = "ground_speed",
+    [INGEST_ROLE_WHEEL_SPEED] = "wheel_speed",
+    [INGEST_ROLE_STRUT_DEFLECTION] = "strut_deflection",
+    [INGEST_ROLE_STRUT_PRESSURE] = "strut_pressure",
+};
+
+static const char *const role_si[] = {
+    [INGEST_ROLE_NONE] = NULL,
+    [INGEST_ROLE_ACCELERATION] = "m/s^2",
+    [INGEST_ROLE_DISPLACEMENT] = "m",
+    [INGEST_ROLE_ANGLE] = "rad",
+    [INGEST_ROLE_GROUND_SPEED] = "m/s",
+    [INGEST_ROLE_WHEEL_SPEED] = "rad/s",
+    [INGEST_ROLE_STRUT_DEFLECTION] = "m",
+    [INGEST_ROLE_STRUT_PRESSURE] = "Pa",
+};
+
+#define N_ROLES (sizeof role_names / sizeof role_names[0])
+
 const char *ingest_role_name(ingest_role role)
 {
-    switch (role) {
-    case INGEST_ROLE_ACCELERATION: return "acceleration";
-    case INGEST_ROLE_DISPLACEMENT: return "displacement";
-    case INGEST_ROLE_ANGLE: return "angle";
-    case INGEST_ROLE_GROUND_SPEED: return "ground_speed";
-    case INGEST_ROLE_WHEEL_SPEED: return "wheel_speed";
-    case INGEST_ROLE_STRUT_DEFLECTION: return "strut_deflection";
-    case INGEST_ROLE_STRUT_PRESSURE: return "strut_pressure";
-    case INGEST_ROLE_NONE: break;
-    }
+    if ((size_t)role < N_ROLES)
+        return role_names[role];
     return "none";
 }
 
-shimmy_status ingest_gear_read(const char *path, ingest_gear *gear, char *err,
-                               size_t errlen)
+ingest_role ingest_role_from_name(const char *name)
 {
-    (void)gear;
-    return shimmy_errf(err, errlen, SHIMMY_ERR_UNSUPPORTED,
-                       "%s: the gear-file reader is not built yet", path);
+    for (size_t r = 1; r < N_ROLES; r++)
+        if (strcmp(name, role_names[r]) == 0)
+            return (ingest_role)r;
+    return INGEST_ROLE_NONE;
+}
+
+const char *ingest_role_si_unit(ingest_role role)
+{
+    if ((size_t)role < N_ROLES)
+        return role_si[role];
+    return NULL;
+}
+
+const ingest_gear_channel *ingest_gear_find(const ingest_gear *gear, const char *name)
+{
+    for (size_t i = 0; i < gear->n_channels; i++)
+        if (strcmp(gear->channels[i].name, name) == 0)
+            return &gear->channels[i];
+    return NULL;
+}
+
+ingest_gear_channel *ingest_gear_add_channel(ingest_gear *gear, const char *name,
+                                             ingest_role role, char *err,
+                                             size_t errlen)
+{
+    if (name == NULL || *name == '\0') {
+        shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "gear channel without a name");
+        return NULL;
+    }
+    if (ingest_gear_find(gear, name) != NULL) {
+        shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "gear channel '%s' is given twice",
+                    name);
+        return NULL;
+    }
+    ingest_gear_channel *chs =
+        realloc(gear->channels, (gear->n_channels + 1) * sizeof *chs);
+    if (chs != NULL)
+        gear->channels = chs;
+    const char **names =
+        realloc(gear->used_names, (gear->n_channels + 1) * sizeof *names);
+    if (names != NULL)
+        gear->used_names = names;
+    char *copy = shimmy_strdup(name);
+    if (chs == NULL || names == NULL || copy == NULL) {
+        free(copy);
+        shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        return NULL;
+    }
+    ingest_gear_channel *gc = &chs[gear->n_channels];
+    memset(gc, 0, sizeof *gc);
+    gc->name = copy;
+    gc->role = role;
+    gc->scale = 1.0;
+    names[gear->n_channels] = copy;
+    gear->n_channels++;
+    return gc;
+}
+
+void ingest_gear_read_options(const ingest_gear *gear, ingest_read_options *opt)
+{
+    ingest_read_options_init(opt);
+    opt->time_name = gear->time_channel;
+    opt->rate_hz = gear->rate_hz;
+    opt->start_s = gear->rate_hz > 0.0 ? gear->start_s : 0.0;
+    opt->used_names = gear->used_names;
+    opt->n_used_names = gear->used_names != NULL ? gear->n_channels : 0;
 }

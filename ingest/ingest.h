@@ -157,6 +157,14 @@ shimmy_status ingest_write_mat(const ingest_recording *rec, const char *path,
                                ingest_format version, char *err, size_t errlen);
 
 /* ---------------------------------------------------------- gear file -- */
+/*
+ * The gear file (INI, DESIGN.md section 6; format in ingest/GEARFILE.md)
+ * describes the gear, the tyre and the channels the analysis uses.
+ * Reading it (ingest_gear_read) checks its syntax and values; applying it to
+ * a recording (ingest_gear_apply) checks the channels exist and converts
+ * them to SI. The accelerometer-layout check is ident_layout_from_gear
+ * (identify/identify.h), since identify/ builds the kinematics on it.
+ */
 
 typedef enum ingest_role {
     INGEST_ROLE_NONE = 0,
@@ -172,6 +180,14 @@ typedef enum ingest_role {
 /* "acceleration", ...; "none" for INGEST_ROLE_NONE. */
 const char *ingest_role_name(ingest_role role);
 
+/* The role named `name` (as in the gear file), or INGEST_ROLE_NONE. */
+ingest_role ingest_role_from_name(const char *name);
+
+/* The SI unit of a role's samples after conversion: "m/s^2" (acceleration),
+ * "m" (displacement, strut_deflection), "rad" (angle), "m/s" (ground_speed),
+ * "rad/s" (wheel_speed), "Pa" (strut_pressure); NULL for INGEST_ROLE_NONE. */
+const char *ingest_role_si_unit(ingest_role role);
+
 typedef struct ingest_gear_channel {
     char *name;            /* section name = channel name in the recording (owned) */
     ingest_role role;
@@ -181,14 +197,17 @@ typedef struct ingest_gear_channel {
     int has_axis;
     double axis[3];        /* sensing direction, unit vector, gear frame */
     char *unit;            /* unit override, NULL when the file's unit is used (owned) */
-    double scale;          /* calibration gain, raw -> unit; default 1 */
+    double scale;          /* calibration gain, raw -> unit; > 0, default 1 */
     double offset;         /* in the channel's unit; default 0 */
-    unsigned line;         /* line of the [channel ...] header in the gear file */
+    unsigned line;         /* line of the [channel ...] header in the gear file
+                              (0 when built in memory) */
 } ingest_gear_channel;
 
 typedef struct ingest_gear {
-    char *path;                 /* gear file path (owned) */
-    char *time_channel;         /* [recording] time, NULL when rate is given (owned) */
+    char *path;                 /* gear file path (owned), NULL when built in memory */
+    char *time_channel;         /* [recording] time, NULL when rate is given or
+                                   the reader should detect it (owned) */
+    unsigned time_line;         /* line of the `time =` key, 0 when none */
     double rate_hz;             /* [recording] rate (Hz), 0 when a time channel is used */
     double start_s;             /* [recording] start (s), default 0 */
     double loaded_radius_m;     /* [gear] loaded_radius R (m), NAN when absent */
@@ -198,35 +217,161 @@ typedef struct ingest_gear {
     double pneumatic_trail_m;     /* [tyre] t_p (m), NAN when absent */
     size_t n_channels;
     ingest_gear_channel *channels; /* owned array, in file order */
+    const char **used_names;    /* n_channels names (array owned, the strings
+                                   are channels[i].name), for the read options */
 } ingest_gear;
 
 void ingest_gear_init(ingest_gear *gear);
 void ingest_gear_release(ingest_gear *gear);
 
+/*
+ * Adds a channel entry (for building a gear in memory, e.g. the synthetic
+ * recording generator): role as given, no position/axis/unit, scale 1,
+ * offset 0. Fill the other fields through the returned pointer, which stays
+ * valid until the next add or the release. NULL (err filled) when the name is
+ * empty, already used or memory runs out.
+ */
+ingest_gear_channel *ingest_gear_add_channel(ingest_gear *gear, const char *name,
+                                             ingest_role role, char *err,
+                                             size_t errlen);
+
 /* Parses a gear file (INI). Unknown sections or keys, bad numbers, positions
- * or axes are errors naming the file and line. */
+ * or axes, roles without the position or axis they need, duplicates: errors
+ * naming the file and line ("gear.ini:12: [channel X] axis: ..."). gear must
+ * be initialised; on failure it is left released. */
 shimmy_status ingest_gear_read(const char *path, ingest_gear *gear, char *err,
                                size_t errlen);
 
-/* Writes a gear file that ingest_gear_read reads back identically. */
+/* Writes a gear file that ingest_gear_read reads back identically (numbers as
+ * %.17g, lengths in metres, axes as vectors or x|y|z|-x|-y|-z). Refuses names
+ * or units that would not read back (comment characters after a blank,
+ * leading/trailing blanks, line breaks). Written atomically. */
 shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
                                 char *err, size_t errlen);
 
 /* Read options (time channel or rate, names used) for reading the recording
- * that this gear file describes. The returned options point into gear. */
+ * that this gear file describes. opt is initialised here; the returned
+ * options point into gear (valid while gear is). */
 void ingest_gear_read_options(const ingest_gear *gear, ingest_read_options *opt);
 
 /*
- * Applies the gear file to a recording read with its options: checks that
- * every gear channel exists (else lists the available names and the closest
- * match), applies scale and offset, converts units to SI in the context of the
- * role (UDUNITS-2; `g` is standard gravity for accelerations), and checks that
- * the accelerometers observe lateral translation and yaw of the axle.
+ * Applies the gear file to a recording read with its options:
+ *  - the time channel and every gear channel exist in the recording, else an
+ *    error naming the gear-file line, the missing name, the available names
+ *    and the closest match (edit distance, case-insensitive);
+ *  - every gear channel has a unit (gear `unit =` or the file's) that fits
+ *    its role (ingest_units_to_si);
+ *  - then, for every gear channel: x_unit = scale * raw + offset, converted
+ *    to SI; ch->unit becomes the role's SI unit and ch->converted = 1.
+ * Everything is checked before any sample changes, so on failure rec is as
+ * it was. Channels without a gear entry are left as read. Loads the UDUNITS-2
+ * database once per call.
  */
 shimmy_status ingest_gear_apply(const ingest_gear *gear, ingest_recording *rec,
                                 char *err, size_t errlen);
 
 /* The gear entry for a channel name, or NULL. */
 const ingest_gear_channel *ingest_gear_find(const ingest_gear *gear, const char *name);
+
+/* -------------------------------------------------------------- units -- */
+/*
+ * Unit conversion to SI with UDUNITS-2, in the context of a role.
+ * An ingest_units is a loaded unit system (the UDUNITS-2 XML database);
+ * create it once and use it for many conversions (not thread-safe: UDUNITS-2
+ * is not). Creating it sets UDUNITS-2's process-wide message handler to
+ * silence (errors come back through err instead).
+ *
+ * Context rules, beyond what UDUNITS-2 parses itself (kt, rpm, bar, psi, mm,
+ * km/h, MPa, m/s^2, rad/s, degree, ...):
+ *  - acceleration: `g`, `G`, `gn`, `g0` are standard gravity 9.80665 m/s^2
+ *    (UDUNITS reads `g` as gram), `mg` is 1e-3 of it;
+ *  - everywhere: `deg` is the arc degree, `rev` a revolution, `kn`/`kts`
+ *    the knot;
+ *  - wheel_speed: `Hz` and `rps` are revolutions per second (2 pi rad/s),
+ *    `rpm` is 2 pi/60 rad/s; a bare `1/s` is refused (radians or
+ *    revolutions? say rad/s or rpm);
+ *  - angle and wheel_speed units must contain an angle (rad, degree,
+ *    revolution): a dimensionless `1` or `counts` is refused.
+ */
+typedef struct ingest_units ingest_units;
+
+/* Loads the UDUNITS-2 database (UDUNITS2_XML_PATH or the installed one).
+ * *out owned by the caller (ingest_units_destroy). */
+shimmy_status ingest_units_create(ingest_units **out, char *err, size_t errlen);
+void ingest_units_destroy(ingest_units *units);
+
+/*
+ * The affine map from `unit` to the role's SI unit: si = factor * x + offset.
+ * role != INGEST_ROLE_NONE. Errors: empty unit, a unit UDUNITS-2 cannot
+ * parse, a unit that does not fit the role (message names both units).
+ */
+shimmy_status ingest_units_to_si(const ingest_units *units, ingest_role role,
+                                 const char *unit, double *factor, double *offset,
+                                 char *err, size_t errlen);
+
+/* ----------------------------------------------- clipping, time checks -- */
+
+/* Parameters of the clipping check (ingest_check_clipping). */
+typedef struct ingest_clip_params {
+    size_t min_run;   /* shortest run of samples at the channel's extreme that
+                         counts as clipping, >= 2; default 5 */
+    double rel_tol;   /* a sample is "at the extreme" when within
+                         rel_tol * (max - min) of it; in [0, 0.5); default 1e-6 */
+} ingest_clip_params;
+
+void ingest_clip_params_init(ingest_clip_params *p);
+
+typedef struct ingest_clip_result {
+    double min, max;       /* over finite samples (NAN when none) */
+    size_t n_runs;         /* runs at min or max of >= min_run samples */
+    size_t n_samples;      /* samples in those runs */
+    size_t first_index;    /* first sample of the first run (when n_runs > 0) */
+    int constant;          /* 1 when every finite sample has the same value
+                              (no clipping reported: a flat or dead channel) */
+} ingest_clip_result;
+
+/*
+ * Flags clipped samples of ch (INGEST_FLAG_CLIPPED: part of a run of at least
+ * p->min_run consecutive samples at the channel's min or max) and missing
+ * ones (INGEST_FLAG_MISSING: NaN) into ch->flags (allocated here when NULL,
+ * n bytes; earlier CLIPPED/MISSING bits are recomputed). NaN breaks a run.
+ * p may be NULL (defaults); res may be NULL.
+ */
+shimmy_status ingest_check_clipping(const ingest_recording *rec, ingest_channel *ch,
+                                    const ingest_clip_params *p,
+                                    ingest_clip_result *res, char *err,
+                                    size_t errlen);
+
+/* Parameters of the time-base check (ingest_check_timebase). */
+typedef struct ingest_time_params {
+    double gap_factor;  /* an interval > gap_factor * median interval is a gap;
+                           > 1, default 1.5 */
+    double jitter_tol;  /* jitter (below) above this is reported; >= 0,
+                           default 0.01 (1 %) */
+} ingest_time_params;
+
+void ingest_time_params_init(ingest_time_params *p);
+
+typedef struct ingest_time_result {
+    int uniform;             /* 1: the base is uniform by construction (no t_s) */
+    double median_dt_s;      /* median sample interval (s); 1/rate for uniform;
+                                NAN when fewer than 2 samples or no time */
+    size_t n_gaps;           /* intervals > gap_factor * median */
+    double first_gap_s;      /* time where the first gap starts (NAN: none) */
+    double largest_gap_s;    /* longest gap interval (s) (0: none) */
+    double jitter;           /* RMS deviation of the non-gap intervals from the
+                                median, relative to the median (0 for uniform) */
+    int jitter_flag;         /* jitter > jitter_tol */
+} ingest_time_result;
+
+/*
+ * Checks a time base: explicit times must be finite and strictly increasing
+ * (else SHIMMY_ERR_FORMAT naming the sample index and times); reports gaps
+ * and jitter in res. p may be NULL (defaults).
+ */
+shimmy_status ingest_check_timebase(const ingest_timebase *tb,
+                                    const ingest_time_params *p,
+                                    ingest_time_result *res, char *err,
+                                    size_t errlen);
 
 #endif /* SHIMMY_INGEST_H */

@@ -1,0 +1,611 @@
+/*
+ * gear_read.c - the gear-file reader (INI, parsed with inih).
+ *
+ * The format is documented for users in ingest/GEARFILE.md. In short:
+ *
+ *   [recording]  time = NAME  |  rate = HZ [start = S]
+ *   [gear]       loaded_radius = LENGTH, rolling_radius = LENGTH
+ *   [tyre]       half_contact_length = M, relaxation_length = LENGTH,
+ *                pneumatic_trail = LENGTH
+ *   [channel NAME]  role, position = X Y Z, axis, unit, scale, offset
+ *
+ * LENGTH is metres or a multiple of the half contact length a ("3a", "0.5a",
+ * "a"); a may come later in the file, so these are resolved at the end.
+ * `#` and `;` start a comment at the start of a line or after a blank.
+ *
+ * Why a custom reader around inih: the installed inih is built without line
+ * numbers in the handler, strips only `;` inline comments, treats indented
+ * lines as continuations and never reports empty sections. The reader below
+ * feeds inih one physical line per call (so its line count is ours), strips
+ * both comment characters, removes the indentation and handles section
+ * headers itself (so `[channel X]` with no keys, unknown sections and
+ * channel names containing `]` are seen). inih then splits `key = value`.
+ */
+#include "ingest/ingest.h"
+
+#include <ini.h>
+
+#include <errno.h>
+#include <float.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum section { SEC_NONE, SEC_RECORDING, SEC_GEAR, SEC_TYRE, SEC_CHANNEL };
+
+/* Keys of the fixed sections, by section; index = bit in `seen`. */
+static const char *const recording_keys[] = {"time", "rate", "start", NULL};
+static const char *const gear_keys[] = {"loaded_radius", "rolling_radius", NULL};
+static const char *const tyre_keys[] = {"half_contact_length", "relaxation_length",
+                                        "pneumatic_trail", NULL};
+static const char *const channel_keys[] = {"role", "unit", "position", "axis",
+                                           "scale", "offset", NULL};
+enum { K_TIME, K_RATE, K_START };
+enum { K_LOADED, K_ROLLING };
+enum { K_A, K_SIGMA, K_TP };
+enum { K_ROLE, K_UNIT, K_POSITION, K_AXIS, K_SCALE, K_OFFSET };
+
+/* Lengths that may be given as multiples of a: resolved in finish(). */
+enum { L_LOADED, L_ROLLING, L_SIGMA, L_TP, N_LENGTHS };
+static const char *const length_label[N_LENGTHS] = {
+    "[gear] loaded_radius", "[gear] rolling_radius", "[tyre] relaxation_length",
+    "[tyre] pneumatic_trail"};
+
+/* A vector whose squared norm is within this of 1 is taken as already unit
+ * length and kept bit for bit, so that written axes read back identically
+ * (renormalising a unit vector can change its last bit). */
+#define UNIT_NORM2_TOL (8.0 * DBL_EPSILON)
+
+typedef struct chan_extra {
+    unsigned seen;      /* bits of channel_keys given */
+    unsigned role_line; /* line of role = */
+} chan_extra;
+
+typedef struct parser {
+    FILE *fp;
+    const char *path;
+    unsigned line;
+    char *buf;
+    size_t cap;
+    ingest_gear *gear;
+    enum section section;
+    size_t chan;              /* current channel (SEC_CHANNEL) */
+    chan_extra *extra;        /* one per gear channel */
+    unsigned sec_line[4];     /* header line of [recording], [gear], [tyre] */
+    unsigned seen[4];         /* keys given, per fixed section */
+    unsigned key_line[4][3];  /* line of each fixed-section key */
+    char *len_text[N_LENGTHS];
+    unsigned len_line[N_LENGTHS];
+    int failed;
+    shimmy_status status;
+    char *err;
+    size_t errlen;
+} parser;
+
+static int fail(parser *p, unsigned line, shimmy_status st, const char *fmt, ...)
+    SHIMMY_PRINTF(4, 5);
+
+/* Records the first error as "path:line: message"; returns 0 for inih. */
+static int fail(parser *p, unsigned line, shimmy_status st, const char *fmt, ...)
+{
+    if (p->failed)
+        return 0;
+    p->failed = 1;
+    p->status = st;
+    char msg[SHIMMY_ERRLEN];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    shimmy_errf(p->err, p->errlen, st, "%s:%u: %s", p->path, line, msg);
+    return 0;
+}
+
+static int is_blank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
+
+static char *trim(char *s)
+{
+    while (is_blank(*s))
+        s++;
+    size_t n = strlen(s);
+    while (n > 0 && is_blank(s[n - 1]))
+        s[--n] = '\0';
+    return s;
+}
+
+/* Cuts a `#` or `;` comment: at the start of the text or after a blank. */
+static void strip_comment(char *s)
+{
+    for (size_t i = 0; s[i] != '\0'; i++)
+        if ((s[i] == '#' || s[i] == ';') && (i == 0 || is_blank(s[i - 1]))) {
+            s[i] = '\0';
+            return;
+        }
+}
+
+/* Parses a whole string as a finite double. */
+static int parse_number(const char *s, double *out)
+{
+    if (*s == '\0')
+        return -1;
+    char *end = NULL;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v))
+        return -1;
+    *out = v;
+    return 0;
+}
+
+/* A length: metres, or k times a written "ka" / "a" (*mult_a = 1, *out = k). */
+static int parse_length(const char *s, double *out, int *mult_a)
+{
+    size_t n = strlen(s);
+    *mult_a = 0;
+    if (n > 0 && s[n - 1] == 'a') {
+        *mult_a = 1;
+        if (n == 1) {
+            *out = 1.0;
+            return 0;
+        }
+        char tmp[64];
+        if (n - 1 >= sizeof tmp)
+            return -1;
+        memcpy(tmp, s, n - 1);
+        tmp[n - 1] = '\0';
+        return parse_number(trim(tmp), out);
+    }
+    return parse_number(s, out);
+}
+
+/* Three numbers separated by blanks and/or commas. */
+static int parse_vec3(const char *s, double v[3])
+{
+    const char *q = s;
+    for (int i = 0; i < 3; i++) {
+        while (is_blank(*q) || (i > 0 && *q == ','))
+            q++;
+        char *end = NULL;
+        errno = 0;
+        v[i] = strtod(q, &end);
+        if (end == q || errno == ERANGE || !isfinite(v[i]))
+            return -1;
+        if (*end != '\0' && !is_blank(*end) && *end != ',')
+            return -1;
+        q = end;
+    }
+    while (is_blank(*q))
+        q++;
+    return *q == '\0' ? 0 : -1;
+}
+
+static const char *section_label(const parser *p, char *buf, size_t len)
+{
+    switch (p->section) {
+    case SEC_RECORDING: return "[recording]";
+    case SEC_GEAR: return "[gear]";
+    case SEC_TYRE: return "[tyre]";
+    case SEC_CHANNEL:
+        snprintf(buf, len, "[channel %s]", p->gear->channels[p->chan].name);
+        return buf;
+    case SEC_NONE: break;
+    }
+    return "(no section)";
+}
+
+static int open_section(parser *p, char *s)
+{
+    size_t n = strlen(s);
+    if (n < 2 || s[n - 1] != ']')
+        return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                    "section header '%s' must end with ']'", s);
+    s[n - 1] = '\0';
+    char *name = trim(s + 1);
+    static const char *const fixed[] = {NULL, "recording", "gear", "tyre"};
+    for (int k = SEC_RECORDING; k <= SEC_TYRE; k++)
+        if (strcmp(name, fixed[k]) == 0) {
+            if (p->sec_line[k] != 0)
+                return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                            "section [%s] appears twice (first at line %u)", name,
+                            p->sec_line[k]);
+            p->sec_line[k] = p->line;
+            p->section = (enum section)k;
+            return 1;
+        }
+    if (strncmp(name, "channel", 7) == 0 && (name[7] == '\0' || is_blank(name[7]))) {
+        char *cname = trim(name + 7);
+        if (*cname == '\0')
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[channel] needs the channel's name: [channel NAME]");
+        const ingest_gear_channel *old = ingest_gear_find(p->gear, cname);
+        if (old != NULL)
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[channel %s] appears twice (first at line %u)", cname,
+                        old->line);
+        chan_extra *ex = realloc(p->extra, (p->gear->n_channels + 1) * sizeof *ex);
+        if (ex == NULL)
+            return fail(p, p->line, SHIMMY_ERR_NOMEM, "out of memory");
+        p->extra = ex;
+        char err[SHIMMY_ERRLEN];
+        ingest_gear_channel *gc =
+            ingest_gear_add_channel(p->gear, cname, INGEST_ROLE_NONE, err, sizeof err);
+        if (gc == NULL)
+            return fail(p, p->line, SHIMMY_ERR_NOMEM, "%s", err);
+        gc->line = p->line;
+        p->chan = p->gear->n_channels - 1;
+        ex[p->chan] = (chan_extra){0, 0};
+        p->section = SEC_CHANNEL;
+        return 1;
+    }
+    return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                "unknown section [%s] (expected [recording], [gear], [tyre] or "
+                "[channel NAME])",
+                name);
+}
+
+/* inih's reader: one physical line per call, comments and indentation
+ * removed, section headers consumed here (inih sees an empty line). */
+static char *read_line(char *str, int num, void *stream)
+{
+    parser *p = stream;
+    if (p->failed)
+        return NULL;
+    errno = 0;
+    ssize_t len = getline(&p->buf, &p->cap, p->fp);
+    if (len < 0) {
+        if (ferror(p->fp))
+            fail(p, p->line + 1, SHIMMY_ERR_IO, "cannot read: %s", strerror(errno));
+        return NULL;
+    }
+    p->line++;
+    if (memchr(p->buf, '\0', (size_t)len) != NULL) {
+        fail(p, p->line, SHIMMY_ERR_FORMAT, "NUL byte in the line (not a text file?)");
+        return NULL;
+    }
+    char *s = p->buf;
+    if (p->line == 1 && (unsigned char)s[0] == 0xEF && (unsigned char)s[1] == 0xBB &&
+        (unsigned char)s[2] == 0xBF)
+        s += 3;
+    strip_comment(s);
+    s = trim(s);
+    str[0] = '\0';
+    if (*s == '\0')
+        return str;
+    if (*s == '[')
+        return open_section(p, s) ? str : NULL;
+    if (strchr(s, '=') == NULL && strchr(s, ':') == NULL) {
+        fail(p, p->line, SHIMMY_ERR_FORMAT,
+             "'%s': expected 'key = value', a [section] or a comment", s);
+        return NULL;
+    }
+    if (*s == '=' || *s == ':') {
+        fail(p, p->line, SHIMMY_ERR_FORMAT, "'%s': the key is missing before '%c'", s,
+             *s);
+        return NULL;
+    }
+    size_t n = strlen(s);
+    if (num < 3 || n + 3 > (size_t)num) {
+        fail(p, p->line, SHIMMY_ERR_FORMAT,
+             "line too long (at most %d characters without comments)", num - 3);
+        return NULL;
+    }
+    memcpy(str, s, n + 1);
+    return str;
+}
+
+static int key_index(const char *const *keys, const char *name)
+{
+    for (int i = 0; keys[i] != NULL; i++)
+        if (strcmp(keys[i], name) == 0)
+            return i;
+    return -1;
+}
+
+static void key_list(const char *const *keys, char *buf, size_t len)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int i = 0; keys[i] != NULL && used < len; i++)
+        used += (size_t)snprintf(buf + used, len - used, "%s%s", i ? ", " : "", keys[i]);
+}
+
+static int set_length(parser *p, int which, const char *label, const char *value)
+{
+    double v;
+    int mult;
+    if (parse_length(value, &v, &mult) != 0)
+        return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                    "%s: '%s' is not a length (metres, or a multiple of a such as 3a)",
+                    label, value);
+    char *copy = shimmy_strdup(value);
+    if (copy == NULL)
+        return fail(p, p->line, SHIMMY_ERR_NOMEM, "out of memory");
+    p->len_text[which] = copy;
+    p->len_line[which] = p->line;
+    return 1;
+}
+
+static int fixed_key(parser *p, int sec, const char *name, const char *value)
+{
+    const char *const *keys = sec == SEC_RECORDING ? recording_keys
+                              : sec == SEC_GEAR    ? gear_keys
+                                                   : tyre_keys;
+    const char *sname = sec == SEC_RECORDING ? "recording" : sec == SEC_GEAR ? "gear" : "tyre";
+    int k = key_index(keys, name);
+    if (k < 0) {
+        char list[256];
+        key_list(keys, list, sizeof list);
+        return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                    "unknown key '%s' in [%s] (expected %s)", name, sname, list);
+    }
+    if (p->seen[sec] & (1u << k))
+        return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                    "[%s] %s is given twice (first at line %u)", sname, name,
+                    p->key_line[sec][k]);
+    p->seen[sec] |= 1u << k;
+    p->key_line[sec][k] = p->line;
+    ingest_gear *g = p->gear;
+    double v;
+    if (sec == SEC_RECORDING) {
+        switch (k) {
+        case K_TIME:
+            if (p->seen[sec] & (1u << K_RATE))
+                return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                            "[recording] give either time or rate, not both "
+                            "(rate at line %u)",
+                            p->key_line[sec][K_RATE]);
+            g->time_channel = shimmy_strdup(value);
+            g->time_line = p->line;
+            return g->time_channel ? 1 : fail(p, p->line, SHIMMY_ERR_NOMEM, "out of memory");
+        case K_RATE:
+            if (p->seen[sec] & (1u << K_TIME))
+                return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                            "[recording] give either time or rate, not both "
+                            "(time at line %u)",
+                            p->key_line[sec][K_TIME]);
+            if (parse_number(value, &v) != 0 || !(v > 0.0))
+                return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                            "[recording] rate: '%s' is not a sample rate "
+                            "(a number > 0, in Hz)",
+                            value);
+            g->rate_hz = v;
+            return 1;
+        default:
+            if (parse_number(value, &v) != 0)
+                return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                            "[recording] start: '%s' is not a number (s)", value);
+            g->start_s = v;
+            return 1;
+        }
+    }
+    if (sec == SEC_GEAR)
+        return set_length(p, k == K_LOADED ? L_LOADED : L_ROLLING,
+                          k == K_LOADED ? "[gear] loaded_radius" : "[gear] rolling_radius",
+                          value);
+    if (k == K_A) {
+        if (parse_number(value, &v) != 0 || !(v > 0.0))
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[tyre] half_contact_length: '%s' is not a length > 0 in m "
+                        "(a itself cannot be a multiple of a)",
+                        value);
+        g->half_contact_length_m = v;
+        return 1;
+    }
+    return set_length(p, k == K_SIGMA ? L_SIGMA : L_TP,
+                      k == K_SIGMA ? "[tyre] relaxation_length" : "[tyre] pneumatic_trail",
+                      value);
+}
+
+static int parse_axis(const char *value, double axis[3])
+{
+    static const char *const names[] = {"x", "y", "z", "-x", "-y", "-z", "+x", "+y", "+z"};
+    for (int i = 0; i < 9; i++)
+        if (strcmp(value, names[i]) == 0) {
+            axis[0] = axis[1] = axis[2] = 0.0;
+            axis[i % 3] = (i >= 3 && i < 6) ? -1.0 : 1.0;
+            return 0;
+        }
+    double v[3];
+    if (parse_vec3(value, v) != 0)
+        return -1;
+    double n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (!(n2 > 0.0) || !isfinite(n2))
+        return -2;
+    double s = fabs(n2 - 1.0) <= UNIT_NORM2_TOL ? 1.0 : 1.0 / sqrt(n2);
+    for (int i = 0; i < 3; i++)
+        axis[i] = v[i] * s;
+    return 0;
+}
+
+static int channel_key(parser *p, const char *name, const char *value)
+{
+    ingest_gear_channel *gc = &p->gear->channels[p->chan];
+    chan_extra *ex = &p->extra[p->chan];
+    int k = key_index(channel_keys, name);
+    if (k < 0) {
+        char list[256];
+        key_list(channel_keys, list, sizeof list);
+        return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                    "unknown key '%s' in [channel %s] (expected %s)", name, gc->name,
+                    list);
+    }
+    if (ex->seen & (1u << k))
+        return fail(p, p->line, SHIMMY_ERR_FORMAT, "[channel %s] %s is given twice",
+                    gc->name, name);
+    ex->seen |= 1u << k;
+    double v;
+    switch (k) {
+    case K_ROLE:
+        gc->role = ingest_role_from_name(value);
+        ex->role_line = p->line;
+        if (gc->role == INGEST_ROLE_NONE)
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[channel %s] role: unknown role '%s' (expected acceleration, "
+                        "displacement, angle, ground_speed, wheel_speed, "
+                        "strut_deflection or strut_pressure)",
+                        gc->name, value);
+        return 1;
+    case K_UNIT:
+        gc->unit = shimmy_strdup(value);
+        return gc->unit ? 1 : fail(p, p->line, SHIMMY_ERR_NOMEM, "out of memory");
+    case K_POSITION:
+        if (parse_vec3(value, gc->position_m) != 0)
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[channel %s] position: '%s' is not three numbers 'x y z' (m, "
+                        "gear frame)",
+                        gc->name, value);
+        gc->has_position = 1;
+        return 1;
+    case K_AXIS: {
+        int r = parse_axis(value, gc->axis);
+        if (r == -2)
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[channel %s] axis: '%s' is the zero vector (no direction)",
+                        gc->name, value);
+        if (r != 0)
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[channel %s] axis: '%s' is not an axis (expected x, y, z, -x, "
+                        "-y, -z or a direction vector 'x y z')",
+                        gc->name, value);
+        gc->has_axis = 1;
+        return 1;
+    }
+    case K_SCALE:
+        if (parse_number(value, &v) != 0 || !(v > 0.0))
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[channel %s] scale: '%s' is not a finite number > 0", gc->name,
+                        value);
+        gc->scale = v;
+        return 1;
+    default:
+        if (parse_number(value, &v) != 0)
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[channel %s] offset: '%s' is not a finite number", gc->name,
+                        value);
+        gc->offset = v;
+        return 1;
+    }
+}
+
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+    (void)section; /* sections are tracked by read_line */
+    parser *p = user;
+    if (p->failed)
+        return 0;
+    char buf[256];
+    if (p->section == SEC_NONE)
+        return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                    "key '%s' before any [section]", name);
+    if (value == NULL || *value == '\0')
+        return fail(p, p->line, SHIMMY_ERR_FORMAT, "%s %s has no value",
+                    section_label(p, buf, sizeof buf), name);
+    if (p->section == SEC_CHANNEL)
+        return channel_key(p, name, value);
+    return fixed_key(p, (int)p->section, name, value);
+}
+
+/* Checks made once the whole file is known. */
+static void finish(parser *p)
+{
+    ingest_gear *g = p->gear;
+    double a = g->half_contact_length_m;
+    double *dest[N_LENGTHS] = {&g->loaded_radius_m, &g->rolling_radius_m,
+                               &g->relaxation_length_m, &g->pneumatic_trail_m};
+    for (int i = 0; i < N_LENGTHS && !p->failed; i++) {
+        if (p->len_text[i] == NULL)
+            continue;
+        double v;
+        int mult;
+        parse_length(p->len_text[i], &v, &mult);
+        if (mult && !isfinite(a)) {
+            fail(p, p->len_line[i], SHIMMY_ERR_FORMAT,
+                 "%s = %s is a multiple of a, but [tyre] half_contact_length is not "
+                 "given",
+                 length_label[i], p->len_text[i]);
+            break;
+        }
+        if (mult)
+            v *= a;
+        /* The trail may be zero (Moreland's model) but no length is negative. */
+        if (i == L_TP ? !(v >= 0.0) : !(v > 0.0)) {
+            fail(p, p->len_line[i], SHIMMY_ERR_FORMAT, "%s = %s must be %s", length_label[i],
+                 p->len_text[i], i == L_TP ? ">= 0" : "> 0");
+            break;
+        }
+        *dest[i] = v;
+    }
+    if (!p->failed && (p->seen[SEC_RECORDING] & (1u << K_START)) && g->rate_hz <= 0.0)
+        fail(p, p->key_line[SEC_RECORDING][K_START], SHIMMY_ERR_FORMAT,
+             "[recording] start is only used with rate (the time channel gives the "
+             "start)");
+    for (size_t i = 0; i < g->n_channels && !p->failed; i++) {
+        const ingest_gear_channel *gc = &g->channels[i];
+        unsigned line = p->extra[i].role_line;
+        const char *r = ingest_role_name(gc->role);
+        if (gc->role == INGEST_ROLE_NONE)
+            fail(p, gc->line, SHIMMY_ERR_FORMAT,
+                 "[channel %s] has no role (add 'role = acceleration', 'role = "
+                 "wheel_speed', ...)",
+                 gc->name);
+        else if ((gc->role == INGEST_ROLE_ACCELERATION ||
+                  gc->role == INGEST_ROLE_DISPLACEMENT) &&
+                 !gc->has_position)
+            fail(p, line, SHIMMY_ERR_FORMAT,
+                 "[channel %s] role %s needs 'position = x y z' (m, gear frame)", gc->name,
+                 r);
+        else if ((gc->role == INGEST_ROLE_ACCELERATION ||
+                  gc->role == INGEST_ROLE_DISPLACEMENT || gc->role == INGEST_ROLE_ANGLE) &&
+                 !gc->has_axis)
+            fail(p, line, SHIMMY_ERR_FORMAT,
+                 "[channel %s] role %s needs 'axis = x|y|z|-x|-y|-z' or a direction "
+                 "vector",
+                 gc->name, r);
+        else if (g->time_channel != NULL && strcmp(g->time_channel, gc->name) == 0)
+            fail(p, gc->line, SHIMMY_ERR_FORMAT,
+                 "[channel %s] is also the time channel ([recording] time, line %u)",
+                 gc->name, g->time_line);
+    }
+}
+
+shimmy_status ingest_gear_read(const char *path, ingest_gear *gear, char *err,
+                               size_t errlen)
+{
+    ingest_gear_release(gear);
+    FILE *fp = fopen(path, "r");
+    if (fp == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot open: %s", path,
+                           strerror(errno));
+    parser p;
+    memset(&p, 0, sizeof p);
+    p.fp = fp;
+    p.path = path;
+    p.gear = gear;
+    p.err = err;
+    p.errlen = errlen;
+    gear->path = shimmy_strdup(path);
+    if (gear->path == NULL)
+        fail(&p, 0, SHIMMY_ERR_NOMEM, "out of memory");
+    int rc = p.failed ? 0 : ini_parse_stream(read_line, &p, handler, &p);
+    if (!p.failed && rc == -2)
+        fail(&p, p.line, SHIMMY_ERR_NOMEM, "out of memory");
+    else if (!p.failed && rc != 0)
+        fail(&p, (unsigned)(rc > 0 ? rc : (int)p.line), SHIMMY_ERR_FORMAT, "syntax error");
+    if (!p.failed)
+        finish(&p);
+    fclose(fp);
+    free(p.buf);
+    free(p.extra);
+    for (int i = 0; i < N_LENGTHS; i++)
+        free(p.len_text[i]);
+    if (p.failed) {
+        ingest_gear_release(gear);
+        return p.status;
+    }
+    return SHIMMY_OK;
+}

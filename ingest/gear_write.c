@@ -1,0 +1,161 @@
+/* gear_write.c - writes a gear file that ingest_gear_read reads back
+ * identically: numbers as %.17g (they read back to the same doubles),
+ * lengths in metres, basis axes by name and other axes as vectors (already
+ * unit length, so the reader keeps them bit for bit). */
+#include "ingest/ingest.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* The reader's limit on a `key = value` line (inih's buffer less "\r\n\0"). */
+#define MAX_LINE 197
+
+static int is_blank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
+
+/* Text that reads back unchanged as a value or section name: no control
+ * characters, no surrounding blanks, no comment start. */
+static int text_ok(const char *s)
+{
+    size_t n = strlen(s);
+    if (n == 0 || is_blank(s[0]) || is_blank(s[n - 1]) || s[0] == '#' || s[0] == ';')
+        return 0;
+    for (size_t i = 0; i < n; i++) {
+        if ((unsigned char)s[i] < 0x20 || s[i] == 0x7f)
+            return 0;
+        if ((s[i] == '#' || s[i] == ';') && is_blank(s[i - 1]))
+            return 0;
+    }
+    return 1;
+}
+
+static const char *axis_name(const double a[3])
+{
+    static const char *const names[3][2] = {{"x", "-x"}, {"y", "-y"}, {"z", "-z"}};
+    for (int i = 0; i < 3; i++) {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        if (a[j] == 0.0 && a[k] == 0.0 && fabs(a[i]) == 1.0)
+            return names[i][a[i] < 0.0];
+    }
+    return NULL;
+}
+
+static void put_number(FILE *fp, const char *key, double v)
+{
+    fprintf(fp, "%s = %.17g\n", key, v);
+}
+
+shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
+                                char *err, size_t errlen)
+{
+    if (gear->time_channel != NULL &&
+        (!text_ok(gear->time_channel) || strlen(gear->time_channel) + 7 > MAX_LINE))
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "%s: time channel name '%s' cannot be written to a gear file",
+                           path, gear->time_channel);
+    if (gear->time_channel != NULL && gear->rate_hz > 0.0)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "%s: the gear has both a time channel and a rate", path);
+    for (size_t i = 0; i < gear->n_channels; i++) {
+        const ingest_gear_channel *gc = &gear->channels[i];
+        if (!text_ok(gc->name) || strlen(gc->name) + 10 > MAX_LINE)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                               "%s: channel name '%s' cannot be written to a gear file "
+                               "(blanks around it, a comment character after a blank, "
+                               "control characters or too long)",
+                               path, gc->name);
+        if (gc->unit != NULL && (!text_ok(gc->unit) || strlen(gc->unit) + 7 > MAX_LINE))
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                               "%s: channel '%s': unit '%s' cannot be written to a gear "
+                               "file",
+                               path, gc->name, gc->unit);
+        if (gc->role == INGEST_ROLE_NONE)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                               "%s: channel '%s' has no role", path, gc->name);
+        if (!(gc->scale > 0.0) || !isfinite(gc->scale) || !isfinite(gc->offset))
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                               "%s: channel '%s': scale %g must be finite and > 0, offset "
+                               "%g finite",
+                               path, gc->name, gc->scale, gc->offset);
+        for (int k = 0; k < 3; k++)
+            if ((gc->has_position && !isfinite(gc->position_m[k])) ||
+                (gc->has_axis && !isfinite(gc->axis[k])))
+                return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                                   "%s: channel '%s': position or axis is not finite", path,
+                                   gc->name);
+        if (gc->has_axis) {
+            /* The same tolerance as the reader's: it keeps such vectors as
+             * they are, so they read back bit for bit. */
+            double n2 = gc->axis[0] * gc->axis[0] + gc->axis[1] * gc->axis[1] +
+                        gc->axis[2] * gc->axis[2];
+            if (!(fabs(n2 - 1.0) <= 8.0 * DBL_EPSILON))
+                return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                                   "%s: channel '%s': axis (%g, %g, %g) is not a unit "
+                                   "vector",
+                                   path, gc->name, gc->axis[0], gc->axis[1], gc->axis[2]);
+        }
+    }
+
+    shimmy_afile af;
+    shimmy_status st = shimmy_afile_open(&af, path, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    FILE *fp = af.fp;
+    fprintf(fp, "# Gear file for shimmy (format: GEARFILE.md). Lengths in m.\n");
+    if (gear->time_channel != NULL || gear->rate_hz > 0.0) {
+        fprintf(fp, "[recording]\n");
+        if (gear->time_channel != NULL)
+            fprintf(fp, "time = %s\n", gear->time_channel);
+        else {
+            put_number(fp, "rate", gear->rate_hz);
+            put_number(fp, "start", gear->start_s);
+        }
+    }
+    if (isfinite(gear->loaded_radius_m) || isfinite(gear->rolling_radius_m)) {
+        fprintf(fp, "\n[gear]\n");
+        if (isfinite(gear->loaded_radius_m))
+            put_number(fp, "loaded_radius", gear->loaded_radius_m);
+        if (isfinite(gear->rolling_radius_m))
+            put_number(fp, "rolling_radius", gear->rolling_radius_m);
+    }
+    if (isfinite(gear->half_contact_length_m) || isfinite(gear->relaxation_length_m) ||
+        isfinite(gear->pneumatic_trail_m)) {
+        fprintf(fp, "\n[tyre]\n");
+        if (isfinite(gear->half_contact_length_m))
+            put_number(fp, "half_contact_length", gear->half_contact_length_m);
+        if (isfinite(gear->relaxation_length_m))
+            put_number(fp, "relaxation_length", gear->relaxation_length_m);
+        if (isfinite(gear->pneumatic_trail_m))
+            put_number(fp, "pneumatic_trail", gear->pneumatic_trail_m);
+    }
+    for (size_t i = 0; i < gear->n_channels; i++) {
+        const ingest_gear_channel *gc = &gear->channels[i];
+        fprintf(fp, "\n[channel %s]\nrole = %s\n", gc->name, ingest_role_name(gc->role));
+        if (gc->has_position)
+            fprintf(fp, "position = %.17g %.17g %.17g\n", gc->position_m[0],
+                    gc->position_m[1], gc->position_m[2]);
+        if (gc->has_axis) {
+            const char *name = axis_name(gc->axis);
+            if (name != NULL)
+                fprintf(fp, "axis = %s\n", name);
+            else
+                fprintf(fp, "axis = %.17g %.17g %.17g\n", gc->axis[0], gc->axis[1],
+                        gc->axis[2]);
+        }
+        if (gc->unit != NULL)
+            fprintf(fp, "unit = %s\n", gc->unit);
+        if (gc->scale != 1.0)
+            put_number(fp, "scale", gc->scale);
+        if (gc->offset != 0.0)
+            put_number(fp, "offset", gc->offset);
+    }
+    if (ferror(fp)) {
+        shimmy_afile_abort(&af);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write error", path);
+    }
+    return shimmy_afile_commit(&af, err, errlen);
+}
