@@ -1,0 +1,82 @@
+/* clip.c - flags samples stuck at a channel's extreme (suspected clipping of
+ * the sensor or its recorder) and missing samples. A run counts when at
+ * least min_run consecutive samples lie within rel_tol * (max - min) of the
+ * channel's max or min: a sampled sine touches its peak in one or two
+ * samples, a saturated amplifier stays there. */
+#include "ingest/ingest.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void ingest_clip_params_init(ingest_clip_params *p)
+{
+    p->min_run = 5;
+    p->rel_tol = 1e-6;
+}
+
+shimmy_status ingest_check_clipping(const ingest_recording *rec, ingest_channel *ch,
+                                    const ingest_clip_params *p,
+                                    ingest_clip_result *res, char *err, size_t errlen)
+{
+    ingest_clip_params def;
+    if (p == NULL) {
+        ingest_clip_params_init(&def);
+        p = &def;
+    }
+    if (p->min_run < 2 || !(p->rel_tol >= 0.0 && p->rel_tol < 0.5))
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "clipping check: min_run %zu must be >= 2 and rel_tol %g in "
+                           "[0, 0.5)",
+                           p->min_run, p->rel_tol);
+    ingest_clip_result r;
+    memset(&r, 0, sizeof r);
+    r.min = r.max = NAN;
+    size_t n = ingest_channel_length(rec, ch);
+    if (n > 0 && ch->flags == NULL) {
+        ch->flags = calloc(n, 1);
+        if (ch->flags == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    }
+    const double *x = ch->samples;
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < n; i++) {
+        ch->flags[i] &= (unsigned char)~(INGEST_FLAG_CLIPPED | INGEST_FLAG_MISSING);
+        if (isnan(x[i]))
+            ch->flags[i] |= INGEST_FLAG_MISSING;
+        else if (isfinite(x[i])) {
+            lo = x[i] < lo ? x[i] : lo;
+            hi = x[i] > hi ? x[i] : hi;
+        }
+    }
+    if (lo <= hi) {
+        r.min = lo;
+        r.max = hi;
+        r.constant = lo == hi;
+    }
+    if (lo < hi) {
+        double tol = p->rel_tol * (hi - lo);
+        int kind = 0; /* of the current run: 0 none, 1 at max, 2 at min */
+        size_t start = 0;
+        for (size_t i = 0; i <= n; i++) {
+            int k = 0;
+            if (i < n && isfinite(x[i]))
+                k = x[i] >= hi - tol ? 1 : x[i] <= lo + tol ? 2 : 0;
+            if (k == kind)
+                continue;
+            if (kind != 0 && i - start >= p->min_run) {
+                if (r.n_runs == 0)
+                    r.first_index = start;
+                r.n_runs++;
+                r.n_samples += i - start;
+                for (size_t j = start; j < i; j++)
+                    ch->flags[j] |= INGEST_FLAG_CLIPPED;
+            }
+            kind = k;
+            start = i;
+        }
+    }
+    if (res != NULL)
+        *res = r;
+    return SHIMMY_OK;
+}
