@@ -6,6 +6,7 @@
 
 static const cli_command commands[] = {
     {"info", cli_cmd_info, "table of the channels of a recording (and gear-file check)"},
+    {"circles", cli_cmd_circles, "W = 0 energy circles of the tyre models (CSV), Bode data"},
 };
 
 static void print_help(FILE *out)
