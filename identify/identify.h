@@ -182,7 +182,8 @@ typedef struct ident_tyre_circle {
     int inside_is_unstable; /* CIRCLE/EMPTY: 1 if W > 0 inside (q2 < 0), 0 if
                                W > 0 outside (for EMPTY "inside" is empty: 1
                                means W < 0 everywhere). LINE: 1 if W > 0 on
-                               the side away from the origin. */
+                               the side away from the origin (1 also when
+                               the line passes through the origin). */
 } ident_tyre_circle;
 
 /* The W = 0 circle of a bound model at wavelength lambda (m, > 0). */

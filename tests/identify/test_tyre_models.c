@@ -11,7 +11,7 @@
 #include "identify/identify.h"
 #include "tests/support/test_support.h"
 
-/* a = 1 keeps the numbers readable; lengths in multiples of a */
+/* the thesis example: a = 85 mm, sigma = 3a, t_p = 0.5a (figure 2.15) */
 #define A 0.085
 #define SIG (3 * A)
 #define TP (0.5 * A)
