@@ -1,29 +1,352 @@
-/* cmd_info.c - `shimmy info RECORDING [--gear GEAR] [--json]`: placeholder
- * listing channel names until the full table lands. */
+/* cmd_info.c - `shimmy info RECORDING [--gear GEAR] [--json]`: a table of
+ * the channels of a recording (unit, samples, rate, duration, min, max,
+ * mean, RMS, NaN count, suspected clipping, time gaps and jitter), its time
+ * bases and the reader's notes; with --gear, each channel's role, the
+ * conversion to SI and the sensor-layout check. */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli/cli.h"
-#include "ingest/ingest.h"
+#include "cli/cmd_info.h"
+
+static void usage(FILE *out)
+{
+    ingest_clip_params cp;
+    ingest_time_params tp;
+    ingest_clip_params_init(&cp);
+    ingest_time_params_init(&tp);
+    fprintf(out,
+            "Usage: shimmy info RECORDING [--gear GEAR] [--json]\n"
+            "Lists the channels of a recording (CSV or MAT): unit, samples, rate,\n"
+            "duration, min, max, mean, RMS, NaN count, suspected clipping (runs of at\n"
+            "least %zu samples stuck at the channel's extreme) and time gaps (intervals\n"
+            "over %.1f x the median) or jitter (RMS interval deviation over %g %%).\n"
+            "\n"
+            "  --gear GEAR  read the recording as the gear file describes it, convert\n"
+            "               its channels to SI and check the sensor layout (lateral\n"
+            "               translation and yaw of the axle must be observable)\n"
+            "  --json       the same as JSON on stdout\n"
+            "  -h, --help   this help\n"
+            "\nExit status: 0 success, 1 input or processing error, 2 usage error.\n",
+            cp.min_run, tp.gap_factor, 100.0 * tp.jitter_tol);
+}
+
+static void info_release(info_data *d)
+{
+    ingest_recording_release(&d->rec);
+    ingest_gear_release(&d->gear);
+    free(d->time);
+    free(d->channels);
+    ident_layout_release(&d->layout[0]);
+    ident_layout_release(&d->layout[1]);
+}
+
+static void channel_stats(info_data *d, size_t c)
+{
+    ingest_channel *ch = &d->rec.channels[c];
+    info_channel *s = &d->channels[c];
+    const ingest_timebase *tb = &d->rec.timebases[ch->timebase];
+    const ingest_time_result *tr = &d->time[ch->timebase];
+    s->n = tb->n;
+    /* Explicit times without a nominal rate: the rate of the median interval. */
+    s->rate_hz = tb->rate_hz > 0.0 ? tb->rate_hz
+                 : isfinite(tr->median_dt_s) && tr->median_dt_s > 0.0 ? 1.0 / tr->median_dt_s
+                                                                    : 0.0;
+    s->duration_s = NAN;
+    if (tb->n > 0 && isfinite(tr->median_dt_s))
+        s->duration_s = ingest_channel_time(&d->rec, ch, tb->n - 1) -
+                        ingest_channel_time(&d->rec, ch, 0) + tr->median_dt_s;
+    /* Sums of deviations from a reference sample (shifted data: a constant
+     * channel has its exact mean, and the RMS loses no digits to the mean). */
+    double ref = NAN, sum = 0.0, sum2 = 0.0;
+    size_t finite = 0;
+    s->nan_count = 0;
+    for (size_t i = 0; i < tb->n; i++) {
+        double x = ch->samples[i];
+        if (isnan(x))
+            s->nan_count++;
+        else if (isfinite(x)) {
+            if (finite == 0)
+                ref = x;
+            sum += x - ref;
+            sum2 += (x - ref) * (x - ref);
+            finite++;
+        }
+    }
+    if (finite > 0) {
+        double m = sum / (double)finite; /* mean - ref */
+        s->mean = ref + m;
+        /* mean(x^2) = ref^2 + 2 ref mean(x - ref) + mean((x - ref)^2) */
+        double ms = ref * ref + 2.0 * ref * m + sum2 / (double)finite;
+        s->rms = sqrt(ms > 0.0 ? ms : 0.0);
+    } else
+        s->mean = s->rms = NAN;
+    s->clip_first_s =
+        s->clip.n_runs > 0 ? ingest_channel_time(&d->rec, ch, s->clip.first_index) : NAN;
+    s->gear = d->have_gear ? ingest_gear_find(&d->gear, ch->name) : NULL;
+}
+
+/* Reads, converts and checks everything; prints the error and returns the
+ * exit code on failure, 0 on success. */
+static int gather(info_data *d, const char *gear_path)
+{
+    char err[SHIMMY_ERRLEN];
+    shimmy_status st;
+    ingest_read_options opt;
+    ingest_read_options_init(&opt);
+    if (gear_path != NULL) {
+        st = ingest_gear_read(gear_path, &d->gear, err, sizeof err);
+        if (st != SHIMMY_OK)
+            goto fail;
+        d->have_gear = 1;
+        ingest_gear_read_options(&d->gear, &opt);
+    }
+    st = ingest_read(d->path, &opt, &d->rec, err, sizeof err);
+    if (st == SHIMMY_OK && d->have_gear)
+        st = ingest_gear_apply(&d->gear, &d->rec, err, sizeof err);
+    if (st != SHIMMY_OK)
+        goto fail;
+    d->time = calloc(d->rec.n_timebases ? d->rec.n_timebases : 1, sizeof *d->time);
+    d->channels = calloc(d->rec.n_channels ? d->rec.n_channels : 1, sizeof *d->channels);
+    if (d->time == NULL || d->channels == NULL) {
+        st = shimmy_errf(err, sizeof err, SHIMMY_ERR_NOMEM, "out of memory");
+        goto fail;
+    }
+    for (size_t i = 0; i < d->rec.n_timebases; i++) {
+        st = ingest_check_timebase(&d->rec.timebases[i], &d->time_params, &d->time[i], err,
+                                   sizeof err);
+        if (st != SHIMMY_OK) {
+            shimmy_err_prefix(err, sizeof err, "%s", d->path);
+            goto fail;
+        }
+    }
+    for (size_t c = 0; c < d->rec.n_channels; c++) {
+        st = ingest_check_clipping(&d->rec, &d->rec.channels[c], &d->clip_params,
+                                   &d->channels[c].clip, err, sizeof err);
+        if (st != SHIMMY_OK)
+            goto fail;
+        channel_stats(d, c);
+    }
+    if (d->have_gear) {
+        int any[2] = {0, 0};
+        for (size_t i = 0; i < d->gear.n_channels; i++) {
+            ingest_role r = d->gear.channels[i].role;
+            any[IDENT_LAYOUT_ACCELERATION] |= r == INGEST_ROLE_ACCELERATION;
+            any[IDENT_LAYOUT_DISPLACEMENT] |=
+                r == INGEST_ROLE_DISPLACEMENT || r == INGEST_ROLE_ANGLE;
+        }
+        if (!any[0] && !any[1]) {
+            st = shimmy_errf(err, sizeof err, SHIMMY_ERR_INVALID,
+                             "%s: no acceleration, displacement or angle channels: the "
+                             "lateral motion and yaw of the axle cannot be found",
+                             d->gear.path);
+            goto fail;
+        }
+        for (int k = 0; k < 2; k++) {
+            if (!any[k])
+                continue;
+            st = ident_layout_from_gear(&d->gear, (ident_layout_kind)k, &d->layout_params,
+                                        &d->layout[k], err, sizeof err);
+            if (st != SHIMMY_OK)
+                goto fail;
+            d->have_layout[k] = 1;
+        }
+    }
+    return 0;
+fail:
+    cli_error("%s", err);
+    return cli_exit_for(st);
+}
+
+/* Prints a number in a fixed width; "-" for NaN. */
+static void put_num(double v, int width)
+{
+    if (isnan(v))
+        printf(" %*s", width, "-");
+    else
+        printf(" %*.*g", width, width - 6 > 4 ? width - 6 : 4, v);
+}
+
+static void unit_text(const ingest_channel *ch, const info_channel *s, char *buf, size_t len)
+{
+    const char *from = s->gear && s->gear->unit ? s->gear->unit : ch->unit_file;
+    if (ch->converted)
+        snprintf(buf, len, "%s -> %s", from[0] ? from : "?", ch->unit);
+    else
+        snprintf(buf, len, "%s", ch->unit[0] ? ch->unit : "-");
+}
+
+static void print_text(const info_data *d)
+{
+    const ingest_recording *rec = &d->rec;
+    printf("recording: %s (%s%s%s)\n", d->path, ingest_format_name(rec->format),
+           rec->format_detail ? ", " : "", rec->format_detail ? rec->format_detail : "");
+    for (size_t i = 0; i < rec->n_timebases; i++) {
+        const ingest_timebase *tb = &rec->timebases[i];
+        const ingest_time_result *tr = &d->time[i];
+        printf("time base %zu: source %s, %zu samples, t0 %.9g s, rate %.9g Hz, %s", i + 1,
+               tb->source, tb->n, tb->t0_s, tb->rate_hz,
+               tr->uniform ? "uniform" : "explicit times");
+        if (!tr->uniform && isfinite(tr->median_dt_s))
+            printf(", median interval %.6g s, %zu gap%s%s, jitter %.3g %%%s", tr->median_dt_s,
+                   tr->n_gaps, tr->n_gaps == 1 ? "" : "s", "", 100.0 * tr->jitter,
+                   tr->jitter_flag ? " (JITTER)" : "");
+        if (tr->n_gaps > 0)
+            printf("; first gap at %.9g s, largest %.6g s", tr->first_gap_s,
+                   tr->largest_gap_s);
+        printf("\n");
+    }
+
+    int wname = 7, wunit = 4, wrole = 4;
+    char ubuf[160];
+    for (size_t c = 0; c < rec->n_channels; c++) {
+        int n = (int)strlen(rec->channels[c].name);
+        wname = n > wname ? n : wname;
+        unit_text(&rec->channels[c], &d->channels[c], ubuf, sizeof ubuf);
+        n = (int)strlen(ubuf);
+        wunit = n > wunit ? n : wunit;
+        if (d->channels[c].gear) {
+            n = (int)strlen(ingest_role_name(d->channels[c].gear->role));
+            wrole = n > wrole ? n : wrole;
+        }
+    }
+    printf("\n%-*s", wname, "channel");
+    if (d->have_gear)
+        printf("  %-*s", wrole, "role");
+    printf("  %-*s %9s %9s %11s %11s %11s %11s %11s %6s  %-26s %s\n", wunit, "unit", "samples",
+           "rate_Hz", "duration_s", "min [unit]", "max [unit]", "mean [unit]", "rms [unit]",
+           "nan", "clipping (runs/samples@s)", "time");
+    for (size_t c = 0; c < rec->n_channels; c++) {
+        const ingest_channel *ch = &rec->channels[c];
+        const info_channel *s = &d->channels[c];
+        const ingest_time_result *tr = &d->time[ch->timebase];
+        printf("%-*s", wname, ch->name);
+        if (d->have_gear)
+            printf("  %-*s", wrole, s->gear ? ingest_role_name(s->gear->role) : "-");
+        unit_text(ch, s, ubuf, sizeof ubuf);
+        printf("  %-*s %9zu", wunit, ubuf, s->n);
+        put_num(s->rate_hz > 0 ? s->rate_hz : NAN, 9);
+        put_num(s->duration_s, 11);
+        put_num(s->clip.min, 11);
+        put_num(s->clip.max, 11);
+        put_num(s->mean, 11);
+        put_num(s->rms, 11);
+        printf(" %6zu  ", s->nan_count);
+        char clip[64];
+        if (s->clip.n_runs > 0)
+            snprintf(clip, sizeof clip, "CLIPPED %zu/%zu@%.6g", s->clip.n_runs,
+                     s->clip.n_samples, s->clip_first_s);
+        else
+            snprintf(clip, sizeof clip, "%s", s->clip.constant ? "constant" : "-");
+        printf("%-26s ", clip);
+        if (tr->n_gaps > 0)
+            printf("GAPS %zu@%.6g%s\n", tr->n_gaps, tr->first_gap_s,
+                   tr->jitter_flag ? " JITTER" : "");
+        else
+            printf("%s\n", tr->jitter_flag ? "JITTER" : "ok");
+    }
+    if (rec->n_notes > 0) {
+        printf("\nnotes:\n");
+        for (size_t i = 0; i < rec->n_notes; i++)
+            printf("  - %s\n", rec->notes[i]);
+    }
+    if (!d->have_gear)
+        return;
+    const ingest_gear *g = &d->gear;
+    printf("\ngear file: %s\n", g->path);
+    const double *vals[] = {&g->loaded_radius_m, &g->rolling_radius_m,
+                            &g->half_contact_length_m, &g->relaxation_length_m,
+                            &g->pneumatic_trail_m};
+    const char *labels[] = {"loaded radius R", "rolling radius R_e", "half contact length a",
+                            "relaxation length sigma", "pneumatic trail t_p"};
+    for (int i = 0; i < 5; i++)
+        if (isfinite(*vals[i])) {
+            printf("  %-24s %.6g m", labels[i], *vals[i]);
+            if (i >= 3 && isfinite(g->half_contact_length_m))
+                printf(" (%.4g a)", *vals[i] / g->half_contact_length_m);
+            printf("\n");
+        }
+    for (size_t i = 0; i < g->n_channels; i++)
+        if (g->channels[i].role == INGEST_ROLE_ACCELERATION ||
+            g->channels[i].role == INGEST_ROLE_DISPLACEMENT ||
+            g->channels[i].role == INGEST_ROLE_ANGLE) {
+            const ingest_gear_channel *gc = &g->channels[i];
+            printf("  %-24s %s", gc->name, ingest_role_name(gc->role));
+            if (gc->has_position)
+                printf(" at (%.4g, %.4g, %.4g) m", gc->position_m[0], gc->position_m[1],
+                       gc->position_m[2]);
+            printf(" axis (%.4g, %.4g, %.4g)\n", gc->axis[0], gc->axis[1], gc->axis[2]);
+        }
+    for (int k = 0; k < 2; k++) {
+        if (!d->have_layout[k])
+            continue;
+        char text[256];
+        ident_layout_describe(&d->layout[k], text, sizeof text);
+        printf("%s layout: %zu sensors; %s; condition number %.4g\n",
+               k == IDENT_LAYOUT_ACCELERATION ? "accelerometer" : "displacement-sensor",
+               d->layout[k].n_sensors, text, d->layout[k].condition);
+    }
+    printf("validation: ok (every gear channel found and converted to SI; lateral "
+           "translation and yaw observable)\n");
+}
 
 int cli_cmd_info(int argc, char **argv)
 {
-    if (argc >= 2 && (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0)) {
-        printf("Usage: shimmy info RECORDING [--gear GEAR] [--json]\n");
-        return CLI_EXIT_OK;
+    const char *path = NULL, *gear_path = NULL;
+    int json = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+            usage(stdout);
+            return CLI_EXIT_OK;
+        } else if (strcmp(a, "--json") == 0)
+            json = 1;
+        else if (strcmp(a, "--gear") == 0) {
+            if (i + 1 >= argc)
+                return cli_usage_error("info", "--gear needs a GEAR file");
+            if (gear_path != NULL)
+                return cli_usage_error("info", "--gear given twice");
+            gear_path = argv[++i];
+        } else if (strncmp(a, "--gear=", 7) == 0) {
+            if (gear_path != NULL)
+                return cli_usage_error("info", "--gear given twice");
+            gear_path = a + 7;
+        } else if (a[0] == '-' && a[1] != '\0')
+            return cli_usage_error("info", "unknown option '%s'", a);
+        else if (path != NULL)
+            return cli_usage_error("info", "expected one RECORDING, got '%s' and '%s'", path,
+                                   a);
+        else
+            path = a;
     }
-    if (argc != 2)
+    if (path == NULL)
         return cli_usage_error("info", "expected one RECORDING");
-    char err[SHIMMY_ERRLEN];
-    ingest_recording rec;
-    ingest_recording_init(&rec);
-    shimmy_status st = ingest_read(argv[1], NULL, &rec, err, sizeof err);
-    if (st != SHIMMY_OK) {
-        cli_error("%s", err);
-        return cli_exit_for(st);
+    if (gear_path != NULL && gear_path[0] == '\0')
+        return cli_usage_error("info", "--gear needs a GEAR file");
+
+    info_data d;
+    memset(&d, 0, sizeof d);
+    d.path = path;
+    ingest_recording_init(&d.rec);
+    ingest_gear_init(&d.gear);
+    ident_layout_init(&d.layout[0]);
+    ident_layout_init(&d.layout[1]);
+    ingest_clip_params_init(&d.clip_params);
+    ingest_time_params_init(&d.time_params);
+    ident_layout_params_init(&d.layout_params);
+    int rc = gather(&d, gear_path);
+    if (rc == 0) {
+        if (json)
+            rc = cli_info_print_json(&d) == 0 ? CLI_EXIT_OK : CLI_EXIT_ERROR;
+        else
+            print_text(&d);
+        if (fflush(stdout) != 0 || ferror(stdout)) {
+            cli_error("cannot write to stdout");
+            rc = CLI_EXIT_ERROR;
+        }
     }
-    for (size_t i = 0; i < rec.n_channels; i++)
-        printf("%s\n", rec.channels[i].name);
-    ingest_recording_release(&rec);
-    return CLI_EXIT_OK;
+    info_release(&d);
+    return rc;
 }
