@@ -190,8 +190,8 @@ static void print_text(const info_data *d)
                tb->source, tb->n, tb->t0_s, tb->rate_hz,
                tr->uniform ? "uniform" : "explicit times");
         if (!tr->uniform && isfinite(tr->median_dt_s))
-            printf(", median interval %.6g s, %zu gap%s%s, jitter %.3g %%%s", tr->median_dt_s,
-                   tr->n_gaps, tr->n_gaps == 1 ? "" : "s", "", 100.0 * tr->jitter,
+            printf(", median interval %.6g s, %zu gap%s, jitter %.3g %%%s", tr->median_dt_s,
+                   tr->n_gaps, tr->n_gaps == 1 ? "" : "s", 100.0 * tr->jitter,
                    tr->jitter_flag ? " (JITTER)" : "");
         if (tr->n_gaps > 0)
             printf("; first gap at %.9g s, largest %.6g s", tr->first_gap_s,
