@@ -11,8 +11,9 @@
  *   so every byte that is used is checked.
  *
  * Lines. LF, CRLF or CR alone, from the first line end in the file (line
- *   numbers in messages count that kind); blank lines are skipped anywhere;
- *   the last line needs no line end. Lines before the header that are blank
+ *   numbers in messages count that kind); blank lines are skipped anywhere
+ *   (so in a one-column file an empty cell, which is a blank line, is
+ *   skipped too); the last line needs no line end. Lines before the header that are blank
  *   or start with '#' (after spaces) are comments and skipped.
  *
  * Fields (libcsv, csv_lexer.c). Fields in double quotes may hold delimiters,
