@@ -1,0 +1,326 @@
+/*
+ * report.h - figures and report documents of shimmy.
+ *
+ * This header is shared by several parts of report/; each part keeps its
+ * declarations in its own headed section.
+ */
+#ifndef SHIMMY_REPORT_H
+#define SHIMMY_REPORT_H
+
+#include <stddef.h>
+
+#include "common/common.h"
+
+/* ======================================================================
+ * Figures (PLplot through its cairo devices)
+ * ======================================================================
+ *
+ * A figure is described by plain arrays in small caller-owned structs (the
+ * library copies nothing it does not need and never takes ownership) and
+ * rendered by report_figure_render() to a file whose format follows the
+ * extension: .svg, .png or .pdf (vector for SVG and PDF). The same
+ * description is drawn into report documents (report_doc_figure).
+ *
+ * Looks: white background, labelled axes with units, legends; every curve of
+ * a panel differs in line style and marker as well as colour, so figures stay
+ * readable when printed in black and white. Sizes are in millimetres of the
+ * printed figure: the defaults fit the 170 mm text width of an A4 page; PNG
+ * files are rendered at `png_dpi` (150 dpi by default: 1004 px for 170 mm,
+ * comfortable on a laptop screen).
+ *
+ * Text: UTF-8 plain text (Greek letters and degree signs may be written
+ * directly: "ψ (deg)"). Every string shown in a figure must be shorter than
+ * REPORT_MAX_LABEL bytes.
+ *
+ * Thread safety: PLplot keeps global state, so figures must be rendered from
+ * one thread at a time. Each figure gets a fresh PLplot stream that is ended
+ * before the call returns; nothing carries over between figures. A PLplot
+ * failure (which PLplot would answer with exit()) becomes SHIMMY_ERR_IO with
+ * PLplot's message in err; PLplot warnings are reported the same way.
+ */
+
+#define REPORT_MAX_PANELS 4
+#define REPORT_MAX_LABEL  200
+
+/* How a curve is drawn. */
+typedef enum report_draw {
+    REPORT_DRAW_LINE = 0,   /* polyline; non-finite y values break it (gaps) */
+    REPORT_DRAW_POINTS,     /* markers only */
+    REPORT_DRAW_LINE_POINTS /* both */
+} report_draw;
+
+/*
+ * One curve. x and y are arrays of n values; points whose x or y is not
+ * finite are not drawn (a line is broken there). y_lo/y_hi, when both are
+ * non-NULL, give the lower and upper ends of a vertical error bar per point
+ * (same unit as y; a non-finite end means no bar for that point): this is
+ * how characteristics with uncertainties are plotted (figure 6.11).
+ */
+typedef struct report_curve {
+    const char *label;   /* legend text; NULL or "" keeps it out of the legend */
+    const double *x;     /* [n] abscissa in the figure's x unit (s for time) */
+    const double *y;     /* [n] ordinate in the panel's (or right axis') unit */
+    const double *y_lo;  /* [n] or NULL: lower end of the error bar */
+    const double *y_hi;  /* [n] or NULL: upper end of the error bar */
+    size_t n;            /* >= 1, with at least one finite (x, y) */
+    report_draw draw;
+    int style;           /* -1: automatic (the curve's index in its panel);
+                            0..: index into the style sequence (colour, dash
+                            pattern, marker), for matching curves across
+                            panels or figures */
+    int right_axis;      /* non-zero: drawn against the panel's right axis */
+} report_curve;
+
+/* A shaded interval of x (e.g. clipped or dropped samples, the event). */
+typedef struct report_shade {
+    double x0, x1;       /* interval in the x unit, x0 < x1, finite */
+    int style;           /* 0: light grey fill, 1: hatched, 2: cross-hatched */
+    const char *label;   /* legend text; shades with equal labels share one
+                            legend entry; NULL = not in the legend */
+} report_shade;
+
+/* A labelled vertical line across every panel (e.g. "touchdown"). */
+typedef struct report_vmarker {
+    double x;            /* position in the x unit, finite */
+    const char *label;   /* written above the top panel; NULL = no label */
+} report_vmarker;
+
+/* One panel of a time-series figure. */
+typedef struct report_panel {
+    const char *ylabel;        /* left axis label with unit, required */
+    const char *ylabel_right;  /* right axis label; required when a curve has
+                                  right_axis set, else NULL */
+    const report_curve *curves;
+    size_t ncurves;            /* >= 1 */
+    const report_shade *shades;
+    size_t nshades;
+    double ymin, ymax;         /* left axis range, or NaN = from the data
+                                  (error bars included) with a 5 % margin */
+    double yrmin, yrmax;       /* right axis range, NaN = from the data */
+} report_panel;
+
+/*
+ * Time series: 1..REPORT_MAX_PANELS panels stacked top to bottom sharing the
+ * x axis (figures 6.5-6.11). Legends are placed right of each panel.
+ */
+typedef struct report_timeseries {
+    const char *title;         /* NULL = none */
+    const char *xlabel;        /* NULL = "time (s)" */
+    const report_panel *panels;
+    size_t npanels;            /* 1..REPORT_MAX_PANELS */
+    const report_vmarker *markers;
+    size_t nmarkers;
+    double xmin, xmax;         /* NaN = from the data of every panel */
+} report_timeseries;
+
+typedef enum report_colormap {
+    REPORT_CMAP_VIRIDIS = 0,   /* perceptual, luminance rises monotonically
+                                  (prints as a grey ramp) */
+    REPORT_CMAP_GREY           /* white (low) to black (high) */
+} report_colormap;
+
+/*
+ * Spectrogram: an image of z over time x frequency with a colour bar, and
+ * curves drawn over it in (time s, frequency Hz), e.g. the wheel-rotation
+ * frequency and its second harmonic.
+ */
+typedef struct report_spectrogram {
+    const char *title;         /* NULL = none */
+    const char *xlabel;        /* NULL = "time (s)" */
+    const char *ylabel;        /* NULL = "frequency (Hz)" */
+    const char *zlabel;        /* colour-bar label with unit, required,
+                                  e.g. "PSD (dB re 1 (rad/s²)²/Hz)" */
+    const double *z;           /* [nt * nf]: z[i * nf + j] at time t0 + i dt and
+                                  frequency f0 + j df; non-finite = no data
+                                  (drawn in the lowest colour) */
+    size_t nt, nf;             /* >= 2 each, nt * nf <= 4e6 */
+    double t0, dt;             /* s: centre of the first time bin; dt > 0 */
+    double f0, df;             /* Hz: centre of the first frequency bin; df > 0 */
+    double fmin, fmax;         /* displayed band (Hz), NaN = every bin */
+    double zmin, zmax;         /* colour range (unit of z); NaN = automatic:
+                                  [max - z_span, max] over the displayed band */
+    double z_span;             /* automatic dynamic range; <= 0 or NaN = 60 */
+    report_colormap cmap;
+    const report_curve *lines; /* overlaid curves, x in s, y in Hz */
+    size_t nlines;
+} report_spectrogram;
+
+/*
+ * A W = 0 circle of the stability plot, in units of a (figure 2.15):
+ * centre (xc, yc) and radius r in the plane (x_p, y_p) / a.
+ */
+typedef struct report_circle {
+    double xc, yc;             /* centre / a, finite */
+    double r;                  /* radius / a, > 0 */
+    const char *label;         /* e.g. "λ = 50a" or a model name; NULL = none */
+    int unstable_inside;       /* non-zero: W > 0 inside the circle (the
+                                  straight tangent model, eq. 2.22); zero: W > 0
+                                  outside. The unstable side is shaded. */
+    int style;                 /* -1 automatic (index), else style index */
+} report_circle;
+
+/*
+ * The stability-circle polar plot (figure 2.15 with measured points): the
+ * distance from the origin is eta/a, the angle is xi, counter-clockwise from
+ * the positive x axis, so a point sits at (eta/a cos xi, eta/a sin xi). The
+ * plane is drawn with equal scales (circles are round), the axis ranges show
+ * every circle, every point and the origin.
+ */
+typedef struct report_polar {
+    const char *title;         /* NULL = none */
+    const report_circle *circles;
+    size_t ncircles;
+    const double *eta_over_a;  /* [npoints] amplitude ratio / a, >= 0 */
+    const double *xi_deg;      /* [npoints] phase lead of y_c over psi, deg */
+    const double *t;           /* [npoints] time (s) colouring the points, or
+                                  NULL (one colour) */
+    size_t npoints;            /* ncircles + npoints >= 1; non-finite points
+                                  are skipped */
+    const char *points_label;  /* legend text, NULL = "measured windows" */
+    const char *text;          /* box text (the verdict), NULL = none; '\n'
+                                  starts a line, long lines are wrapped */
+} report_polar;
+
+/*
+ * Horizontal bar chart with the value written at each bar (robustness: per
+ * tyre model, the fraction of the tyre-parameter box with W > 0).
+ */
+typedef struct report_bars {
+    const char *title;         /* NULL = none */
+    const char *xlabel;        /* value axis label with unit, required */
+    const char *const *labels; /* [n] bar names (top to bottom), required */
+    const double *values;      /* [n] bar values; non-finite = "n/a" */
+    size_t n;                  /* 1..40 */
+    double vmin, vmax;         /* axis range; NaN = [0, 1] */
+    int decimals;              /* decimals of the value labels, 0..6;
+                                  -1 = 2 */
+} report_bars;
+
+typedef enum report_figure_kind {
+    REPORT_FIG_TIMESERIES = 0,
+    REPORT_FIG_SPECTROGRAM,
+    REPORT_FIG_POLAR,
+    REPORT_FIG_BARS
+} report_figure_kind;
+
+/* A figure: one of the descriptions above plus its printed size. */
+typedef struct report_figure {
+    report_figure_kind kind;
+    union {
+        const report_timeseries *timeseries;
+        const report_spectrogram *spectrogram;
+        const report_polar *polar;
+        const report_bars *bars;
+    } u;
+    double width_mm;           /* 0 = default (170 mm); else 60..400 */
+    double height_mm;          /* 0 = default for the kind; else 40..400 */
+    double png_dpi;            /* 0 = 150; else 50..600 (PNG only) */
+} report_figure;
+
+/* Figures with default size (the description is borrowed, not copied). */
+report_figure report_figure_timeseries(const report_timeseries *ts);
+report_figure report_figure_spectrogram(const report_spectrogram *sp);
+report_figure report_figure_polar(const report_polar *polar);
+report_figure report_figure_bars(const report_bars *bars);
+
+/* Checks a description without drawing: SHIMMY_ERR_INVALID with the
+ * offending element named (e.g. "panel 2: curve 'inboard': no finite data"). */
+shimmy_status report_figure_check(const report_figure *fig, char *err, size_t errlen);
+
+/*
+ * Renders fig to path (.svg, .png or .pdf, case-insensitive), atomically:
+ * PLplot writes a temporary file beside path which is renamed over path on
+ * success; on failure any previous file at path is left intact.
+ * Errors: SHIMMY_ERR_INVALID (description), SHIMMY_ERR_UNSUPPORTED (other
+ * extension, or the cairo device missing), SHIMMY_ERR_IO (path not writable,
+ * PLplot failure).
+ */
+shimmy_status report_figure_render(const report_figure *fig, const char *path, char *err,
+                                   size_t errlen);
+
+/* Printed size of fig in mm (defaults applied). */
+void report_figure_size(const report_figure *fig, double *width_mm, double *height_mm);
+
+/* ======================================================================
+ * Report documents (one API, two formats: A4 PDF and self-contained HTML)
+ * ======================================================================
+ *
+ * A document is built by a sequence of calls and written on finish; the same
+ * sequence makes report.pdf and report.html. Every call copies what it needs,
+ * so the caller's strings and arrays may be freed after each call. Figures
+ * and tables are numbered in order ("Figure 3: caption").
+ *
+ * PDF: cairo's PDF surface, text laid out by pango (DejaVu Sans / any sans),
+ * figures drawn by PLplot's extcairo device into the same cairo context, so
+ * they stay vector. A4 portrait, 20 mm margins, page numbers in the footer.
+ * HTML: one file, CSS inline, figures as inline SVG whose ids are made unique
+ * per figure, no external resources; every text is HTML-escaped.
+ */
+
+typedef struct report_doc report_doc;
+
+typedef enum report_align {
+    REPORT_ALIGN_LEFT = 0,
+    REPORT_ALIGN_RIGHT,
+    REPORT_ALIGN_CENTRE
+} report_align;
+
+/* A key-value pair of a title block or settings list. */
+typedef struct report_kv {
+    const char *key;
+    const char *value;         /* NULL = empty */
+} report_kv;
+
+typedef struct report_table {
+    const char *caption;       /* NULL = none; shown as "Table N: caption" */
+    size_t ncols;              /* 1..20 */
+    size_t nrows;              /* >= 0 */
+    const char *const *header; /* [ncols], required */
+    const char *const *cells;  /* [nrows * ncols] row-major; a NULL cell is
+                                  empty; may be NULL when nrows == 0 */
+    const report_align *align; /* [ncols] or NULL (first column left, the
+                                  others right: numbers) */
+} report_table;
+
+/* Starts a document for path (.pdf, .html or .htm). Returns NULL with err
+ * filled (unknown extension: SHIMMY_ERR_UNSUPPORTED; unwritable directory). */
+report_doc *report_doc_create(const char *path, char *err, size_t errlen);
+
+/* Title block: big title and key-value lines (recording, date, gear file,
+ * version). The title also heads every PDF page footer and the HTML <title>. */
+shimmy_status report_doc_title(report_doc *doc, const char *title, const report_kv *items,
+                               size_t nitems, char *err, size_t errlen);
+/* level 1 (section) or 2 (subsection). */
+shimmy_status report_doc_heading(report_doc *doc, int level, const char *text, char *err,
+                                 size_t errlen);
+/* A paragraph of plain text; '\n' breaks the line. */
+shimmy_status report_doc_paragraph(report_doc *doc, const char *text, char *err,
+                                   size_t errlen);
+/* The framed verdict box: the verdict word (e.g. "shimmy") and its reasons. */
+shimmy_status report_doc_verdict(report_doc *doc, const char *verdict, const char *reasons,
+                                 char *err, size_t errlen);
+shimmy_status report_doc_table(report_doc *doc, const report_table *table, char *err,
+                               size_t errlen);
+/* A list of settings (two columns: name, value). */
+shimmy_status report_doc_kvlist(report_doc *doc, const report_kv *items, size_t nitems,
+                                char *err, size_t errlen);
+/* A figure with its caption ("Figure N: caption"); the figure is checked and
+ * drawn now (the description need not outlive the call). A figure wider than
+ * the text is scaled down. */
+shimmy_status report_doc_figure(report_doc *doc, const report_figure *fig,
+                                const char *caption, char *err, size_t errlen);
+/* Starts a new page (PDF) / a page break when printing (HTML). */
+shimmy_status report_doc_page_break(report_doc *doc, char *err, size_t errlen);
+
+/* Pages so far (PDF: pages begun; HTML: 1 + page breaks). */
+size_t report_doc_pages(const report_doc *doc);
+
+/*
+ * Writes the document atomically and frees doc (also on failure). Fails if
+ * an earlier call failed while drawing (the document would be incomplete).
+ */
+shimmy_status report_doc_finish(report_doc *doc, char *err, size_t errlen);
+/* Abandons a document: frees it, removes the temporary file; NULL is fine. */
+void report_doc_destroy(report_doc *doc);
+
+#endif /* SHIMMY_REPORT_H */
