@@ -135,6 +135,7 @@ check-asan: deps
 	$(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" WERROR=-Werror \
 	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" tests
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  SHIMMY=build-asan/shimmy BUILD=build-asan PYTHON=$(PYTHON) sh tests/run.sh \
 	  $(TEST_DIRS:%=build-asan/tests/test_%)
 

@@ -82,12 +82,19 @@ shimmy_status report_figure_check(const report_figure *fig, char *err, size_t er
 {
     if (fig == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "no figure");
-    if (fig->width_mm != 0.0 && !(fig->width_mm >= 60.0 && fig->width_mm <= 400.0))
+    /* 9 pt text needs room: smaller figures would overlap their labels */
+    double min_w = fig->kind == REPORT_FIG_POLAR ? 120.0 : 100.0;
+    double min_h = fig->kind == REPORT_FIG_POLAR ? 90.0 : 50.0;
+    if (fig->kind == REPORT_FIG_TIMESERIES && fig->u.timeseries != NULL &&
+        fig->u.timeseries->npanels > 1 && fig->u.timeseries->npanels <= REPORT_MAX_PANELS)
+        min_h = 30.0 + 25.0 * (double)fig->u.timeseries->npanels;
+    if (fig->width_mm != 0.0 && !(fig->width_mm >= min_w && fig->width_mm <= 400.0))
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                           "figure width %g mm (expected 0 or 60 to 400)", fig->width_mm);
-    if (fig->height_mm != 0.0 && !(fig->height_mm >= 40.0 && fig->height_mm <= 400.0))
+                           "figure width %g mm (expected 0 or %g to 400)", fig->width_mm, min_w);
+    if (fig->height_mm != 0.0 && !(fig->height_mm >= min_h && fig->height_mm <= 400.0))
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                           "figure height %g mm (expected 0 or 40 to 400)", fig->height_mm);
+                           "figure height %g mm (expected 0 or %g to 400)", fig->height_mm,
+                           min_h);
     if (fig->png_dpi != 0.0 && !(fig->png_dpi >= 50.0 && fig->png_dpi <= 600.0))
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "PNG resolution %g dpi (expected 0 or 50 to 600)", fig->png_dpi);

@@ -447,6 +447,16 @@ double rp_legend_row_mm(const rp_ctx *c)
     return LEG_SPACING * LEG_TEXT_SCALE * c->ch_mm * PANGO_DPI_FIX;
 }
 
+double rp_legend_fit(const rp_ctx *c, const rp_legend *lg, double width_mm, int *ncolumns)
+{
+    double ew = rp_legend_entry_width_mm(c, lg);
+    int cols = ew > 0.0 ? (int)(width_mm / ew) : 1;
+    cols = cols < 1 ? 1 : cols > lg->n ? lg->n : cols;
+    *ncolumns = cols;
+    int rows = lg->n > 0 ? (lg->n + cols - 1) / cols : 0;
+    return rows > 0 ? rows * rp_legend_row_mm(c) + 1.0 : 0.0;
+}
+
 double rp_legend_draw(const rp_ctx *c, const rp_legend *lg, int above, int ncolumns,
                       double dx_mm, double dy_mm)
 {

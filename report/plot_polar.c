@@ -15,7 +15,7 @@
 
 #define NSEG 240             /* polygon segments per circle */
 #define MAX_TEXT 2000        /* bytes of the box text */
-#define RIGHT_COLUMN_MM 54.0 /* legend, text box and colour bar */
+#define RIGHT_COLUMN_MM 54.0 /* legend, text box and colour bar (at most 38 % of the width) */
 
 static const double pi = 3.14159265358979323846;
 
@@ -181,7 +181,8 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
     /* plane viewport with equal scales, the window widened to fill it */
     double title_h = p->title != NULL && p->title[0] != '\0' ? 1.6 * ch + 2.0 : 2.0;
     double left = 20.0, bottom = 13.0, top = title_h + 2.0;
-    double aw = W - left - RIGHT_COLUMN_MM - 4.0, ah = H - top - bottom;
+    double column = fmin(RIGHT_COLUMN_MM, 0.38 * W);
+    double aw = W - left - column - 4.0, ah = H - top - bottom;
     double s = fmin(aw / (xhi - xlo), ah / (yhi - ylo)); /* mm per a */
     double xm = 0.5 * (xlo + xhi), ym = 0.5 * (ylo + yhi);
     xlo = xm - 0.5 * aw / s;
@@ -393,7 +394,8 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
             PLFLT vals[2] = {tmin, tmax > tmin ? tmax : tmin + 1.0};
             const PLFLT *values[1] = {vals};
             rp_charsize(c, 0.85);
-            plcolorbar(&cw, &chh, PL_COLORBAR_GRADIENT | PL_COLORBAR_LABEL_RIGHT,
+            /* an image bar: PLplot's cairo driver leaks the pattern of a gradient bar */
+            plcolorbar(&cw, &chh, PL_COLORBAR_IMAGE | PL_COLORBAR_LABEL_RIGHT,
                        PL_POSITION_LEFT | PL_POSITION_INSIDE | PL_POSITION_TOP, 0.0, 0.0, 1.0,
                        1.0, RP_WHITE, RP_BLACK, 1, 0.0, 0.0, 0, 0.0, 1, &label_opt, labels, 1,
                        axis_opts, ticks, sub_ticks, n_values, values);

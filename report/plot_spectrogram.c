@@ -137,8 +137,10 @@ shimmy_status rp_draw_spectrogram(const report_spectrogram *sp, rp_ctx *c)
                        cv->draw != REPORT_DRAW_LINE);
     }
     double title_h = sp->title != NULL && sp->title[0] != '\0' ? 1.6 * ch + 2.0 : 2.0;
-    double legend_h = lg.n > 0 ? 1.6 * ch : 0.0;
-    double left = 22.0, right = 34.0, bottom = 13.0, top = title_h + legend_h + 2.0;
+    double left = 22.0, right = 34.0, bottom = 14.0;
+    int legend_cols = 1;
+    double legend_h = rp_legend_fit(c, &lg, W - left - right, &legend_cols);
+    double top = title_h + legend_h + 2.0;
 
     rp_viewport(c, left, W - right, bottom, H - top);
     plwind(tlo, thi, flo, fhi);
@@ -165,7 +167,7 @@ shimmy_status rp_draw_spectrogram(const report_spectrogram *sp, rp_ctx *c)
     rp_mtex("b", 3.4, 0.5, 0.5, sp->xlabel != NULL && sp->xlabel[0] ? sp->xlabel
                                                                      : "time (s)");
     if (lg.n > 0)
-        rp_legend_draw(c, &lg, 1, 0, 0.0, 0.5);
+        rp_legend_draw(c, &lg, 1, legend_cols, 0.0, 0.5);
 
     /* colour bar right of the image */
     {

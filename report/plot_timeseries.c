@@ -267,15 +267,7 @@ shimmy_status rp_draw_timeseries(const report_timeseries *ts, rp_ctx *c)
             rp_legend_box(&lg[p], pn->shades[s].label,
                           pn->shades[s].style == 0 ? RP_SHADE : RP_HATCH,
                           shade_pattern(pn->shades[s].style));
-        double ew = rp_legend_entry_width_mm(c, &lg[p]);
-        int cols = ew > 0.0 ? (int)(plot_w / ew) : 1;
-        if (cols < 1)
-            cols = 1;
-        if (cols > lg[p].n)
-            cols = lg[p].n;
-        lg_cols[p] = cols;
-        int rows = lg[p].n > 0 ? (lg[p].n + cols - 1) / cols : 0;
-        lg_h[p] = rows > 0 ? rows * rp_legend_row_mm(c) + 1.0 : 0.0;
+        lg_h[p] = rp_legend_fit(c, &lg[p], plot_w, &lg_cols[p]);
     }
 
     /* Vertical-marker labels above the top panel, left-aligned at their line.

@@ -24,9 +24,12 @@
  * Looks: white background, labelled axes with units, legends; every curve of
  * a panel differs in line style and marker as well as colour, so figures stay
  * readable when printed in black and white. Sizes are in millimetres of the
- * printed figure: the defaults fit the 170 mm text width of an A4 page; PNG
- * files are rendered at `png_dpi` (150 dpi by default: 1004 px for 170 mm,
- * comfortable on a laptop screen).
+ * printed figure, text is 9 pt: the defaults fit the 170 mm text width of an
+ * A4 page. SVG and PDF come from PLplot's svgcairo and pdfcairo devices; PNG
+ * from its extcairo device drawing into a cairo image surface scaled to
+ * `png_dpi` (150 dpi by default: 1004 px for 170 mm, comfortable on a laptop
+ * screen), so the PNG is the vector figure rasterised, dash patterns and tick
+ * lengths included.
  *
  * Text: UTF-8 plain text (Greek letters and degree signs may be written
  * directly: "ψ (deg)"). Every string shown in a figure must be shorter than
@@ -212,8 +215,11 @@ typedef struct report_figure {
         const report_polar *polar;
         const report_bars *bars;
     } u;
-    double width_mm;           /* 0 = default (170 mm); else 60..400 */
-    double height_mm;          /* 0 = default for the kind; else 40..400 */
+    double width_mm;           /* 0 = default (170 mm); else 100..400
+                                  (polar plot: 120..400) */
+    double height_mm;          /* 0 = default for the kind; else 50..400
+                                  (polar: 90..400; time series of n > 1
+                                  panels: 30 + 25 n..400) */
     double png_dpi;            /* 0 = 150; else 50..600 (PNG only) */
 } report_figure;
 

@@ -115,6 +115,9 @@ double rp_legend_draw(const rp_ctx *c, const rp_legend *lg, int above, int ncolu
 /* Width of one legend entry (sample and the longest text) and row height, mm. */
 double rp_legend_entry_width_mm(const rp_ctx *c, const rp_legend *lg);
 double rp_legend_row_mm(const rp_ctx *c);
+/* Columns of a legend above a plot width_mm wide (into *ncolumns) and the
+ * height it takes, mm (0 for an empty legend). */
+double rp_legend_fit(const rp_ctx *c, const rp_legend *lg, double width_mm, int *ncolumns);
 /* Checks one curve; where names it in messages ("panel 2: curve 1"). */
 shimmy_status rp_check_curve(const report_curve *cv, const char *where, char *err,
                              size_t errlen);

@@ -81,6 +81,14 @@ static void spectrogram_renders(void **state)
 {
     (void)state;
     render_all("spec", sample_spectrogram(), "'wheel rotation' 'frequency (Hz)' PSD");
+    report_spectrogram sp = *sample_spectrogram().u.spectrogram;
+    sp.cmap = REPORT_CMAP_GREY;
+    sp.fmin = 4.0; /* a band, and a fixed colour range */
+    sp.fmax = 30.0;
+    sp.zmin = -10.0;
+    sp.zmax = 40.0;
+    sp.nlines = 1;
+    render_all("spec_grey", report_figure_spectrogram(&sp), "'wheel rotation'");
 }
 
 static void polar_renders(void **state)
@@ -303,6 +311,14 @@ static void bad_inputs_are_reported(void **state)
     longlabel[sizeof longlabel - 1] = '\0';
     b.xlabel = longlabel;
     expect_bad(&f, "b2.svg", SHIMMY_ERR_INVALID, "x label is 209 bytes long (at most 199)");
+
+    report_figure small = sample_polar();
+    small.width_mm = 60.0;
+    expect_bad(&small, "small.svg", SHIMMY_ERR_INVALID,
+               "figure width 60 mm (expected 0 or 120 to 400)");
+    small = sample_bars();
+    small.png_dpi = 1000.0;
+    expect_bad(&small, "dpi.png", SHIMMY_ERR_INVALID, "PNG resolution 1000 dpi");
 
     assert_int_equal(report_figure_render(NULL, "x.svg", NULL, 0), SHIMMY_ERR_INVALID);
 }
