@@ -188,6 +188,7 @@ shimmy_status rp_pdf_title(rp_pdf *d, const char *title, const report_kv *items,
     d->footer = shimmy_strdup(title);
     if (d->footer == NULL)
         return SHIMMY_ERR_NOMEM;
+    cairo_pdf_surface_set_metadata(d->surface, CAIRO_PDF_METADATA_TITLE, title);
     need(d, 60.0);
     PangoLayout *l = layout_new(d, 18.0, 1, 0, TEXT_W, PANGO_ALIGN_LEFT);
     set_text(l, title);

@@ -85,7 +85,9 @@ int rp_style_dash(int style);                        /* pllsty number */
 const char *rp_style_marker(int style);              /* UTF-8 glyph */
 void rp_colormap(report_colormap cmap);              /* sets colour map 1 */
 
-/* PLplot text with '#' (PLplot's escape) protected. */
+/* PLplot text with '#' (PLplot's escape) protected. Texts stay below
+ * 2 * REPORT_MAX_LABEL bytes, under the cairo driver's 500-character limit
+ * (beyond it the driver prints to stdout and draws nothing). */
 void rp_mtex(const char *side, double disp, double pos, double just, const char *text);
 void rp_ptex(double x, double y, double dx, double dy, double just, const char *text);
 /* Polyline through the finite points, broken at non-finite ones. */
@@ -104,7 +106,10 @@ typedef struct rp_legend {
     const char *symbol[RP_MAX_LEGEND];
     int pattern[RP_MAX_LEGEND];
 } rp_legend;
+/* A line and/or marker entry in style `style` (0..: the style sequence;
+ * 100 + c: colour-map-0 colour c, solid line, dot marker). NULL/"" text: none. */
 void rp_legend_line(rp_legend *lg, const char *text, int style, int line, int marker);
+/* A filled box entry (colour, PLplot fill pattern); one entry per text. */
 void rp_legend_box(rp_legend *lg, const char *text, int colour, int pattern);
 /* Draws the legend outside the current viewport: right of it, top-aligned
  * (above = 0, one column), or above it, right-aligned (above = 1, in
