@@ -4,7 +4,21 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+/* mkstemp creates the file with mode 0600; an output is a normal file for
+ * its readers, so give it the mode a plain fopen would: 0666 less the umask.
+ * (umask can only be read by setting it; this runs in the single-threaded
+ * command layer's call path and restores it at once.) */
+static void set_default_mode(int fd)
+{
+    mode_t mask = umask(0);
+    umask(mask);
+    if (fchmod(fd, 0666 & ~mask) != 0) {
+        /* keep 0600: still a correct, if private, output */
+    }
+}
 
 char *shimmy_temp_path_for(const char *path, char *err, size_t errlen)
 {
@@ -26,6 +40,7 @@ char *shimmy_temp_path_for(const char *path, char *err, size_t errlen)
         free(tmp);
         return NULL;
     }
+    set_default_mode(fd);
     close(fd);
     return tmp;
 }

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "common/common.h"
@@ -47,6 +48,11 @@ static void commit_replaces_and_abort_keeps(void **state)
     char buf[64];
     read_file(path, buf, sizeof buf);
     assert_string_equal(buf, "first");
+    struct stat sb;
+    assert_int_equal(stat(path, &sb), 0);
+    mode_t mask = umask(022);
+    umask(mask);
+    assert_int_equal(sb.st_mode & 0777, 0666 & ~mask); /* as fopen would, not 0600 */
 
     assert_int_equal(shimmy_afile_open(&af, path, err, sizeof err), SHIMMY_OK);
     fputs("second, abandoned", af.fp);
