@@ -19,7 +19,7 @@ SAN      ?=
 # Debian's interpreter with NumPy/SciPy/pandas (the first python3 on PATH may lack them).
 PYTHON   ?= /usr/bin/python3
 
-PKGS           = fftw3 matio inih plplot lapacke jansson
+PKGS           = fftw3 matio zlib inih plplot lapacke jansson
 CSV_CFLAGS    ?=
 CSV_LIBS      ?= -lcsv
 UDUNITS_CFLAGS ?=
@@ -57,7 +57,8 @@ DEMO_GEAR      ?= testdata/flight228.gear
 DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-dev \
                   libinih-dev libudunits2-dev libplplot-dev plplot-driver-cairo \
                   liblapacke-dev libcmocka-dev libjansson-dev \
-                  python3-numpy python3-scipy python3-pandas poppler-utils
+                  zlib1g-dev python3-numpy python3-scipy python3-pandas python3-h5py \
+                  poppler-utils
 
 .PHONY: all deps check check-asan demo bench clean tests FORCE
 all: $(SHIMMY)

@@ -1,0 +1,173 @@
+/*
+ * mat_internal.h - private interface shared by the MAT-file sources of
+ * ingest/ (mat_check.c, mat_file.c, mat_variable.c, mat_list.c,
+ * mat_reader.c, mat_writer.c). Not part of the library's public header; the
+ * tests use it to check the low-level reading against SciPy's loadmat.
+ *
+ * matio (libmatio) does the decoding. Before matio sees a v4 or v5 file,
+ * ingest_mat_check walks its structure (and inflates every compressed
+ * variable, which verifies the zlib checksum), because matio 1.5 accepts
+ * truncated, corrupted and malformed files silently or reads them out of
+ * bounds.
+ */
+#ifndef SHIMMY_INGEST_MAT_INTERNAL_H
+#define SHIMMY_INGEST_MAT_INTERNAL_H
+
+#include <stddef.h>
+
+#include <matio.h>
+
+#include "ingest/ingest.h"
+
+/* ---------------------------------------------------- mat_check.c -- */
+
+/* What the structural check learned about a file. */
+typedef struct ingest_mat_info {
+    ingest_format format; /* INGEST_FORMAT_MAT_V4, _V5 or _V73 */
+    int big_endian;       /* v4/v5: the file's byte order (1 = big-endian) */
+    int compressed;       /* v5: at least one variable is zlib-compressed */
+    size_t n_vars;        /* v4/v5: number of top-level variables (including
+                             unnamed subsystem data); v7.3: 0 (unknown) */
+} ingest_mat_info;
+
+/*
+ * Recognises a MAT-file by its content (v5 header, HDF5 signature at 512,
+ * or a valid v4 record) and, for v4 and v5, checks that every variable lies
+ * inside the file and is well formed: element tags, array flags, dimensions,
+ * data sizes that match the dimensions, struct field tables, cell contents,
+ * and zlib streams that inflate completely with a valid checksum.
+ * Errors name the file and, where known, the variable:
+ *   "f.mat: variable 'x': data hold 16 bytes, 5x10 double needs 400".
+ */
+shimmy_status ingest_mat_check(const char *path, ingest_mat_info *info, char *err,
+                               size_t errlen);
+
+/* ----------------------------------------------------- mat_file.c -- */
+
+/* Every top-level variable of a file, read completely by matio. */
+typedef struct ingest_mat_file {
+    ingest_mat_info info;
+    size_t n;
+    matvar_t **vars; /* owned (Mat_VarFree); names are never NULL or empty:
+                        unnamed subsystem data is dropped */
+} ingest_mat_file;
+
+/* Checks (ingest_mat_check) and reads all variables. matio's log messages
+ * are captured and become the error text; nothing is printed. On failure
+ * *f is empty. */
+shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *err,
+                                   size_t errlen);
+void ingest_mat_file_release(ingest_mat_file *f);
+
+/*
+ * matio reports problems through a process-wide log function. These route
+ * it into a per-thread buffer instead of stderr (HDF5's error stack too, as
+ * matio's log function forwards it): ingest_mat_log_begin installs the
+ * function and clears the buffer; ingest_mat_log_message returns the first
+ * error or critical message since then (NULL when none), or the first
+ * warning when with_warnings != 0.
+ */
+void ingest_mat_log_begin(void);
+const char *ingest_mat_log_message(int with_warnings);
+
+/* ------------------------------------------------- mat_variable.c -- */
+
+/* Number of elements (product of dims; 0 for rank 0). */
+size_t ingest_mat_numel(const matvar_t *v);
+
+/* 1 when v is a real, non-sparse numeric or logical array whose data matio
+ * has read (or that is empty). */
+int ingest_mat_is_numeric(const matvar_t *v);
+
+/* 1 when v is numeric with rank 2, one dimension 1 and at least 2 elements. */
+int ingest_mat_is_vector(const matvar_t *v);
+
+/* MATLAB class name: "double", "single", "int8".."uint64", "logical",
+ * "char", "cell", "struct", "sparse", "object", "function_handle",
+ * "opaque", "empty". Static string. */
+const char *ingest_mat_class_name(const matvar_t *v);
+
+/* Why v is not read as numbers ("complex double", "sparse", "cell",
+ * "object", ...) or NULL when it is numeric, char or struct. Static. */
+const char *ingest_mat_skip_reason(const matvar_t *v);
+
+/* Writes "5x10" (dims joined by 'x') into buf. */
+void ingest_mat_dims_str(const matvar_t *v, char *buf, size_t buflen);
+
+/*
+ * Converts count elements of numeric v to double, element k of the output
+ * being element start + k*stride of v's data (column-major). Integer,
+ * single and logical data convert exactly (int64 beyond 2^53 rounds to
+ * nearest). Returns 0, or -1 when v is not numeric or the range exceeds
+ * its data.
+ */
+int ingest_mat_copy_doubles(const matvar_t *v, size_t start, size_t stride,
+                            size_t count, double *out);
+
+/* All elements of numeric v as a malloc'ed double array (*n elements; NULL
+ * for 0). When v holds doubles the array is taken from v without copying
+ * (v's data becomes NULL), which is why v is not const. */
+shimmy_status ingest_mat_take_doubles(matvar_t *v, double **out, size_t *n,
+                                      const char *where, char *err, size_t errlen);
+
+/* 1 when v is a char array with at most one row (a string). */
+int ingest_mat_is_string(const matvar_t *v);
+
+/* The text of a char array as UTF-8 (owned), rows joined with no separator
+ * for a row vector; NULL when v is not char or out of memory. Trailing
+ * spaces are kept. For a k x L char matrix use ingest_mat_string_list. */
+char *ingest_mat_string(const matvar_t *v);
+
+/*
+ * A list of strings: a cell array of char rows (cellstr; empty cells give
+ * "") or a k x L char matrix (rows, trailing blanks removed). Returns 1 with
+ * *list (owned, *n entries; free with ingest_mat_free_strings) or 0 when v
+ * is neither (or out of memory: *list stays NULL).
+ */
+int ingest_mat_string_list(const matvar_t *v, char ***list, size_t *n);
+void ingest_mat_free_strings(char **list, size_t n);
+
+/* UTF-8 -> UTF-16 code units (owned, *n units), NULL when out of memory;
+ * invalid bytes become U+FFFD. For writing char arrays as MATLAB does. */
+unsigned short *ingest_mat_utf16_from_utf8(const char *s, size_t *n);
+
+/* ----------------------------------------------------- mat_list.c -- */
+
+/* One numeric array of a file, with its path in MATLAB notation:
+ * "x", "s.f" (1x1 struct), "s(2).f" (struct array, linear 1-based index),
+ * "c{3}" (cell, linear 1-based index), nested as in "c{1}.d". */
+typedef struct ingest_mat_array {
+    char *name;             /* owned */
+    const char *class_name; /* ingest_mat_class_name (static) */
+    size_t rank;
+    size_t *dims;           /* rank entries (owned) */
+    size_t n;               /* number of elements */
+    double *values;         /* n values, column-major (owned; NULL when n == 0) */
+} ingest_mat_array;
+
+typedef struct ingest_mat_listing {
+    ingest_mat_info info;
+    size_t n_arrays;
+    ingest_mat_array *arrays; /* owned, in file order (depth first) */
+    size_t n_skipped;
+    char **skipped;           /* "path: reason" for char, complex, sparse,
+                                 object, function arrays (owned) */
+} ingest_mat_listing;
+
+void ingest_mat_listing_init(ingest_mat_listing *l);
+void ingest_mat_listing_release(ingest_mat_listing *l);
+
+/* Lists every numeric array of a MAT-file, descending into structs and
+ * cells. The listing's entry with a given name, or NULL. */
+shimmy_status ingest_mat_list(const char *path, ingest_mat_listing *l, char *err,
+                              size_t errlen);
+const ingest_mat_array *ingest_mat_listing_find(const ingest_mat_listing *l,
+                                                const char *name);
+
+/* --------------------------------------------------- mat_reader.c -- */
+
+/* 1 when the reader takes a vector of this name for the time (rule 1 of
+ * mat_reader.c), so the writer does not use it for a channel variable. */
+int ingest_mat_is_time_key(const char *name);
+
+#endif /* SHIMMY_INGEST_MAT_INTERNAL_H */
