@@ -238,6 +238,15 @@ static shimmy_status check_sparse(chk *c, const src *s, uint64_t pos, uint64_t e
 static shimmy_status check_matrix(chk *c, const src *s, uint64_t pos, uint64_t len,
                                   int depth);
 
+/* Remembers the name element e of a top-level variable for messages. */
+static void set_name(chk *c, const src *s, const elem *e)
+{
+    size_t n = (size_t)e->nbytes < sizeof c->var - 1 ? (size_t)e->nbytes : sizeof c->var - 1;
+    if (src_read(s, e->data, c->var, n) != 0)
+        n = 0;
+    c->var[n] = '\0';
+}
+
 /* numel x nfields (struct) or numel (cell, nfields = 1) nested arrays. */
 static shimmy_status check_children(chk *c, const src *s, uint64_t pos, uint64_t end,
                                     uint64_t count, int depth)
@@ -315,9 +324,13 @@ static shimmy_status check_matrix(chk *c, const src *s, uint64_t pos, uint64_t l
     uint64_t rank = e.nbytes / 4;
     /* Some writers store the dimensions as miUINT32; matio 1.5 then reads
      * the variable without name or data, so it is refused here. */
-    if (e.type == MI_UINT32)
+    if (e.type == MI_UINT32) {
+        elem nm;
+        if (depth == 0 && read_elem(c, s, e.next, end, &nm, "the array name") == SHIMMY_OK)
+            set_name(c, s, &nm);
         return fail(c, "dimensions are stored as uint32, which this reader (matio) does "
                     "not support");
+    }
     if (e.type != MI_INT32 || e.nbytes % 4 != 0 || rank < 2 || rank > MAX_RANK ||
         src_read(s, e.data, buf, (size_t)e.nbytes) != 0)
         return fail(c, "dimensions are not 2 to %d int32 values", MAX_RANK);
@@ -338,12 +351,8 @@ static shimmy_status check_matrix(chk *c, const src *s, uint64_t pos, uint64_t l
     if ((e.type != MI_INT8 && e.type != MI_UTF8 && e.type != MI_UINT8) ||
         e.nbytes > MAX_NAME)
         return fail(c, "array name is not text of at most %d bytes", MAX_NAME);
-    if (depth == 0 && e.nbytes > 0) {
-        size_t n = (size_t)e.nbytes < sizeof c->var - 1 ? (size_t)e.nbytes : sizeof c->var - 1;
-        if (src_read(s, e.data, c->var, n) != 0)
-            n = 0;
-        c->var[n] = '\0';
-    }
+    if (depth == 0)
+        set_name(c, s, &e);
     pos = e.next;
 
     static const char *const cls_names[] = {
@@ -391,86 +400,6 @@ static shimmy_status check_matrix(chk *c, const src *s, uint64_t pos, uint64_t l
     }
 }
 
-/* Inflates the zlib stream of nbytes at off. strict: the stream must end
- * exactly at the end of the input with a valid checksum; otherwise whatever
- * inflates is returned (used to recover the name of a truncated variable). */
-static shimmy_status inflate_var(chk *c, FILE *fp, uint64_t off, uint64_t nbytes,
-                                 int strict, unsigned char **out, uint64_t *outlen)
-{
-    *out = NULL;
-    *outlen = 0;
-    z_stream zs;
-    memset(&zs, 0, sizeof zs);
-    if (inflateInit(&zs) != Z_OK)
-        return shimmy_errf(c->err, c->errlen, SHIMMY_ERR_NOMEM, "out of memory");
-    unsigned char in[65536];
-    uint64_t remaining = nbytes, cap = 0;
-    unsigned char *buf = NULL;
-    shimmy_status st = SHIMMY_OK;
-    if (fseeko(fp, (off_t)off, SEEK_SET) != 0)
-        remaining = 0;
-    for (;;) {
-        if (zs.avail_in == 0 && remaining > 0) {
-            size_t m = remaining < sizeof in ? (size_t)remaining : sizeof in;
-            if (fread(in, 1, m, fp) != m) {
-                st = fail(c, "cannot read compressed data");
-                break;
-            }
-            remaining -= m;
-            zs.next_in = in;
-            zs.avail_in = (uInt)m;
-        }
-        if (zs.avail_out == 0) {
-            uint64_t ncap = cap ? 2 * cap : (nbytes < 4096 ? 16384 : 4 * nbytes);
-            if (ncap > MAX_INFLATED) {
-                st = fail(c, "compressed data inflate to more than 2^40 bytes");
-                break;
-            }
-            unsigned char *nb = realloc(buf, (size_t)ncap);
-            if (nb == NULL) {
-                st = shimmy_errf(c->err, c->errlen, SHIMMY_ERR_NOMEM,
-                                 "%s: out of memory inflating a variable", c->path);
-                break;
-            }
-            buf = nb;
-            zs.next_out = buf + zs.total_out;
-            zs.avail_out = (uInt)(ncap - zs.total_out < UINT32_MAX ? ncap - zs.total_out
-                                                                     : UINT32_MAX);
-            cap = ncap;
-        }
-        int ret = inflate(&zs, Z_NO_FLUSH);
-        if (ret == Z_OK)
-            continue;
-        if (ret == Z_STREAM_END) {
-            if (strict && (zs.avail_in > 0 || remaining > 0))
-                st = fail(c, "%llu bytes follow the end of the compressed stream (corrupt "
-                          "compressed data)",
-                          (unsigned long long)(zs.avail_in + remaining));
-            break;
-        }
-        if (ret == Z_BUF_ERROR && (zs.avail_out == 0 || zs.avail_in > 0 || remaining > 0))
-            continue; /* needs more output space or input: the loop provides it */
-        if (strict) {
-            if (ret == Z_BUF_ERROR)
-                st = fail(c, "compressed data end before the end of the zlib stream "
-                          "(truncated or corrupt)");
-            else
-                st = fail(c, "compressed data are corrupt (zlib: %s)",
-                          zs.msg ? zs.msg : "error");
-        }
-        break;
-    }
-    *outlen = zs.total_out;
-    inflateEnd(&zs);
-    if (st != SHIMMY_OK) {
-        free(buf);
-        *outlen = 0;
-        return st;
-    }
-    *out = buf;
-    return SHIMMY_OK;
-}
-
 /* Recovers the name of a variable whose data run past the end of the file. */
 static void peek_name(chk *c, const src *s, uint64_t pos, uint64_t end)
 {
@@ -490,6 +419,94 @@ static void peek_name(chk *c, const src *s, uint64_t pos, uint64_t end)
         save[e.nbytes] = '\0';
     memcpy(c->var, save, sizeof save);
     c->err = err;
+}
+
+/* Inflates the zlib stream of nbytes at off. strict: the stream must end
+ * exactly at the end of the input with a valid checksum; otherwise whatever
+ * inflates is returned (used to recover the name of a truncated variable).
+ * A failure names the variable when its start could be inflated. */
+static shimmy_status inflate_var(chk *c, FILE *fp, uint64_t off, uint64_t nbytes,
+                                 int strict, unsigned char **out, uint64_t *outlen)
+{
+    *out = NULL;
+    *outlen = 0;
+    z_stream zs;
+    memset(&zs, 0, sizeof zs);
+    if (inflateInit(&zs) != Z_OK)
+        return shimmy_errf(c->err, c->errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    unsigned char in[65536];
+    uint64_t remaining = nbytes, cap = 0;
+    unsigned char *buf = NULL;
+    char why[200] = "";
+    int nomem = 0;
+    if (fseeko(fp, (off_t)off, SEEK_SET) != 0)
+        snprintf(why, sizeof why, "cannot read compressed data");
+    while (why[0] == '\0') {
+        if (zs.avail_in == 0 && remaining > 0) {
+            size_t m = remaining < sizeof in ? (size_t)remaining : sizeof in;
+            if (fread(in, 1, m, fp) != m) {
+                snprintf(why, sizeof why, "cannot read compressed data");
+                break;
+            }
+            remaining -= m;
+            zs.next_in = in;
+            zs.avail_in = (uInt)m;
+        }
+        if (zs.avail_out == 0) {
+            uint64_t ncap = cap ? 2 * cap : (nbytes < 4096 ? 16384 : 4 * nbytes);
+            if (ncap > MAX_INFLATED) {
+                snprintf(why, sizeof why, "compressed data inflate to more than 2^40 bytes");
+                break;
+            }
+            unsigned char *nb = realloc(buf, (size_t)ncap);
+            if (nb == NULL) {
+                nomem = 1;
+                break;
+            }
+            buf = nb;
+            zs.next_out = buf + zs.total_out;
+            zs.avail_out = (uInt)(ncap - zs.total_out < UINT32_MAX ? ncap - zs.total_out
+                                                                     : UINT32_MAX);
+            cap = ncap;
+        }
+        int ret = inflate(&zs, Z_NO_FLUSH);
+        if (ret == Z_OK)
+            continue;
+        if (ret == Z_STREAM_END) {
+            if (zs.avail_in > 0 || remaining > 0)
+                snprintf(why, sizeof why, "%llu bytes follow the end of the compressed "
+                         "stream (corrupt compressed data)",
+                         (unsigned long long)(zs.avail_in + remaining));
+            break;
+        }
+        if (ret == Z_BUF_ERROR && (zs.avail_out == 0 || zs.avail_in > 0 || remaining > 0))
+            continue; /* needs more output space or input: the loop provides it */
+        if (ret == Z_BUF_ERROR)
+            snprintf(why, sizeof why, "compressed data end before the end of the zlib "
+                     "stream (truncated or corrupt)");
+        else
+            snprintf(why, sizeof why, "compressed data are corrupt (zlib: %s)",
+                     zs.msg ? zs.msg : "error");
+        break;
+    }
+    uint64_t len = zs.total_out;
+    inflateEnd(&zs);
+    if (nomem) {
+        free(buf);
+        return shimmy_errf(c->err, c->errlen, SHIMMY_ERR_NOMEM,
+                           "%s: out of memory inflating a variable", c->path);
+    }
+    if (why[0] != '\0' && strict) {
+        if (len >= 8 && c->var[0] == '\0') {
+            src m = {.fp = NULL, .mem = buf, .size = len};
+            peek_name(c, &m, 8, len);
+        }
+        free(buf);
+        return fail(c, "%s", why);
+    }
+    *out = buf;
+    *outlen = len;
+    return SHIMMY_OK;
 }
 
 static shimmy_status check_v5(chk *c, FILE *fp, uint64_t size, const unsigned char *hdr,

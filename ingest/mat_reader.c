@@ -381,8 +381,12 @@ static shimmy_status vector_channel(reader *r, scope *s, item *it)
     if (!q.found) {
         if (s->time != NULL || s->time_cell != NULL) {
             char why[400];
-            snprintf(why, sizeof why, "%zu samples, the time vector '%s' has %zu", n,
-                     s->time ? s->time_name : "time", s->time ? ingest_mat_numel(s->time) : 0);
+            if (s->time != NULL)
+                snprintf(why, sizeof why, "%zu samples, the time vector '%s' has %zu", n,
+                         s->time_name, ingest_mat_numel(s->time));
+            else
+                snprintf(why, sizeof why, "%zu samples, not a trial of the time cell '%s'",
+                         n, s->time_name);
             return skip(r, path, it->name, why);
         }
         s->orphans++;
@@ -503,7 +507,7 @@ static shimmy_status trial_channels(reader *r, scope *s, item *it)
             if (!ingest_mat_is_vector(t))
                 t = NULL;
         }
-        if (k > 1)
+        if (i > 0)
             snprintf(suffix, sizeof suffix, "_trial%zu", i + 1);
         snprintf(sub, sizeof sub, "%s{%zu}", path, i + 1);
         shimmy_status st = matrix_channels(r, s, m, sub, it->name, suffix, t, tname);
