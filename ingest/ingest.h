@@ -140,6 +140,17 @@ shimmy_status ingest_read(const char *path, const ingest_read_options *opt,
                           ingest_recording *rec, char *err, size_t errlen);
 shimmy_status ingest_read_csv(const char *path, const ingest_read_options *opt,
                               ingest_recording *rec, char *err, size_t errlen);
+/* MAT v4, v5/v6/v7 (compressed or not, either byte order) and v7.3 (HDF5),
+ * as written by MATLAB, Octave and SciPy. Which variables are channels and
+ * their time bases: the layout rules at the top of mat_reader.c (vectors +
+ * time vector or rate; matrix + names; one struct per channel; a struct of
+ * channels, FieldTrip data). opt->time_name, opt->rate_hz/start_s and
+ * opt->used_names apply as documented above. Integer, single and logical
+ * data convert to double; complex, sparse, cell, object and N-d variables
+ * are skipped with a note (an error when opt->used_names names them).
+ * Corrupt or truncated files fail with SHIMMY_ERR_FORMAT naming the file
+ * and, where known, the variable; a file without channels fails with
+ * SHIMMY_ERR_NOT_FOUND listing its variables. */
 shimmy_status ingest_read_mat(const char *path, const ingest_read_options *opt,
                               ingest_recording *rec, char *err, size_t errlen);
 
@@ -151,8 +162,14 @@ shimmy_status ingest_read_mat(const char *path, const ingest_read_options *opt,
 shimmy_status ingest_write_csv(const ingest_recording *rec, const char *path,
                                char *err, size_t errlen);
 
-/* MAT v5 (uncompressed) or v7.3 (HDF5), readable by MATLAB, Octave, SciPy
- * and ingest_read_mat; layout documented in mat_writer.c. Written atomically. */
+/* MAT v5 (uncompressed; version INGEST_FORMAT_MAT_V5) or v7.3 (HDF5;
+ * INGEST_FORMAT_MAT_V73), readable by MATLAB, Octave, SciPy and
+ * ingest_read_mat (same names, units, samples and times). Layout
+ * (documented in mat_writer.c): a `time` column (s) and one double column
+ * per channel, a struct `units` and a char `source`; a `data` matrix with
+ * `names`/`units` cellstr when names are not MATLAB identifiers; one struct
+ * {data, time, unit} per channel when channels have different time bases.
+ * Every channel needs at least 2 samples. Written atomically. */
 shimmy_status ingest_write_mat(const ingest_recording *rec, const char *path,
                                ingest_format version, char *err, size_t errlen);
 

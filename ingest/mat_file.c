@@ -4,9 +4,11 @@
  */
 #include "ingest/mat_internal.h"
 
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 /*
  * matio has one process-wide log function (Mat_LogInitFunc), so the
@@ -93,6 +95,202 @@ void ingest_mat_file_release(ingest_mat_file *f)
     memset(f, 0, sizeof *f);
 }
 
+/* Arrays of at least this many bytes are read into buffers advised for
+ * transparent huge pages: on Linux, first-touch page faults otherwise cost
+ * more than reading the data (about 0.4 s for 144 MB in 4 KiB pages). */
+#define BIG_ARRAY_BYTES ((size_t)4 << 20)
+#define HUGE_PAGE_BYTES ((size_t)2 << 20)
+
+/* A buffer for matio data, freed with free() (as Mat_VarFree does). */
+static void *alloc_data(size_t bytes)
+{
+#ifdef MADV_HUGEPAGE
+    if (bytes >= BIG_ARRAY_BYTES) {
+        size_t rounded = (bytes + HUGE_PAGE_BYTES - 1) & ~(HUGE_PAGE_BYTES - 1);
+        void *p = NULL;
+        if (posix_memalign(&p, HUGE_PAGE_BYTES, rounded) != 0)
+            return NULL;
+        (void)madvise(p, rounded, MADV_HUGEPAGE); /* advice only: may be refused */
+        return p;
+    }
+#endif
+    return malloc(bytes ? bytes : 1);
+}
+
+static shimmy_status append(ingest_mat_file *f, size_t *cap, matvar_t *v, const char *path,
+                            char *err, size_t errlen)
+{
+    if (f->n == *cap) {
+        size_t ncap = *cap ? 2 * *cap : 16;
+        matvar_t **nv = realloc(f->vars, ncap * sizeof *nv);
+        if (nv == NULL) {
+            Mat_VarFree(v);
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+        }
+        f->vars = nv;
+        *cap = ncap;
+    }
+    f->vars[f->n++] = v;
+    return SHIMMY_OK;
+}
+
+static shimmy_status matio_failure(const char *path, const matvar_t *v, size_t index,
+                               const char *msg, char *err, size_t errlen)
+{
+    if (v != NULL && v->name != NULL && v->name[0] != '\0')
+        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: variable '%s': %s", path,
+                           v->name, msg);
+    if (index == 0)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: %s", path, msg);
+    return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: variable %zu: %s", path,
+                       index + 1, msg);
+}
+
+/*
+ * Reads the next variable (info_only: its header) into *out (NULL at the
+ * end). An unnamed uint8 array is MATLAB's subsystem data (function handle
+ * workspaces, class definitions), not user data: *out = NULL, *skip = 1.
+ * Any other unnamed variable is one matio failed to decode.
+ */
+static shimmy_status next_var(mat_t *mat, int info_only, size_t *seen, matvar_t **out,
+                              int *skip, const char *path, char *err, size_t errlen)
+{
+    *out = NULL;
+    *skip = 0;
+    matvar_t *v = info_only ? Mat_VarReadNextInfo(mat) : Mat_VarReadNext(mat);
+    const char *msg = ingest_mat_log_message(0);
+    if (msg != NULL) {
+        shimmy_status st = matio_failure(path, v, *seen, msg, err, errlen);
+        Mat_VarFree(v);
+        return st;
+    }
+    if (v == NULL)
+        return SHIMMY_OK;
+    (*seen)++;
+    if (v->name == NULL || v->name[0] == '\0') {
+        int subsystem = v->class_type == MAT_C_UINT8;
+        Mat_VarFree(v);
+        if (subsystem) {
+            *skip = 1;
+            return SHIMMY_OK;
+        }
+        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                           "%s: variable %zu cannot be decoded (no name, class or "
+                           "dimensions)", path, *seen);
+    }
+    *out = v;
+    return SHIMMY_OK;
+}
+
+static int numeric_info(const matvar_t *v)
+{
+    return v->class_type >= MAT_C_DOUBLE && v->class_type <= MAT_C_UINT64 && !v->isComplex &&
+           v->rank >= 1;
+}
+
+/* The data of numeric variable v (header read) into a buffer of ours. */
+static shimmy_status read_numeric(mat_t *mat, matvar_t *v, const char *path, char *err,
+                                  size_t errlen)
+{
+    size_t n = ingest_mat_numel(v), size = Mat_SizeOfClass(v->class_type);
+    if (n == 0)
+        return SHIMMY_OK;
+    void *buf = n <= SIZE_MAX / size ? alloc_data(n * size) : NULL;
+    if (buf == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: variable '%s': out of memory",
+                           path, v->name);
+    int rc = Mat_VarReadDataLinear(mat, v, buf, 0, 1, (int)n);
+    const char *msg = ingest_mat_log_message(0);
+    if (rc != 0 || msg != NULL) {
+        free(buf);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: variable '%s': %s", path,
+                           v->name, msg ? msg : "cannot read the data");
+    }
+    v->data = buf;
+    v->nbytes = n * size;
+    v->data_size = (int)size;
+    v->mem_conserve = 0; /* Mat_VarFree frees buf */
+    return SHIMMY_OK;
+}
+
+/* Every variable with Mat_VarReadNext, one after the other. */
+static shimmy_status read_sequential(mat_t *mat, ingest_mat_file *f, size_t *seen,
+                                     const char *path, char *err, size_t errlen)
+{
+    size_t cap = 0;
+    for (;;) {
+        matvar_t *v;
+        int skip;
+        shimmy_status st = next_var(mat, 0, seen, &v, &skip, path, err, errlen);
+        if (st != SHIMMY_OK)
+            return st;
+        if (skip)
+            continue;
+        if (v == NULL)
+            return SHIMMY_OK;
+        st = append(f, &cap, v, path, err, errlen);
+        if (st != SHIMMY_OK)
+            return st;
+    }
+}
+
+/*
+ * Headers first, then numeric data straight into our buffers
+ * (Mat_VarReadDataLinear seeks to each variable's data), and the other
+ * variables (structs, cells, text) by name. Used when the file holds large
+ * numeric arrays; returns *used = 0 (and reads nothing) when names repeat,
+ * as reading by name would then find the wrong variable.
+ */
+static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *seen,
+                                     int *used, const char *path, char *err, size_t errlen)
+{
+    size_t cap = 0;
+    *used = 0;
+    shimmy_status st;
+    for (;;) {
+        matvar_t *v;
+        int skip;
+        st = next_var(mat, 1, seen, &v, &skip, path, err, errlen);
+        if (st != SHIMMY_OK || v == NULL)
+            break;
+        if (!skip && (st = append(f, &cap, v, path, err, errlen)) != SHIMMY_OK)
+            break;
+    }
+    int big = 0, repeated = 0;
+    for (size_t i = 0; st == SHIMMY_OK && i < f->n; i++) {
+        size_t n = ingest_mat_numel(f->vars[i]);
+        big |= numeric_info(f->vars[i]) && n <= INT32_MAX &&
+               n * Mat_SizeOfClass(f->vars[i]->class_type) >= BIG_ARRAY_BYTES;
+        for (size_t j = 0; j < i; j++)
+            repeated |= strcmp(f->vars[i]->name, f->vars[j]->name) == 0;
+    }
+    if (st != SHIMMY_OK || !big || repeated) {
+        for (size_t i = 0; i < f->n; i++)
+            Mat_VarFree(f->vars[i]);
+        f->n = 0;
+        return st;
+    }
+    *used = 1;
+    for (size_t i = 0; i < f->n && st == SHIMMY_OK; i++) {
+        matvar_t *v = f->vars[i];
+        if (numeric_info(v) && ingest_mat_numel(v) <= INT32_MAX) {
+            st = read_numeric(mat, v, path, err, errlen);
+            continue;
+        }
+        matvar_t *full = Mat_VarRead(mat, v->name);
+        const char *msg = ingest_mat_log_message(0);
+        if (full == NULL || msg != NULL) {
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: variable '%s': %s", path,
+                             v->name, msg ? msg : "cannot be read");
+            Mat_VarFree(full);
+            break;
+        }
+        Mat_VarFree(v);
+        f->vars[i] = full;
+    }
+    return st;
+}
+
 shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *err,
                                    size_t errlen)
 {
@@ -109,50 +307,15 @@ shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *e
                            path, msg ? ": " : "", msg ? msg : "");
     }
     f->info = info;
-    size_t cap = 0, seen = 0;
-    for (;;) {
-        matvar_t *v = Mat_VarReadNext(mat);
-        const char *msg = ingest_mat_log_message(0);
-        if (msg != NULL) {
-            if (v != NULL && v->name != NULL && v->name[0] != '\0')
-                st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: variable '%s': %s",
-                                 path, v->name, msg);
-            else if (seen == 0)
-                st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: %s", path, msg);
-            else
-                st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: variable %zu: %s",
-                                 path, seen + 1, msg);
-            Mat_VarFree(v);
-            break;
-        }
-        if (v == NULL)
-            break;
-        seen++;
-        /* An unnamed uint8 array is MATLAB's subsystem data (function handle
-         * workspaces, class definitions), not user data. Any other unnamed
-         * variable is one matio failed to decode. */
-        if (v->name == NULL || v->name[0] == '\0') {
-            int subsystem = v->class_type == MAT_C_UINT8;
-            Mat_VarFree(v);
-            if (subsystem)
-                continue;
-            st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
-                             "%s: variable %zu cannot be decoded (no name, class or "
-                             "dimensions)", path, seen);
-            break;
-        }
-        if (f->n == cap) {
-            size_t ncap = cap ? 2 * cap : 16;
-            matvar_t **nv = realloc(f->vars, ncap * sizeof *nv);
-            if (nv == NULL) {
-                Mat_VarFree(v);
-                st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
-                break;
-            }
-            f->vars = nv;
-            cap = ncap;
-        }
-        f->vars[f->n++] = v;
+    size_t seen = 0;
+    int used = 0;
+    st = read_by_headers(mat, f, &seen, &used, path, err, errlen);
+    if (st == SHIMMY_OK && !used) {
+        seen = 0;
+        if (Mat_Rewind(mat) != 0)
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot rewind", path);
+        else
+            st = read_sequential(mat, f, &seen, path, err, errlen);
     }
     /* v4/v5: the check counted the variables; matio must have read them all. */
     if (st == SHIMMY_OK && info.n_vars != 0 && seen != info.n_vars) {

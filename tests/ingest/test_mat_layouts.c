@@ -419,6 +419,70 @@ static void struct_of_channels_v73(void **state)
     struct_of_channels(1);
 }
 
+/* Files with arrays of 4 MiB or more are read header first, numeric data
+ * straight into huge-page buffers, the rest by name (mat_file.c): the same
+ * recording as any other file. */
+static void large_arrays(int v73)
+{
+    enum { BIG = 600000 };
+    char *dir = test_support_tmpdir();
+    char err[SHIMMY_ERRLEN];
+    double *t = malloc(BIG * sizeof *t), *x = malloc(BIG * sizeof *x);
+    int16_t *k = malloc(BIG * sizeof *k);
+    float *y = malloc(BIG * sizeof *y);
+    for (size_t i = 0; i < BIG; i++) {
+        t[i] = (double)i / 4096.0;
+        x[i] = sin(1e-3 * (double)i);
+        k[i] = (int16_t)(i % 65536 - 32768);
+        y[i] = (float)cos(1e-3 * (double)i);
+    }
+    const char *uf[] = {"X"};
+    matvar_t *uv[] = {tmu_char(NULL, "g")};
+    const char *sf[] = {"data", "fs"};
+    matvar_t *sv[] = {channel_vec("data", 2, N, 0), scalar("fs", 8.0)};
+    matvar_t *stuff[] = {scalar(NULL, 1)};
+    matvar_t *vars[] = {tmu_char("source", "test"), tmu_double("time", BIG, 1, t),
+                        tmu_struct("units", uf, uv, 1),
+                        tmu_typed("K", MAT_C_INT16, MAT_T_INT16, 1, BIG, k),
+                        tmu_double("X", BIG, 1, x), tmu_cell("c", stuff, 1),
+                        tmu_typed("Y", MAT_C_SINGLE, MAT_T_SINGLE, BIG, 1, y),
+                        tmu_struct("slow", sf, sv, 2)};
+    ingest_recording rec;
+    assert_int_equal(write_and_read(dir, "big.mat", v73, vars, 8, NULL, &rec, err), SHIMMY_OK);
+    assert_int_equal(rec.n_channels, 4);
+    assert_string_equal(rec.channels[0].name, "X");
+    assert_string_equal(rec.channels[0].unit, "g");
+    const ingest_channel *cx = get(&rec, "X"), *ck = get(&rec, "K"), *cy = get(&rec, "Y");
+    for (size_t i = 0; i < BIG; i++) {
+        assert_true(tmu_same(cx->samples[i], x[i]));
+        assert_true(tmu_same(ck->samples[i], (double)k[i]));
+        assert_true(tmu_same(cy->samples[i], (double)y[i]));
+        assert_true(tmu_same(ingest_channel_time(&rec, cx, i), t[i]));
+    }
+    expect_samples(get(&rec, "slow"), 2, N);
+    assert_true(rec.timebases[get(&rec, "slow")->timebase].rate_hz == 8.0);
+    assert_non_null(strstr(rec.format_detail, "source: test"));
+    assert_true(has_note(&rec, "variable 'c' (1x1 cell): skipped"));
+    ingest_recording_release(&rec);
+    free(t);
+    free(x);
+    free(k);
+    free(y);
+    test_support_rmtree(dir);
+}
+
+static void large_arrays_v5(void **state)
+{
+    (void)state;
+    large_arrays(0);
+}
+
+static void large_arrays_v73(void **state)
+{
+    (void)state;
+    large_arrays(1);
+}
+
 /* A file with nothing a recording can use. */
 static void no_channels_is_an_error(void **state)
 {
@@ -505,6 +569,8 @@ int test_ingest_mat_layouts(void)
         cmocka_unit_test(struct_per_channel_v73),
         cmocka_unit_test(struct_of_channels_v5),
         cmocka_unit_test(struct_of_channels_v73),
+        cmocka_unit_test(large_arrays_v5),
+        cmocka_unit_test(large_arrays_v73),
         cmocka_unit_test(no_channels_is_an_error),
         cmocka_unit_test(fieldtrip_recording),
         cmocka_unit_test(scipy_written_recordings),
