@@ -211,8 +211,10 @@ static uint32_t char_unit(const matvar_t *v, size_t i)
         return ((const uint16_t *)v->data)[i];
     case MAT_T_UINT32: case MAT_T_INT32: case MAT_T_UTF32:
         return ((const uint32_t *)v->data)[i];
-    case MAT_T_DOUBLE: /* v4 text matrices */
-        return (uint32_t)((const double *)v->data)[i];
+    case MAT_T_DOUBLE: { /* v4 text matrices */
+        double d = ((const double *)v->data)[i];
+        return d >= 0.0 && d < 1114112.0 ? (uint32_t)d : 0xfffdu;
+    }
     default:
         return ((const uint8_t *)v->data)[i];
     }
