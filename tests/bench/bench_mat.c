@@ -3,11 +3,12 @@
  *
  *   bench_mat write FILE ROWS     writes ROWS samples of a time vector and 8
  *                                 channels (doubles) with ingest_write_mat
- *   bench_mat read FILE MIN_MBPS  reads FILE with ingest_read_mat twice and
- *                                 prints the better rate: decoded bytes
- *                                 (8 x samples of every channel and explicit
- *                                 time vector) per second of wall time,
- *                                 1 MB = 10^6 bytes; exit 1 below MIN_MBPS
+ *   bench_mat read FILE MIN_MBPS  reads FILE with ingest_read_mat twice; the
+ *                                 figure is the first read (a command reads
+ *                                 one file per process): decoded bytes (8 x
+ *                                 samples of every channel and explicit time
+ *                                 vector) per second of wall time, 1 MB =
+ *                                 10^6 bytes; exit 1 below MIN_MBPS
  */
 #include <math.h>
 #include <stdio.h>
@@ -59,7 +60,7 @@ fail:
 
 static int read_file(const char *path, double min_mbps)
 {
-    double best = 0.0, bytes = 0.0;
+    double first = 0.0, bytes = 0.0;
     for (int run = 0; run < 2; run++) {
         char err[SHIMMY_ERRLEN];
         ingest_recording rec;
@@ -76,14 +77,15 @@ static int read_file(const char *path, double min_mbps)
         for (size_t i = 0; i < rec.n_timebases; i++)
             bytes += rec.timebases[i].t_s ? 8.0 * (double)rec.timebases[i].n : 0.0;
         double mbps = bytes / dt / 1e6;
-        best = mbps > best ? mbps : best;
-        printf("mat: run %d: %zu channels, %.1f MB decoded in %.3f s\n", run + 1,
-               rec.n_channels, bytes / 1e6, dt);
+        if (run == 0)
+            first = mbps;
+        printf("mat: read %d: %zu channels, %.1f MB decoded in %.3f s (%.0f MB/s)\n",
+               run + 1, rec.n_channels, bytes / 1e6, dt, mbps);
         ingest_recording_release(&rec);
     }
-    int pass = best >= min_mbps;
-    printf("mat: uncompressed v5 read: %.0f MB/s (target >= %.0f MB/s): %s\n", best, min_mbps,
-           pass ? "PASS" : "FAIL");
+    int pass = first >= min_mbps;
+    printf("mat: uncompressed v5 read: %.0f MB/s (first read; target >= %.0f MB/s): %s\n",
+           first, min_mbps, pass ? "PASS" : "FAIL");
     return pass ? 0 : 1;
 }
 
