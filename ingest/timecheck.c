@@ -52,7 +52,7 @@ shimmy_status ingest_check_timebase(const ingest_timebase *tb,
                                t[i]);
         if (i > 0 && !(t[i] > t[i - 1]))
             return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
-                               "time '%s' is not increasing at sample %zu: %.9g s after "
+                               "time '%s' is not increasing at sample %zu (from 0): %.9g s after "
                                "%.9g s",
                                src, i, t[i], t[i - 1]);
     }

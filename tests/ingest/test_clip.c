@@ -199,10 +199,10 @@ static void non_monotonic_time_is_an_error(void **state)
     ingest_time_result r;
     char err[SHIMMY_ERRLEN];
     assert_int_equal(ingest_check_timebase(&tb, NULL, &r, err, sizeof err), SHIMMY_ERR_FORMAT);
-    assert_string_equal(err, "time 'TIME' is not increasing at sample 3: 0.15 s after 0.2 s");
+    assert_string_equal(err, "time 'TIME' is not increasing at sample 3 (from 0): 0.15 s after 0.2 s");
     t[3] = 0.2;
     assert_int_equal(ingest_check_timebase(&tb, NULL, &r, err, sizeof err), SHIMMY_ERR_FORMAT);
-    assert_string_equal(err, "time 'TIME' is not increasing at sample 3: 0.2 s after 0.2 s");
+    assert_string_equal(err, "time 'TIME' is not increasing at sample 3 (from 0): 0.2 s after 0.2 s");
     t[3] = NAN;
     assert_int_equal(ingest_check_timebase(&tb, NULL, &r, err, sizeof err), SHIMMY_ERR_FORMAT);
     assert_string_equal(err, "time 'TIME': sample 3 is nan (times must be finite)");
