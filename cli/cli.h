@@ -43,5 +43,6 @@ int cli_parse_double(const char *text, double *out);
 
 /* The subcommands (each in its own cmd_*.c). */
 int cli_cmd_info(int argc, char **argv);
+int cli_cmd_simulate(int argc, char **argv);
 
 #endif /* SHIMMY_CLI_H */

@@ -6,6 +6,7 @@
 
 static const cli_command commands[] = {
     {"info", cli_cmd_info, "table of the channels of a recording (and gear-file check)"},
+    {"simulate", cli_cmd_simulate, "synthetic landing recording with gear and truth files"},
 };
 
 static void print_help(FILE *out)

@@ -254,7 +254,7 @@ static void make_flight228(builder *b)
         .amp = amp,
         .growth_per_s = g,
         .t_ref_s = 16.0,
-        /* Grows a further ~2.3-fold after the interior, then decays smoothly. */
+        /* Grows a further 2.4-fold after the interior, then decays smoothly. */
         .win = {15.4, 16.0, 17.6, 20.1},
         .f0_hz = f_mid,
         .f1_hz_per_s = 0.0,

@@ -30,20 +30,17 @@ static shimmy_status fill_gear(const testdata_scenario *scn, ingest_gear *gear, 
     gear->half_contact_length_m = scn->a_m;
     gear->relaxation_length_m = scn->sigma_m;
     gear->pneumatic_trail_m = scn->tp_m;
-    gear->channels = calloc(scn->n_sensors, sizeof *gear->channels);
-    if (gear->time_channel == NULL || gear->channels == NULL)
+    if (gear->time_channel == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     for (size_t k = 0; k < scn->n_sensors; k++) {
         const testdata_sensor *s = &scn->sensors[k];
-        ingest_gear_channel *c = &gear->channels[k];
-        gear->n_channels = k + 1;
-        c->name = shimmy_strdup(s->name);
+        ingest_gear_channel *c =
+            ingest_gear_add_channel(gear, s->name, role_of(s->quantity), err, errlen);
+        if (c == NULL)
+            return SHIMMY_ERR_INVALID;
         c->unit = shimmy_strdup(s->unit);
-        if (c->name == NULL || c->unit == NULL)
+        if (c->unit == NULL)
             return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-        c->role = role_of(s->quantity);
-        c->scale = 1.0;
-        c->offset = 0.0;
         if (s->quantity == TESTDATA_Q_ACCELERATION) {
             c->has_position = c->has_axis = 1;
             memcpy(c->position_m, s->position_m, sizeof c->position_m);

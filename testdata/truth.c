@@ -131,7 +131,8 @@ static json_t *event_json(const testdata_scenario *s)
     json_object_set_new(o, "axle", axle);
     double f_mid = testdata_event_frequency(s, 0.5 * (w->win.t_in_s + w->win.t_out_s));
     double wd = 2.0 * M_PI * f_mid;
-    setn(o, "damping_ratio", -w->growth_per_s / hypot(w->growth_per_s, wd));
+    setn(o, "damping_ratio",
+         w->growth_per_s == 0.0 ? 0.0 : -w->growth_per_s / hypot(w->growth_per_s, wd));
 
     /* Ranges over the interior and a table over the whole event. */
     double fmin = INFINITY, fmax = -INFINITY, lmin = INFINITY, lmax = -INFINITY;
@@ -325,7 +326,7 @@ shimmy_status testdata_truth_write(const testdata_scenario *scn_in, const char *
         return st;
     json_t *root = json_object();
     sets(root, "format", "shimmy-truth-1");
-    sets(root, "generator", "shimmy simulate " SHIMMY_VERSION);
+    sets(root, "generator", "shimmy simulate");
     sets(root, "scenario", s.name);
     json_object_set_new(root, "seed", json_integer((json_int_t)s.seed));
     sets(root, "description", s.description);

@@ -35,8 +35,8 @@ static void readings_are_the_projection_to_rounding(void **state)
         assert_int_equal(gear.n_channels, scn.n_sensors);
         for (size_t c = 0; c < rec.n_channels; c++) {
             const ingest_channel *ch = &rec.channels[c];
-            const ingest_gear_channel *g = &gear.channels[c];
-            assert_string_equal(g->name, ch->name);
+            const ingest_gear_channel *g = ingest_gear_find(&gear, ch->name);
+            assert_non_null(g);
             assert_int_equal(ch->nan_count, 0);
             size_t n = ingest_channel_length(&rec, ch);
             double worst = 0.0;
