@@ -109,6 +109,7 @@ static json_t *event_json(const testdata_scenario *s)
     setn(f, "theta0_rad", w->phase0_rad);
     json_object_set_new(f, "wheel_locked", json_boolean(e->wheel_locked));
     json_object_set_new(o, "frequency_law", f);
+    sets(o, "wavelength_law", "lambda(t) = V(t) / f(t) (ground_speed_law, frequency_law)");
     sets(o, "motion",
          "psi = A sin(theta); y_c = eta A sin(theta + xi); phi = rho A sin(theta + zeta); "
          "y_axle = y_c - R phi");
