@@ -292,7 +292,7 @@ static void make_flight228(builder *b)
     add_operating(s, "rad/s", "m/s");
 
     s->clip = (testdata_clip){
-        .present = 1, .sensor = sensor_index(s, "ACC_JD_Y"), .t_s = 18.0, .fraction = 0.8};
+        .present = 1, .sensor = sensor_index(s, "ACC_JD_Y"), .t_s = 18.0};
     add_dropout(s, "GS", 11.20, 11.25);
     add_dropout(s, "STRUT_P", 21.00, 21.08);
 }
@@ -555,7 +555,7 @@ shimmy_status testdata_scenario_check(testdata_scenario *s, char *err, size_t er
         }
     }
     if (s->clip.present) {
-        if (s->clip.sensor >= s->n_sensors || !(s->clip.fraction > 0.0))
+        if (s->clip.sensor >= s->n_sensors || !(s->clip.t_s > s->t_start_s))
             return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                                "scenario %s: clipping fault is not valid", s->name);
         s->clip.level = td_clip_level(s);

@@ -44,21 +44,21 @@ double testdata_sensor_clean(const testdata_scenario *scn, size_t k, double t)
 double td_clip_level(const testdata_scenario *scn)
 {
     const testdata_clip *c = &scn->clip;
-    double period = 0.1;
-    if (scn->event.present) {
-        double f = testdata_event_frequency(scn, c->t_s);
-        if (f > 0.0)
-            period = 1.0 / f;
-    }
-    /* Dense evaluation (10 kHz) of the clean reading over 1.5 periods. */
-    double peak = 0.0, t_a = c->t_s - 1.5 * period;
-    size_t n = (size_t)ceil(1.5 * period * 1e4);
+    const testdata_sensor *s = &scn->sensors[c->sensor];
+    /* The amplifier's range: just above everything the channel reads before
+     * t_s (the clean reading evaluated densely, at TD_CLIP_STEP_S, plus bias,
+     * drift and TD_CLIP_NOISE_SIGMAS noise deviations), so nothing before t_s
+     * reaches it and the growing oscillation saturates it right after. */
+    double peak = 0.0;
+    size_t n = (size_t)ceil((c->t_s - scn->t_start_s) / TD_CLIP_STEP_S);
     for (size_t i = 0; i <= n; i++) {
-        double v = fabs(testdata_sensor_clean(scn, c->sensor, t_a + (double)i * 1e-4));
+        double t = fmin(scn->t_start_s + (double)i * TD_CLIP_STEP_S, c->t_s);
+        double v = fabs(testdata_sensor_clean(scn, c->sensor, t));
         if (v > peak)
             peak = v;
     }
-    return c->fraction * peak;
+    return peak + fabs(s->bias) + fabs(s->drift_per_s) * (c->t_s - scn->t_start_s) +
+           TD_CLIP_NOISE_SIGMAS * s->noise_sd;
 }
 
 void td_sensor_samples(const testdata_scenario *scn, size_t k, size_t n, double t0,

@@ -31,6 +31,10 @@ struct testdata_scenario;
 void td_sensor_samples(const struct testdata_scenario *scn, size_t k, size_t n,
                        double t0, double rate, double *out);
 
-/* The clip level of scn->clip (unit of the clipped channel). */
+/* The clip level of scn->clip (unit of the clipped channel): the largest
+ * |clean reading| before t_s (evaluated every TD_CLIP_STEP_S) + |bias| +
+ * |drift| (t_s - t_start) + TD_CLIP_NOISE_SIGMAS noise_sd. */
+#define TD_CLIP_STEP_S 1e-4
+#define TD_CLIP_NOISE_SIGMAS 6.0
 double td_clip_level(const struct testdata_scenario *scn);
 #endif

@@ -198,13 +198,15 @@ typedef struct testdata_sensor {
 } testdata_sensor;
 
 /* Amplifier clipping: from t_s on, the channel's samples are clamped to
- * [-level, +level] (in its unit). level = fraction x the largest |clean
- * reading| over the 1.5 periods before t_s (computed by the scenario). */
+ * [-level, +level] (in its unit). level (computed by the scenario) lies just
+ * above everything the channel reads before t_s: the largest |clean reading|
+ * before t_s + |bias| + |drift| (t_s - t_start) + 6 noise_sd; the growing
+ * oscillation then saturates the amplifier from t_s on and the samples stick
+ * at the extremes. */
 typedef struct testdata_clip {
     int present;
     size_t sensor;
     double t_s;
-    double fraction;
     double level;
 } testdata_clip;
 

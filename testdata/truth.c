@@ -299,9 +299,9 @@ static json_t *faults_json(const testdata_scenario *s)
         setn(c, "t_s", s->clip.t_s);
         setn(c, "level", s->clip.level);
         sets(c, "unit", s->sensors[s->clip.sensor].unit);
-        setn(c, "fraction_of_peak", s->clip.fraction);
         sets(c, "model", "samples with t >= t_s are clamped to [-level, level]; level = "
-                         "fraction x peak |clean reading| over the 1.5 periods before t_s");
+                         "max |clean reading| before t_s + |bias| + |drift| (t_s - "
+                         "t_start) + 6 noise_sd, above every sample before t_s");
         json_object_set_new(o, "clip", c);
     } else {
         json_object_set_new(o, "clip", json_null());

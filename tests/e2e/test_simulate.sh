@@ -74,4 +74,11 @@ assert 4.2 <= e["interior"]["lambda_min_m"] and e["interior"]["lambda_max_m"] <=
 assert t["faults"]["clip"]["channel"] == "ACC_JD_Y" and t["faults"]["clip"]["t_s"] == 18.0
 PY
 then ok "truth file of flight228 holds the section 6.1 numbers"; else fail "truth file of flight228 holds the section 6.1 numbers"; fi
+# The bundled recording is accepted by the analysis side: info validates the
+# gear file against it (channels, units, layout observability) and sees the
+# clipped lateral channel from t = 18 s.
+expect_stdout "info validates the bundled recording with its gear file" \
+    "^validation: ok" info testdata/flight228.csv --gear testdata/flight228.gear
+expect_stdout "info sees ACC_JD_Y clipped from t = 18 s" \
+    "^ACC_JD_Y .*CLIPPED [0-9]+/[0-9]+@18\.0" info testdata/flight228.csv --gear testdata/flight228.gear
 e2e_finish

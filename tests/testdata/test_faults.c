@@ -82,24 +82,33 @@ static void lateral_channel_sticks_after_18_s(void **state)
     const ingest_channel *a = &p.noisy.channels[c->sensor];
     const ingest_channel *b = &p.clean.channels[c->sensor];
     size_t n = ingest_channel_length(&p.noisy, a), stuck = 0, longest = 0, run = 0;
-    double peak = 0.0;
+    double peak = 0.0, before = 0.0, first = INFINITY;
     for (size_t i = 0; i < n; i++) {
         double t = ingest_channel_time(&p.noisy, a, i), x = a->samples[i];
         int at_level = fabs(x) == c->level;
         if (t < c->t_s) {
-            assert_false(at_level);
-            if (t >= c->t_s - 1.5 / testdata_event_frequency(&p.scn, c->t_s))
-                peak = fmax(peak, fabs(b->samples[i]));
+            /* Below the amplifier's range before t_s. */
+            assert_true(fabs(x) < c->level);
+            peak = fmax(peak, fabs(b->samples[i]));
+            before = fmax(before, fabs(x));
         } else {
+            if (at_level && t < first)
+                first = t;
             assert_true(fabs(x) <= c->level);
             stuck += (size_t)at_level;
         }
         run = at_level ? run + 1 : 0;
         longest = run > longest ? run : longest;
     }
-    /* The level: 0.8 of the last 1.5 periods' peak (sampled here at 1024 Hz,
-     * densely by the generator). */
-    assert_close(c->level, c->fraction * peak, 5e-3, 0);
+    /* The level: the clean peak before t_s (here at 1024 Hz, densely in the
+     * generator) plus bias, drift and 6 noise deviations; the first stuck
+     * sample within one period of t_s. */
+    const testdata_sensor *s = &p.scn.sensors[c->sensor];
+    double margin = fabs(s->bias) + fabs(s->drift_per_s) * (c->t_s - p.scn.t_start_s) +
+                    6.0 * s->noise_sd;
+    assert_close(c->level, peak + margin, 2e-3, 0);
+    assert_true(before < c->level);
+    assert_true(first - c->t_s < 1.0 / testdata_event_frequency(&p.scn, c->t_s));
     assert_true(stuck > 500);
     assert_true(longest >= 10); /* flat tops: runs stuck at the extreme */
     release_pair(&p);

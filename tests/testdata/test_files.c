@@ -1,6 +1,7 @@
-/* Tests of the files the generator writes: the gear file reads back to the
- * generated description and applies to the recording (units to SI), and the
- * same seed writes the same bytes. */
+/* Tests of the files the generator writes: the recording reads back through
+ * ingest/ identically, the gear file reads back to the generated description
+ * and applies to the recording (units to SI), and the same seed writes the
+ * same bytes. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -107,6 +108,61 @@ static void same_seed_same_bytes_csv(void **state)
     test_support_rmtree(dir);
 }
 
+/* The recording written as `format` reads back through ingest/ to the
+ * generated one: names, units, NaN positions, every sample and time
+ * bit-identical. */
+static void check_round_trip(const char *name, uint64_t seed, ingest_format format,
+                             const char *ext)
+{
+    char *dir = test_support_tmpdir(), path[512], gpath[512], err[SHIMMY_ERRLEN];
+    testdata_scenario s;
+    ingest_recording mem, rec;
+    ingest_gear gear;
+    assert_int_equal(testdata_scenario_make(name, seed, &s, err, sizeof err), SHIMMY_OK);
+    snprintf(path, sizeof path, "%s/%s%s", dir, name, ext);
+    snprintf(gpath, sizeof gpath, "%s/%s.gear", dir, name);
+    assert_int_equal(testdata_write(&s, path, format, err, sizeof err), SHIMMY_OK);
+    ingest_recording_init(&mem);
+    ingest_recording_init(&rec);
+    ingest_gear_init(&gear);
+    assert_int_equal(testdata_generate(&s, &mem, NULL, err, sizeof err), SHIMMY_OK);
+    assert_int_equal(ingest_gear_read(gpath, &gear, err, sizeof err), SHIMMY_OK);
+    ingest_read_options opt;
+    ingest_gear_read_options(&gear, &opt);
+    shimmy_status st = ingest_read(path, &opt, &rec, err, sizeof err);
+    if (st != SHIMMY_OK)
+        fprintf(stderr, "%s\n", err);
+    assert_int_equal(st, SHIMMY_OK);
+    assert_int_equal(rec.format, format);
+    assert_int_equal(rec.n_channels, mem.n_channels);
+    for (size_t c = 0; c < mem.n_channels; c++) {
+        const ingest_channel *a = &mem.channels[c];
+        const ingest_channel *b = ingest_find_channel(&rec, a->name);
+        assert_non_null(b);
+        assert_string_equal(b->unit_file, a->unit_file);
+        size_t n = ingest_channel_length(&mem, a);
+        assert_int_equal(ingest_channel_length(&rec, b), n);
+        assert_int_equal(b->nan_count, a->nan_count);
+        for (size_t i = 0; i < n; i++) {
+            double x = a->samples[i], y = b->samples[i];
+            assert_true(isnan(x) ? isnan(y) : x == y);
+            assert_true(ingest_channel_time(&rec, b, i) == ingest_channel_time(&mem, a, i));
+        }
+    }
+    ingest_recording_release(&mem);
+    ingest_recording_release(&rec);
+    ingest_gear_release(&gear);
+    test_support_rmtree(dir);
+}
+
+static void csv_reads_back_identically(void **state)
+{
+    (void)state;
+    const char *const *names = testdata_scenario_names();
+    for (size_t n = 0; names[n] != NULL; n++)
+        check_round_trip(names[n], n, INGEST_FORMAT_CSV, ".csv");
+}
+
 static void companion_paths(void **state)
 {
     (void)state;
@@ -128,6 +184,7 @@ int test_testdata_files(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(gear_file_reads_back_and_applies),
         cmocka_unit_test(same_seed_same_bytes_csv),
+        cmocka_unit_test(csv_reads_back_identically),
         cmocka_unit_test(companion_paths),
     };
     return cmocka_run_group_tests_name("testdata/files", tests, NULL, NULL);
