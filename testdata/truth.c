@@ -109,6 +109,7 @@ static json_t *event_json(const testdata_scenario *s)
     setn(f, "theta0_rad", w->phase0_rad);
     json_object_set_new(f, "wheel_locked", json_boolean(e->wheel_locked));
     json_object_set_new(o, "frequency_law", f);
+    sets(o, "wavelength_law", "lambda(t) = V(t) / f(t) (ground_speed_law, frequency_law)");
     sets(o, "motion",
          "psi = A sin(theta); y_c = eta A sin(theta + xi); phi = rho A sin(theta + zeta); "
          "y_axle = y_c - R phi");
@@ -131,7 +132,8 @@ static json_t *event_json(const testdata_scenario *s)
     json_object_set_new(o, "axle", axle);
     double f_mid = testdata_event_frequency(s, 0.5 * (w->win.t_in_s + w->win.t_out_s));
     double wd = 2.0 * M_PI * f_mid;
-    setn(o, "damping_ratio", -w->growth_per_s / hypot(w->growth_per_s, wd));
+    setn(o, "damping_ratio",
+         w->growth_per_s == 0.0 ? 0.0 : -w->growth_per_s / hypot(w->growth_per_s, wd));
 
     /* Ranges over the interior and a table over the whole event. */
     double fmin = INFINITY, fmax = -INFINITY, lmin = INFINITY, lmax = -INFINITY;
@@ -297,9 +299,9 @@ static json_t *faults_json(const testdata_scenario *s)
         setn(c, "t_s", s->clip.t_s);
         setn(c, "level", s->clip.level);
         sets(c, "unit", s->sensors[s->clip.sensor].unit);
-        setn(c, "fraction_of_peak", s->clip.fraction);
         sets(c, "model", "samples with t >= t_s are clamped to [-level, level]; level = "
-                         "fraction x peak |clean reading| over the 1.5 periods before t_s");
+                         "max |clean reading| before t_s + |bias| + |drift| (t_s - "
+                         "t_start) + 6 noise_sd, above every sample before t_s");
         json_object_set_new(o, "clip", c);
     } else {
         json_object_set_new(o, "clip", json_null());
@@ -325,7 +327,7 @@ shimmy_status testdata_truth_write(const testdata_scenario *scn_in, const char *
         return st;
     json_t *root = json_object();
     sets(root, "format", "shimmy-truth-1");
-    sets(root, "generator", "shimmy simulate " SHIMMY_VERSION);
+    sets(root, "generator", "shimmy simulate");
     sets(root, "scenario", s.name);
     json_object_set_new(root, "seed", json_integer((json_int_t)s.seed));
     sets(root, "description", s.description);
