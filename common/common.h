@@ -90,6 +90,14 @@ char *shimmy_temp_path_for(const char *path, char *err, size_t errlen);
 shimmy_status shimmy_rename_into(const char *tmp_path, const char *path,
                                  char *err, size_t errlen);
 
+/*
+ * Writes v into buf (n >= 32 bytes) with the fewest significant digits
+ * (15, 16 or 17, "%.Ng") that read back with strtod to exactly v, so files
+ * written for people show 0.52, not 0.52000000000000002. NaN and infinities
+ * come out as "nan", "inf", "-inf". Returns buf.
+ */
+char *shimmy_format_double(char *buf, size_t n, double v);
+
 /* Owned copy of s (NULL for NULL). */
 char *shimmy_strdup(const char *s);
 

@@ -47,6 +47,16 @@ void shimmy_err_prefix(char *err, size_t errlen, const char *fmt, ...)
     free(old);
 }
 
+char *shimmy_format_double(char *buf, size_t n, double v)
+{
+    for (int digits = 15; digits <= 17; digits++) {
+        snprintf(buf, n, "%.*g", digits, v);
+        if (digits == 17 || strtod(buf, NULL) == v)
+            break;
+    }
+    return buf;
+}
+
 char *shimmy_strdup(const char *s)
 {
     if (s == NULL)

@@ -1,6 +1,7 @@
 /* csv_writer.c - writes a recording as CSV that ingest_read_csv reads back to
- * the same doubles: header `time [s],name [unit],...`, values with %.17g
- * (enough digits to round-trip any double), NaN as an empty cell. */
+ * the same doubles: header `time [s],name [unit],...`, values with the fewest
+ * digits (15-17) that round-trip each double (shimmy_format_double), NaN as an
+ * empty cell. */
 #include "ingest/ingest.h"
 
 #include <math.h>
@@ -54,13 +55,16 @@ shimmy_status ingest_write_csv(const ingest_recording *rec, const char *path,
         double t = tb->t_s != NULL ? tb->t_s[i]
                                    : tb->t0_s + (tb->rate_hz > 0 ? (double)i / tb->rate_hz
                                                                  : (double)i);
-        fprintf(af.fp, "%.17g", t);
+        char b[32];
+        fputs(shimmy_format_double(b, sizeof b, t), af.fp);
         for (size_t c = 0; c < rec->n_channels; c++) {
             double v = rec->channels[c].samples[i];
             if (isnan(v))
                 fputc(',', af.fp);
-            else
-                fprintf(af.fp, ",%.17g", v);
+            else {
+                fputc(',', af.fp);
+                fputs(shimmy_format_double(b, sizeof b, v), af.fp);
+            }
         }
         fputc('\n', af.fp);
     }

@@ -1,5 +1,5 @@
 /* gear_write.c - writes a gear file that ingest_gear_read reads back
- * identically: numbers as %.17g (they read back to the same doubles),
+ * identically: numbers with the fewest digits that read back to the same doubles,
  * lengths in metres, basis axes by name and other axes as vectors (already
  * unit length, so the reader keeps them bit for bit). */
 #include "ingest/ingest.h"
@@ -46,7 +46,16 @@ static const char *axis_name(const double a[3])
 
 static void put_number(FILE *fp, const char *key, double v)
 {
-    fprintf(fp, "%s = %.17g\n", key, v);
+    char b[32];
+    fprintf(fp, "%s = %s\n", key, shimmy_format_double(b, sizeof b, v));
+}
+
+static void put_vector(FILE *fp, const char *key, const double v[3])
+{
+    char b0[32], b1[32], b2[32];
+    fprintf(fp, "%s = %s %s %s\n", key, shimmy_format_double(b0, sizeof b0, v[0]),
+            shimmy_format_double(b1, sizeof b1, v[1]),
+            shimmy_format_double(b2, sizeof b2, v[2]));
 }
 
 shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
@@ -136,15 +145,13 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
         const ingest_gear_channel *gc = &gear->channels[i];
         fprintf(fp, "\n[channel %s]\nrole = %s\n", gc->name, ingest_role_name(gc->role));
         if (gc->has_position)
-            fprintf(fp, "position = %.17g %.17g %.17g\n", gc->position_m[0],
-                    gc->position_m[1], gc->position_m[2]);
+            put_vector(fp, "position", gc->position_m);
         if (gc->has_axis) {
             const char *name = axis_name(gc->axis);
             if (name != NULL)
                 fprintf(fp, "axis = %s\n", name);
             else
-                fprintf(fp, "axis = %.17g %.17g %.17g\n", gc->axis[0], gc->axis[1],
-                        gc->axis[2]);
+                put_vector(fp, "axis", gc->axis);
         }
         if (gc->unit != NULL)
             fprintf(fp, "unit = %s\n", gc->unit);

@@ -1,4 +1,5 @@
 /* Tests of the error-buffer helpers. */
+#include <stdlib.h>
 #include <string.h>
 
 #include "common/common.h"
@@ -39,6 +40,24 @@ static void every_status_has_a_name(void **state)
         assert_string_not_equal(shimmy_status_str((shimmy_status)s), "unknown status");
 }
 
+static void format_double_is_shortest_round_trip(void **state)
+{
+    (void)state;
+    char b[32];
+    assert_string_equal(shimmy_format_double(b, sizeof b, 0.52), "0.52");
+    assert_string_equal(shimmy_format_double(b, sizeof b, -0.38), "-0.38");
+    assert_string_equal(shimmy_format_double(b, sizeof b, 0.1 + 0.2), "0.30000000000000004");
+    /* every value reads back exactly */
+    double x = 1.0;
+    for (int i = 0; i < 2000; i++) {
+        x = x * 1.6180339887498949 + 1e-7 * i;
+        if (x > 1e12)
+            x /= 3.3e11;
+        shimmy_format_double(b, sizeof b, x);
+        assert_true(strtod(b, NULL) == x);
+    }
+}
+
 int test_common_status(void)
 {
     const struct CMUnitTest tests[] = {
@@ -46,6 +65,7 @@ int test_common_status(void)
         cmocka_unit_test(errf_truncates_without_overflow),
         cmocka_unit_test(prefix_adds_context),
         cmocka_unit_test(every_status_has_a_name),
+        cmocka_unit_test(format_double_is_shortest_round_trip),
     };
     return cmocka_run_group_tests_name("common/status", tests, NULL, NULL);
 }
