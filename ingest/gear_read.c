@@ -1,7 +1,7 @@
 /*
  * gear_read.c - the gear-file reader (INI, parsed with inih).
  *
- * The format is documented for users in ingest/GEARFILE.md. In short:
+ * The format is documented for users in README.md ("The gear file"). In short:
  *
  *   [recording]  time = NAME  |  rate = HZ [start = S]
  *   [gear]       loaded_radius = LENGTH, rolling_radius = LENGTH

@@ -114,7 +114,8 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
     if (st != SHIMMY_OK)
         return st;
     FILE *fp = af.fp;
-    fprintf(fp, "# Gear file for shimmy (format: GEARFILE.md). Lengths in m.\n");
+    fprintf(fp, "# Gear file for shimmy (format: README.md, section \"The gear file\"). "
+                "Lengths in m.\n");
     if (gear->time_channel != NULL || gear->rate_hz > 0.0) {
         fprintf(fp, "[recording]\n");
         if (gear->time_channel != NULL)

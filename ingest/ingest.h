@@ -189,7 +189,7 @@ shimmy_status ingest_write_mat(const ingest_recording *rec, const char *path,
 
 /* ---------------------------------------------------------- gear file -- */
 /*
- * The gear file (INI, DESIGN.md section 6; format in ingest/GEARFILE.md)
+ * The gear file (INI, DESIGN.md section 6; format in README.md, "The gear file")
  * describes the gear, the tyre and the channels the analysis uses.
  * Reading it (ingest_gear_read) checks its syntax and values; applying it to
  * a recording (ingest_gear_apply) checks the channels exist and converts
