@@ -1,0 +1,347 @@
+/*
+ * char_analyse.c - the characteristics stage (identify.h, "characteristics
+ * and verdict"): the dominant frequency, the windows, one joint fit per
+ * window and the derived quantities of DESIGN.md section 7; then events and
+ * verdict (char_events.c, char_verdict.c).
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dsp/dsp.h"
+#include "identify/char_internal.h"
+
+void ident_char_result_init(ident_char_result *r)
+{
+    memset(r, 0, sizeof *r);
+    r->f_dom_hz = r->window_s = r->hop_s = NAN;
+    r->max_amp_psi_quiet_rad = NAN;
+}
+
+void ident_char_result_release(ident_char_result *r)
+{
+    free(r->windows);
+    free(r->events);
+    ident_char_result_init(r);
+}
+
+void char_reason_add(char (*reasons)[IDENT_CHAR_REASON_LEN], size_t *n, const char *fmt,
+                     ...)
+{
+    if (*n >= IDENT_CHAR_MAX_REASONS)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(reasons[*n], IDENT_CHAR_REASON_LEN, fmt, ap);
+    va_end(ap);
+    (*n)++;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+double char_median(double *x, size_t n)
+{
+    if (n == 0)
+        return NAN;
+    qsort(x, n, sizeof *x, cmp_double);
+    return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+}
+
+static int usable_sample(const ident_char_input *in, size_t i)
+{
+    return (in->reason == NULL || in->reason[i] == 0) && isfinite(in->y_c[i]) &&
+           isfinite(in->psi[i]);
+}
+
+/*
+ * Dominant frequency: the peak in the band of the Welch spectrum of psi plus
+ * y_c, each normalised by its RMS over the usable samples (unusable samples
+ * set to zero), parabolic interpolation of the log power. The geometric
+ * middle of the band when nothing is usable.
+ */
+static shimmy_status dominant_frequency(const ident_char_input *in,
+                                        const ident_char_params *p, double *f_dom,
+                                        char *err, size_t errlen)
+{
+    const double lo = p->fit.band_lo_hz, hi = p->fit.band_hi_hz;
+    *f_dom = sqrt(lo * hi);
+    size_t n = in->n, nseg = (size_t)llround(p->welch_segment_s * in->rate_hz);
+    if (nseg > n)
+        nseg = n;
+    if (nseg < 8)
+        return SHIMMY_OK;
+    double *x = malloc(n * sizeof *x), *psd = NULL, *sum = NULL;
+    dsp_welch *w = NULL;
+    shimmy_status st = dsp_welch_create(n, nseg, DSP_NOVERLAP_DEFAULT, in->rate_hz, NULL,
+                                        &w, err, errlen);
+    if (st == SHIMMY_OK && x != NULL) {
+        size_t nf = dsp_welch_nfreq(w);
+        psd = malloc(nf * sizeof *psd);
+        sum = calloc(nf, sizeof *sum);
+        if (psd != NULL && sum != NULL) {
+            size_t used = 0;
+            for (int k = 0; k < 2; k++) {
+                const double *s = k ? in->y_c : in->psi;
+                double mean = 0, ss = 0;
+                used = 0;
+                for (size_t i = 0; i < n; i++)
+                    if (usable_sample(in, i)) {
+                        mean += s[i];
+                        used++;
+                    }
+                if (used == 0)
+                    break;
+                mean /= (double)used;
+                for (size_t i = 0; i < n; i++) {
+                    x[i] = usable_sample(in, i) ? s[i] - mean : 0.0;
+                    ss += x[i] * x[i];
+                }
+                double rms = sqrt(ss / (double)used);
+                if (!(rms > 0))
+                    continue;
+                for (size_t i = 0; i < n; i++)
+                    x[i] /= rms;
+                dsp_welch_execute(w, x, psd);
+                for (size_t j = 0; j < nf; j++)
+                    sum[j] += psd[j];
+            }
+            double df = in->rate_hz / (double)nseg;
+            size_t jlo = (size_t)ceil(lo / df), jhi = (size_t)floor(hi / df);
+            if (jlo < 1)
+                jlo = 1;
+            if (jhi + 1 >= nf)
+                jhi = nf - 2;
+            if (used > 0 && jlo <= jhi) {
+                size_t best = jlo;
+                for (size_t j = jlo; j <= jhi; j++)
+                    if (sum[j] > sum[best])
+                        best = j;
+                double delta = 0;
+                if (sum[best - 1] > 0 && sum[best] > 0 && sum[best + 1] > 0) {
+                    double lm = log(sum[best - 1]), l0 = log(sum[best]),
+                           lp = log(sum[best + 1]);
+                    double den = lm - 2 * l0 + lp;
+                    if (den < 0)
+                        delta = fmax(-0.5, fmin(0.5, 0.5 * (lm - lp) / den));
+                }
+                if (sum[best] > 0)
+                    *f_dom = fmin(hi, fmax(lo, ((double)best + delta) * df));
+            }
+        } else {
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        }
+    } else if (st == SHIMMY_OK) {
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    }
+    free(x);
+    free(psd);
+    free(sum);
+    dsp_welch_destroy(w);
+    return st;
+}
+
+static void window_nan(ident_char_window *w)
+{
+    double *d[] = {&w->f_hz, &w->v_mps, &w->lambda_m, &w->lambda_over_a, &w->amp_y_m,
+                   &w->amp_psi_rad, &w->eta_m, &w->eta_over_a, &w->xi_deg,
+                   &w->growth_per_s, &w->damping_ratio, &w->f_se_hz, &w->eta_se_m,
+                   &w->xi_se_deg, &w->growth_se_per_s, &w->amp_psi_se_rad, &w->r2_y,
+                   &w->r2_psi, &w->r2, &w->f0_hz};
+    for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
+        *d[i] = NAN;
+    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+        w->w_over_a[m] = NAN;
+    for (int k = 0; k < IDENT_CHAR_MAX_WHEELS; k++)
+        w->wheel_hz[k] = NAN;
+    w->locked_harmonic = 0;
+    w->locked_wheel = -1;
+    w->event = -1;
+}
+
+/* Mean of the finite values of x[i0 .. i0 + n); NAN when none. */
+static double finite_mean(const double *x, size_t i0, size_t n, size_t *count)
+{
+    double s = 0;
+    size_t c = 0;
+    for (size_t i = i0; i < i0 + n; i++)
+        if (isfinite(x[i])) {
+            s += x[i];
+            c++;
+        }
+    if (count)
+        *count = c;
+    return c ? s / (double)c : NAN;
+}
+
+static void fill_window(ident_char_window *w, const ident_char_input *in,
+                        const ident_char_params *p, ident_dsfit *fit,
+                        const ident_tyre tyres[IDENT_TYRE_N_MODELS])
+{
+    const double a = p->tyre.a;
+    size_t i0 = w->i0, n = w->n;
+    w->t_start_s = in->t0_s + (double)i0 / in->rate_hz;
+    w->t_end_s = in->t0_s + (double)(i0 + n - 1) / in->rate_hz;
+    w->t_mid_s = 0.5 * (w->t_start_s + w->t_end_s);
+    w->a_m = a;
+    unsigned reasons = 0;
+    int finite = 1;
+    for (size_t i = i0; i < i0 + n; i++) {
+        if (in->reason != NULL)
+            reasons |= in->reason[i];
+        if (!isfinite(in->y_c[i]) || !isfinite(in->psi[i]))
+            finite = 0;
+    }
+    if (!finite)
+        reasons |= IDENT_CHAR_NONFINITE;
+    size_t nv = 0;
+    w->v_mps = finite_mean(in->v, i0, n, &nv);
+    if (nv == 0)
+        reasons |= IDENT_CHAR_NO_SPEED;
+    else if (!(w->v_mps >= p->v_min_mps))
+        reasons |= IDENT_CHAR_LOW_SPEED;
+    for (size_t k = 0; k < in->n_wheels; k++)
+        w->wheel_hz[k] = finite_mean(in->wheel_hz[k], i0, n, NULL);
+    w->reasons = reasons & ((1u << IDENT_CHAR_N_REASONS) - 1);
+    w->usable = w->reasons == 0;
+    if (!finite)
+        return;
+    ident_dsfit_result fr;
+    ident_dsfit_execute(fit, in->y_c + i0, in->psi + i0, &fr);
+    w->fit_ok = fr.ok;
+    w->f0_hz = fr.f0_hz;
+    w->f_hz = fr.f_hz;
+    w->growth_per_s = fr.g_per_s;
+    w->damping_ratio = -fr.g_per_s / (2 * M_PI * fr.f_hz);
+    w->amp_y_m = fr.amp[0];
+    w->amp_psi_rad = fr.amp[1];
+    w->amp_psi_se_rad = fr.amp_se[1];
+    w->eta_m = fr.ratio;
+    w->eta_se_m = fr.ratio_se;
+    w->eta_over_a = fr.ratio / a;
+    w->xi_deg = fr.dphase_rad * CHAR_DEG;
+    w->xi_se_deg = fr.dphase_se_rad * CHAR_DEG;
+    w->f_se_hz = fr.f_se_hz;
+    w->growth_se_per_s = fr.g_se_per_s;
+    w->r2_y = fr.r2[0];
+    w->r2_psi = fr.r2[1];
+    w->r2 = fr.r2_joint;
+    w->lambda_m = w->v_mps / w->f_hz;
+    w->lambda_over_a = w->lambda_m / a;
+    if (isfinite(w->lambda_m) && w->lambda_m > 0 && isfinite(w->eta_m))
+        for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+            w->w_over_a[m] =
+                ident_tyre_energy(&tyres[m], w->lambda_m, w->eta_m, fr.dphase_rad) / a;
+    /* forced check, per window: the first wheel and harmonic within lock_tol */
+    for (size_t k = 0; k < in->n_wheels && w->locked_wheel < 0; k++) {
+        double fw = w->wheel_hz[k];
+        if (!(fw >= p->wheel_min_hz) || !fr.ok)
+            continue;
+        for (int hmn = 1; hmn <= p->lock_harmonics; hmn++)
+            if (fabs(w->f_hz - hmn * fw) <= p->lock_tol * hmn * fw) {
+                w->locked_harmonic = hmn;
+                w->locked_wheel = (int)k;
+                break;
+            }
+    }
+    w->present = fr.ok && w->amp_psi_rad >= p->min_amp_psi_rad && w->r2 >= p->min_r2;
+}
+
+shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_params *p,
+                                 ident_char_result *out, char *err, size_t errlen)
+{
+    ident_char_result_release(out);
+    if (in->y_c == NULL || in->psi == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "no lateral (y_c) or yaw (psi) motion given");
+    if (in->v == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "no ground speed: the wavelength lambda = V / f cannot be "
+                           "computed (give a ground_speed channel, or wheel_speed "
+                           "channels and the rolling radius)");
+    if (in->n_wheels > IDENT_CHAR_MAX_WHEELS)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "%zu wheel-speed signals: at most %d", in->n_wheels,
+                           IDENT_CHAR_MAX_WHEELS);
+    for (size_t k = 0; k < in->n_wheels; k++)
+        if (in->wheel_hz[k] == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                               "wheel-speed signal %zu is missing", k);
+    if (!isfinite(in->t0_s))
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "start time is not finite");
+    shimmy_status st = ident_char_params_check(p, in->rate_hz, err, errlen);
+    if (st)
+        return st;
+    double f_dom = p->f_dom_hz;
+    if (!(f_dom > 0) && (st = dominant_frequency(in, p, &f_dom, err, errlen)))
+        return st;
+    double win_s = p->window_s > 0 ? p->window_s : p->window_cycles / f_dom;
+    double hop_s = p->hop_s > 0 ? p->hop_s : p->hop_cycles / f_dom;
+    size_t wn = (size_t)llround(win_s * in->rate_hz);
+    size_t hn = (size_t)llround(hop_s * in->rate_hz);
+    if (wn < 8)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "analysis window of %g s is only %zu samples at %g Hz: need "
+                           "at least 8 (raise the window or the sample rate)",
+                           win_s, wn, in->rate_hz);
+    if (hn < 1)
+        hn = 1;
+    out->f_dom_hz = f_dom;
+    out->n_wheels = in->n_wheels;
+    out->window_n = wn;
+    out->hop_n = hn;
+    out->window_s = (double)wn / in->rate_hz;
+    out->hop_s = (double)hn / in->rate_hz;
+    if (in->n < wn)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "record of %g s (%zu samples) is shorter than one analysis "
+                           "window (%g s = %g cycles at %.3g Hz): no characteristics "
+                           "can be measured",
+                           (double)in->n / in->rate_hz, in->n, out->window_s,
+                           out->window_s * f_dom, f_dom);
+    ident_tyre tyres[IDENT_TYRE_N_MODELS];
+    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+        if ((st = ident_tyre_bind(&tyres[m], (ident_tyre_model)m, &p->tyre, err, errlen)))
+            return st;
+    ident_dsfit *fit = NULL;
+    if ((st = ident_dsfit_create(wn, in->rate_hz, &p->fit, &fit, err, errlen)))
+        return st;
+    size_t nw = (in->n - wn) / hn + 1;
+    out->windows = calloc(nw, sizeof *out->windows);
+    if (out->windows == NULL) {
+        ident_dsfit_destroy(fit);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    }
+    out->n_windows = nw;
+    for (size_t k = 0; k < nw; k++) {
+        ident_char_window *w = &out->windows[k];
+        window_nan(w);
+        w->i0 = k * hn;
+        w->n = wn;
+        fill_window(w, in, p, fit, tyres);
+        if (k % 64 == 0)
+            shimmy_progress("characteristics", (double)k / (double)nw);
+    }
+    shimmy_progress_done("characteristics");
+    ident_dsfit_destroy(fit);
+    for (size_t k = 0; k < nw; k++) {
+        const ident_char_window *w = &out->windows[k];
+        if (w->usable)
+            out->n_usable++;
+        else
+            out->unusable_reasons |= w->reasons;
+        if (w->usable && w->present)
+            out->n_present++;
+    }
+    if ((st = char_find_events(out, p, err, errlen)) ||
+        (st = char_judge(out, p, in->n_wheels > 0, err, errlen))) {
+        ident_char_result_release(out);
+        return st;
+    }
+    return SHIMMY_OK;
+}

@@ -1,0 +1,27 @@
+/* char_internal.h - shared between the files of the characteristics stage
+ * (char_*.c); not part of the public interface. */
+#ifndef SHIMMY_CHAR_INTERNAL_H
+#define SHIMMY_CHAR_INTERNAL_H
+
+#include "identify/identify.h"
+
+#define CHAR_DEG (180.0 / M_PI)
+
+/* Appends a formatted sentence to a reasons list (dropped when full). */
+void char_reason_add(char (*reasons)[IDENT_CHAR_REASON_LEN], size_t *n, const char *fmt,
+                     ...) SHIMMY_PRINTF(3, 4);
+
+/* Events from the windows (step 4): fills r->events, the windows' event
+ * index, and each event's statistics and growth (not the verdict). */
+shimmy_status char_find_events(ident_char_result *r, const ident_char_params *p,
+                               char *err, size_t errlen);
+
+/* Forced check, energy and verdict of every event and of the recording
+ * (steps 5-7). have_wheels: wheel data were given. */
+shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int have_wheels,
+                         char *err, size_t errlen);
+
+/* Median of n values (sorts them in place); NAN for n = 0. */
+double char_median(double *x, size_t n);
+
+#endif

@@ -1,0 +1,171 @@
+/*
+ * char_json.c - the JSON summary of the characteristics stage (DESIGN.md
+ * section 7; schema tests/schema/summary.schema.json). Non-finite numbers
+ * are null; angles in degrees; units in the key names.
+ */
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+
+#include "identify/char_internal.h"
+
+static json_t *num(double v)
+{
+    return isfinite(v) ? json_real(v) : json_null();
+}
+
+/* Sets key, key_min, key_max, key_stderr from a statistic (scaled). */
+static void put_stat(json_t *o, const char *key, ident_char_stat s, double scale)
+{
+    char k[64];
+    json_object_set_new(o, key, num(s.median * scale));
+    snprintf(k, sizeof k, "%s_min", key);
+    json_object_set_new(o, k, num(s.min * scale));
+    snprintf(k, sizeof k, "%s_max", key);
+    json_object_set_new(o, k, num(s.max * scale));
+    snprintf(k, sizeof k, "%s_stderr", key);
+    json_object_set_new(o, k, num(s.se * scale));
+}
+
+static json_t *reasons_json(const char (*reasons)[IDENT_CHAR_REASON_LEN], size_t n)
+{
+    json_t *a = json_array();
+    for (size_t i = 0; i < n; i++)
+        json_array_append_new(a, json_string(reasons[i]));
+    return a;
+}
+
+static json_t *event_json(const ident_char_result *r, const ident_char_event *e,
+                          size_t index)
+{
+    json_t *o = json_object();
+    json_object_set_new(o, "index", json_integer((json_int_t)index + 1));
+    json_object_set_new(o, "t_start_s", num(e->t_start_s));
+    json_object_set_new(o, "t_end_s", num(e->t_end_s));
+    json_object_set_new(o, "windows", json_integer((json_int_t)(e->last - e->first + 1)));
+    put_stat(o, "f_hz", e->f_hz, 1);
+    put_stat(o, "v_mps", e->v_mps, 1);
+    put_stat(o, "lambda_m", e->lambda_m, 1);
+    put_stat(o, "lambda_over_a", e->lambda_over_a, 1);
+    ident_char_stat a = {e->a_m, e->a_m, e->a_m, NAN};
+    put_stat(o, "a_m", a, 1);
+    put_stat(o, "eta_m", e->eta_m, 1);
+    put_stat(o, "eta_over_a", e->eta_over_a, 1);
+    put_stat(o, "xi_deg", e->xi_deg, 1);
+    put_stat(o, "amp_psi_deg", e->amp_psi_rad, CHAR_DEG);
+    put_stat(o, "amp_y_m", e->amp_y_m, 1);
+    /* growth: the envelope fit; its _min/_max are the range of the windows'
+     * own growth rates (and damping ratios) */
+    double gmin = NAN, gmax = NAN, dmin = NAN, dmax = NAN;
+    for (size_t k = e->first; k <= e->last; k++) {
+        const ident_char_window *w = &r->windows[k];
+        if (isfinite(w->growth_per_s)) {
+            gmin = isnan(gmin) ? w->growth_per_s : fmin(gmin, w->growth_per_s);
+            gmax = isnan(gmax) ? w->growth_per_s : fmax(gmax, w->growth_per_s);
+        }
+        if (isfinite(w->damping_ratio)) {
+            dmin = isnan(dmin) ? w->damping_ratio : fmin(dmin, w->damping_ratio);
+            dmax = isnan(dmax) ? w->damping_ratio : fmax(dmax, w->damping_ratio);
+        }
+    }
+    put_stat(o, "growth_per_s",
+             (ident_char_stat){e->growth_per_s, gmin, gmax, e->growth_se_per_s}, 1);
+    put_stat(o, "damping_ratio",
+             (ident_char_stat){e->damping_ratio, dmin, dmax, e->damping_ratio_se}, 1);
+    json_object_set_new(o, "growth_fit",
+                        json_pack("{s:o, s:o, s:I}", "t_start_s", num(e->growth_t0_s),
+                                  "t_end_s", num(e->growth_t1_s), "windows",
+                                  (json_int_t)e->growth_windows));
+    json_object_set_new(o, "forced_check",
+                        json_pack("{s:I, s:o, s:I}", "windows_with_wheel_speed",
+                                  (json_int_t)e->wheel_data, "locked_fraction",
+                                  num(e->lock_fraction), "harmonic",
+                                  (json_int_t)e->lock_harmonic));
+    json_t *w = json_object(), *in = json_object(), *rob = json_object();
+    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
+        const char *name = ident_tyre_model_name((ident_tyre_model)m);
+        json_object_set_new(w, name, num(e->assess[m].w_over_a));
+        json_object_set_new(in, name, json_boolean(e->assess[m].inside));
+        json_object_set_new(rob, name, num(e->assess[m].robustness));
+    }
+    json_object_set_new(o, "w_over_a", w);
+    json_object_set_new(o, "inside", in);
+    json_object_set_new(o, "robustness", rob);
+    json_object_set_new(o, "verdict", json_string(ident_verdict_name(e->verdict)));
+    json_object_set_new(o, "reasons", reasons_json(e->reasons, e->n_reasons));
+    return o;
+}
+
+static json_t *settings_json(const ident_char_params *p)
+{
+    const ident_dsfit_params *f = &p->fit;
+    json_t *fit = json_pack("{s:f, s:f, s:f, s:i, s:s, s:i, s:f, s:s}", "band_lo_hz",
+                            f->band_lo_hz, "band_hi_hz", f->band_hi_hz, "pad_factor",
+                            f->pad_factor, "trend", f->trend, "trend_terms",
+                            f->trend == 2   ? "offset + slope"
+                            : f->trend == 1 ? "offset"
+                                            : "none",
+                            "max_iterations", f->max_iter, "tolerance", f->tol,
+                            "weighting", "each signal divided by its RMS in the window");
+    json_t *o = json_object();
+    json_object_set_new(o, "fit", fit);
+    json_object_set_new(o, "window_cycles", num(p->window_cycles));
+    json_object_set_new(o, "hop_cycles", num(p->hop_cycles));
+    json_object_set_new(o, "window_s_given", num(p->window_s));
+    json_object_set_new(o, "hop_s_given", num(p->hop_s));
+    json_object_set_new(o, "dominant_frequency_given_hz", num(p->f_dom_hz));
+    json_object_set_new(o, "welch_segment_s", num(p->welch_segment_s));
+    json_object_set_new(o, "v_min_mps", num(p->v_min_mps));
+    json_object_set_new(o, "min_amp_psi_deg", num(p->min_amp_psi_rad * CHAR_DEG));
+    json_object_set_new(o, "min_r2", num(p->min_r2));
+    json_object_set_new(o, "min_event_windows", json_integer((json_int_t)p->min_event_windows));
+    json_object_set_new(o, "growth_min_windows",
+                        json_integer((json_int_t)p->growth_min_windows));
+    json_object_set_new(o, "growth_rms_tol", num(p->growth_rms_tol));
+    json_object_set_new(o, "growth_threshold_per_s", num(p->growth_threshold_per_s));
+    json_object_set_new(o, "lock_tol", num(p->lock_tol));
+    json_object_set_new(o, "lock_harmonics", json_integer(p->lock_harmonics));
+    json_object_set_new(o, "lock_fraction", num(p->lock_fraction));
+    json_object_set_new(o, "wheel_min_hz", num(p->wheel_min_hz));
+    json_object_set_new(o, "reference_model",
+                        json_string(ident_tyre_model_name(p->reference)));
+    json_object_set_new(o, "tyre",
+                        json_pack("{s:o, s:o, s:o}", "a_m", num(p->tyre.a), "sigma_m",
+                                  num(p->tyre.sigma), "t_p_m", num(p->tyre.t_p)));
+    json_object_set_new(o, "box",
+                        json_pack("{s:f, s:f, s:I, s:f, s:f, s:I}", "sigma_min_over_a",
+                                  p->box.sigma_min, "sigma_max_over_a", p->box.sigma_max,
+                                  "n_sigma", (json_int_t)p->box.n_sigma, "t_p_min_over_a",
+                                  p->box.tp_min, "t_p_max_over_a", p->box.tp_max, "n_t_p",
+                                  (json_int_t)p->box.n_tp));
+    return o;
+}
+
+json_t *ident_char_summary_json(const ident_char_result *r, const ident_char_params *p)
+{
+    json_t *root = json_object();
+    if (root == NULL)
+        return NULL;
+    json_object_set_new(root, "version", json_string(SHIMMY_VERSION));
+    json_object_set_new(root, "verdict", json_string(ident_verdict_name(r->verdict)));
+    json_object_set_new(root, "reasons", reasons_json(r->reasons, r->n_reasons));
+    json_t *settings = json_object();
+    json_object_set_new(settings, "characteristics", settings_json(p));
+    json_object_set_new(root, "settings", settings);
+    char txt[128];
+    ident_char_reason_text(r->unusable_reasons, txt, sizeof txt);
+    json_object_set_new(
+        root, "windows",
+        json_pack("{s:o, s:o, s:o, s:I, s:I, s:I, s:I, s:I, s:s, s:o}", "dominant_frequency_hz",
+                  num(r->f_dom_hz), "window_s", num(r->window_s), "hop_s", num(r->hop_s),
+                  "window_samples", (json_int_t)r->window_n, "hop_samples",
+                  (json_int_t)r->hop_n, "count", (json_int_t)r->n_windows, "usable",
+                  (json_int_t)r->n_usable, "present", (json_int_t)r->n_present,
+                  "unusable_reasons", txt, "max_amp_psi_outside_events_deg",
+                  num(r->max_amp_psi_quiet_rad * CHAR_DEG)));
+    json_t *events = json_array();
+    for (size_t i = 0; i < r->n_events; i++)
+        json_array_append_new(events, event_json(r, &r->events[i], i));
+    json_object_set_new(root, "events", events);
+    return root;
+}
