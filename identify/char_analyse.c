@@ -215,6 +215,8 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
     ident_dsfit_execute(fit, in->y_c + i0, in->psi + i0, &fr);
     w->fit_ok = fr.ok;
     w->f0_hz = fr.f0_hz;
+    if (!fr.ok)
+        return; /* no converged fit in the band: the table shows no numbers */
     w->f_hz = fr.f_hz;
     w->growth_per_s = fr.g_per_s;
     w->damping_ratio = -fr.g_per_s / (2 * M_PI * fr.f_hz);
@@ -240,7 +242,7 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
     /* forced check, per window: the first wheel and harmonic within lock_tol */
     for (size_t k = 0; k < in->n_wheels && w->locked_wheel < 0; k++) {
         double fw = w->wheel_hz[k];
-        if (!(fw >= p->wheel_min_hz) || !fr.ok)
+        if (!(fw >= p->wheel_min_hz))
             continue;
         for (int hmn = 1; hmn <= p->lock_harmonics; hmn++)
             if (fabs(w->f_hz - hmn * fw) <= p->lock_tol * hmn * fw) {
@@ -249,7 +251,7 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
                 break;
             }
     }
-    w->present = fr.ok && w->amp_psi_rad >= p->min_amp_psi_rad && w->r2 >= p->min_r2;
+    w->present = w->amp_psi_rad >= p->min_amp_psi_rad && w->r2 >= p->min_r2;
 }
 
 shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_params *p,

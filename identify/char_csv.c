@@ -28,7 +28,7 @@ shimmy_status ident_char_write_csv_stream(const ident_char_result *r, FILE *fp)
           fp);
     for (size_t k = 0; k < r->n_wheels; k++)
         fprintf(fp, ",wheel_%zu_hz", k + 1);
-    fputs(",locked_harmonic,present,usable,reason,event\n", fp);
+    fputs(",locked_harmonic,fit_ok,present,usable,reason,event\n", fp);
     for (size_t i = 0; i < r->n_windows; i++) {
         const ident_char_window *w = &r->windows[i];
         fprintf(fp, "%.10g", w->t_start_s);
@@ -50,7 +50,8 @@ shimmy_status ident_char_write_csv_stream(const ident_char_result *r, FILE *fp)
             num(fp, w->wheel_hz[k]);
         char txt[128];
         ident_char_reason_text(w->reasons, txt, sizeof txt);
-        fprintf(fp, ",%d,%d,%d,%s,", w->locked_harmonic, w->present, w->usable, txt);
+        fprintf(fp, ",%d,%d,%d,%d,%s,", w->locked_harmonic, w->fit_ok, w->present, w->usable,
+                txt);
         if (w->event >= 0)
             fprintf(fp, "%ld", w->event + 1);
         fputc('\n', fp);

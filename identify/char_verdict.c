@@ -100,7 +100,7 @@ static void judge_event(const ident_char_result *r, const ident_char_params *p,
     /* 2. growth */
     int grows = e->growth_per_s > p->growth_threshold_per_s;
     ADD(e,
-        "growth %+.3g 1/s (stderr %.2g; log-linear fit of the yaw envelope over %zu "
+        "growth %+.2f 1/s (stderr %.2g; log-linear fit of the yaw envelope over %zu "
         "windows, %.2f-%.2f s; damping ratio %.3g) %s %.3g 1/s threshold: %s",
         e->growth_per_s, e->growth_se_per_s, e->growth_windows, e->growth_t0_s,
         e->growth_t1_s, e->damping_ratio, grows ? ">" : "<=", p->growth_threshold_per_s,

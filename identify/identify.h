@@ -642,7 +642,8 @@ typedef struct ident_char_window {
     double wheel_hz[IDENT_CHAR_MAX_WHEELS]; /* mean over the window (NAN) */
     int locked_harmonic;      /* 0 none, else h of the first locked wheel */
     int locked_wheel;         /* that wheel, -1 none */
-    int fit_ok;
+    int fit_ok;               /* converged, f in the band; else the fitted
+                                 fields are NAN */
     int present;              /* oscillation present (thresholds met) */
     int usable;               /* reasons == 0 */
     unsigned reasons;         /* IDENT_CHAR_* bits found in the window */
@@ -716,9 +717,11 @@ shimmy_status ident_char_params_check(const ident_char_params *p, double rate_hz
  * W_<model> per model, then f_stderr_hz, eta_stderr_m, xi_stderr_deg,
  * growth_stderr_per_s, amp_psi_stderr_deg, r2_y, r2_psi, r2, f_start_hz
  * (spectral start of the fit), wheel_<i>_hz (i = 1..n_wheels: mean rotation
- * frequency), locked_harmonic (0: not locked), present, usable (0/1),
+ * frequency), locked_harmonic (0: not locked), fit_ok, present, usable (0/1),
  * reason (ident_char_reason_text), event (1-based number, empty: none));
- * empty cells for NaN. ident_char_write_csv writes it atomically to path ("-":
+ * empty cells for NaN (a window whose fit did not converge to a frequency
+ * in the band has no fitted numbers, only f_start_hz and the wheel and
+ * reason columns). ident_char_write_csv writes it atomically to path ("-":
  * stdout).
  */
 shimmy_status ident_char_write_csv_stream(const ident_char_result *r, FILE *fp);

@@ -183,6 +183,27 @@ static inline int ct_make(ct_input *c, const char *name, uint64_t seed,
     return 0;
 }
 
+static inline int ct_cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Median of n values (the array is left as it was). */
+static inline double char_median_copy(const double *x, size_t n)
+{
+    double *c = malloc(n * sizeof *c);
+    if (c == NULL || n == 0) {
+        free(c);
+        return NAN;
+    }
+    memcpy(c, x, n * sizeof *c);
+    qsort(c, n, sizeof *c, ct_cmp);
+    double m = n % 2 ? c[n / 2] : 0.5 * (c[n / 2 - 1] + c[n / 2]);
+    free(c);
+    return m;
+}
+
 /* Parameters from the scenario's tyre. */
 static inline void ct_params(const testdata_scenario *s, ident_char_params *p)
 {

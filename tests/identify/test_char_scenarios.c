@@ -148,11 +148,64 @@ static void run_scenario(const char *name)
         else
             printf("  %-10s %d seeds, %zu interior windows: worst |df|/f %.3f %%, "
                    "|dlambda|/lambda %.3f %%, |deta|/eta %.3f %%, |dxi| %.3f deg, event "
-                   "growth %.1f %%%s, window growth %.3f 1/s\n",
+                   "growth %.3g %%%s, window growth %.3f 1/s\n",
                    name, N_SEEDS, wo.windows, 100 * wo.f, 100 * wo.lambda, 100 * wo.eta,
                    wo.xi, strcmp(name, "forced") == 0 ? wo.growth : 100 * wo.growth,
                    strcmp(name, "forced") == 0 ? " (1/s, absolute)" : "", wo.window_growth);
     }
+}
+
+/* Thesis section 6.1 (figure 6.11) on the nominal flight228 (seed 0): the
+ * event starts near 16 s, f 12.2-13.5 Hz, lambda 4.2-4.7 m, 50a-60a,
+ * eta 5a-6a, xi 215-235 deg, inside every model's circle, shimmy; the
+ * windows after the lateral channel clips at 18 s are marked, not used. */
+static void flight228_figure_6_11(void **state)
+{
+    (void)state;
+    ct_input c;
+    ct_noise nz;
+    ct_noise_default(&nz);
+    assert_int_equal(ct_make(&c, "flight228", 0, &nz), 0);
+    ident_char_params p;
+    ct_params(&c.scn, &p);
+    ident_char_result r;
+    ident_char_result_init(&r);
+    char err[SHIMMY_ERRLEN];
+    assert_int_equal(ident_char_analyse(&c.in, &p, &r, err, sizeof err), SHIMMY_OK);
+    assert_int_equal(r.verdict, IDENT_VERDICT_SHIMMY);
+    assert_int_equal(r.n_events, 1);
+    const ident_char_event *e = &r.events[0];
+    if (report())
+        printf("  flight228 seed 0: event %.2f-%.2f s, f %.2f (%.2f-%.2f) Hz, lambda %.2f "
+               "(%.2f-%.2f) m = %.1fa, eta %.2fa, xi %.1f deg, growth %.3f 1/s (true "
+               "%.3f)\n",
+               e->t_start_s, e->t_end_s, e->f_hz.median, e->f_hz.min, e->f_hz.max,
+               e->lambda_m.median, e->lambda_m.min, e->lambda_m.max,
+               e->lambda_over_a.median, e->eta_over_a.median, e->xi_deg.median,
+               e->growth_per_s, c.scn.event.yaw.growth_per_s);
+    assert_true(e->t_start_s > 15.3 && e->t_start_s < 16.2);
+    assert_true(e->t_end_s <= 18.0);
+    assert_true(e->f_hz.min > 12.1 && e->f_hz.max < 13.6);
+    assert_true(e->f_hz.median > 12.2 && e->f_hz.median < 13.5);
+    assert_true(e->lambda_m.median > 4.2 && e->lambda_m.median < 4.7);
+    assert_true(e->lambda_over_a.median > 50 && e->lambda_over_a.median < 60);
+    assert_true(e->eta_over_a.median > 5 && e->eta_over_a.median < 6);
+    assert_true(e->xi_deg.median > 215 && e->xi_deg.median < 235);
+    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+        assert_true(e->assess[m].inside);
+    size_t marked = 0;
+    for (size_t k = 0; k < r.n_windows; k++) {
+        const ident_char_window *w = &r.windows[k];
+        if (w->t_end_s >= c.scn.clip.t_s) {
+            assert_false(w->usable);
+            assert_true(w->reasons & IDENT_CHAR_LATERAL_INVALID);
+            assert_int_equal(w->event, -1);
+            marked++;
+        }
+    }
+    assert_true(marked > 50);
+    ident_char_result_release(&r);
+    ct_free(&c);
 }
 
 static void scenario_flight228(void **state) { (void)state; run_scenario("flight228"); }
@@ -165,6 +218,7 @@ static void scenario_quiet(void **state) { (void)state; run_scenario("quiet"); }
 int test_identify_char_scenarios(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(flight228_figure_6_11),
         cmocka_unit_test(scenario_flight228), cmocka_unit_test(scenario_shimmy),
         cmocka_unit_test(scenario_roll),      cmocka_unit_test(scenario_damped),
         cmocka_unit_test(scenario_forced),    cmocka_unit_test(scenario_quiet),
