@@ -58,7 +58,8 @@ DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-de
                   libinih-dev libudunits2-dev libplplot-dev plplot-driver-cairo \
                   liblapacke-dev libcmocka-dev libjansson-dev \
                   libcairo2-dev libpango1.0-dev zlib1g-dev \
-                  python3-numpy python3-scipy python3-pandas python3-h5py poppler-utils
+                  python3-numpy python3-scipy python3-pandas python3-h5py python3-jsonschema \
+                  poppler-utils
 
 .PHONY: all deps check check-asan demo bench clean tests FORCE
 all: $(SHIMMY)
