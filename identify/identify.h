@@ -469,7 +469,7 @@ void ident_layout_describe(const ident_layout *layout, char *buf, size_t len);
  * 3. Per window: V = mean ground speed, lambda = V / f, eta = A_y / A_psi
  *    (m/rad), xi = phi_y - phi_psi in [0, 360) deg (DESIGN.md section 3),
  *    damping ratio -g / (2 pi f), fit quality R^2 = 1 - SS_res / SS_osc
- *    (SS_osc: the sum of squares left after removing offset and slope
+ *    (SS_osc: the sum of squares left after removing the trend terms
  *    alone), per signal and joint, W / (a_m^2 C_f,alpha a) of every tyre
  *    model at the window's lambda, eta, xi (ident_tyre_energy).
  *    A window containing any sample whose reason code is not 0, or whose
@@ -483,7 +483,13 @@ void ident_layout_describe(const ident_layout *layout, char *buf, size_t len);
  *    over the longest run of at least growth_min_windows of the event's
  *    windows whose residual RMS is <= growth_rms_tol (the exponential part
  *    of the envelope; onset and fade-out bend it), or over all the event's
- *    windows when no run qualifies.
+ *    windows when no run qualifies; its standard error is the larger of the
+ *    regression's and the one propagated from the windows' amplitude errors,
+ *    times sqrt(window / hop) for the overlap. Standard error of a median:
+ *    sqrt(pi / 2) median(se_i) / sqrt(n_eff), n_eff = event span / window
+ *    length (overlapping windows are not independent); lambda's from f's
+ *    alone (V taken as exact). xi's median and range are taken on the
+ *    branch around the circular mean (the range may leave [0, 360)).
  * 5. Forced check: when wheel-rotation frequencies are given, a window is
  *    locked when |f - h F| <= lock_tol h F for a wheel's mean rotation
  *    frequency F over the window and h = 1..lock_harmonics; the event is
