@@ -49,14 +49,38 @@ else
 fi
 
 # The bundled recordings are exactly what the documented commands write.
-run_shimmy simulate flight228 -o "$T/flight228.csv"
-for f in flight228.csv flight228.gear flight228.truth.json; do
-    if [ "$rc" -eq 0 ] && cmp -s "testdata/$f" "$T/$f"; then
+run_shimmy simulate flight228 -o "$T/flight228.csv"; rc_csv=$rc
+run_shimmy simulate flight228 -o "$T/flight228_v5.mat"; rc_v5=$rc
+run_shimmy simulate flight228 -o "$T/flight228_v73.mat" --format v73; rc_v73=$rc
+if [ "$rc_csv" -eq 0 ] && [ "$rc_v5" -eq 0 ] && [ "$rc_v73" -eq 0 ]; then
+    ok "simulate writes CSV, MAT v5 and MAT v7.3"
+else
+    fail "simulate writes CSV, MAT v5 and MAT v7.3 (status $rc_csv $rc_v5 $rc_v73)"
+fi
+for f in flight228.csv flight228.gear flight228.truth.json flight228_v5.mat \
+         flight228_v5.gear flight228_v5.truth.json flight228_v73.gear flight228_v73.truth.json; do
+    if cmp -s "testdata/$f" "$T/$f"; then
         ok "bundled testdata/$f is reproduced by the command"
     else
         fail "bundled testdata/$f is reproduced by the command"
     fi
 done
+# MAT files hold exactly the CSV's samples: SciPy's loadmat (v5), h5py (v7.3).
+if "$PYTHON" tests/golden/testdata/check_mat.py "$T/flight228.csv" "$T/flight228_v5.mat" \
+       "$T/flight228_v73.mat" testdata/flight228_v5.mat testdata/flight228_v73.mat \
+       >"$E2E_TMP/py.out" 2>&1; then
+    ok "loadmat/h5py read the MAT files as the CSV's samples, units and times"
+else
+    fail "loadmat/h5py read the MAT files as the CSV's samples, units and times"
+    sed 's/^/    /' "$E2E_TMP/py.out" | head -5
+fi
+run_shimmy simulate damped -o "$T/d1.mat" --seed 8
+run_shimmy simulate damped -o "$T/d2.mat" --seed 8
+if [ "$rc" -eq 0 ] && cmp -s "$T/d1.mat" "$T/d2.mat"; then
+    ok "same seed writes the same MAT v5 bytes"
+else
+    fail "same seed writes the same MAT v5 bytes"
+fi
 for f in testdata/flight228*; do
     size=$(wc -c <"$f")
     if [ "$size" -lt 4194304 ]; then ok "$f is under 4 MB"; else fail "$f is $size bytes"; fi

@@ -163,6 +163,34 @@ static void csv_reads_back_identically(void **state)
         check_round_trip(names[n], n, INGEST_FORMAT_CSV, ".csv");
 }
 
+static void mat_reads_back_identically(void **state)
+{
+    (void)state;
+    check_round_trip("flight228", 0, INGEST_FORMAT_MAT_V5, ".mat");
+    check_round_trip("roll", 3, INGEST_FORMAT_MAT_V5, ".mat");
+    check_round_trip("flight228", 0, INGEST_FORMAT_MAT_V73, ".mat");
+    check_round_trip("quiet", 5, INGEST_FORMAT_MAT_V73, ".mat");
+}
+
+static void same_seed_same_bytes_mat_v5(void **state)
+{
+    (void)state;
+    char *dir = test_support_tmpdir(), a[512], b[512], err[SHIMMY_ERRLEN];
+    testdata_scenario s;
+    assert_int_equal(testdata_scenario_make("damped", 9, &s, err, sizeof err), SHIMMY_OK);
+    snprintf(a, sizeof a, "%s/a.mat", dir);
+    snprintf(b, sizeof b, "%s/b.mat", dir);
+    assert_int_equal(testdata_write(&s, a, INGEST_FORMAT_MAT_V5, err, sizeof err), SHIMMY_OK);
+    assert_int_equal(testdata_write(&s, b, INGEST_FORMAT_MAT_V5, err, sizeof err), SHIMMY_OK);
+    size_t na, nb;
+    char *ba = slurp(a, &na), *bb = slurp(b, &nb);
+    assert_int_equal(na, nb);
+    assert_memory_equal(ba, bb, na);
+    free(ba);
+    free(bb);
+    test_support_rmtree(dir);
+}
+
 static void companion_paths(void **state)
 {
     (void)state;
@@ -185,6 +213,8 @@ int test_testdata_files(void)
         cmocka_unit_test(gear_file_reads_back_and_applies),
         cmocka_unit_test(same_seed_same_bytes_csv),
         cmocka_unit_test(csv_reads_back_identically),
+        cmocka_unit_test(mat_reads_back_identically),
+        cmocka_unit_test(same_seed_same_bytes_mat_v5),
         cmocka_unit_test(companion_paths),
     };
     return cmocka_run_group_tests_name("testdata/files", tests, NULL, NULL);
