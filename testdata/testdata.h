@@ -313,7 +313,8 @@ double testdata_sensor_clean(const testdata_scenario *scn, size_t k, double t);
  * Generates the recording (one uniform time base from t_start at rate_hz,
  * channels in sensor order, units as written) and fills the gear description
  * (time channel "time", radii, tyre, one entry per channel). rec and gear
- * must be initialised; on failure both are released.
+ * must be initialised; gear may be NULL (recording only). On failure both
+ * are released. scn is checked (testdata_scenario_check) on a copy first.
  */
 shimmy_status testdata_generate(const testdata_scenario *scn, ingest_recording *rec,
                                 ingest_gear *gear, char *err, size_t errlen);
