@@ -401,4 +401,58 @@ shimmy_status dsp_gaps_process(const double *x, const unsigned char *flags, size
                                size_t max_bridge, dsp_interp method, size_t min_len,
                                double *y, dsp_gaps *g, char *err, size_t errlen);
 
+/* ------------------------------------------- AR prediction padding (Burg) -- */
+/*
+ * Edge padding by linear prediction, for filters that must run up to the
+ * end of a record (or of a segment cut by a dropout or clipping): each end
+ * is continued by an autoregressive model fitted by Burg's method to the
+ * samples next to it (the right end forwards, the left end backwards on the
+ * reversed samples), then the outer part of each extension is tapered to 0.
+ * An oscillation that goes on past the edge is continued instead of being
+ * mirrored (odd extension) or cut (zero padding), so a zero-phase high-pass
+ * or a double integrator sees almost no edge step; measured in
+ * identify/identify.h ("axle motion").
+ */
+
+/*
+ * Burg's method: AR coefficients a[0..order] (a[0] = 1) of the model
+ *   x[i] = -(a[1] x[i-1] + ... + a[order] x[i-order]) + e[i]
+ * minimising the sum of forward and backward prediction errors with
+ * reflection coefficients |k| <= 1, so the model is stable (its predictions
+ * never grow). A reflection step whose error energy is zero (an exactly
+ * predictable signal) stops the recursion with the remaining coefficients 0.
+ *   x      n samples, n > order
+ *   order  >= 1
+ *   work   2 n doubles (caller's scratch)
+ */
+void dsp_burg(const double *x, size_t n, size_t order, double *a, double *work);
+
+/* Continues x (n >= order samples, the last `order` used) by m samples
+ * predicted with the model a[0..order] (a[0] = 1) into y. */
+void dsp_ar_predict(const double *a, size_t order, const double *x, size_t n, size_t m,
+                    double *y);
+
+typedef struct dsp_arpad_params {
+    size_t order;   /* AR order, >= 1; default 32 */
+    size_t fit_n;   /* samples at each end the model is fitted to, > order
+                       (a shorter signal uses all its samples) */
+    size_t ext_n;   /* samples added at each end, >= 1 */
+    size_t taper_n; /* outer samples of each extension multiplied by a
+                       half-cosine falling to 0, <= ext_n */
+} dsp_arpad_params;
+
+typedef struct dsp_arpad dsp_arpad;
+
+/* Allocates the scratch for the parameters (checked here). */
+shimmy_status dsp_arpad_create(const dsp_arpad_params *p, dsp_arpad **out, char *err,
+                               size_t errlen);
+/*
+ * y (n + 2 ext_n samples, must not overlap x) = [left extension, x, right
+ * extension]. x: n samples, n > order (else both extensions are zeros).
+ * Returns the number of ends (0, 1, 2) whose prediction was not finite and
+ * was replaced by zeros.
+ */
+int dsp_arpad_execute(dsp_arpad *h, const double *x, size_t n, double *y);
+void dsp_arpad_destroy(dsp_arpad *h);
+
 #endif /* SHIMMY_DSP_H */
