@@ -1,0 +1,199 @@
+/*
+ * kinematics.c - the per-sample rigid-body solve (identify.h, "axle motion",
+ * step 4): at each sample, least squares over the sensors whose reading is
+ * valid, on the unknowns the full layout solves. Availability patterns are
+ * few (a clipped or missing channel now and then), so the pseudo-inverse of
+ * each pattern is made once, by SVD, and cached.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <lapacke.h>
+
+#include "identify/motion_internal.h"
+
+const int mo_comp_unknown[MO_NCOMP] = {IDENT_Y, IDENT_YAW, IDENT_ROLL};
+const char *const mo_comp_name[MO_NCOMP] = {"lateral", "yaw", "roll"};
+
+/* A projector diagonal this close to 1 means the unknown is estimable. */
+#define MO_ESTIMABLE_TOL 1e-9
+/* More patterns than this means the data are not "a sensor lost now and
+ * then": refuse rather than spend memory on them. */
+#define MO_MAX_PATTERNS 4096
+
+typedef struct pattern {
+    uint64_t mask;              /* bit s: sensor s available */
+    int estimable[MO_NCOMP];
+    double *solve;              /* MO_NCOMP x ns: row c gives component c */
+    double condition;           /* of the estimable part, INFINITY if none */
+} pattern;
+
+typedef struct cache {
+    const ident_layout *L;
+    double max_condition;
+    size_t np, cap;
+    pattern *p;
+    /* scratch for one SVD */
+    double *a, *u, *s, *vt, *superb;
+} cache;
+
+static void cache_release(cache *c)
+{
+    for (size_t i = 0; i < c->np; i++)
+        free(c->p[i].solve);
+    free(c->p);
+    free(c->a);
+    free(c->u);
+    free(c->s);
+    free(c->vt);
+    free(c->superb);
+}
+
+/* Builds the pseudo-inverse of the available rows on the solved columns. */
+static shimmy_status make_pattern(cache *c, uint64_t mask, pattern *pt, char *err,
+                                  size_t errlen)
+{
+    const ident_layout *L = c->L;
+    size_t ns = L->n_sensors, k = L->n_solved;
+    memset(pt, 0, sizeof *pt);
+    pt->mask = mask;
+    pt->condition = INFINITY;
+    pt->solve = calloc(MO_NCOMP * ns, sizeof *pt->solve);
+    if (pt->solve == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    size_t rows[64], m = 0;
+    for (size_t i = 0; i < ns; i++)
+        if (mask >> i & 1u)
+            rows[m++] = i;
+    if (m == 0)
+        return SHIMMY_OK;
+    for (size_t r = 0; r < m; r++)
+        for (size_t j = 0; j < k; j++)
+            c->a[r * k + j] = L->design[rows[r] * IDENT_N_UNKNOWNS + (size_t)L->solved[j]];
+    size_t q = m < k ? m : k;
+    lapack_int info = LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'S', 'S', (lapack_int)m,
+                                     (lapack_int)k, c->a, (lapack_int)k, c->s, c->u,
+                                     (lapack_int)q, c->vt, (lapack_int)k, c->superb);
+    if (info != 0)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NUMERIC,
+                           "kinematics: SVD failed (LAPACK info %d)", (int)info);
+    size_t rank = 0;
+    while (rank < q && c->s[0] > 0.0 && c->s[rank] * c->max_condition > c->s[0])
+        rank++;
+    if (rank == 0)
+        return SHIMMY_OK;
+    pt->condition = c->s[0] / c->s[rank - 1];
+    for (int comp = 0; comp < MO_NCOMP; comp++) {
+        size_t j = k;
+        for (size_t jj = 0; jj < k; jj++)
+            if (L->solved[jj] == mo_comp_unknown[comp])
+                j = jj;
+        if (j == k)
+            continue; /* not solved by the layout: assumed zero, never measured */
+        /* Estimable iff e_j lies in the row space: (V_r V_r^T)_jj = 1. */
+        double pjj = 0.0;
+        for (size_t l = 0; l < rank; l++)
+            pjj += c->vt[l * k + j] * c->vt[l * k + j];
+        if (!(fabs(pjj - 1.0) <= MO_ESTIMABLE_TOL))
+            continue;
+        pt->estimable[comp] = 1;
+        /* Row j of pinv = V_r S_r^-1 U_r^T, spread over the sensor indices. */
+        for (size_t r = 0; r < m; r++) {
+            double acc = 0.0;
+            for (size_t l = 0; l < rank; l++)
+                acc += c->vt[l * k + j] * c->u[r * q + l] / c->s[l];
+            pt->solve[(size_t)comp * ns + rows[r]] = acc;
+        }
+    }
+    return SHIMMY_OK;
+}
+
+static shimmy_status find_pattern(cache *c, uint64_t mask, size_t *hint, char *err,
+                                  size_t errlen)
+{
+    if (*hint < c->np && c->p[*hint].mask == mask)
+        return SHIMMY_OK;
+    for (size_t i = 0; i < c->np; i++)
+        if (c->p[i].mask == mask) {
+            *hint = i;
+            return SHIMMY_OK;
+        }
+    if (c->np >= MO_MAX_PATTERNS)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_UNSUPPORTED,
+                           "kinematics: more than %d different sets of valid sensors; the "
+                           "recording's channels fail too erratically",
+                           MO_MAX_PATTERNS);
+    if (c->np == c->cap) {
+        size_t cap = c->cap ? 2 * c->cap : 8;
+        pattern *np = realloc(c->p, cap * sizeof *np);
+        if (np == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        c->p = np;
+        c->cap = cap;
+    }
+    shimmy_status st = make_pattern(c, mask, &c->p[c->np], err, errlen);
+    if (st != SHIMMY_OK) {
+        free(c->p[c->np].solve);
+        return st;
+    }
+    *hint = c->np++;
+    return SHIMMY_OK;
+}
+
+shimmy_status mo_kin_solve(const ident_layout *L, const mo_input *in, double max_condition,
+                           double *comp[MO_NCOMP], mo_kin_stats *st, char *err,
+                           size_t errlen)
+{
+    size_t ns = L->n_sensors, n = in->n, k = L->n_solved;
+    memset(st, 0, sizeof *st);
+    if (ns == 0 || ns > 64 || in->ns != ns)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_UNSUPPORTED,
+                           "kinematics: %zu sensors (1 to 64 are supported)", ns);
+    cache c = {.L = L, .max_condition = max_condition};
+    c.a = malloc(ns * k * sizeof *c.a);
+    c.u = malloc(ns * k * sizeof *c.u);
+    c.s = malloc(k * sizeof *c.s);
+    c.vt = malloc(k * k * sizeof *c.vt);
+    c.superb = malloc(k * sizeof *c.superb);
+    if (c.a == NULL || c.u == NULL || c.s == NULL || c.vt == NULL || c.superb == NULL) {
+        cache_release(&c);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    }
+    shimmy_status status = SHIMMY_OK;
+    size_t hint = 0;
+    for (size_t i = 0; i < n && status == SHIMMY_OK; i++) {
+        uint64_t mask = 0;
+        for (size_t s = 0; s < ns; s++)
+            if (!in->bad[s * n + i])
+                mask |= (uint64_t)1 << s;
+        status = find_pattern(&c, mask, &hint, err, errlen);
+        if (status != SHIMMY_OK)
+            break;
+        const pattern *pt = &c.p[hint];
+        for (int q = 0; q < MO_NCOMP; q++) {
+            if (comp[q] == NULL)
+                continue;
+            if (!pt->estimable[q]) {
+                comp[q][i] = NAN;
+                continue;
+            }
+            const double *row = pt->solve + (size_t)q * ns;
+            double acc = 0.0;
+            for (size_t s = 0; s < ns; s++)
+                if (mask >> s & 1u)
+                    acc += row[s] * in->x[s * n + i];
+            comp[q][i] = acc;
+        }
+    }
+    if (status == SHIMMY_OK) {
+        st->n_patterns = c.np;
+        st->condition_worst = 0.0;
+        for (size_t i = 0; i < c.np; i++)
+            if (c.p[i].estimable[MO_LAT] && c.p[i].estimable[MO_YAW] &&
+                c.p[i].condition > st->condition_worst)
+                st->condition_worst = c.p[i].condition;
+    }
+    cache_release(&c);
+    return status;
+}

@@ -1,0 +1,573 @@
+/*
+ * motion.c - the axle-motion pipeline (identify.h, "axle motion"): layout,
+ * per-sample solve, segments, double integration with AR edge padding,
+ * validity flags, ground speed and strut deflection.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dsp/dsp.h"
+#include "identify/motion_internal.h"
+
+void ident_motion_params_init(ident_motion_params *p)
+{
+    memset(p, 0, sizeof *p);
+    p->highpass_hz = IDENT_MOTION_HIGHPASS_DEFAULT;
+    p->highpass_order = 4;
+    p->unreliable_s = IDENT_MOTION_UNRELIABLE_DEFAULT;
+    p->max_bridge_s = 0.002;
+    p->min_segment_s = 1.0;
+    p->ar_order = 32;
+    p->ar_fit_s = 1.0;
+    p->ar_extend_s = 1.0;
+    p->ar_taper_s = 0.5;
+    p->plateau_fraction = 0.5;
+    ident_layout_params_init(&p->layout);
+    ingest_clip_params_init(&p->clip);
+    p->threads = 0;
+}
+
+void ident_motion_init(ident_motion *m)
+{
+    memset(m, 0, sizeof *m);
+    m->settings.condition = m->settings.condition_worst = NAN;
+    m->settings.loaded_radius_m = m->settings.highpass_hz = NAN;
+}
+
+void ident_motion_release(ident_motion *m)
+{
+    if (m == NULL)
+        return;
+    free(m->t_s);
+    free(m->y_axle_m);
+    free(m->y_c_m);
+    free(m->psi_rad);
+    free(m->phi_rad);
+    free(m->v_mps);
+    free(m->strut_m);
+    free(m->valid);
+    for (size_t i = 0; i < m->n_notes; i++)
+        free(m->notes[i]);
+    free(m->notes);
+    ident_motion_init(m);
+}
+
+void mo_note(ident_motion *m, const char *fmt, ...)
+{
+    char buf[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    char **nn = realloc(m->notes, (m->n_notes + 1) * sizeof *nn);
+    if (nn == NULL)
+        return;
+    m->notes = nn;
+    if ((nn[m->n_notes] = shimmy_strdup(buf)) != NULL)
+        m->n_notes++;
+}
+
+static shimmy_status check_params(const ident_motion_params *p, char *err, size_t errlen)
+{
+    const char *bad = NULL;
+    if (!(isfinite(p->highpass_hz) && p->highpass_hz > 0))
+        bad = "highpass_hz must be > 0";
+    else if (p->highpass_order < 1 || p->highpass_order > DSP_BUTTER_MAX_ORDER)
+        bad = "highpass_order must be 1..10";
+    else if (!(isfinite(p->unreliable_s) && p->unreliable_s >= 0))
+        bad = "unreliable_s must be >= 0";
+    else if (!(isfinite(p->max_bridge_s) && p->max_bridge_s >= 0))
+        bad = "max_bridge_s must be >= 0";
+    else if (!(isfinite(p->min_segment_s) && p->min_segment_s > 0))
+        bad = "min_segment_s must be > 0";
+    else if (p->ar_order < 1 || !(p->ar_fit_s > 0) || !(p->ar_extend_s > 0) ||
+             !(p->ar_taper_s >= 0 && p->ar_taper_s <= p->ar_extend_s) ||
+             !isfinite(p->ar_fit_s) || !isfinite(p->ar_extend_s))
+        bad = "AR padding: order >= 1, fit and extension > 0, 0 <= taper <= extension";
+    else if (!(p->plateau_fraction >= 0 && p->plateau_fraction <= 1))
+        bad = "plateau_fraction must be in [0, 1]";
+    if (bad != NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "motion: %s", bad);
+    return SHIMMY_OK;
+}
+
+/* Displacement/angle channels when they observe lateral and yaw, else the
+ * accelerometers (identify.h step 1). */
+static shimmy_status choose_layout(const ingest_gear *gear, const ident_motion_params *p,
+                                   ident_layout *L, ident_motion *m, char *err,
+                                   size_t errlen)
+{
+    int any_acc = 0, any_disp = 0;
+    for (size_t i = 0; i < gear->n_channels; i++) {
+        ingest_role r = gear->channels[i].role;
+        any_acc |= r == INGEST_ROLE_ACCELERATION;
+        any_disp |= r == INGEST_ROLE_DISPLACEMENT || r == INGEST_ROLE_ANGLE;
+    }
+    const char *path = gear->path ? gear->path : "gear";
+    if (!any_acc && !any_disp)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "%s: no acceleration, displacement or angle channels: the "
+                           "lateral motion and yaw of the axle cannot be found",
+                           path);
+    shimmy_status st = SHIMMY_ERR_INVALID;
+    if (any_disp) {
+        st = ident_layout_from_gear(gear, IDENT_LAYOUT_DISPLACEMENT, &p->layout, L, err,
+                                    errlen);
+        if (st == SHIMMY_OK) {
+            if (any_acc)
+                mo_note(m, "displacement and angle channels observe the motion: used as "
+                           "they are; the accelerometers are not used");
+            return SHIMMY_OK;
+        }
+        if (!any_acc)
+            return st;
+        mo_note(m, "the displacement and angle channels alone do not observe lateral "
+                   "translation and yaw: accelerometers used");
+    }
+    return ident_layout_from_gear(gear, IDENT_LAYOUT_ACCELERATION, &p->layout, L, err,
+                                  errlen);
+}
+
+/* One contiguous stretch shared by the components in `mask`. */
+typedef struct useg {
+    size_t start, len;
+    unsigned mask;
+} useg;
+
+/* Double integration of every segment (identify.h step 6). comp[c] holds
+ * accelerations on the segments on entry, displacements on return. */
+static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP],
+                               const int used[MO_NCOMP], double fs,
+                               const ident_motion_params *p, ident_motion *m, char *err,
+                               size_t errlen)
+{
+    size_t nu = 0, cap = 0;
+    for (int c = 0; c < MO_NCOMP; c++)
+        cap += used[c] ? g[c].nseg : 0;
+    useg *u = malloc((cap ? cap : 1) * sizeof *u);
+    if (u == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    for (int c = 0; c < MO_NCOMP; c++) {
+        if (!used[c])
+            continue;
+        for (size_t s = 0; s < g[c].nseg; s++) {
+            size_t k = 0;
+            while (k < nu && !(u[k].start == g[c].seg[s].start && u[k].len == g[c].seg[s].len))
+                k++;
+            if (k == nu)
+                u[nu++] = (useg){g[c].seg[s].start, g[c].seg[s].len, 0};
+            u[k].mask |= 1u << c;
+        }
+    }
+    dsp_arpad_params ap = {
+        .order = p->ar_order,
+        .fit_n = (size_t)llround(p->ar_fit_s * fs),
+        .ext_n = (size_t)llround(p->ar_extend_s * fs),
+        .taper_n = (size_t)llround(p->ar_taper_s * fs),
+    };
+    if (ap.ext_n < 1)
+        ap.ext_n = 1;
+    if (ap.taper_n > ap.ext_n)
+        ap.taper_n = ap.ext_n;
+    dsp_arpad *pad = NULL;
+    shimmy_status st = dsp_arpad_create(&ap, &pad, err, errlen);
+    if (st != SHIMMY_OK) {
+        shimmy_err_prefix(err, errlen, "motion at %.9g Hz", fs);
+        free(u);
+        return st;
+    }
+    dsp_dblint_params dp;
+    dsp_dblint_params_default(&dp, p->highpass_hz);
+    dp.detrend = DSP_DETREND_NONE; /* detrended before the padding */
+    dp.highpass_order = p->highpass_order;
+    dp.taper_s = 0.0;              /* the padding ends at 0 already */
+    dp.settle_periods = 0.0;
+    size_t L = ap.ext_n;
+    int fallbacks = 0;
+    for (size_t k = 0; k < nu && st == SHIMMY_OK; k++) {
+        size_t nch = 0, N = u[k].len + 2 * L;
+        for (int c = 0; c < MO_NCOMP; c++)
+            nch += (u[k].mask >> c) & 1u;
+        double *buf = malloc(2 * nch * N * sizeof *buf);
+        double *seg = malloc(u[k].len * sizeof *seg);
+        if (buf == NULL || seg == NULL) {
+            free(buf);
+            free(seg);
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+            break;
+        }
+        size_t q = 0;
+        for (int c = 0; c < MO_NCOMP; c++) {
+            if (!((u[k].mask >> c) & 1u))
+                continue;
+            memcpy(seg, comp[c] + u[k].start, u[k].len * sizeof *seg);
+            dsp_detrend_apply(seg, u[k].len, DSP_DETREND_LINEAR);
+            fallbacks += dsp_arpad_execute(pad, seg, u[k].len, buf + q * N);
+            q++;
+        }
+        dsp_dblint *h = NULL;
+        st = dsp_dblint_create(&dp, fs, N, nch, p->threads, &h, err, errlen);
+        if (st == SHIMMY_OK) {
+            double *disp = buf + nch * N;
+            dsp_dblint_execute(h, buf, NULL, disp);
+            q = 0;
+            for (int c = 0; c < MO_NCOMP; c++) {
+                if (!((u[k].mask >> c) & 1u))
+                    continue;
+                memcpy(comp[c] + u[k].start, disp + q * N + L, u[k].len * sizeof *disp);
+                q++;
+            }
+        }
+        dsp_dblint_destroy(h);
+        free(buf);
+        free(seg);
+    }
+    if (fallbacks > 0)
+        mo_note(m, "%d segment end(s): the AR prediction was not finite and zeros were used "
+                   "(edges there are less accurate than the unreliable margin assumes)",
+                fallbacks);
+    dsp_arpad_destroy(pad);
+    free(u);
+    return st;
+}
+
+/* Notes the invalid stretches of one validity bit (first few). */
+static void note_invalid(ident_motion *m, unsigned bit, const char *what)
+{
+    size_t runs = 0, total = 0;
+    char list[400] = "";
+    size_t used = 0;
+    for (size_t i = 0; i < m->n;) {
+        if (m->valid[i] & bit) {
+            i++;
+            continue;
+        }
+        size_t j = i;
+        while (j < m->n && !(m->valid[j] & bit))
+            j++;
+        if (runs < 4 && used < sizeof list)
+            used += (size_t)snprintf(list + used, sizeof list - used, "%s%.6g-%.6g s",
+                                     runs ? ", " : "", m->t_s[i], m->t_s[j - 1]);
+        runs++;
+        total += j - i;
+        i = j;
+    }
+    if (runs > 0)
+        mo_note(m, "%s invalid on %zu stretch%s, %zu samples: %s%s", what, runs,
+                runs == 1 ? "" : "es", total, list, runs > 4 ? ", ..." : "");
+}
+
+static const ingest_channel *gear_channel_data(const ingest_recording *rec,
+                                               const ingest_gear_channel *gc, char *err,
+                                               size_t errlen, shimmy_status *st)
+{
+    const ingest_channel *ch = ingest_find_channel(rec, gc->name);
+    *st = SHIMMY_OK;
+    if (ch == NULL)
+        *st = shimmy_errf(err, errlen, SHIMMY_ERR_NOT_FOUND,
+                          "channel '%s' of the gear file is not in the recording", gc->name);
+    else if (!ch->converted)
+        *st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                          "channel '%s' is not converted to SI (apply the gear file first)",
+                          gc->name);
+    return *st == SHIMMY_OK ? ch : NULL;
+}
+
+/* Ground speed and strut deflection (identify.h step 8). */
+static shimmy_status operating(const ingest_recording *rec, const ingest_gear *gear,
+                               ident_motion *m, double t0, double fs, char *err,
+                               size_t errlen)
+{
+    shimmy_status st = SHIMMY_OK;
+    const ingest_channel *gs = NULL, *strut = NULL;
+    size_t nwheel = 0;
+    for (size_t i = 0; i < gear->n_channels; i++) {
+        const ingest_gear_channel *gc = &gear->channels[i];
+        if (gc->role == INGEST_ROLE_GROUND_SPEED && gs == NULL)
+            gs = gear_channel_data(rec, gc, err, errlen, &st);
+        else if (gc->role == INGEST_ROLE_STRUT_DEFLECTION && strut == NULL)
+            strut = gear_channel_data(rec, gc, err, errlen, &st);
+        else if (gc->role == INGEST_ROLE_WHEEL_SPEED)
+            nwheel++;
+        if (st != SHIMMY_OK)
+            return st;
+    }
+    size_t n = m->n;
+    char *sp = m->settings.speed;
+    if (gs != NULL) {
+        mo_interp_channel(rec, gs, t0, fs, n, m->v_mps);
+        snprintf(sp, IDENT_MOTION_TEXT, "ground_speed channel %s, linear interpolation",
+                 gs->name);
+    } else if (nwheel > 0) {
+        double re = gear->rolling_radius_m;
+        if (!(re > 0.0))
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                               "%s: [gear] rolling_radius is needed: the ground speed comes "
+                               "from wheel speed x R_e (no ground_speed channel)",
+                               gear->path ? gear->path : "gear");
+        double *w = malloc(n * sizeof *w);
+        if (w == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        for (size_t i = 0; i < n; i++)
+            m->v_mps[i] = NAN;
+        size_t used = (size_t)snprintf(sp, IDENT_MOTION_TEXT, "max(");
+        int first = 1;
+        for (size_t c = 0; c < gear->n_channels && st == SHIMMY_OK; c++) {
+            const ingest_gear_channel *gc = &gear->channels[c];
+            if (gc->role != INGEST_ROLE_WHEEL_SPEED)
+                continue;
+            const ingest_channel *ch = gear_channel_data(rec, gc, err, errlen, &st);
+            if (ch == NULL)
+                break;
+            mo_interp_channel(rec, ch, t0, fs, n, w);
+            for (size_t i = 0; i < n; i++)
+                if (isfinite(w[i]) && !(w[i] * re <= m->v_mps[i]))
+                    m->v_mps[i] = w[i] * re;
+            if (used < IDENT_MOTION_TEXT)
+                used += (size_t)snprintf(sp + used, IDENT_MOTION_TEXT - used, "%s%s",
+                                         first ? "" : ", ", ch->name);
+            first = 0;
+        }
+        free(w);
+        if (st != SHIMMY_OK)
+            return st;
+        if (used < IDENT_MOTION_TEXT)
+            snprintf(sp + used, IDENT_MOTION_TEXT - used,
+                     ") x rolling_radius %.6g m: the faster wheel (a wheel not spun up "
+                     "or skidding under-reads)",
+                     re);
+    } else {
+        for (size_t i = 0; i < n; i++)
+            m->v_mps[i] = NAN;
+        snprintf(sp, IDENT_MOTION_TEXT, "none (no ground_speed or wheel_speed channel)");
+        mo_note(m, "no ground_speed or wheel_speed channel: v_mps is NaN, the wavelength "
+                   "cannot be found");
+    }
+    if (strut != NULL) {
+        m->strut_m = malloc(n * sizeof *m->strut_m);
+        if (m->strut_m == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        mo_interp_channel(rec, strut, t0, fs, n, m->strut_m);
+        snprintf(m->settings.strut, IDENT_MOTION_TEXT,
+                 "strut_deflection channel %s, linear interpolation", strut->name);
+    } else
+        snprintf(m->settings.strut, IDENT_MOTION_TEXT, "none");
+    return SHIMMY_OK;
+}
+
+static void describe_sensors(const ident_layout *L, const ingest_gear *gear, char *buf,
+                             size_t len)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (size_t s = 0; s < L->n_sensors && used < len; s++)
+        used += (size_t)snprintf(buf + used, len - used, "%s%s", s ? ", " : "",
+                                 gear->channels[L->gear_channel[s]].name);
+}
+
+shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gear *gear,
+                                   const ident_motion_params *p, ident_motion *out,
+                                   char *err, size_t errlen)
+{
+    ident_motion_release(out);
+    ident_motion_params def;
+    if (p == NULL) {
+        ident_motion_params_init(&def);
+        p = &def;
+    }
+    shimmy_status st = check_params(p, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    ident_motion *m = out;
+    ident_motion_settings *set = &m->settings;
+    ident_layout L;
+    ident_layout_init(&L);
+    mo_input in;
+    mo_input_init(&in);
+    double *comp[MO_NCOMP] = {NULL, NULL, NULL};
+    unsigned char *rel[MO_NCOMP] = {NULL, NULL, NULL};
+    dsp_gaps g[MO_NCOMP];
+    for (int c = 0; c < MO_NCOMP; c++)
+        dsp_gaps_init(&g[c]);
+
+    st = choose_layout(gear, p, &L, m, err, errlen);
+    if (st != SHIMMY_OK)
+        goto done;
+    int integrated = L.kind == IDENT_LAYOUT_ACCELERATION;
+    int roll = L.is_solved[IDENT_ROLL];
+    int used[MO_NCOMP] = {1, 1, roll};
+    snprintf(set->source, sizeof set->source, "%s", rec->source_path ? rec->source_path : "");
+    snprintf(set->layout_kind, sizeof set->layout_kind, "%s",
+             integrated ? "acceleration" : "displacement");
+    ident_layout_describe(&L, set->layout, sizeof set->layout);
+    describe_sensors(&L, gear, set->sensors, sizeof set->sensors);
+    set->condition = L.condition;
+    set->roll_observable = roll;
+    set->integrated = integrated;
+    set->highpass_hz = integrated ? p->highpass_hz : NAN;
+    set->highpass_order = integrated ? p->highpass_order : 0;
+    set->unreliable_s = integrated ? p->unreliable_s : 0.0;
+    set->max_bridge_s = p->max_bridge_s;
+    set->min_segment_s = p->min_segment_s;
+    if (integrated)
+        snprintf(set->padding, sizeof set->padding,
+                 "linear detrend, then AR(%zu) prediction (Burg, fitted on %.6g s) over "
+                 "%.6g s at each end, its outer %.6g s cosine-tapered to 0",
+                 p->ar_order, p->ar_fit_s, p->ar_extend_s, p->ar_taper_s);
+    else
+        snprintf(set->padding, sizeof set->padding, "none (not integrated)");
+    if (roll) {
+        set->loaded_radius_m = gear->loaded_radius_m;
+        if (!(gear->loaded_radius_m > 0.0)) {
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                             "%s: [gear] loaded_radius is needed: roll is observable and "
+                             "y_c = y_axle + R phi",
+                             gear->path ? gear->path : "gear");
+            goto done;
+        }
+    } else
+        mo_note(m, "roll is not observable with this layout (%s): phi is not measured and "
+                   "y_c = y_axle, as in thesis section 6.1",
+                set->layout);
+    if (!integrated)
+        mo_note(m, "displacement and angle channels: taken as they are (no integration, no "
+                   "high-pass; --highpass does not apply)");
+
+    st = mo_input_build(rec, gear, &L, p, &in, m, err, errlen);
+    if (st != SHIMMY_OK)
+        goto done;
+    size_t n = in.n;
+    double fs = in.fs;
+    if (integrated && !(p->highpass_hz < fs / 2)) {
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                         "motion: high-pass %g Hz must be below half the rate (%g Hz)",
+                         p->highpass_hz, fs / 2);
+        goto done;
+    }
+    m->n = n;
+    m->rate_hz = fs;
+    m->t_s = malloc(n * sizeof *m->t_s);
+    m->y_axle_m = malloc(n * sizeof *m->y_axle_m);
+    m->y_c_m = malloc(n * sizeof *m->y_c_m);
+    m->psi_rad = malloc(n * sizeof *m->psi_rad);
+    m->phi_rad = malloc(n * sizeof *m->phi_rad);
+    m->v_mps = malloc(n * sizeof *m->v_mps);
+    m->valid = calloc(n, 1);
+    int oom = !m->t_s || !m->y_axle_m || !m->y_c_m || !m->psi_rad || !m->phi_rad ||
+              !m->v_mps || !m->valid;
+    for (int c = 0; c < MO_NCOMP && !oom; c++) {
+        comp[c] = malloc(n * sizeof *comp[c]);
+        rel[c] = calloc(n, 1);
+        oom |= comp[c] == NULL || rel[c] == NULL;
+    }
+    if (oom) {
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    for (size_t i = 0; i < n; i++)
+        m->t_s[i] = in.t0 + (double)i / fs;
+
+    mo_kin_stats ks;
+    st = mo_kin_solve(&L, &in, p->layout.max_condition, comp, &ks, err, errlen);
+    if (st != SHIMMY_OK)
+        goto done;
+    set->n_patterns = ks.n_patterns;
+    set->condition_worst = ks.condition_worst;
+
+    /* Segments (step 5). */
+    size_t max_bridge = (size_t)floor(p->max_bridge_s * fs + 1e-9);
+    size_t min_len = (size_t)ceil(p->min_segment_s * fs - 1e-9);
+    size_t urel = integrated ? (size_t)llround(p->unreliable_s * fs) : 0;
+    for (int c = 0; c < MO_NCOMP && st == SHIMMY_OK; c++) {
+        if (!used[c])
+            continue;
+        unsigned char *was_bad = rel[c]; /* scratch until the reliable marks */
+        for (size_t i = 0; i < n; i++)
+            was_bad[i] = !isfinite(comp[c][i]);
+        st = dsp_gaps_process(comp[c], NULL, n, max_bridge, DSP_INTERP_CUBIC, min_len,
+                              comp[c], &g[c], err, errlen);
+        if (st != SHIMMY_OK)
+            break;
+        unsigned bit = c == MO_LAT ? IDENT_MOTION_LATERAL
+                       : c == MO_YAW ? IDENT_MOTION_YAW
+                                     : IDENT_MOTION_ROLL;
+        for (size_t s = 0; s < g[c].nseg; s++)
+            for (size_t i = g[c].seg[s].start; i < g[c].seg[s].start + g[c].seg[s].len;
+                 i++) {
+                m->valid[i] |= (unsigned char)bit;
+                if (was_bad[i])
+                    m->valid[i] |= IDENT_MOTION_BRIDGED;
+            }
+        for (size_t i = 0; i < n; i++)
+            if (!(m->valid[i] & bit))
+                comp[c][i] = NAN;
+        set->n_segments[c] = g[c].nseg;
+        set->n_bridged_runs += g[c].n_bridged_runs;
+        set->n_bridged_samples += g[c].n_bridged_samples;
+        memset(rel[c], 0, n);
+        for (size_t s = 0; s < g[c].nseg; s++) {
+            const dsp_segment *sg = &g[c].seg[s];
+            if (sg->len <= 2 * urel)
+                continue;
+            memset(rel[c] + sg->start + urel, 1, sg->len - 2 * urel);
+        }
+    }
+    if (st != SHIMMY_OK)
+        goto done;
+    {
+        size_t both = 0;
+        for (size_t i = 0; i < n; i++)
+            both += (m->valid[i] & (IDENT_MOTION_LATERAL | IDENT_MOTION_YAW)) ==
+                    (IDENT_MOTION_LATERAL | IDENT_MOTION_YAW);
+        if (both == 0) {
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                             "motion: no valid stretch of at least %g s where both lateral "
+                             "translation and yaw are observed (%zu samples at %g Hz)",
+                             p->min_segment_s, n, fs);
+            goto done;
+        }
+    }
+    if (integrated) {
+        st = integrate(comp, g, used, fs, p, m, err, errlen);
+        if (st != SHIMMY_OK)
+            goto done;
+    }
+
+    /* Assemble (step 7). */
+    double R = roll ? gear->loaded_radius_m : 0.0;
+    for (size_t i = 0; i < n; i++) {
+        unsigned char v = m->valid[i];
+        m->y_axle_m[i] = comp[MO_LAT][i];
+        m->psi_rad[i] = comp[MO_YAW][i];
+        m->phi_rad[i] = roll ? comp[MO_ROLL][i] : NAN;
+        int contact = (v & IDENT_MOTION_LATERAL) && (!roll || (v & IDENT_MOTION_ROLL));
+        if (contact) {
+            m->valid[i] |= IDENT_MOTION_CONTACT;
+            m->y_c_m[i] = m->y_axle_m[i] + (roll ? R * m->phi_rad[i] : 0.0);
+        } else
+            m->y_c_m[i] = NAN;
+        if (contact && (v & IDENT_MOTION_YAW) && rel[MO_LAT][i] && rel[MO_YAW][i] &&
+            (!roll || rel[MO_ROLL][i]))
+            m->valid[i] |= IDENT_MOTION_RELIABLE;
+    }
+    note_invalid(m, IDENT_MOTION_LATERAL, "lateral (y_axle)");
+    note_invalid(m, IDENT_MOTION_YAW, "yaw (psi)");
+    if (roll)
+        note_invalid(m, IDENT_MOTION_ROLL, "roll (phi)");
+    st = operating(rec, gear, m, in.t0, fs, err, errlen);
+
+done:
+    for (int c = 0; c < MO_NCOMP; c++) {
+        free(comp[c]);
+        free(rel[c]);
+        dsp_gaps_release(&g[c]);
+    }
+    mo_input_release(&in);
+    ident_layout_release(&L);
+    if (st != SHIMMY_OK)
+        ident_motion_release(out);
+    return st;
+}
