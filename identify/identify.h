@@ -485,7 +485,7 @@ void ident_layout_describe(const ident_layout *layout, char *buf, size_t len);
  *     chain (an xi-neutral choice: any phase difference between the lateral
  *     and yaw chains would bias xi): linear detrend (bias and bias drift),
  *     AR prediction padding of p->ar_extend_s at both ends (dsp_arpad: Burg
- *     order p->ar_order fitted on p->ar_fit_s next to the end, the outer
+ *     order p->ar_order_s x rate fitted on p->ar_fit_s next to the end, the outer
  *     p->ar_taper_s of the extension tapered to 0), then dsp_dblint (zero-
  *     phase Butterworth high-pass order p->highpass_order at
  *     p->highpass_hz, trapezoid, high-pass, trapezoid, high-pass; no taper,
@@ -510,32 +510,41 @@ void ident_layout_describe(const ident_layout *layout, char *buf, size_t len);
  * 0.99 at 40 Hz (the trapezoid, fs = 1024 Hz); below the band it is 3e-3 at
  * 2 Hz and 8e-5 at 1.7 Hz, so the aircraft's own lateral motion (< 2 Hz)
  * and deceleration are removed (a 1.5 Hz corner leaves 39 % of 1.7 Hz, and
- * flight228 then fails 2 % / 1 deg at 16 s).
+ * flight228 then fails 2 % / 1 deg from 16.3 s on).
  *
- * Edge accuracy, measured (flight228 seed 0 with noise, lateral segment
- * ending at the first clipped sample, 18.003 s; local amplitude and phase
- * of y_axle against the truth by a least-squares fit of [truth, Hilbert
- * (truth)] over sliding one-period (0.08 s) windows; criterion amplitude
- * within 2 % and phase within 1 deg): distance before the segment end from
- * which every window meets it, and the worst window on 16.0-17.6 s:
+ * Edge accuracy, measured. Criterion: local amplitude within 2 % and phase
+ * within 1 deg of the truth, from a least-squares fit of the estimate on
+ * [truth, quadrature of the truth] over sliding one-period windows.
+ * (a) Padding and corner (tests/identify/study/edge_padding.py, SciPy):
+ * flight228 seed 0 with noise, lateral segment ending at the first clipped
+ * sample (18.003 s); distance before the end from which every window meets
+ * the criterion:
  *   padding                          fc = 2     2.5     3       4 Hz
  *   odd, 15 samples (scipy default)  2.0 s     1.70 s  1.22 s  0.81 s
- *                                    (96 %/75 deg at fc 2 ... 16 %/6.9 deg at 4)
  *   cosine taper 1/fc (dblint dflt)  0.46 s    0.37 s  0.32 s  0.25 s
  *   cosine taper 0.2 s               0.23 s    0.23 s  0.21 s  0.20 s
- *   AR(32), 1 s fit, 1 s extension   <0.04 s   <0.04 s <0.04 s <0.04 s
- *                                    (worst on 16-17.6 s 0.81 %, 0.58 deg)
- * Noise-free exponential sinusoids (growth 1.2/s towards the edge) at 5, 8,
- * 12, 20, 40 Hz with fc = 2.5 Hz and AR padding: within the chain's own
- * passband error (1.1 % at 5 Hz, 1.0 % at 40 Hz, < 0.3 % between) and
- * 0.4 deg up to 0.02 s from the edge; with a 0.2 s taper instead, 0.2-1.4 s.
- * Segments cut artificially inside the events of flight228, shimmy and roll
- * (ends and starts at 16.0, 16.5, 17.0, 17.3, 17.6 s; 5.3, 6.0, 7.0 s), noisy
- * data, fc = 2.5 Hz: the farthest failing window from an edge was 0.09 s
- * (a start at 16.0 s, where the oscillation is 12 times smaller than at the
- * end); fc = 2 Hz: 0.11 s, fc = 3 Hz: 0.16 s. Hence the default unreliable
- * end of 0.15 s at each end of every segment (1.7 x the worst measured).
- * The study: tests/identify/motion_edge_study.py.
+ *   AR prediction (order 32, 1 s)    <0.04 s   <0.04 s <0.04 s <0.04 s
+ * (odd padding: up to 96 % / 75 deg wrong on 16.0-17.6 s at fc = 2 Hz; AR:
+ * worst window there 0.81 %, 0.58 deg). Noise-free exponential sinusoids
+ * (growth 1.2/s towards the edge) at 5-40 Hz, fc = 2.5 Hz, AR padding: the
+ * chain's own passband error (1.1 % at 5 Hz, 1.0 % at 40 Hz, < 0.3 % in
+ * between) and < 0.4 deg up to 0.02 s from the edge.
+ * (b) The pipeline itself (tests/identify/study/motion_edges.c): flight228,
+ * 16 seeds, every accelerometer cut for 0.01 s inside the event; worst
+ * window within 0.05 s of an edge / 0.2-0.25 s / 0.3-0.4 s:
+ *   start edge at 16.81 s, AR order 32 samples:  14 %/8.3 deg, 3.9 %/2.4, 1.9 %/1.2
+ *   start edge, AR order 0.25 s (256):  0.91 %/0.59 deg, 0.44 %/0.23, 0.50 %/0.30
+ *   end edge at 17.30 s, order 0.25 s:  0.41 %/0.20 deg, 0.54 %/0.29, 0.75 %/0.41
+ *   end edge at the clip (18.003 s):    0.26 %/0.13 deg within 0.4 s
+ * (start edges of a growing oscillation are the hard case: the model must
+ * continue it backwards from its small end; a long predictor separates the
+ * oscillation from the noise). With order 0.25 s: fc = 2 Hz 1.8 %/1.1 deg
+ * within 0.05 s of a start edge, fc = 3 Hz 0.71 %/0.48 deg. Hence the
+ * defaults: order 0.25 s, and 0.1 s unreliable at each end (every window
+ * met the criterion even within 0.05 s of an edge; the margin doubles it).
+ * tests/identify/test_motion_faults.c checks it on shimmy, roll and
+ * flight228 with cuts: next to every cut, cut and uncut runs differ by
+ * < 1.5 % of the amplitude beyond the unreliable ends.
  */
 
 /* Bits of ident_motion.valid[i]. */
@@ -555,14 +564,14 @@ enum {
 };
 
 #define IDENT_MOTION_HIGHPASS_DEFAULT 2.5   /* Hz, see above */
-#define IDENT_MOTION_UNRELIABLE_DEFAULT 0.15 /* s, see above */
+#define IDENT_MOTION_UNRELIABLE_DEFAULT 0.1 /* s, see above */
 
 typedef struct ident_motion_params {
     double highpass_hz;     /* high-pass corner (Hz), 0 < f < rate / 2;
                                default IDENT_MOTION_HIGHPASS_DEFAULT */
     int highpass_order;     /* 1 .. DSP_BUTTER_MAX_ORDER (10); default 4 */
     double unreliable_s;    /* marked unreliable at each end of every
-                               integrated segment (s), >= 0; default 0.15 */
+                               integrated segment (s), >= 0; default 0.1 */
     double max_bridge_s;    /* longest interior gap bridged by cubic
                                interpolation (s), >= 0; default 0.002: 2
                                samples at 1024 Hz, where the cubic's error
@@ -571,7 +580,9 @@ typedef struct ident_motion_params {
     double min_segment_s;   /* shortest valid stretch that is integrated
                                (s), > 0; default 1.0 (enough for the AR fit,
                                5 periods at 5 Hz); shorter ones are invalid */
-    size_t ar_order;        /* AR padding order, >= 1; default 32 */
+    double ar_order_s;      /* AR padding order as a time span (s): order =
+                               round(ar_order_s x rate), at least 2; > 0,
+                               < ar_fit_s; default 0.25 (256 at 1024 Hz) */
     double ar_fit_s;        /* samples fitted at each end (s); default 1.0 */
     double ar_extend_s;     /* extension at each end (s), > 0; default 1.0 */
     double ar_taper_s;      /* tapered outer part of it (s); default 0.5 */

@@ -20,7 +20,7 @@ void ident_motion_params_init(ident_motion_params *p)
     p->unreliable_s = IDENT_MOTION_UNRELIABLE_DEFAULT;
     p->max_bridge_s = 0.002;
     p->min_segment_s = 1.0;
-    p->ar_order = 32;
+    p->ar_order_s = 0.25;
     p->ar_fit_s = 1.0;
     p->ar_extend_s = 1.0;
     p->ar_taper_s = 0.5;
@@ -83,10 +83,11 @@ static shimmy_status check_params(const ident_motion_params *p, char *err, size_
         bad = "max_bridge_s must be >= 0";
     else if (!(isfinite(p->min_segment_s) && p->min_segment_s > 0))
         bad = "min_segment_s must be > 0";
-    else if (p->ar_order < 1 || !(p->ar_fit_s > 0) || !(p->ar_extend_s > 0) ||
+    else if (!(p->ar_order_s > 0) || !(p->ar_fit_s > p->ar_order_s) ||
+             !(p->ar_extend_s > 0) ||
              !(p->ar_taper_s >= 0 && p->ar_taper_s <= p->ar_extend_s) ||
              !isfinite(p->ar_fit_s) || !isfinite(p->ar_extend_s))
-        bad = "AR padding: order >= 1, fit and extension > 0, 0 <= taper <= extension";
+        bad = "AR padding: 0 < order span < fit span, extension > 0, 0 <= taper <= extension";
     else if (!(p->plateau_fraction >= 0 && p->plateau_fraction <= 1))
         bad = "plateau_fraction must be in [0, 1]";
     if (bad != NULL)
@@ -131,6 +132,13 @@ static shimmy_status choose_layout(const ingest_gear *gear, const ident_motion_p
                                   errlen);
 }
 
+/* AR padding order in samples at rate fs (at least 2). */
+static size_t ar_order(const ident_motion_params *p, double fs)
+{
+    double o = floor(p->ar_order_s * fs + 0.5);
+    return o < 2 ? 2 : (size_t)o;
+}
+
 /* One contiguous stretch shared by the components in `mask`. */
 typedef struct useg {
     size_t start, len;
@@ -163,7 +171,7 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
         }
     }
     dsp_arpad_params ap = {
-        .order = p->ar_order,
+        .order = ar_order(p, fs),
         .fit_n = (size_t)llround(p->ar_fit_s * fs),
         .ext_n = (size_t)llround(p->ar_extend_s * fs),
         .taper_n = (size_t)llround(p->ar_taper_s * fs),
@@ -414,9 +422,9 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
     set->min_segment_s = p->min_segment_s;
     if (integrated)
         snprintf(set->padding, sizeof set->padding,
-                 "linear detrend, then AR(%zu) prediction (Burg, fitted on %.6g s) over "
-                 "%.6g s at each end, its outer %.6g s cosine-tapered to 0",
-                 p->ar_order, p->ar_fit_s, p->ar_extend_s, p->ar_taper_s);
+                 "linear detrend, then AR prediction (Burg, order %.6g s x rate, fitted "
+                 "on %.6g s) over %.6g s at each end, its outer %.6g s cosine-tapered to 0",
+                 p->ar_order_s, p->ar_fit_s, p->ar_extend_s, p->ar_taper_s);
     else
         snprintf(set->padding, sizeof set->padding, "none (not integrated)");
     if (roll) {

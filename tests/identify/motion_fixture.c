@@ -120,3 +120,28 @@ void mfx_print(const char *label, const mfx_fit *r)
                r->ph_phi);
     printf("\n");
 }
+
+size_t mfx_nan(mfx *f, const char *name, double t_a, double t_b)
+{
+    ingest_channel *ch = ingest_find_channel(&f->rec, name);
+    if (ch == NULL)
+        return 0;
+    size_t n = ingest_channel_length(&f->rec, ch), k = 0;
+    for (size_t i = 0; i < n; i++) {
+        double t = ingest_channel_time(&f->rec, ch, i);
+        if (t >= t_a && t < t_b) {
+            ch->samples[i] = NAN;
+            k++;
+        }
+    }
+    return k;
+}
+
+size_t mfx_index(const ident_motion *m, double t)
+{
+    double u = (t - m->t_s[0]) * m->rate_hz;
+    if (u <= 0)
+        return 0;
+    size_t i = (size_t)llround(u);
+    return i < m->n ? i : m->n - 1;
+}

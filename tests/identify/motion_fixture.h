@@ -37,3 +37,11 @@ void mfx_compare(const mfx *f, const ident_motion *m, double t_a, double t_b, mf
 void mfx_print(const char *label, const mfx_fit *r);
 
 #endif
+
+#ifndef SHIMMY_TEST_MOTION_FIXTURE_EXTRA
+#define SHIMMY_TEST_MOTION_FIXTURE_EXTRA
+/* Sets channel `name` to NaN on [t_a, t_b). Returns the samples changed. */
+size_t mfx_nan(mfx *f, const char *name, double t_a, double t_b);
+/* Index of the motion sample nearest to t. */
+size_t mfx_index(const ident_motion *m, double t);
+#endif
