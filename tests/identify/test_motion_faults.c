@@ -32,14 +32,26 @@ static void compute(mfx *f, ident_motion *m)
  * oscillation falls below the level again; yaw (from the wheel-centre
  * accelerometers) stays valid; the analysable interval 16.0-17.6 s is
  * reliable and accurate. */
-static void flight228_lateral_clip(void **state)
+static void lateral_clip(int spike)
 {
-    (void)state;
     mfx f;
     assert_int_equal(mfx_make(&f, "flight228", 0, 1), 0);
+    if (spike) {
+        /* A shock at touchdown larger than the amplifier's later rail: the
+         * rail is no longer the channel's extreme, so ingest's check does not
+         * flag the clipped runs; the plateau check does. */
+        ingest_channel *ch = ingest_find_channel(&f.rec, "ACC_JD_Y");
+        double peak = 0;
+        for (size_t i = 0; i < ingest_channel_length(&f.rec, ch); i++)
+            peak = fmax(peak, fabs(ch->samples[i]));
+        ch->samples[(size_t)(2.6 * 1024)] = 1.5 * peak;
+        ch->samples[(size_t)(2.6 * 1024) + 3] = -1.5 * peak;
+    }
     ident_motion m;
     compute(&f, &m);
-    assert_true(has_note(&m, "ACC_JD_Y: 755 samples stuck at a plateau"));
+    assert_true(has_note(&m, spike ? "ACC_JD_Y: 537 samples stuck at a plateau below the "
+                                     "channel's extreme"
+                                   : "ACC_JD_Y: 537 samples flagged as clipped"));
     size_t clip = mfx_index(&m, f.scn.clip.t_s);
     /* The first stuck sample is within a period after 18 s. */
     size_t first_bad = clip;
@@ -74,6 +86,13 @@ static void flight228_lateral_clip(void **state)
     assert_true(worst < 0.01 * peak);
     ident_motion_release(&m);
     mfx_release(&f);
+}
+
+static void flight228_lateral_clip(void **state)
+{
+    (void)state;
+    lateral_clip(0);
+    lateral_clip(1);
 }
 
 /* Shimmy: the dome's longitudinal accelerometer drops out (3.00-3.05 s):
