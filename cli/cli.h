@@ -45,5 +45,6 @@ int cli_parse_double(const char *text, double *out);
 int cli_cmd_info(int argc, char **argv);
 int cli_cmd_circles(int argc, char **argv);
 int cli_cmd_simulate(int argc, char **argv);
+int cli_cmd_motion(int argc, char **argv);
 
 #endif /* SHIMMY_CLI_H */

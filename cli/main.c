@@ -8,6 +8,7 @@ static const cli_command commands[] = {
     {"info", cli_cmd_info, "table of the channels of a recording (and gear-file check)"},
     {"circles", cli_cmd_circles, "W = 0 energy circles of the tyre models (CSV), Bode data"},
     {"simulate", cli_cmd_simulate, "synthetic landing recording with gear and truth files"},
+    {"motion", cli_cmd_motion, "axle motion (y_axle, y_c, yaw, roll, speed) from a recording"},
 };
 
 static void print_help(FILE *out)

@@ -664,8 +664,9 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
  * y_c_m, psi_deg, phi_deg (NaN when unobservable), v_mps,
  * strut_deflection_m (only when present), valid (the IDENT_MOTION_* bits).
  * CSV: `# key: value` comment lines first (the settings, one `# note:` line
- * per note), then the header line, then one row per sample, numbers %.17g,
- * NaN as "NaN". MAT: the columns as n x 1 double (valid as uint8), a struct
+ * per note), then the header line, then one row per sample, numbers with
+ * the fewest digits that read back exactly (shimmy_format_double), NaN as
+ * "NaN". MAT: the columns as n x 1 double (valid as uint8), a struct
  * `settings` with one field per setting (numbers as double, text as char)
  * and a cell `notes`. Written atomically.
  */

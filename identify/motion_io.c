@@ -123,10 +123,11 @@ static void put_text(FILE *fp, const char *s)
 
 static void put_num(FILE *fp, double v)
 {
+    char buf[40];
     if (isnan(v))
         fputs("NaN", fp);
     else
-        fprintf(fp, "%.17g", v);
+        fputs(shimmy_format_double(buf, sizeof buf, v), fp);
 }
 
 static shimmy_status write_csv(const ident_motion *m, const char *path, char *err,
