@@ -318,7 +318,13 @@ shimmy_status mo_input_build(const ingest_recording *rec, const ingest_gear *gea
         snprintf(desc, sizeof m->settings.resampling, "none (every channel at %.9g Hz)", fs);
     else if (st == SHIMMY_OK) {
         char tmp[IDENT_MOTION_TEXT];
-        snprintf(tmp, sizeof tmp, "to %.9g Hz (the highest rate), polyphase: %s", fs, desc);
+        int k = snprintf(tmp, sizeof tmp, "to %.9g Hz (the highest rate), polyphase: ", fs);
+        size_t used = k > 0 && (size_t)k < sizeof tmp ? (size_t)k : 0;
+        size_t dl = strlen(desc);
+        if (dl > sizeof tmp - 1 - used)
+            dl = sizeof tmp - 1 - used; /* truncated, never overflowing */
+        memcpy(tmp + used, desc, dl);
+        tmp[used + dl] = '\0';
         memcpy(desc, tmp, sizeof tmp);
     }
     /* Common span: where every channel has samples. */
