@@ -484,9 +484,10 @@ void ident_layout_describe(const ident_layout *layout, char *buf, size_t len);
  *  6. Double integration of each segment of each component with the same
  *     chain (an xi-neutral choice: any phase difference between the lateral
  *     and yaw chains would bias xi): linear detrend (bias and bias drift),
- *     AR prediction padding of p->ar_extend_s at both ends (dsp_arpad: Burg
- *     order p->ar_order_s x rate fitted on p->ar_fit_s next to the end, the outer
- *     p->ar_taper_s of the extension tapered to 0), then dsp_dblint (zero-
+ *     AR prediction padding of p->ar_extend_s at both ends (dsp_arpad:
+ *     Burg, order p->ar_order_s x rate, fitted on p->ar_fit_s next to the
+ *     end, the outer p->ar_taper_s of the extension tapered to 0), then
+ *     dsp_dblint (zero-
  *     phase Butterworth high-pass order p->highpass_order at
  *     p->highpass_hz, trapezoid, high-pass, trapezoid, high-pass; no taper,
  *     no further detrend), and the padding cut off. The first and last
