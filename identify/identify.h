@@ -596,6 +596,8 @@ typedef struct ident_motion_params {
 
 void ident_motion_params_init(ident_motion_params *p);
 
+#define IDENT_MOTION_MAX_WHEELS 4
+
 /* What was done, for the file header and the report. */
 #define IDENT_MOTION_TEXT 512
 typedef struct ident_motion_settings {
@@ -621,6 +623,7 @@ typedef struct ident_motion_settings {
     size_t n_bridged_runs, n_bridged_samples;
     char speed[IDENT_MOTION_TEXT];      /* source of v_mps */
     char strut[IDENT_MOTION_TEXT];      /* source of strut_m, "none" */
+    char wheels[IDENT_MOTION_TEXT];     /* channels of wheel_hz[], in order, "none" */
 } ident_motion_settings;
 
 /* Caller-owned result (ident_motion_init / ident_motion_release). */
@@ -636,6 +639,10 @@ typedef struct ident_motion {
                             roll is not observable) */
     double *v_mps;       /* n: ground speed (m/s), NaN where unknown */
     double *strut_m;     /* n: strut deflection (m), or NULL when none */
+    size_t n_wheels;     /* wheel_speed channels (first IDENT_MOTION_MAX_WHEELS) */
+    double *wheel_hz[IDENT_MOTION_MAX_WHEELS]; /* n each: wheel rotation
+                            frequency (rev/s = rad/s / 2 pi), NaN where
+                            unknown; for the forced-oscillation check */
     unsigned char *valid;/* n: IDENT_MOTION_* bits */
     ident_motion_settings settings;
     size_t n_notes;
@@ -663,7 +670,9 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
  * Motion file, chosen by the extension: ".mat" MAT v5, anything else (and
  * "-" = stdout) CSV. Columns (CSV) / variables (MAT): time_s, y_axle_m,
  * y_c_m, psi_deg, phi_deg (NaN when unobservable), v_mps,
- * strut_deflection_m (only when present), valid (the IDENT_MOTION_* bits).
+ * strut_deflection_m (only when present), wheel_1_hz .. wheel_<k>_hz (one
+ * per wheel_speed channel, named in the setting `wheels`), valid (the
+ * IDENT_MOTION_* bits).
  * CSV: `# key: value` comment lines first (the settings, one `# note:` line
  * per note), then the header line, then one row per sample, numbers with
  * the fewest digits that read back exactly (shimmy_format_double), NaN as
@@ -678,6 +687,19 @@ shimmy_status ident_motion_write(const ident_motion *m, const char *path, char *
  * settings and notes included. out must be initialised; released first. */
 shimmy_status ident_motion_read(const char *path, ident_motion *out, char *err,
                                 size_t errlen);
+
+/*
+ * The characteristics stage's input from a motion (the arrays are
+ * borrowed: valid while m is): y_c, psi, v, the wheel frequencies, and
+ * per-sample reason codes into `reason` (caller's, m->n bytes):
+ * IDENT_CHAR_LATERAL_INVALID where not IDENT_MOTION_CONTACT,
+ * IDENT_CHAR_YAW_INVALID where not IDENT_MOTION_YAW, IDENT_CHAR_UNRELIABLE
+ * where both are valid but not IDENT_MOTION_RELIABLE, IDENT_CHAR_NO_SPEED
+ * where v is NaN. Declared after the characteristics section's types.
+ */
+struct ident_char_input;
+void ident_motion_char_input(const ident_motion *m, unsigned char *reason,
+                             struct ident_char_input *in);
 
 /* ======================================================== end axle motion == */
 

@@ -48,6 +48,8 @@ void ident_motion_release(ident_motion *m)
     free(m->phi_rad);
     free(m->v_mps);
     free(m->strut_m);
+    for (size_t k = 0; k < IDENT_MOTION_MAX_WHEELS; k++)
+        free(m->wheel_hz[k]);
     free(m->valid);
     for (size_t i = 0; i < m->n_notes; i++)
         free(m->notes[i]);
@@ -305,48 +307,52 @@ static shimmy_status operating(const ingest_recording *rec, const ingest_gear *g
     }
     size_t n = m->n;
     char *sp = m->settings.speed;
+    /* Wheel rotation frequencies (rev/s), also the speed's fallback. */
+    size_t used_w = 0;
+    for (size_t c = 0; c < gear->n_channels && m->n_wheels < IDENT_MOTION_MAX_WHEELS; c++) {
+        const ingest_gear_channel *gc = &gear->channels[c];
+        if (gc->role != INGEST_ROLE_WHEEL_SPEED)
+            continue;
+        const ingest_channel *ch = gear_channel_data(rec, gc, err, errlen, &st);
+        if (ch == NULL)
+            return st;
+        double *w = malloc(n * sizeof *w);
+        if (w == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        mo_interp_channel(rec, ch, t0, fs, n, w);
+        for (size_t i = 0; i < n; i++)
+            w[i] /= 2.0 * M_PI;
+        m->wheel_hz[m->n_wheels++] = w;
+        if (used_w < IDENT_MOTION_TEXT)
+            used_w += (size_t)snprintf(m->settings.wheels + used_w, IDENT_MOTION_TEXT - used_w,
+                                       "%s%s", used_w ? ", " : "", ch->name);
+    }
+    if (nwheel > IDENT_MOTION_MAX_WHEELS)
+        mo_note(m, "%zu wheel_speed channels: the first %d are used", nwheel,
+                IDENT_MOTION_MAX_WHEELS);
     if (gs != NULL) {
         mo_interp_channel(rec, gs, t0, fs, n, m->v_mps);
         snprintf(sp, IDENT_MOTION_TEXT, "ground_speed channel %s, linear interpolation",
                  gs->name);
-    } else if (nwheel > 0) {
+    } else if (m->n_wheels > 0) {
         double re = gear->rolling_radius_m;
         if (!(re > 0.0))
             return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                                "%s: [gear] rolling_radius is needed: the ground speed comes "
                                "from wheel speed x R_e (no ground_speed channel)",
                                gear->path ? gear->path : "gear");
-        double *w = malloc(n * sizeof *w);
-        if (w == NULL)
-            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-        for (size_t i = 0; i < n; i++)
+        for (size_t i = 0; i < n; i++) {
             m->v_mps[i] = NAN;
-        size_t used = (size_t)snprintf(sp, IDENT_MOTION_TEXT, "max(");
-        int first = 1;
-        for (size_t c = 0; c < gear->n_channels && st == SHIMMY_OK; c++) {
-            const ingest_gear_channel *gc = &gear->channels[c];
-            if (gc->role != INGEST_ROLE_WHEEL_SPEED)
-                continue;
-            const ingest_channel *ch = gear_channel_data(rec, gc, err, errlen, &st);
-            if (ch == NULL)
-                break;
-            mo_interp_channel(rec, ch, t0, fs, n, w);
-            for (size_t i = 0; i < n; i++)
-                if (isfinite(w[i]) && !(w[i] * re <= m->v_mps[i]))
-                    m->v_mps[i] = w[i] * re;
-            if (used < IDENT_MOTION_TEXT)
-                used += (size_t)snprintf(sp + used, IDENT_MOTION_TEXT - used, "%s%s",
-                                         first ? "" : ", ", ch->name);
-            first = 0;
+            for (size_t k = 0; k < m->n_wheels; k++) {
+                double v = m->wheel_hz[k][i] * 2.0 * M_PI * re;
+                if (isfinite(v) && !(v <= m->v_mps[i]))
+                    m->v_mps[i] = v;
+            }
         }
-        free(w);
-        if (st != SHIMMY_OK)
-            return st;
-        if (used < IDENT_MOTION_TEXT)
-            snprintf(sp + used, IDENT_MOTION_TEXT - used,
-                     ") x rolling_radius %.6g m: the faster wheel (a wheel not spun up "
-                     "or skidding under-reads)",
-                     re);
+        snprintf(sp, IDENT_MOTION_TEXT,
+                 "max(%.300s) x rolling_radius %.6g m: the faster wheel (a wheel not spun up "
+                 "or skidding under-reads)",
+                 m->settings.wheels, re);
     } else {
         for (size_t i = 0; i < n; i++)
             m->v_mps[i] = NAN;
@@ -354,6 +360,8 @@ static shimmy_status operating(const ingest_recording *rec, const ingest_gear *g
         mo_note(m, "no ground_speed or wheel_speed channel: v_mps is NaN, the wavelength "
                    "cannot be found");
     }
+    if (m->n_wheels == 0)
+        snprintf(m->settings.wheels, IDENT_MOTION_TEXT, "none");
     if (strut != NULL) {
         m->strut_m = malloc(n * sizeof *m->strut_m);
         if (m->strut_m == NULL)
@@ -578,4 +586,32 @@ done:
     if (st != SHIMMY_OK)
         ident_motion_release(out);
     return st;
+}
+
+void ident_motion_char_input(const ident_motion *m, unsigned char *reason,
+                             struct ident_char_input *in)
+{
+    memset(in, 0, sizeof *in);
+    in->n = m->n;
+    in->t0_s = m->n > 0 ? m->t_s[0] : 0.0;
+    in->rate_hz = m->rate_hz;
+    in->y_c = m->y_c_m;
+    in->psi = m->psi_rad;
+    in->v = m->v_mps;
+    in->reason = reason;
+    in->n_wheels = m->n_wheels < IDENT_CHAR_MAX_WHEELS ? m->n_wheels : IDENT_CHAR_MAX_WHEELS;
+    for (size_t k = 0; k < in->n_wheels; k++)
+        in->wheel_hz[k] = m->wheel_hz[k];
+    for (size_t i = 0; i < m->n; i++) {
+        unsigned v = m->valid[i], r = 0;
+        if (!(v & IDENT_MOTION_CONTACT))
+            r |= IDENT_CHAR_LATERAL_INVALID;
+        if (!(v & IDENT_MOTION_YAW))
+            r |= IDENT_CHAR_YAW_INVALID;
+        if (r == 0 && !(v & IDENT_MOTION_RELIABLE))
+            r |= IDENT_CHAR_UNRELIABLE;
+        if (!isfinite(m->v_mps[i]))
+            r |= IDENT_CHAR_NO_SPEED;
+        reason[i] = (unsigned char)r;
+    }
 }

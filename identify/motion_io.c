@@ -55,6 +55,7 @@ static const setting_key keys[] = {
     S_NUM("bridged_samples", n_bridged_samples, K_SIZE),
     S_TEXT("speed", speed),
     S_TEXT("strut", strut),
+    S_TEXT("wheels", wheels),
 };
 #define N_KEYS (sizeof keys / sizeof keys[0])
 
@@ -159,6 +160,8 @@ static shimmy_status write_csv(const ident_motion *m, const char *path, char *er
     fputs("time_s,y_axle_m,y_c_m,psi_deg,phi_deg,v_mps", fp);
     if (m->strut_m != NULL)
         fputs(",strut_deflection_m", fp);
+    for (size_t k = 0; k < m->n_wheels; k++)
+        fprintf(fp, ",wheel_%zu_hz", k + 1);
     fputs(",valid\n", fp);
     for (size_t i = 0; i < m->n; i++) {
         double row[7] = {m->t_s[i], m->y_axle_m[i], m->y_c_m[i],
@@ -171,6 +174,10 @@ static shimmy_status write_csv(const ident_motion *m, const char *path, char *er
                 fputc(',', fp);
             put_num(fp, row[c]);
         }
+        for (size_t k = 0; k < m->n_wheels; k++) {
+            fputc(',', fp);
+            put_num(fp, m->wheel_hz[k][i]);
+        }
         fprintf(fp, ",%u\n", (unsigned)m->valid[i]);
     }
     if (ferror(fp)) {
@@ -181,13 +188,22 @@ static shimmy_status write_csv(const ident_motion *m, const char *path, char *er
 }
 
 /* Columns of a motion CSV, in file order. */
-enum { C_T, C_YA, C_YC, C_PSI, C_PHI, C_V, C_STRUT, C_VALID, C_N };
+enum { C_T, C_YA, C_YC, C_PSI, C_PHI, C_V, C_STRUT, C_VALID, C_W1,
+       C_N = C_W1 + IDENT_MOTION_MAX_WHEELS };
 static const char *const col_names[C_N] = {"time_s", "y_axle_m", "y_c_m", "psi_deg",
-                                           "phi_deg", "v_mps", "strut_deflection_m", "valid"};
+                                           "phi_deg", "v_mps", "strut_deflection_m", "valid",
+                                           "wheel_1_hz", "wheel_2_hz", "wheel_3_hz",
+                                           "wheel_4_hz"};
 
 static shimmy_status grow(ident_motion *m, size_t *cap, int strut)
 {
     size_t nc = *cap ? 2 * *cap : 4096;
+    for (size_t k = 0; k < m->n_wheels; k++) {
+        double *p = realloc(m->wheel_hz[k], nc * sizeof *p);
+        if (p == NULL)
+            return SHIMMY_ERR_NOMEM;
+        m->wheel_hz[k] = p;
+    }
     double **arr[] = {&m->t_s, &m->y_axle_m, &m->y_c_m, &m->psi_rad, &m->phi_rad, &m->v_mps,
                       &m->strut_m};
     for (int k = 0; k < 7; k++) {
@@ -280,7 +296,7 @@ static shimmy_status read_csv(const char *path, ident_motion *m, char *err, size
                 if (c == C_N || map[c] >= 0) {
                     st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
                                      "%s:%zu: column '%s' is %s (a motion file has %s, "
-                                     "%s, %s, %s, %s, %s, [%s,] %s)",
+                                     "%s, %s, %s, %s, %s, [%s,] [wheel_1_hz, ...,] %s)",
                                      path, lineno, tok, c == C_N ? "unknown" : "repeated",
                                      col_names[0], col_names[1], col_names[2], col_names[3],
                                      col_names[4], col_names[5], col_names[6], col_names[7]);
@@ -288,12 +304,20 @@ static shimmy_status read_csv(const char *path, ident_motion *m, char *err, size
                 }
                 map[c] = ncols++;
             }
-            for (int c = 0; c < C_N && st == SHIMMY_OK; c++)
+            for (int c = 0; c < C_W1 && st == SHIMMY_OK; c++)
                 if (map[c] < 0 && c != C_STRUT)
                     st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
                                      "%s:%zu: no column '%s': not a motion file", path,
                                      lineno, col_names[c]);
             strut = map[C_STRUT] >= 0;
+            /* Wheels: wheel_1_hz .. wheel_k_hz without holes. */
+            while (m->n_wheels < IDENT_MOTION_MAX_WHEELS && map[C_W1 + m->n_wheels] >= 0)
+                m->n_wheels++;
+            for (int c = C_W1 + (int)m->n_wheels; c < C_N && st == SHIMMY_OK; c++)
+                if (map[c] >= 0)
+                    st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                                     "%s:%zu: column '%s' without wheel_%zu_hz", path,
+                                     lineno, col_names[c], m->n_wheels + 1);
             header = 1;
             continue;
         }
@@ -345,6 +369,8 @@ static shimmy_status read_csv(const char *path, ident_motion *m, char *err, size
         m->v_mps[i] = v[C_V];
         if (strut)
             m->strut_m[i] = v[C_STRUT];
+        for (size_t k = 0; k < m->n_wheels; k++)
+            m->wheel_hz[k][i] = v[C_W1 + k];
         m->valid[i] = (unsigned char)v[C_VALID];
     }
     free(line);
@@ -449,6 +475,11 @@ static shimmy_status write_mat(const ident_motion *m, const char *path, char *er
         if (m->strut_m != NULL)
             rc |= mat_put(mat, "strut_deflection_m", MAT_C_DOUBLE, MAT_T_DOUBLE, m->n,
                           m->strut_m);
+        for (size_t k = 0; k < m->n_wheels; k++) {
+            char name[32];
+            snprintf(name, sizeof name, "wheel_%zu_hz", k + 1);
+            rc |= mat_put(mat, name, MAT_C_DOUBLE, MAT_T_DOUBLE, m->n, m->wheel_hz[k]);
+        }
         rc |= mat_put(mat, "valid", MAT_C_UINT8, MAT_T_UINT8, m->n, m->valid);
         rc |= write_mat_settings(mat, m);
         if (rc != 0)
@@ -551,6 +582,14 @@ static shimmy_status read_mat(const char *path, ident_motion *m, char *err, size
                         errlen);
     if (st == SHIMMY_OK)
         st = mat_column(mat, path, "valid", 0, &n, NULL, &m->valid, err, errlen);
+    while (st == SHIMMY_OK && m->n_wheels < IDENT_MOTION_MAX_WHEELS) {
+        char name[32];
+        snprintf(name, sizeof name, "wheel_%zu_hz", m->n_wheels + 1);
+        st = mat_column(mat, path, name, 1, &n, &m->wheel_hz[m->n_wheels], NULL, err, errlen);
+        if (st != SHIMMY_OK || m->wheel_hz[m->n_wheels] == NULL)
+            break;
+        m->n_wheels++;
+    }
     if (st == SHIMMY_OK && n < 2)
         st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: fewer than 2 samples", path);
     if (st == SHIMMY_OK) {

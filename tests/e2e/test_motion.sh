@@ -72,7 +72,7 @@ expect_status "motion flight228 CSV -> CSV" 0 \
 check_truth "flight228 motion matches the truth" "$T/f228_motion.csv" "$T/f228.truth.json"
 if grep -q '^# highpass_hz: 2.5$' "$T/f228_motion.csv" &&
    grep -q '^# note: ACC_JD_Y: .* clipped' "$T/f228_motion.csv" &&
-   grep -q '^time_s,y_axle_m,y_c_m,psi_deg,phi_deg,v_mps,strut_deflection_m,valid$' \
+   grep -q '^time_s,y_axle_m,y_c_m,psi_deg,phi_deg,v_mps,strut_deflection_m,wheel_1_hz,wheel_2_hz,valid$' \
        "$T/f228_motion.csv"; then
     ok "motion CSV: settings and notes in '#' lines, then the header"
 else fail "motion CSV: settings and notes in '#' lines, then the header"; fi

@@ -33,6 +33,10 @@ static void same_motion(const ident_motion *a, const ident_motion *b)
     if (a->strut_m)
         same_array(a->strut_m, b->strut_m, a->n, 0);
     assert_memory_equal(a->valid, b->valid, a->n);
+    assert_int_equal(a->n_wheels, b->n_wheels);
+    for (size_t k = 0; k < a->n_wheels; k++)
+        same_array(a->wheel_hz[k], b->wheel_hz[k], a->n, 0);
+    assert_string_equal(a->settings.wheels, b->settings.wheels);
     const ident_motion_settings *s = &a->settings, *t = &b->settings;
     assert_string_equal(s->source, t->source);
     assert_string_equal(s->layout_kind, t->layout_kind);
@@ -72,7 +76,7 @@ static void round_trip(const char *scenario, const char *file)
     char err[SHIMMY_ERRLEN];
     assert_int_equal(ident_motion_compute(&f.rec, &f.gear, NULL, &m, err, sizeof err),
                      SHIMMY_OK);
-    assert_true(m.settings.n_bridged_runs > 0 && m.n_notes > 0);
+    assert_true(m.settings.n_bridged_runs > 0 && m.n_notes > 0 && m.n_wheels == 2);
     char *dir = test_support_tmpdir();
     char path[512];
     snprintf(path, sizeof path, "%s/%s", dir, file);
@@ -134,7 +138,8 @@ static void csv_layout(void **state)
         comments++;
         found_hp |= strcmp(line, "# highpass_hz: 2.5\n") == 0;
     }
-    assert_string_equal(line, "time_s,y_axle_m,y_c_m,psi_deg,phi_deg,v_mps,valid\n");
+    assert_string_equal(line, "time_s,y_axle_m,y_c_m,psi_deg,phi_deg,v_mps,wheel_1_hz,"
+                              "wheel_2_hz,valid\n");
     assert_true(comments > 20 && found_hp);
     assert_non_null(fgets(line, sizeof line, fp));
     assert_non_null(strstr(line, ",NaN,")); /* phi_deg */
@@ -173,6 +178,8 @@ static void not_motion_files(void **state)
          ":2: time_s must be finite and valid an integer in 0..255"},
         {"# highpass_order: four\n", ":1: setting highpass_order: 'four' is not a valid"},
         {"# only comments\n", "no header line: not a motion file"},
+        {"time_s,y_axle_m,y_c_m,psi_deg,phi_deg,v_mps,wheel_2_hz,valid\n",
+         ":1: column 'wheel_2_hz' without wheel_1_hz"},
     };
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         write_file(path, cases[k].text);
