@@ -8,6 +8,7 @@
 #define SHIMMY_CLI_H
 
 #include "common/common.h"
+#include "ingest/ingest.h"
 
 enum { CLI_EXIT_OK = 0, CLI_EXIT_ERROR = 1, CLI_EXIT_USAGE = 2 };
 
@@ -41,8 +42,22 @@ int cli_parse_length(const char *text, double a_m, double *out_m);
 /* Parses a finite double (whole string). Returns 0 on success. */
 int cli_parse_double(const char *text, double *out);
 
+/* Reads the gear file, then the recording with the gear file's read options
+ * (time channel or rate), then applies the gear file (channels exist, units
+ * to SI). gear and rec must be initialised; the caller releases them. */
+shimmy_status cli_load_recording(const char *rec_path, const char *gear_path,
+                                 ingest_gear *gear, ingest_recording *rec, char *err,
+                                 size_t errlen);
+
+/* Writes a JSON document (indented, keys in insertion order, reals with 15
+ * significant digits) atomically to path ("-": stdout). */
+struct json_t;
+shimmy_status cli_write_json(const struct json_t *root, const char *path, char *err,
+                             size_t errlen);
+
 /* The subcommands (each in its own cmd_*.c). */
 int cli_cmd_info(int argc, char **argv);
+int cli_cmd_identify(int argc, char **argv);
 int cli_cmd_circles(int argc, char **argv);
 int cli_cmd_simulate(int argc, char **argv);
 int cli_cmd_motion(int argc, char **argv);

@@ -121,14 +121,7 @@ int cli_cmd_motion(int argc, char **argv)
     ingest_gear_init(&gear);
     ingest_recording_init(&rec);
     ident_motion_init(&m);
-    shimmy_status st = ingest_gear_read(gear_path, &gear, err, sizeof err);
-    if (st == SHIMMY_OK) {
-        ingest_read_options opt;
-        ingest_gear_read_options(&gear, &opt);
-        st = ingest_read(rec_path, &opt, &rec, err, sizeof err);
-    }
-    if (st == SHIMMY_OK)
-        st = ingest_gear_apply(&gear, &rec, err, sizeof err);
+    shimmy_status st = cli_load_recording(rec_path, gear_path, &gear, &rec, err, sizeof err);
     if (st == SHIMMY_OK) {
         st = ident_motion_compute(&rec, &gear, &p, &m, err, sizeof err);
         if (st != SHIMMY_OK && strncmp(err, rec_path, strlen(rec_path)) != 0 &&

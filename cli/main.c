@@ -9,6 +9,7 @@ static const cli_command commands[] = {
     {"circles", cli_cmd_circles, "W = 0 energy circles of the tyre models (CSV), Bode data"},
     {"simulate", cli_cmd_simulate, "synthetic landing recording with gear and truth files"},
     {"motion", cli_cmd_motion, "axle motion (y_axle, y_c, yaw, roll, speed) from a recording"},
+    {"identify", cli_cmd_identify, "shimmy characteristics, events, energy judgement, verdict"},
 };
 
 static void print_help(FILE *out)

@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <jansson.h>
+
 #include "cli/cli.h"
 
 void cli_error(const char *fmt, ...)
@@ -70,4 +72,22 @@ int cli_parse_length(const char *text, double a_m, double *out_m)
         return -1;
     *out_m = k * a_m;
     return 0;
+}
+
+shimmy_status cli_write_json(const struct json_t *root, const char *path, char *err,
+                             size_t errlen)
+{
+    shimmy_afile af;
+    shimmy_status st = shimmy_afile_open(&af, path, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    /* 15 significant digits: every measured quantity is far less precise,
+     * and 0.05 stays 0.05 for the reader. */
+    if (json_dumpf(root, af.fp, JSON_INDENT(2) | JSON_PRESERVE_ORDER |
+                                    JSON_REAL_PRECISION(15)) != 0 ||
+        fputc('\n', af.fp) == EOF) {
+        shimmy_afile_abort(&af);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed", path);
+    }
+    return shimmy_afile_commit(&af, err, errlen);
 }

@@ -102,7 +102,8 @@ static json_t *settings_json(const ident_char_params *p)
     json_t *fit = json_pack("{s:f, s:f, s:f, s:i, s:s, s:i, s:f, s:s}", "band_lo_hz",
                             f->band_lo_hz, "band_hi_hz", f->band_hi_hz, "pad_factor",
                             f->pad_factor, "trend", f->trend, "trend_terms",
-                            f->trend == 2   ? "offset + slope"
+                            f->trend == 3   ? "offset + slope + curvature"
+                            : f->trend == 2 ? "offset + slope"
                             : f->trend == 1 ? "offset"
                                             : "none",
                             "max_iterations", f->max_iter, "tolerance", f->tol,

@@ -683,6 +683,10 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
 shimmy_status ident_motion_write(const ident_motion *m, const char *path, char *err,
                                  size_t errlen);
 
+/* 1 when path is a motion file written by ident_motion_write (CSV or MAT:
+ * both carry "shimmy motion file" in their first 128 bytes), else 0. */
+int ident_motion_file_detect(const char *path);
+
 /* Reads a motion file written by ident_motion_write (CSV or MAT by content),
  * settings and notes included. out must be initialised; released first. */
 shimmy_status ident_motion_read(const char *path, ident_motion *out, char *err,
@@ -1013,5 +1017,76 @@ struct json_t *ident_char_summary_json(const ident_char_result *r,
                                        const ident_char_params *p);
 
 /* ====================================== end characteristics and verdict == */
+
+/* ============================================================== analysis == */
+/*
+ * The whole identification in one call, as `shimmy identify` and `shimmy
+ * analyse` run it: recording (converted by ingest_gear_apply) -> axle motion
+ * (ident_motion_compute) -> characteristics, events, energy judgement and
+ * verdict (ident_char_analyse), with the tyre parameters taken from the gear
+ * file: a = [tyre] half_contact_length (required: the W = 0 circles are in
+ * units of a); sigma = relaxation_length and t_p = pneumatic_trail, which
+ * default to 3a and 0.5a, the values thesis section 6.1 assumes (figure
+ * 2.15), with a note saying so.
+ */
+
+/* Motion JSON-ready settings: every motion setting plus "notes" (new
+ * reference, caller owns; NULL when out of memory). */
+struct json_t *ident_motion_settings_json(const ident_motion *m);
+
+typedef struct ident_analysis_params {
+    ident_motion_params motion;  /* defaults of ident_motion_params_init */
+    ident_char_params chr;       /* defaults of ident_char_params_init; its
+                                    tyre a, sigma, t_p are filled from the
+                                    gear file where NAN */
+} ident_analysis_params;
+
+void ident_analysis_params_init(ident_analysis_params *p);
+
+#define IDENT_ANALYSIS_MAX_NOTES 8
+
+/* Caller-owned result (ident_analysis_init / ident_analysis_release). */
+typedef struct ident_analysis {
+    int from_motion_file;        /* 1: motion read from a file, not computed */
+    ident_motion motion;         /* the axle motion analysed */
+    ident_char_params params;    /* characteristics parameters as used */
+    ident_char_result result;    /* windows, events, verdict */
+    size_t n_notes;              /* what was assumed (tyre defaults) */
+    char notes[IDENT_ANALYSIS_MAX_NOTES][IDENT_MOTION_TEXT];
+} ident_analysis;
+
+void ident_analysis_init(ident_analysis *a);
+void ident_analysis_release(ident_analysis *a);
+
+/*
+ * Motion from the recording, then the characteristics. rec must have been
+ * converted with ingest_gear_apply(gear, rec). p may be NULL (defaults).
+ * out must be initialised; it is released first. Errors: those of
+ * ident_motion_compute and ident_char_analyse, and a gear file without
+ * [tyre] half_contact_length.
+ */
+shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear *gear,
+                                 const ident_analysis_params *p, ident_analysis *out,
+                                 char *err, size_t errlen);
+
+/*
+ * The characteristics of a motion already in out->motion (read from a motion
+ * file with ident_motion_read into out->motion); sets from_motion_file.
+ */
+shimmy_status ident_analysis_run_motion(const ingest_gear *gear,
+                                        const ident_analysis_params *p,
+                                        ident_analysis *out, char *err, size_t errlen);
+
+/*
+ * The JSON summary of DESIGN.md section 7 (schema
+ * tests/schema/summary.schema.json): ident_char_summary_json plus
+ * "recording" (input path), "input_kind" ("recording" | "motion"), "gear"
+ * (gear-file path), "notes", and settings.motion. New reference (caller
+ * owns), NULL when out of memory.
+ */
+struct json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_path,
+                                           const char *gear_path);
+
+/* ========================================================== end analysis == */
 
 #endif /* SHIMMY_IDENTIFY_H */

@@ -12,6 +12,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include <jansson.h>
 #include <matio.h>
 
 #include "identify/motion_internal.h"
@@ -668,4 +669,43 @@ shimmy_status ident_motion_read(const char *path, ident_motion *out, char *err, 
     if (st != SHIMMY_OK)
         ident_motion_release(out);
     return st;
+}
+
+json_t *ident_motion_settings_json(const ident_motion *m)
+{
+    json_t *o = json_object();
+    if (o == NULL)
+        return NULL;
+    for (size_t k = 0; k < N_KEYS; k++) {
+        json_t *v;
+        if (keys[k].kind == K_TEXT) {
+            v = json_string((const char *)&m->settings + keys[k].off);
+        } else {
+            double x = key_number(&m->settings, &keys[k]);
+            v = isfinite(x) ? json_real(x) : json_null();
+        }
+        json_object_set_new(o, keys[k].key, v);
+    }
+    json_t *notes = json_array();
+    for (size_t i = 0; i < m->n_notes; i++)
+        json_array_append_new(notes, json_string(m->notes[i]));
+    json_object_set_new(o, "notes", notes);
+    return o;
+}
+
+int ident_motion_file_detect(const char *path)
+{
+    /* Both formats carry the marker near the start: the CSV's first comment
+     * line, the MAT-file's 116-byte descriptive header text. */
+    static const char marker[] = "shimmy motion file";
+    FILE *fp = fopen(path, "rb");
+    if (fp == NULL)
+        return 0;
+    char head[128];
+    size_t n = fread(head, 1, sizeof head, fp);
+    fclose(fp);
+    for (size_t i = 0; i + sizeof marker - 1 <= n; i++)
+        if (memcmp(head + i, marker, sizeof marker - 1) == 0)
+            return 1;
+    return 0;
 }

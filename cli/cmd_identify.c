@@ -1,0 +1,214 @@
+/* cmd_identify.c - `shimmy identify RECORDING|MOTION --gear GEAR -o
+ * CHARACTERISTICS.csv [--json SUMMARY.json]`: shimmy characteristics per
+ * window, events, energy judgement and verdict (identify.h, "analysis"). */
+#include <getopt.h>
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "identify/identify.h"
+
+#define CMD "identify"
+
+static void print_help(void)
+{
+    ident_analysis_params p;
+    ident_analysis_params_init(&p);
+    const ident_char_params *c = &p.chr;
+    printf(
+        "Usage: shimmy identify RECORDING|MOTION --gear GEAR -o CHARACTERISTICS.csv\n"
+        "                       [--json SUMMARY.json] [options]\n"
+        "Measures the shimmy characteristics of the axle motion (thesis section 6.1,\n"
+        "figure 6.11) in windows of a few cycles: frequency, ground speed, wavelength,\n"
+        "amplitude ratio eta, phase xi, growth rate; groups windows into events; judges\n"
+        "each event with the W = 0 energy circles of the tyre models (section 2.3) and\n"
+        "gives a verdict: shimmy, damped, forced, other or none.\n"
+        "The input is a recording (its motion is computed as `shimmy motion` does) or\n"
+        "a motion file written by `shimmy motion`. The gear file gives the tyre's a,\n"
+        "sigma and t_p (default sigma = 3a, t_p = 0.5a as in section 6.1).\n\n"
+        "Options:\n"
+        "  --gear GEAR           gear file (required)\n"
+        "  -o, --output FILE     characteristics table, CSV (- for stdout)\n"
+        "  --json FILE           JSON summary: events, verdicts, reasons, settings\n"
+        "  --reference MODEL     tyre model of the verdict (default straight_tangent,\n"
+        "                        the conservative choice of thesis section 7.1)\n"
+        "  --window-cycles N     window length in cycles of the dominant frequency\n"
+        "                        (default %g)\n"
+        "  --hop-cycles N        hop between windows in cycles (default %g)\n"
+        "  --band LO,HI          shimmy band in Hz (default %g,%g)\n"
+        "  --highpass HZ         motion high-pass corner (default %g Hz; recordings only)\n"
+        "  -h, --help            this text\n\n"
+        "stdout: one line per event with its verdict, then the recording's verdict.\n"
+        "Exit status: 0 success (whatever the verdict), 1 input or processing error,\n"
+        "2 usage error.\n",
+        c->window_cycles, c->hop_cycles, c->fit.band_lo_hz, c->fit.band_hi_hz,
+        p.motion.highpass_hz);
+}
+
+static int parse_model(const char *text, ident_tyre_model *out)
+{
+    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+        if (strcmp(text, ident_tyre_model_name((ident_tyre_model)m)) == 0) {
+            *out = (ident_tyre_model)m;
+            return 0;
+        }
+    return -1;
+}
+
+static int parse_band(const char *text, double *lo, double *hi)
+{
+    char buf[64];
+    const char *comma = strchr(text, ',');
+    if (comma == NULL || (size_t)(comma - text) >= sizeof buf)
+        return -1;
+    memcpy(buf, text, (size_t)(comma - text));
+    buf[comma - text] = '\0';
+    if (cli_parse_double(buf, lo) != 0 || cli_parse_double(comma + 1, hi) != 0)
+        return -1;
+    return *lo > 0 && *hi > *lo ? 0 : -1;
+}
+
+typedef struct identify_args {
+    const char *input, *gear, *out, *json;
+    ident_analysis_params p;
+} identify_args;
+
+/* Returns -1 to go on, else the exit code (help or usage error). */
+static int parse_args(int argc, char **argv, identify_args *a)
+{
+    enum { O_GEAR = 256, O_JSON, O_REF, O_WIN, O_HOP, O_BAND, O_HP };
+    static const struct option longopts[] = {
+        {"gear", required_argument, NULL, O_GEAR},
+        {"output", required_argument, NULL, 'o'},
+        {"json", required_argument, NULL, O_JSON},
+        {"reference", required_argument, NULL, O_REF},
+        {"window-cycles", required_argument, NULL, O_WIN},
+        {"hop-cycles", required_argument, NULL, O_HOP},
+        {"band", required_argument, NULL, O_BAND},
+        {"highpass", required_argument, NULL, O_HP},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0}};
+    memset(a, 0, sizeof *a);
+    ident_analysis_params_init(&a->p);
+    opterr = 0;
+    optind = 1;
+    int c;
+    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'h': print_help(); return CLI_EXIT_OK;
+        case O_GEAR: a->gear = optarg; break;
+        case 'o': a->out = optarg; break;
+        case O_JSON: a->json = optarg; break;
+        case O_REF:
+            if (parse_model(optarg, &a->p.chr.reference) != 0)
+                return cli_usage_error(CMD, "--reference: unknown tyre model '%s'", optarg);
+            break;
+        case O_WIN:
+            if (cli_parse_double(optarg, &a->p.chr.window_cycles) != 0 ||
+                !(a->p.chr.window_cycles >= 1.0))
+                return cli_usage_error(CMD, "--window-cycles: '%s' is not a number >= 1",
+                                       optarg);
+            break;
+        case O_HOP:
+            if (cli_parse_double(optarg, &a->p.chr.hop_cycles) != 0 ||
+                !(a->p.chr.hop_cycles > 0.0))
+                return cli_usage_error(CMD, "--hop-cycles: '%s' is not a number > 0", optarg);
+            break;
+        case O_BAND:
+            if (parse_band(optarg, &a->p.chr.fit.band_lo_hz, &a->p.chr.fit.band_hi_hz) != 0)
+                return cli_usage_error(CMD, "--band: '%s' is not LO,HI in Hz with "
+                                            "0 < LO < HI", optarg);
+            break;
+        case O_HP:
+            if (cli_parse_double(optarg, &a->p.motion.highpass_hz) != 0 ||
+                !(a->p.motion.highpass_hz > 0.0))
+                return cli_usage_error(CMD, "--highpass: '%s' is not a frequency > 0 (Hz)",
+                                       optarg);
+            break;
+        case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
+        default: return cli_usage_error(CMD, "unknown option '%s'", argv[optind - 1]);
+        }
+    }
+    if (optind >= argc)
+        return cli_usage_error(CMD, "expected one RECORDING or MOTION file");
+    if (optind + 1 < argc)
+        return cli_usage_error(CMD, "expected one input, got '%s' and '%s'", argv[optind],
+                               argv[optind + 1]);
+    a->input = argv[optind];
+    if (a->gear == NULL)
+        return cli_usage_error(CMD, "--gear GEAR is required (channels and tyre "
+                                    "parameters)");
+    if (a->out == NULL)
+        return cli_usage_error(CMD, "expected -o CHARACTERISTICS.csv");
+    return -1;
+}
+
+static void print_verdicts(const ident_char_result *r)
+{
+    for (size_t e = 0; e < r->n_events; e++) {
+        const ident_char_event *ev = &r->events[e];
+        printf("event %zu: %.2f-%.2f s: %s (f %.2f Hz, lambda %.2f m = %.1fa, "
+               "eta %.3f m, xi %.0f deg, growth %+.2f 1/s)\n",
+               e + 1, ev->t_start_s, ev->t_end_s, ident_verdict_name(ev->verdict),
+               ev->f_hz.median, ev->lambda_m.median, ev->lambda_over_a.median,
+               ev->eta_m.median, ev->xi_deg.median, ev->growth_per_s);
+    }
+    printf("verdict: %s\n", ident_verdict_name(r->verdict));
+    if (r->n_events == 0)
+        for (size_t i = 0; i < r->n_reasons; i++)
+            printf("  %s\n", r->reasons[i]);
+}
+
+static shimmy_status write_json(const ident_analysis *an, const identify_args *a,
+                                char *err, size_t errlen)
+{
+    json_t *root = ident_analysis_summary_json(an, a->input, a->gear);
+    if (root == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    shimmy_status st = cli_write_json(root, a->json, err, errlen);
+    json_decref(root);
+    return st;
+}
+
+int cli_cmd_identify(int argc, char **argv)
+{
+    identify_args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc >= 0)
+        return rc;
+
+    char err[SHIMMY_ERRLEN];
+    ingest_gear gear;
+    ingest_recording rec;
+    ident_analysis an;
+    ingest_gear_init(&gear);
+    ingest_recording_init(&rec);
+    ident_analysis_init(&an);
+    shimmy_status st;
+    if (ident_motion_file_detect(a.input)) {
+        st = ingest_gear_read(a.gear, &gear, err, sizeof err);
+        if (st == SHIMMY_OK)
+            st = ident_motion_read(a.input, &an.motion, err, sizeof err);
+        if (st == SHIMMY_OK)
+            st = ident_analysis_run_motion(&gear, &a.p, &an, err, sizeof err);
+    } else {
+        st = cli_load_recording(a.input, a.gear, &gear, &rec, err, sizeof err);
+        if (st == SHIMMY_OK)
+            st = ident_analysis_run(&rec, &gear, &a.p, &an, err, sizeof err);
+    }
+    if (st == SHIMMY_OK)
+        st = ident_char_write_csv(&an.result, a.out, err, sizeof err);
+    if (st == SHIMMY_OK && a.json != NULL)
+        st = write_json(&an, &a, err, sizeof err);
+    if (st == SHIMMY_OK && strcmp(a.out, "-") != 0 &&
+        (a.json == NULL || strcmp(a.json, "-") != 0))
+        print_verdicts(&an.result);
+    if (st != SHIMMY_OK)
+        cli_error("%s", err);
+    ident_analysis_release(&an);
+    ingest_recording_release(&rec);
+    ingest_gear_release(&gear);
+    return cli_exit_for(st);
+}
