@@ -309,11 +309,13 @@ shimmy_status ingest_write_mat(const ingest_recording *rec, const char *path,
     if (tmp == NULL)
         return SHIMMY_ERR_IO;
     ingest_mat_log_begin();
-    /* v5: the header text MATLAB shows; v7.3: matio writes its own header
-     * with the HDF5 schema line MATLAB expects. */
+    /* The header text MATLAB shows. It is given for both versions, so that
+     * matio does not put the creation date in (same data, same bytes); the
+     * v7.3 one keeps the HDF5 schema line MATLAB writes there. */
     const char *header = version == INGEST_FORMAT_MAT_V5
                              ? "MATLAB 5.0 MAT-file, written by shimmy " SHIMMY_VERSION
-                             : NULL;
+                             : "MATLAB 7.3 MAT-file, written by shimmy " SHIMMY_VERSION
+                               ", HDF5 schema 1.00 .";
     writer w = {.path = path, .err = err, .errlen = errlen};
     w.mat = Mat_CreateVer(tmp, header,
                           version == INGEST_FORMAT_MAT_V5 ? MAT_FT_MAT5 : MAT_FT_MAT73);
