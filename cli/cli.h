@@ -39,6 +39,14 @@ int cli_exit_for(shimmy_status status);
  */
 int cli_parse_length(const char *text, double a_m, double *out_m);
 
+/* Stores an option's value in *slot; a second occurrence or an empty value
+ * is a usage error (an analysis run twice with two gear files must not
+ * silently take one of them). Returns -1 when stored, else the exit code. */
+int cli_set_once(const char **slot, const char *value, const char *cmd, const char *opt);
+
+/* 1 when path ends in ext (case-insensitive, e.g. ".csv") after a file name. */
+int cli_has_extension(const char *path, const char *ext);
+
 /* Parses a finite double (whole string). Returns 0 on success. */
 int cli_parse_double(const char *text, double *out);
 

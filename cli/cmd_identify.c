@@ -94,13 +94,22 @@ static int parse_args(int argc, char **argv, identify_args *a)
     ident_analysis_params_init(&a->p);
     opterr = 0;
     optind = 1;
-    int c;
+    int c, rc;
     while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'h': print_help(); return CLI_EXIT_OK;
-        case O_GEAR: a->gear = optarg; break;
-        case 'o': a->out = optarg; break;
-        case O_JSON: a->json = optarg; break;
+        case O_GEAR:
+            if ((rc = cli_set_once(&a->gear, optarg, CMD, "--gear")) >= 0)
+                return rc;
+            break;
+        case 'o':
+            if ((rc = cli_set_once(&a->out, optarg, CMD, "-o")) >= 0)
+                return rc;
+            break;
+        case O_JSON:
+            if ((rc = cli_set_once(&a->json, optarg, CMD, "--json")) >= 0)
+                return rc;
+            break;
         case O_REF:
             if (parse_model(optarg, &a->p.chr.reference) != 0)
                 return cli_usage_error(CMD, "--reference: unknown tyre model '%s'", optarg);

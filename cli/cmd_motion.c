@@ -2,6 +2,7 @@
  * [--highpass HZ]`: the axle motion (identify/identify.h, "axle motion")
  * written as a motion file that `shimmy identify` and MATLAB, Octave or
  * Python read. */
+#include <getopt.h>
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
@@ -37,65 +38,43 @@ static void print_help(void)
            p.highpass_order, p.highpass_hz, p.unreliable_s, p.max_bridge_s);
 }
 
-static int has_ext(const char *path, const char *ext)
-{
-    size_t n = strlen(path), e = strlen(ext);
-    return n > e && strcasecmp(path + n - e, ext) == 0 && path[n - e - 1] != '/';
-}
-
-/* "--name=V" or "--name V" (or the short name) at argv[*i]. */
-static const char *option_value(int argc, char **argv, int *i, const char *name,
-                                const char *shortname, int *missing)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    *missing = 0;
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 || (shortname != NULL && strcmp(a, shortname) == 0)) {
-        if (*i + 1 >= argc) {
-            *missing = 1;
-            return NULL;
-        }
-        return argv[++*i];
-    }
-    return NULL;
-}
-
 int cli_cmd_motion(int argc, char **argv)
 {
     const char *rec_path = NULL, *gear_path = NULL, *out = NULL, *hp_text = NULL;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v;
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            print_help();
-            return CLI_EXIT_OK;
+    enum { O_GEAR = 256, O_HP };
+    static const struct option longopts[] = {{"gear", required_argument, NULL, O_GEAR},
+                                             {"output", required_argument, NULL, 'o'},
+                                             {"highpass", required_argument, NULL, O_HP},
+                                             {"help", no_argument, NULL, 'h'},
+                                             {NULL, 0, NULL, 0}};
+    opterr = 0;
+    optind = 1;
+    int c, rc;
+    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'h': print_help(); return CLI_EXIT_OK;
+        case O_GEAR:
+            if ((rc = cli_set_once(&gear_path, optarg, "motion", "--gear")) >= 0)
+                return rc;
+            break;
+        case 'o':
+            if ((rc = cli_set_once(&out, optarg, "motion", "-o")) >= 0)
+                return rc;
+            break;
+        case O_HP:
+            if ((rc = cli_set_once(&hp_text, optarg, "motion", "--highpass")) >= 0)
+                return rc;
+            break;
+        case ':':
+            return cli_usage_error("motion", "option '%s' needs a value", argv[optind - 1]);
+        default: return cli_usage_error("motion", "unknown option '%s'", argv[optind - 1]);
         }
-        int m1, m2, m3;
-        const char **slot = NULL;
-        const char *opt = NULL;
-        if ((v = option_value(argc, argv, &i, "--gear", NULL, &m1)) != NULL)
-            slot = &gear_path, opt = "--gear";
-        else if ((v = option_value(argc, argv, &i, "--output", "-o", &m2)) != NULL)
-            slot = &out, opt = "-o";
-        else if ((v = option_value(argc, argv, &i, "--highpass", NULL, &m3)) != NULL)
-            slot = &hp_text, opt = "--highpass";
-        else if (m1 || m2 || m3)
-            return cli_usage_error("motion", "option '%s' needs a value", a);
-        else if (a[0] == '-' && a[1] != '\0')
-            return cli_usage_error("motion", "unknown option '%s'", a);
-        else if (rec_path == NULL) {
-            rec_path = a;
-            continue;
-        } else
-            return cli_usage_error("motion", "expected one RECORDING, got '%s' and '%s'",
-                                   rec_path, a);
-        if (*slot != NULL)
-            return cli_usage_error("motion", "%s given twice", opt);
-        if (*v == '\0')
-            return cli_usage_error("motion", "%s needs a value", opt);
-        *slot = v;
     }
+    if (optind < argc)
+        rec_path = argv[optind++];
+    if (optind < argc)
+        return cli_usage_error("motion", "expected one RECORDING, got '%s' and '%s'",
+                               rec_path, argv[optind]);
     if (rec_path == NULL)
         return cli_usage_error("motion", "expected one RECORDING");
     if (gear_path == NULL)
@@ -103,7 +82,7 @@ int cli_cmd_motion(int argc, char **argv)
                                          "is which sensor)");
     if (out == NULL)
         return cli_usage_error("motion", "expected -o MOTION.csv|.mat");
-    if (strcmp(out, "-") != 0 && !has_ext(out, ".csv") && !has_ext(out, ".mat"))
+    if (strcmp(out, "-") != 0 && !cli_has_extension(out, ".csv") && !cli_has_extension(out, ".mat"))
         return cli_usage_error("motion",
                                "-o: '%s': expected a file name ending in .csv or .mat, or -",
                                out);

@@ -2,6 +2,7 @@
  * [--format v5|v73]`: writes a synthetic landing recording, its gear file and
  * its truth file (testdata/testdata.h). */
 #include <errno.h>
+#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -43,56 +44,43 @@ static int parse_seed(const char *text, uint64_t *out)
     return 0;
 }
 
-static int has_ext(const char *path, const char *ext)
-{
-    size_t n = strlen(path), e = strlen(ext);
-    return n > e && strcasecmp(path + n - e, ext) == 0 && path[n - e - 1] != '/';
-}
-
-/* The value of option `name` at argv[*i]: "--name=V" or "--name V". */
-static const char *option_value(int argc, char **argv, int *i, const char *name,
-                                const char *shortname, int *missing)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    *missing = 0;
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 || (shortname != NULL && strcmp(a, shortname) == 0)) {
-        if (*i + 1 >= argc) {
-            *missing = 1;
-            return NULL;
-        }
-        return argv[++*i];
-    }
-    return NULL;
-}
-
 int cli_cmd_simulate(int argc, char **argv)
 {
     const char *scenario = NULL, *out = NULL, *seed_text = NULL, *format_text = NULL;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v;
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            print_help();
-            return CLI_EXIT_OK;
+    enum { O_SEED = 256, O_FORMAT };
+    static const struct option longopts[] = {{"output", required_argument, NULL, 'o'},
+                                             {"seed", required_argument, NULL, O_SEED},
+                                             {"format", required_argument, NULL, O_FORMAT},
+                                             {"help", no_argument, NULL, 'h'},
+                                             {NULL, 0, NULL, 0}};
+    opterr = 0;
+    optind = 1;
+    int c, rc;
+    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'h': print_help(); return CLI_EXIT_OK;
+        case 'o':
+            if ((rc = cli_set_once(&out, optarg, "simulate", "-o")) >= 0)
+                return rc;
+            break;
+        case O_SEED:
+            if ((rc = cli_set_once(&seed_text, optarg, "simulate", "--seed")) >= 0)
+                return rc;
+            break;
+        case O_FORMAT:
+            if ((rc = cli_set_once(&format_text, optarg, "simulate", "--format")) >= 0)
+                return rc;
+            break;
+        case ':':
+            return cli_usage_error("simulate", "option '%s' needs a value", argv[optind - 1]);
+        default: return cli_usage_error("simulate", "unknown option '%s'", argv[optind - 1]);
         }
-        int m1, m2, m3;
-        if ((v = option_value(argc, argv, &i, "--output", "-o", &m1)) != NULL)
-            out = v;
-        else if ((v = option_value(argc, argv, &i, "--seed", NULL, &m2)) != NULL)
-            seed_text = v;
-        else if ((v = option_value(argc, argv, &i, "--format", NULL, &m3)) != NULL)
-            format_text = v;
-        else if (m1 || m2 || m3)
-            return cli_usage_error("simulate", "option '%s' needs a value", a);
-        else if (a[0] == '-' && a[1] != '\0')
-            return cli_usage_error("simulate", "unknown option '%s'", a);
-        else if (scenario == NULL)
-            scenario = a;
-        else
-            return cli_usage_error("simulate", "unexpected argument '%s' (one SCENARIO)", a);
     }
+    if (optind < argc)
+        scenario = argv[optind++];
+    if (optind < argc)
+        return cli_usage_error("simulate", "unexpected argument '%s' (one SCENARIO)",
+                               argv[optind]);
     if (scenario == NULL)
         return cli_usage_error("simulate", "expected a SCENARIO");
     if (out == NULL)
@@ -106,11 +94,11 @@ int cli_cmd_simulate(int argc, char **argv)
                                "--seed: '%s' is not a non-negative integer (0 to %llu)",
                                seed_text, (unsigned long long)UINT64_MAX);
     ingest_format format;
-    if (has_ext(out, ".csv")) {
+    if (cli_has_extension(out, ".csv")) {
         if (format_text != NULL)
             return cli_usage_error("simulate", "--format applies to .mat output only");
         format = INGEST_FORMAT_CSV;
-    } else if (has_ext(out, ".mat")) {
+    } else if (cli_has_extension(out, ".mat")) {
         if (format_text == NULL || strcmp(format_text, "v5") == 0)
             format = INGEST_FORMAT_MAT_V5;
         else if (strcmp(format_text, "v73") == 0 || strcmp(format_text, "v7.3") == 0)

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include <jansson.h>
 
@@ -90,4 +91,20 @@ shimmy_status cli_write_json(const struct json_t *root, const char *path, char *
         return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed", path);
     }
     return shimmy_afile_commit(&af, err, errlen);
+}
+
+int cli_has_extension(const char *path, const char *ext)
+{
+    size_t n = strlen(path), e = strlen(ext);
+    return n > e && strcasecmp(path + n - e, ext) == 0 && path[n - e - 1] != '/';
+}
+
+int cli_set_once(const char **slot, const char *value, const char *cmd, const char *opt)
+{
+    if (*slot != NULL)
+        return cli_usage_error(cmd, "%s given twice", opt);
+    if (*value == '\0')
+        return cli_usage_error(cmd, "%s needs a value", opt);
+    *slot = value;
+    return -1;
 }
