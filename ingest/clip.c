@@ -2,7 +2,9 @@
  * the sensor or its recorder) and missing samples. A run counts when at
  * least min_run consecutive samples lie within rel_tol * (max - min) of the
  * channel's max or min: a sampled sine touches its peak in one or two
- * samples, a saturated amplifier stays there. */
+ * samples, a saturated amplifier stays there. Once such a run shows that an
+ * extreme is the saturation level, every sample at that extreme is clipped,
+ * also in shorter runs (a peak that just reached the level). */
 #include "ingest/ingest.h"
 
 #include <math.h>
@@ -56,6 +58,9 @@ shimmy_status ingest_check_clipping(const ingest_recording *rec, ingest_channel 
     }
     if (lo < hi) {
         double tol = p->rel_tol * (hi - lo);
+        /* Pass 1: the runs of >= min_run samples establish that an extreme is
+         * the channel's saturation level. */
+        int established[3] = {0, 0, 0}; /* by kind: 1 at max, 2 at min */
         int kind = 0; /* of the current run: 0 none, 1 at max, 2 at min */
         size_t start = 0;
         for (size_t i = 0; i <= n; i++) {
@@ -65,15 +70,25 @@ shimmy_status ingest_check_clipping(const ingest_recording *rec, ingest_channel 
             if (k == kind)
                 continue;
             if (kind != 0 && i - start >= p->min_run) {
-                if (r.n_runs == 0)
-                    r.first_index = start;
                 r.n_runs++;
-                r.n_samples += i - start;
-                for (size_t j = start; j < i; j++)
-                    ch->flags[j] |= INGEST_FLAG_CLIPPED;
+                established[kind] = 1;
             }
             kind = k;
             start = i;
+        }
+        /* Pass 2: at an established saturation level every sample is clipped,
+         * also a run shorter than min_run (a peak that just reached the level:
+         * its true value is unknown, >= the level). */
+        for (size_t i = 0; i < n; i++) {
+            int k = 0;
+            if (isfinite(x[i]))
+                k = x[i] >= hi - tol ? 1 : x[i] <= lo + tol ? 2 : 0;
+            if (k != 0 && established[k]) {
+                if (r.n_samples == 0)
+                    r.first_index = i;
+                r.n_samples++;
+                ch->flags[i] |= INGEST_FLAG_CLIPPED;
+            }
         }
     }
     if (res != NULL)

@@ -355,15 +355,19 @@ void ingest_clip_params_init(ingest_clip_params *p);
 typedef struct ingest_clip_result {
     double min, max;       /* over finite samples (NAN when none) */
     size_t n_runs;         /* runs at min or max of >= min_run samples */
-    size_t n_samples;      /* samples in those runs */
-    size_t first_index;    /* first sample of the first run (when n_runs > 0) */
+    size_t n_samples;      /* samples flagged clipped: every sample at an
+                              extreme that has such a run (shorter runs at
+                              that extreme included) */
+    size_t first_index;    /* first flagged sample (when n_runs > 0) */
     int constant;          /* 1 when every finite sample has the same value
                               (no clipping reported: a flat or dead channel) */
 } ingest_clip_result;
 
 /*
- * Flags clipped samples of ch (INGEST_FLAG_CLIPPED: part of a run of at least
- * p->min_run consecutive samples at the channel's min or max) and missing
+ * Flags clipped samples of ch (INGEST_FLAG_CLIPPED: at the channel's min or
+ * max when that extreme has a run of at least p->min_run consecutive samples,
+ * the sign of a saturated amplifier; every sample at such an extreme is
+ * flagged, also in shorter runs) and missing
  * ones (INGEST_FLAG_MISSING: NaN) into ch->flags (allocated here when NULL,
  * n bytes; earlier CLIPPED/MISSING bits are recomputed). NaN breaks a run.
  * p may be NULL (defaults); res may be NULL.

@@ -93,7 +93,9 @@ static void saturated_sine_flags_its_runs(void **state)
 static void nan_is_missing_and_breaks_runs(void **state)
 {
     (void)state;
-    double x[] = {0, 1, 1, 1, NAN, 1, 1, 1, 0, -1, 1, 1, 1, 1, 1, 0};
+    /* the NaN splits the run at the minimum into two of 3 (< min_run 5): the
+     * minimum is not established as a saturation level */
+    double x[] = {0, -1, -1, -1, NAN, -1, -1, -1, 0, 0.5, 1, 1, 1, 1, 1, 0};
     size_t n = sizeof x / sizeof x[0];
     ingest_recording rec;
     ingest_channel *ch = one_channel(&rec, x, n);
@@ -118,6 +120,38 @@ static void nan_is_missing_and_breaks_runs(void **state)
     p.rel_tol = 1e-5;
     assert_int_equal(ingest_check_clipping(&rec, ch, &p, &r, err, sizeof err), SHIMMY_OK);
     assert_int_equal(r.n_runs, 0);
+    ingest_recording_release(&rec);
+}
+
+/* A growing oscillation that reaches the amplifier's level: the first peak
+ * touches it for fewer than min_run samples, the later ones stay there. Once
+ * the long runs establish the level, the short touches are clipped too (their
+ * true values are unknown); an extreme without a long run is not. */
+static void short_touch_of_an_established_level(void **state)
+{
+    (void)state;
+    double x[] = {0, 0.5, 1, 1, 0.5, -0.6, 0.2, 1, 1, 1, 1, 1, 1, 0, -0.7, 0.5, 1, 0.3};
+    size_t n = sizeof x / sizeof x[0];
+    ingest_recording rec;
+    ingest_channel *ch = one_channel(&rec, x, n);
+    ingest_clip_result r;
+    char err[SHIMMY_ERRLEN];
+    assert_int_equal(ingest_check_clipping(&rec, ch, NULL, &r, err, sizeof err), SHIMMY_OK);
+    assert_int_equal(r.n_runs, 1);
+    assert_int_equal(r.n_samples, 2 + 6 + 1);
+    assert_int_equal(r.first_index, 2);
+    for (size_t i = 0; i < n; i++)
+        assert_int_equal(ch->flags[i] == INGEST_FLAG_CLIPPED, x[i] == 1);
+    ingest_recording_release(&rec);
+
+    /* Without the long run the same short touches are a peak, not clipping. */
+    x[9] = x[10] = 0.9;
+    ch = one_channel(&rec, x, n);
+    assert_int_equal(ingest_check_clipping(&rec, ch, NULL, &r, err, sizeof err), SHIMMY_OK);
+    assert_int_equal(r.n_runs, 0);
+    assert_int_equal(r.n_samples, 0);
+    for (size_t i = 0; i < n; i++)
+        assert_int_equal(ch->flags[i], 0);
     ingest_recording_release(&rec);
 }
 
@@ -227,6 +261,7 @@ int test_ingest_clip(void)
         cmocka_unit_test(clean_sine_is_not_clipped),
         cmocka_unit_test(saturated_sine_flags_its_runs),
         cmocka_unit_test(nan_is_missing_and_breaks_runs),
+        cmocka_unit_test(short_touch_of_an_established_level),
         cmocka_unit_test(constant_channel_and_bad_parameters),
         cmocka_unit_test(time_gaps_and_jitter),
         cmocka_unit_test(non_monotonic_time_is_an_error),
