@@ -191,8 +191,10 @@ int cli_cmd_identify(int argc, char **argv)
         st = ingest_gear_read(a.gear, &gear, err, sizeof err);
         if (st == SHIMMY_OK)
             st = ident_motion_read(a.input, &an.motion, err, sizeof err);
-        if (st == SHIMMY_OK)
-            st = ident_analysis_run_motion(&gear, &a.p, &an, err, sizeof err);
+        if (st == SHIMMY_OK &&
+            (st = ident_analysis_run_motion(&gear, &a.p, &an, err, sizeof err)) != SHIMMY_OK &&
+            strncmp(err, a.gear, strlen(a.gear)) != 0)
+            shimmy_err_prefix(err, sizeof err, "%s", a.input); /* context: the motion file */
     } else {
         st = cli_load_recording(a.input, a.gear, &gear, &rec, err, sizeof err);
         if (st == SHIMMY_OK)

@@ -105,6 +105,19 @@ shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear 
     }
     ident_analysis_release(out);
     out->params = p->chr;
+    /* Without a speed source the motion could be computed, but neither the
+     * wavelength nor the energy judgement: say so before the work. */
+    int have_speed = 0;
+    for (size_t i = 0; i < gear->n_channels; i++)
+        have_speed |= gear->channels[i].role == INGEST_ROLE_GROUND_SPEED ||
+                      gear->channels[i].role == INGEST_ROLE_WHEEL_SPEED;
+    if (!have_speed)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "%s: no ground_speed or wheel_speed channel: the ground speed V "
+                           "is needed for the wavelength lambda = V / f and the energy "
+                           "judgement (give a channel with role = ground_speed, or "
+                           "wheel_speed channels and [gear] rolling_radius)",
+                           gear->path ? gear->path : "gear file");
     shimmy_status st = ident_motion_compute(rec, gear, &p->motion, &out->motion, err, errlen);
     if (st == SHIMMY_OK)
         st = characterise(gear, p, out, err, errlen);

@@ -261,11 +261,15 @@ shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_pa
     if (in->y_c == NULL || in->psi == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "no lateral (y_c) or yaw (psi) motion given");
-    if (in->v == NULL)
+    int have_v = 0;
+    for (size_t i = 0; in->v != NULL && i < in->n && !have_v; i++)
+        have_v = isfinite(in->v[i]);
+    if (!have_v)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                           "no ground speed: the wavelength lambda = V / f cannot be "
+                           "no ground speed%s: the wavelength lambda = V / f cannot be "
                            "computed (give a ground_speed channel, or wheel_speed "
-                           "channels and the rolling radius)");
+                           "channels and the rolling radius)",
+                           in->v == NULL ? "" : " (no finite sample of the speed)");
     if (in->n_wheels > IDENT_CHAR_MAX_WHEELS)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "%zu wheel-speed signals: at most %d", in->n_wheels,

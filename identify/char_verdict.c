@@ -153,10 +153,30 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
                         "marked in the table and not used for events or verdict",
                         r->n_windows - r->n_usable, r->n_windows, txt);
     }
+    double span = r->n_windows > 0 ? r->windows[r->n_windows - 1].t_end_s -
+                                         r->windows[0].t_start_s
+                                   : 0.0;
+    if (r->n_windows < p->min_event_windows) {
+        /* Too few windows for any event, whatever the motion holds. */
+        char_reason_add(r->reasons, &r->n_reasons,
+                        "verdict none: the record is too short for an event: %zu "
+                        "window(s) of %.3g s in %.3g s of motion, an event needs %zu in a "
+                        "row",
+                        r->n_windows, r->window_s, span, p->min_event_windows);
+        return SHIMMY_OK;
+    }
     if (r->n_usable == 0) {
         char_reason_add(r->reasons, &r->n_reasons,
                         "verdict none: no usable window, so no oscillation can be "
                         "judged");
+        return SHIMMY_OK;
+    }
+    if (r->n_usable < p->min_event_windows) {
+        char_reason_add(r->reasons, &r->n_reasons,
+                        "verdict none: too little of the record is usable for an event: "
+                        "%zu usable window(s) of %.3g s in %.3g s of motion, an event "
+                        "needs %zu in a row",
+                        r->n_usable, r->window_s, span, p->min_event_windows);
         return SHIMMY_OK;
     }
     if (r->n_events == 0) {

@@ -978,7 +978,8 @@ void ident_char_result_release(ident_char_result *r);
 /*
  * The whole analysis (steps 1-7). out must be initialised; it is released
  * first. Errors (SHIMMY_ERR_INVALID, naming the parameter or input): invalid
- * parameters; no ground speed (v == NULL); fewer samples than one window.
+ * parameters; no ground speed (v == NULL, or no finite sample of v); fewer
+ * samples than one window.
  * A record without a usable window or event is not an error: verdict none,
  * with the reason in out->reasons.
  */
@@ -1062,8 +1063,9 @@ void ident_analysis_release(ident_analysis *a);
  * Motion from the recording, then the characteristics. rec must have been
  * converted with ingest_gear_apply(gear, rec). p may be NULL (defaults).
  * out must be initialised; it is released first. Errors: those of
- * ident_motion_compute and ident_char_analyse, and a gear file without
- * [tyre] half_contact_length.
+ * ident_motion_compute and ident_char_analyse, a gear file without
+ * [tyre] half_contact_length, and a gear file with neither a ground_speed
+ * nor a wheel_speed channel (no wavelength, no energy judgement).
  */
 shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear *gear,
                                  const ident_analysis_params *p, ident_analysis *out,

@@ -538,13 +538,18 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
         for (size_t i = 0; i < n; i++)
             both += (m->valid[i] & (IDENT_MOTION_LATERAL | IDENT_MOTION_YAW)) ==
                     (IDENT_MOTION_LATERAL | IDENT_MOTION_YAW);
-        if (both == 0) {
+        if (both == 0 && n < min_len)
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                             "motion: the record is too short: %g s (%zu samples at %g Hz); "
+                             "the double integration needs a valid stretch of at least %g s",
+                             (double)n / fs, n, fs, p->min_segment_s);
+        else if (both == 0)
             st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                              "motion: no valid stretch of at least %g s where both lateral "
                              "translation and yaw are observed (%zu samples at %g Hz)",
                              p->min_segment_s, n, fs);
+        if (both == 0)
             goto done;
-        }
     }
     if (integrated) {
         st = integrate(comp, g, used, fs, p, m, err, errlen);

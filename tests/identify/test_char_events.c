@@ -310,14 +310,24 @@ static void no_event_and_no_usable_window(void **state)
     assert_int_equal(r.verdict, IDENT_VERDICT_NONE);
     assert_true(result_has(&r, "verdict none: no oscillation above the thresholds"));
     assert_true(result_has(&r, "yaw amplitude >= 0.05 deg"));
-    /* no speed anywhere: every window unusable */
-    for (size_t i = 0; i < s.n; i++)
+    /* no speed in the first half: those windows are unusable */
+    for (size_t i = 0; i < s.n / 2; i++)
         s.v[i] = NAN;
     assert_int_equal(ident_char_analyse(&s.in, &p, &r, err, sizeof err), SHIMMY_OK);
+    assert_true(r.n_usable > 0 && r.n_usable < r.n_windows);
+    assert_true(result_has(&r, "(no_speed)"));
+    /* every sample marked unreliable: no usable window */
+    unsigned char *reason = malloc(s.n);
+    assert_non_null(reason);
+    memset(reason, IDENT_CHAR_UNRELIABLE, s.n);
+    ident_char_input in = s.in;
+    in.reason = reason;
+    assert_int_equal(ident_char_analyse(&in, &p, &r, err, sizeof err), SHIMMY_OK);
     assert_int_equal(r.n_usable, 0);
     assert_int_equal(r.verdict, IDENT_VERDICT_NONE);
-    assert_true(result_has(&r, "(no_speed)"));
+    assert_true(result_has(&r, "(unreliable+no_speed)"));
     assert_true(result_has(&r, "verdict none: no usable window"));
+    free(reason);
     /* standing still */
     for (size_t i = 0; i < s.n; i++)
         s.v[i] = 0.5;
@@ -341,6 +351,15 @@ static void inputs_that_cannot_be_analysed(void **state)
     in.v = NULL;
     assert_int_equal(ident_char_analyse(&in, &p, &r, err, sizeof err), SHIMMY_ERR_INVALID);
     assert_non_null(strstr(err, "no ground speed"));
+    /* a speed signal without one finite sample is no speed either */
+    double *nan_v = malloc(s.n * sizeof *nan_v);
+    assert_non_null(nan_v);
+    for (size_t i = 0; i < s.n; i++)
+        nan_v[i] = NAN;
+    in.v = nan_v;
+    assert_int_equal(ident_char_analyse(&in, &p, &r, err, sizeof err), SHIMMY_ERR_INVALID);
+    assert_non_null(strstr(err, "no ground speed (no finite sample of the speed)"));
+    free(nan_v);
     in = s.in;
     in.n = 200; /* 0.2 s < one window of 1/3 s */
     assert_int_equal(ident_char_analyse(&in, &p, &r, err, sizeof err), SHIMMY_ERR_INVALID);
