@@ -279,6 +279,11 @@ static int project(ident_dsfit *h, double w, double g, lin_state *ls)
     double gram[MAX_LIN * MAX_LIN] = {0}, rhs[2][MAX_LIN] = {{0}};
     double gss = 0, gsc = 0, gcc = 0, r0s = 0, r0c = 0, r1s = 0, r1c = 0;
     double gst[MAX_LIN] = {0}, gct[MAX_LIN] = {0};
+    /* one pass for the Gram sums (the trend columns: up to 3, named so that
+     * the sums stay in registers) */
+    const double *t2 = m > 2 ? h->col[2] : es, *t3 = m > 3 ? h->col[3] : es,
+                 *t4 = m > 4 ? h->col[4] : es;
+    double s2 = 0, c2 = 0, s3 = 0, c3 = 0, s4 = 0, c4 = 0;
     for (size_t i = 0; i < n; i++) {
         double a = es[i], b = ec[i];
         gss += a * a;
@@ -288,17 +293,19 @@ static int project(ident_dsfit *h, double w, double g, lin_state *ls)
         r0c += b * s0[i];
         r1s += a * s1[i];
         r1c += b * s1[i];
+        s2 += a * t2[i];
+        c2 += b * t2[i];
+        s3 += a * t3[i];
+        c3 += b * t3[i];
+        s4 += a * t4[i];
+        c4 += b * t4[i];
     }
-    for (int j = 2; j < m; j++) {
-        const double *c = h->col[j];
-        double ps = 0, pc = 0;
-        for (size_t i = 0; i < n; i++) {
-            ps += es[i] * c[i];
-            pc += ec[i] * c[i];
-        }
-        gst[j] = ps;
-        gct[j] = pc;
-    }
+    gst[2] = s2;
+    gct[2] = c2;
+    gst[3] = s3;
+    gct[3] = c3;
+    gst[4] = s4;
+    gct[4] = c4; /* entries j >= m are not used */
     gram[0] = gss;
     gram[1] = gram[m] = gsc;
     gram[m + 1] = gcc;
@@ -324,12 +331,12 @@ static int project(ident_dsfit *h, double w, double g, lin_state *ls)
     }
     double ss0 = 0, ss1 = 0;
     const double *c0 = ls->coef[0], *c1 = ls->coef[1];
+    /* absent trend terms get coefficient 0 (their column pointer is es) */
+    double a2 = m > 2 ? c0[2] : 0, a3 = m > 3 ? c0[3] : 0, a4 = m > 4 ? c0[4] : 0;
+    double b2 = m > 2 ? c1[2] : 0, b3 = m > 3 ? c1[3] : 0, b4 = m > 4 ? c1[4] : 0;
     for (size_t i = 0; i < n; i++) {
-        double m0 = c0[0] * es[i] + c0[1] * ec[i], m1 = c1[0] * es[i] + c1[1] * ec[i];
-        for (int j = 2; j < m; j++) {
-            m0 += c0[j] * h->col[j][i];
-            m1 += c1[j] * h->col[j][i];
-        }
+        double m0 = c0[0] * es[i] + c0[1] * ec[i] + a2 * t2[i] + a3 * t3[i] + a4 * t4[i];
+        double m1 = c1[0] * es[i] + c1[1] * ec[i] + b2 * t2[i] + b3 * t3[i] + b4 * t4[i];
         double e0 = s0[i] - m0, e1 = s1[i] - m1;
         ss0 += e0 * e0;
         ss1 += e1 * e1;
@@ -352,30 +359,59 @@ static void normal_matrix(const ident_dsfit *h, const lin_state *ls, double *nma
     const int m = h->m, np = 2 + 2 * m;
     const size_t n = h->n;
     memset(nmat, 0, (size_t)(np * np) * sizeof(double));
-    double nww = 0, nwg = 0, ngg = 0, qw = 0, qg = 0;
-    double cw[2][MAX_LIN] = {{0}}, cg[2][MAX_LIN] = {{0}};
-    const double *es = h->col[0], *ec = h->col[1];
-    for (int k = 0; k < 2; k++) {
-        const double *c = ls->coef[k], *s = h->s[k];
+    /* With te = tau e^{g tau} sin(w tau), tc = tau e^{g tau} cos(w tau), the
+     * derivatives of signal k's model c0 es + c1 ec + trend are
+     * dw = c0 tc - c1 te and dg = c0 te + c1 tc: every sum over the samples
+     * below is a combination of sums that do not depend on the signal's
+     * coefficients, so one pass serves both signals. */
+    const double *es = h->col[0], *ec = h->col[1], *tau = h->tau;
+    double qss = 0, qsc = 0, qcc = 0;              /* te te, te tc, tc tc */
+    double rs[2] = {0, 0}, rc[2] = {0, 0};         /* te s_k, tc s_k */
+    double ps[MAX_LIN] = {0}, pc[MAX_LIN] = {0};   /* te b_j, tc b_j */
+    const double *s0 = h->s[0], *s1 = h->s[1];
+    for (size_t i = 0; i < n; i++) {
+        double te = tau[i] * es[i], tc = tau[i] * ec[i];
+        qss += te * te;
+        qsc += te * tc;
+        qcc += tc * tc;
+        rs[0] += te * s0[i];
+        rc[0] += tc * s0[i];
+        rs[1] += te * s1[i];
+        rc[1] += tc * s1[i];
+        ps[0] += te * es[i];
+        pc[0] += tc * es[i];
+        pc[1] += tc * ec[i];
+    }
+    ps[1] = pc[0]; /* te ec = tc es */
+    for (int j = 2; j < m; j++) {
+        const double *b = h->col[j];
+        double as = 0, ac = 0;
         for (size_t i = 0; i < n; i++) {
-            double tau = h->tau[i];
-            double dw = tau * (c[0] * ec[i] - c[1] * es[i]);
-            double dg = tau * (c[0] * es[i] + c[1] * ec[i]);
-            double model = c[0] * es[i] + c[1] * ec[i];
-            for (int j = 2; j < m; j++)
-                model += c[j] * h->col[j][i];
-            double r = s[i] - model;
-            qw += dw * r;
-            qg += dg * r;
-            nww += dw * dw;
-            nwg += dw * dg;
-            ngg += dg * dg;
-            for (int j = 0; j < m; j++) {
-                double b = h->col[j][i];
-                cw[k][j] += dw * b;
-                cg[k][j] += dg * b;
-            }
+            double tb = tau[i] * b[i];
+            as += tb * es[i];
+            ac += tb * ec[i];
         }
+        ps[j] = as;
+        pc[j] = ac;
+    }
+    double nww = 0, nwg = 0, ngg = 0, qw = 0, qg = 0;
+    double cw[2][MAX_LIN], cg[2][MAX_LIN];
+    for (int k = 0; k < 2; k++) {
+        const double *c = ls->coef[k];
+        const double c0 = c[0], c1 = c[1];
+        nww += c0 * c0 * qcc - 2 * c0 * c1 * qsc + c1 * c1 * qss;
+        nwg += c0 * c0 * qsc + c0 * c1 * (qcc - qss) - c1 * c1 * qsc;
+        ngg += c0 * c0 * qss + 2 * c0 * c1 * qsc + c1 * c1 * qcc;
+        /* te r and tc r with r = s_k - sum_j c_j b_j */
+        double ers = rs[k], erc = rc[k];
+        for (int j = 0; j < m; j++) {
+            ers -= c[j] * ps[j];
+            erc -= c[j] * pc[j];
+            cw[k][j] = c0 * pc[j] - c1 * ps[j];
+            cg[k][j] = c0 * ps[j] + c1 * pc[j];
+        }
+        qw += c0 * erc - c1 * ers;
+        qg += c0 * ers + c1 * erc;
     }
     q[0] = qw;
     q[1] = qg;
