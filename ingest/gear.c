@@ -13,6 +13,13 @@ void ingest_gear_init(ingest_gear *gear)
     gear->half_contact_length_m = NAN;
     gear->relaxation_length_m = NAN;
     gear->pneumatic_trail_m = NAN;
+    /* tyre load */
+    gear->relaxation_length_per_a = gear->pneumatic_trail_per_a = NAN;
+    gear->piston_area_m2 = gear->precharge_pressure_pa = NAN;
+    gear->initial_gas_volume_m3 = gear->polytropic_exponent = NAN;
+    gear->ambient_pressure_pa = gear->unloaded_radius_m = NAN;
+    gear->vertical_stiffness_npm = NAN;
+    gear->wheels_per_strut = 1;
 }
 
 void ingest_gear_release(ingest_gear *gear)

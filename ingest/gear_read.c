@@ -4,13 +4,21 @@
  * The format is documented for users in README.md ("The gear file"). In short:
  *
  *   [recording]  time = NAME  |  rate = HZ [start = S]
- *   [gear]       loaded_radius = LENGTH, rolling_radius = LENGTH
+ *   [gear]       loaded_radius = LENGTH, rolling_radius = LENGTH,
+ *                piston_area = M2, wheels_per_strut = N, precharge_pressure = PA,
+ *                initial_gas_volume = M3, polytropic_exponent = N,
+ *                ambient_pressure = PA
  *   [tyre]       half_contact_length = M, relaxation_length = LENGTH,
- *                pneumatic_trail = LENGTH
+ *                pneumatic_trail = LENGTH, unloaded_radius = M,
+ *                vertical_stiffness = N/M
  *   [channel NAME]  role, position = X Y Z, axis, unit, scale, offset
  *
  * LENGTH is metres or a multiple of the half contact length a ("3a", "0.5a",
  * "a"); a may come later in the file, so these are resolved at the end.
+ * Without a in the file, relaxation_length and pneumatic_trail may still be
+ * multiples of a when the tyre data for a from the strut load are given
+ * (unloaded_radius, vertical_stiffness, piston_area): the analysis applies
+ * the multiple to the a it computes.
  * `#` and `;` start a comment at the start of a line or after a blank.
  *
  * Why a custom reader around inih: the installed inih is built without line
@@ -37,14 +45,19 @@ enum section { SEC_NONE, SEC_RECORDING, SEC_GEAR, SEC_TYRE, SEC_CHANNEL };
 
 /* Keys of the fixed sections, by section; index = bit in `seen`. */
 static const char *const recording_keys[] = {"time", "rate", "start", NULL};
-static const char *const gear_keys[] = {"loaded_radius", "rolling_radius", NULL};
+static const char *const gear_keys[] = {"loaded_radius",      "rolling_radius",
+                                        "piston_area",        "wheels_per_strut",
+                                        "precharge_pressure", "initial_gas_volume",
+                                        "polytropic_exponent", "ambient_pressure",
+                                        NULL};
 static const char *const tyre_keys[] = {"half_contact_length", "relaxation_length",
-                                        "pneumatic_trail", NULL};
+                                        "pneumatic_trail",     "unloaded_radius",
+                                        "vertical_stiffness",  NULL};
 static const char *const channel_keys[] = {"role", "unit", "position", "axis",
                                            "scale", "offset", NULL};
 enum { K_TIME, K_RATE, K_START };
-enum { K_LOADED, K_ROLLING };
-enum { K_A, K_SIGMA, K_TP };
+enum { K_LOADED, K_ROLLING, K_PISTON, K_WHEELS, K_P0, K_V0, K_NPOLY, K_PB, N_GEAR_KEYS };
+enum { K_A, K_SIGMA, K_TP, K_R0, K_CZ };
 enum { K_ROLE, K_UNIT, K_POSITION, K_AXIS, K_SCALE, K_OFFSET };
 
 /* Lengths that may be given as multiples of a: resolved in finish(). */
@@ -75,7 +88,7 @@ typedef struct parser {
     chan_extra *extra;        /* one per gear channel */
     unsigned sec_line[4];     /* header line of [recording], [gear], [tyre] */
     unsigned seen[4];         /* keys given, per fixed section */
-    unsigned key_line[4][3];  /* line of each fixed-section key */
+    unsigned key_line[4][N_GEAR_KEYS]; /* line of each fixed-section key */
     char *len_text[N_LENGTHS];
     unsigned len_line[N_LENGTHS];
     int failed;
@@ -330,6 +343,55 @@ static int set_length(parser *p, int which, const char *label, const char *value
     return 1;
 }
 
+/* Tyre-load keys: a plain number in SI within [lo, hi] (lo excluded when
+ * lo_open), written to *dest. */
+static int set_number(parser *p, const char *label, const char *value, double lo,
+                      int lo_open, double hi, const char *what, double *dest)
+{
+    double v;
+    if (parse_number(value, &v) != 0 || (lo_open ? !(v > lo) : !(v >= lo)) || !(v <= hi))
+        return fail(p, p->line, SHIMMY_ERR_FORMAT, "%s: '%s' is not %s", label, value,
+                    what);
+    *dest = v;
+    return 1;
+}
+
+/* [gear] keys of the strut (a from the strut load). */
+static int strut_key(parser *p, int k, const char *value)
+{
+    ingest_gear *g = p->gear;
+    switch (k) {
+    case K_PISTON:
+        return set_number(p, "[gear] piston_area", value, 0.0, 1, HUGE_VAL,
+                          "an area > 0 in m^2", &g->piston_area_m2);
+    case K_WHEELS: {
+        double v = NAN;
+        if (!set_number(p, "[gear] wheels_per_strut", value, 1.0, 0, 64.0,
+                        "a whole number of wheels, 1 to 64", &v))
+            return 0;
+        if (v != floor(v))
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[gear] wheels_per_strut: '%s' is not a whole number of wheels, "
+                        "1 to 64",
+                        value);
+        g->wheels_per_strut = (unsigned)v;
+        return 1;
+    }
+    case K_P0:
+        return set_number(p, "[gear] precharge_pressure", value, 0.0, 1, HUGE_VAL,
+                          "a pressure > 0 in Pa (absolute)", &g->precharge_pressure_pa);
+    case K_V0:
+        return set_number(p, "[gear] initial_gas_volume", value, 0.0, 1, HUGE_VAL,
+                          "a volume > 0 in m^3", &g->initial_gas_volume_m3);
+    case K_NPOLY:
+        return set_number(p, "[gear] polytropic_exponent", value, 1.0, 0, 2.0,
+                          "a number from 1 (isothermal) to 2", &g->polytropic_exponent);
+    default:
+        return set_number(p, "[gear] ambient_pressure", value, 0.0, 0, HUGE_VAL,
+                          "a pressure >= 0 in Pa", &g->ambient_pressure_pa);
+    }
+}
+
 static int fixed_key(parser *p, int sec, const char *name, const char *value)
 {
     const char *const *keys = sec == SEC_RECORDING ? recording_keys
@@ -383,6 +445,15 @@ static int fixed_key(parser *p, int sec, const char *name, const char *value)
             return 1;
         }
     }
+    if (sec == SEC_GEAR && k != K_LOADED && k != K_ROLLING)
+        return strut_key(p, k, value);
+    if (sec == SEC_TYRE && k == K_R0)
+        return set_number(p, "[tyre] unloaded_radius", value, 0.0, 1, HUGE_VAL,
+                          "a length > 0 in m (R0; not a multiple of a)",
+                          &g->unloaded_radius_m);
+    if (sec == SEC_TYRE && k == K_CZ)
+        return set_number(p, "[tyre] vertical_stiffness", value, 0.0, 1, HUGE_VAL,
+                          "a stiffness > 0 in N/m", &g->vertical_stiffness_npm);
     if (sec == SEC_GEAR)
         return set_length(p, k == K_LOADED ? L_LOADED : L_ROLLING,
                           k == K_LOADED ? "[gear] loaded_radius" : "[gear] rolling_radius",
@@ -510,6 +581,45 @@ static int handler(void *user, const char *section, const char *name, const char
     return fixed_key(p, (int)p->section, name, value);
 }
 
+/* Tyre-load keys that only make sense together. */
+static void finish_load(parser *p)
+{
+    const ingest_gear *g = p->gear;
+    unsigned gs = p->seen[SEC_GEAR], ts = p->seen[SEC_TYRE];
+    const unsigned *gl = p->key_line[SEC_GEAR], *tl = p->key_line[SEC_TYRE];
+    static const int eq51[3] = {K_P0, K_V0, K_NPOLY};
+    int n51 = 0, first = -1, missing = -1;
+    for (int j = 0; j < 3; j++) {
+        if (gs & (1u << eq51[j])) {
+            n51++;
+            if (first < 0)
+                first = eq51[j];
+        } else if (missing < 0)
+            missing = eq51[j];
+    }
+    if (n51 > 0 && n51 < 3)
+        fail(p, gl[first], SHIMMY_ERR_FORMAT,
+             "[gear] precharge_pressure, initial_gas_volume and polytropic_exponent go "
+             "together (eq. 5.1, strut force from deflection): %s is missing",
+             gear_keys[missing]);
+    else if (n51 == 3 && !isfinite(g->piston_area_m2))
+        fail(p, gl[K_P0], SHIMMY_ERR_FORMAT,
+             "[gear] the eq. 5.1 constants need piston_area (m^2) as well");
+    else if ((gs & (1u << K_PB)) && n51 == 0)
+        fail(p, gl[K_PB], SHIMMY_ERR_FORMAT,
+             "[gear] ambient_pressure is only used with the eq. 5.1 constants "
+             "(precharge_pressure, initial_gas_volume, polytropic_exponent)");
+    else if ((gs & (1u << K_WHEELS)) && !isfinite(g->piston_area_m2))
+        fail(p, gl[K_WHEELS], SHIMMY_ERR_FORMAT,
+             "[gear] wheels_per_strut is only used with piston_area (a from the strut "
+             "load)");
+    else if (((ts >> K_R0) & 1u) != ((ts >> K_CZ) & 1u))
+        fail(p, tl[(ts & (1u << K_R0)) ? K_R0 : K_CZ], SHIMMY_ERR_FORMAT,
+             "[tyre] unloaded_radius and vertical_stiffness go together (a from the strut "
+             "load): %s is missing",
+             (ts & (1u << K_R0)) ? "vertical_stiffness" : "unloaded_radius");
+}
+
 /* Checks made once the whole file is known. */
 static void finish(parser *p)
 {
@@ -517,29 +627,42 @@ static void finish(parser *p)
     double a = g->half_contact_length_m;
     double *dest[N_LENGTHS] = {&g->loaded_radius_m, &g->rolling_radius_m,
                                &g->relaxation_length_m, &g->pneumatic_trail_m};
+    /* tyre load: sigma and t_p as multiples of a also when a comes from the
+     * strut load (the tyre data and the piston area given) */
+    double *per_a[N_LENGTHS] = {NULL, NULL, &g->relaxation_length_per_a,
+                                &g->pneumatic_trail_per_a};
+    int load = isfinite(g->unloaded_radius_m) && isfinite(g->vertical_stiffness_npm) &&
+               isfinite(g->piston_area_m2);
     for (int i = 0; i < N_LENGTHS && !p->failed; i++) {
         if (p->len_text[i] == NULL)
             continue;
         double v;
         int mult;
         parse_length(p->len_text[i], &v, &mult);
-        if (mult && !isfinite(a)) {
+        if (mult && !isfinite(a) && !(load && per_a[i] != NULL)) {
             fail(p, p->len_line[i], SHIMMY_ERR_FORMAT,
                  "%s = %s is a multiple of a, but [tyre] half_contact_length is not "
-                 "given",
-                 length_label[i], p->len_text[i]);
+                 "given%s",
+                 length_label[i], p->len_text[i],
+                 per_a[i] != NULL ? " (nor unloaded_radius, vertical_stiffness and [gear] "
+                                    "piston_area, for a from the strut load)"
+                                  : "");
             break;
         }
-        if (mult)
-            v *= a;
+        double m = mult ? v * a : v; /* NAN: a comes from the strut load */
         /* The trail may be zero (Moreland's model) but no length is negative. */
-        if (i == L_TP ? !(v >= 0.0) : !(v > 0.0)) {
+        double chk = isfinite(m) ? m : v;
+        if (i == L_TP ? !(chk >= 0.0) : !(chk > 0.0)) {
             fail(p, p->len_line[i], SHIMMY_ERR_FORMAT, "%s = %s must be %s", length_label[i],
                  p->len_text[i], i == L_TP ? ">= 0" : "> 0");
             break;
         }
-        *dest[i] = v;
+        *dest[i] = m;
+        if (mult && per_a[i] != NULL)
+            *per_a[i] = v;
     }
+    if (!p->failed)
+        finish_load(p);
     if (!p->failed && (p->seen[SEC_RECORDING] & (1u << K_START)) && g->rate_hz <= 0.0)
         fail(p, p->key_line[SEC_RECORDING][K_START], SHIMMY_ERR_FORMAT,
              "[recording] start is only used with rate (the time channel gives the "

@@ -50,6 +50,16 @@ static void put_number(FILE *fp, const char *key, double v)
     fprintf(fp, "%s = %s\n", key, shimmy_format_double(b, sizeof b, v));
 }
 
+/* A length given as a multiple k of a ("3a") when k is known, else metres. */
+static void put_length(FILE *fp, const char *key, double m, double per_a)
+{
+    char b[32];
+    if (isfinite(per_a))
+        fprintf(fp, "%s = %sa\n", key, shimmy_format_double(b, sizeof b, per_a));
+    else
+        put_number(fp, key, m);
+}
+
 static void put_vector(FILE *fp, const char *key, const double v[3])
 {
     char b0[32], b1[32], b2[32];
@@ -69,6 +79,10 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
     if (gear->time_channel != NULL && gear->rate_hz > 0.0)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "%s: the gear has both a time channel and a rate", path);
+    if (gear->wheels_per_strut < 1 || gear->wheels_per_strut > 64)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "%s: wheels_per_strut %u is not 1 to 64", path,
+                           gear->wheels_per_strut);
     for (size_t i = 0; i < gear->n_channels; i++) {
         const ingest_gear_channel *gc = &gear->channels[i];
         if (!text_ok(gc->name) || strlen(gc->name) + 10 > MAX_LINE)
@@ -125,22 +139,44 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
             put_number(fp, "start", gear->start_s);
         }
     }
-    if (isfinite(gear->loaded_radius_m) || isfinite(gear->rolling_radius_m)) {
-        fprintf(fp, "\n[gear]\n");
-        if (isfinite(gear->loaded_radius_m))
-            put_number(fp, "loaded_radius", gear->loaded_radius_m);
-        if (isfinite(gear->rolling_radius_m))
-            put_number(fp, "rolling_radius", gear->rolling_radius_m);
-    }
+    /* [gear] and [tyre]: each number that is given (finite), in SI */
+    const struct {
+        const char *key;
+        double v;
+    } gkeys[] = {{"loaded_radius", gear->loaded_radius_m},
+                 {"rolling_radius", gear->rolling_radius_m},
+                 {"piston_area", gear->piston_area_m2},
+                 {"wheels_per_strut", gear->wheels_per_strut != 1
+                                          ? (double)gear->wheels_per_strut
+                                          : NAN},
+                 {"precharge_pressure", gear->precharge_pressure_pa},
+                 {"initial_gas_volume", gear->initial_gas_volume_m3},
+                 {"polytropic_exponent", gear->polytropic_exponent},
+                 {"ambient_pressure", gear->ambient_pressure_pa}};
+    int any = 0;
+    for (size_t k = 0; k < sizeof gkeys / sizeof gkeys[0]; k++)
+        if (isfinite(gkeys[k].v)) {
+            if (!any++)
+                fprintf(fp, "\n[gear]\n");
+            put_number(fp, gkeys[k].key, gkeys[k].v);
+        }
     if (isfinite(gear->half_contact_length_m) || isfinite(gear->relaxation_length_m) ||
-        isfinite(gear->pneumatic_trail_m)) {
+        isfinite(gear->pneumatic_trail_m) || isfinite(gear->relaxation_length_per_a) ||
+        isfinite(gear->pneumatic_trail_per_a) || isfinite(gear->unloaded_radius_m) ||
+        isfinite(gear->vertical_stiffness_npm)) {
         fprintf(fp, "\n[tyre]\n");
         if (isfinite(gear->half_contact_length_m))
             put_number(fp, "half_contact_length", gear->half_contact_length_m);
-        if (isfinite(gear->relaxation_length_m))
-            put_number(fp, "relaxation_length", gear->relaxation_length_m);
-        if (isfinite(gear->pneumatic_trail_m))
-            put_number(fp, "pneumatic_trail", gear->pneumatic_trail_m);
+        if (isfinite(gear->relaxation_length_m) || isfinite(gear->relaxation_length_per_a))
+            put_length(fp, "relaxation_length", gear->relaxation_length_m,
+                       gear->relaxation_length_per_a);
+        if (isfinite(gear->pneumatic_trail_m) || isfinite(gear->pneumatic_trail_per_a))
+            put_length(fp, "pneumatic_trail", gear->pneumatic_trail_m,
+                       gear->pneumatic_trail_per_a);
+        if (isfinite(gear->unloaded_radius_m))
+            put_number(fp, "unloaded_radius", gear->unloaded_radius_m);
+        if (isfinite(gear->vertical_stiffness_npm))
+            put_number(fp, "vertical_stiffness", gear->vertical_stiffness_npm);
     }
     for (size_t i = 0; i < gear->n_channels; i++) {
         const ingest_gear_channel *gc = &gear->channels[i];

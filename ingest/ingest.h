@@ -246,6 +246,25 @@ typedef struct ingest_gear {
     double half_contact_length_m; /* [tyre] a (m), NAN when absent */
     double relaxation_length_m;   /* [tyre] sigma (m), NAN when absent */
     double pneumatic_trail_m;     /* [tyre] t_p (m), NAN when absent */
+    /* --- tyre load: a from the strut load (README.md, "The gear file") --- */
+    double relaxation_length_per_a; /* sigma given as k a ("3a"): k; NAN when
+                                       given in m or absent. With a in the file
+                                       relaxation_length_m = k a as well; without
+                                       it (a from the strut load) that is NAN */
+    double pneumatic_trail_per_a;   /* t_p likewise */
+    double piston_area_m2;        /* [gear] piston_area A0 (m^2) > 0: strut force
+                                     = gauge strut pressure x A0; NAN when absent */
+    unsigned wheels_per_strut;    /* [gear] wheels_per_strut >= 1 sharing the strut
+                                     load equally; default 1 */
+    double precharge_pressure_pa; /* [gear] eq. 5.1 P0 (Pa, absolute) > 0, NAN absent */
+    double initial_gas_volume_m3; /* [gear] eq. 5.1 V0 (m^3) > 0, NAN absent */
+    double polytropic_exponent;   /* [gear] eq. 5.1 n, 1..2, NAN absent */
+    double ambient_pressure_pa;   /* [gear] eq. 5.1 P_b (Pa) >= 0, NAN absent
+                                     (the analysis then takes 101325 Pa) */
+    double unloaded_radius_m;     /* [tyre] R0 (m) > 0, NAN absent */
+    double vertical_stiffness_npm;/* [tyre] c_z (N/m) > 0: deflection = F_z / c_z
+                                     (linear), NAN absent */
+    /* --- end tyre load --- */
     size_t n_channels;
     ingest_gear_channel *channels; /* owned array, in file order */
     const char **used_names;    /* n_channels names (array owned, the strings

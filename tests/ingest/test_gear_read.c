@@ -222,6 +222,54 @@ static const bad_case bad_cases[] = {
     {"[gear]\nloaded_radius =   # none\n", 2, "[gear] loaded_radius has no value"},
     {"[recording]\ntime = T\n[channel T]\nrole = ground_speed\n", 3,
      "[channel T] is also the time channel ([recording] time, line 2)"},
+    /* tyre load: a from the strut load */
+    {"[gear]\npiston_area = 0\n", 2, "[gear] piston_area: '0' is not an area > 0 in m^2"},
+    {"[gear]\npiston_area = 1cm2\n", 2, "piston_area: '1cm2' is not an area > 0"},
+    {"[gear]\npiston_area = 0.01\nwheels_per_strut = 0\n", 3,
+     "[gear] wheels_per_strut: '0' is not a whole number of wheels, 1 to 64"},
+    {"[gear]\npiston_area = 0.01\nwheels_per_strut = 1.5\n", 3,
+     "wheels_per_strut: '1.5' is not a whole number of wheels"},
+    {"[gear]\npiston_area = 0.01\nwheels_per_strut = 65\n", 3,
+     "wheels_per_strut: '65' is not a whole number"},
+    {"[gear]\nwheels_per_strut = 2\n", 2,
+     "[gear] wheels_per_strut is only used with piston_area"},
+    {"[gear]\nprecharge_pressure = -3e6\n", 2,
+     "[gear] precharge_pressure: '-3e6' is not a pressure > 0 in Pa (absolute)"},
+    {"[gear]\ninitial_gas_volume = 0\n", 2,
+     "[gear] initial_gas_volume: '0' is not a volume > 0 in m^3"},
+    {"[gear]\npolytropic_exponent = 0.9\n", 2,
+     "[gear] polytropic_exponent: '0.9' is not a number from 1 (isothermal) to 2"},
+    {"[gear]\npolytropic_exponent = 2.5\n", 2, "polytropic_exponent: '2.5' is not"},
+    {"[gear]\nambient_pressure = -1\n", 2,
+     "[gear] ambient_pressure: '-1' is not a pressure >= 0 in Pa"},
+    {"[gear]\npiston_area = 0.01\ninitial_gas_volume = 0.008\npolytropic_exponent = 1.1\n",
+     3, "go together (eq. 5.1, strut force from deflection): precharge_pressure is missing"},
+    {"[gear]\nprecharge_pressure = 3e6\npolytropic_exponent = 1.1\n", 2,
+     "initial_gas_volume is missing"},
+    {"[gear]\nprecharge_pressure = 3e6\ninitial_gas_volume = 0.008\n"
+     "polytropic_exponent = 1.1\n", 2, "the eq. 5.1 constants need piston_area (m^2)"},
+    {"[gear]\npiston_area = 0.01\nambient_pressure = 1e5\n", 3,
+     "[gear] ambient_pressure is only used with the eq. 5.1 constants"},
+    {"[tyre]\nunloaded_radius = 0.5a\n", 2,
+     "[tyre] unloaded_radius: '0.5a' is not a length > 0 in m (R0; not a multiple of a)"},
+    {"[tyre]\nunloaded_radius = 0\n", 2, "unloaded_radius: '0' is not a length > 0"},
+    {"[tyre]\nvertical_stiffness = 0\n", 2,
+     "[tyre] vertical_stiffness: '0' is not a stiffness > 0 in N/m"},
+    {"[tyre]\nvertical_stiffness = 2e6\n", 2,
+     "[tyre] unloaded_radius and vertical_stiffness go together (a from the strut load): "
+     "unloaded_radius is missing"},
+    {"[tyre]\nunloaded_radius = 0.56\n", 2, "vertical_stiffness is missing"},
+    {"[tyre]\nunloaded_radius = 0.56\nvertical_stiffness = 2e6\nrelaxation_length = 3a\n",
+     4, "half_contact_length is not given (nor unloaded_radius, vertical_stiffness and "
+        "[gear] piston_area, for a from the strut load)"},
+    {"[gear]\nloaded_radius = 6a\npiston_area = 0.01\n[tyre]\nunloaded_radius = 0.56\n"
+     "vertical_stiffness = 2e6\n", 2,
+     "loaded_radius = 6a is a multiple of a, but [tyre] half_contact_length is not given"},
+    {"[gear]\npiston_area = 0.01\n[tyre]\nunloaded_radius = 0.56\n"
+     "vertical_stiffness = 2e6\nrelaxation_length = -3a\n", 6,
+     "relaxation_length = -3a must be > 0"},
+    {"[gear]\npiston_area = 1\npiston_area = 1\n", 3,
+     "[gear] piston_area is given twice (first at line 2)"},
 };
 
 static void bad_inputs_name_file_and_line(void **state)
@@ -291,11 +339,23 @@ static void assert_same_gear(const ingest_gear *a, const ingest_gear *b)
     assert_memory_equal(&a->start_s, &b->start_s, sizeof(double));
     const double *da[] = {&a->loaded_radius_m, &a->rolling_radius_m,
                           &a->half_contact_length_m, &a->relaxation_length_m,
-                          &a->pneumatic_trail_m};
+                          &a->pneumatic_trail_m,
+                          /* tyre load */
+                          &a->relaxation_length_per_a, &a->pneumatic_trail_per_a,
+                          &a->piston_area_m2, &a->precharge_pressure_pa,
+                          &a->initial_gas_volume_m3, &a->polytropic_exponent,
+                          &a->ambient_pressure_pa, &a->unloaded_radius_m,
+                          &a->vertical_stiffness_npm};
     const double *db[] = {&b->loaded_radius_m, &b->rolling_radius_m,
                           &b->half_contact_length_m, &b->relaxation_length_m,
-                          &b->pneumatic_trail_m};
-    for (int i = 0; i < 5; i++) {
+                          &b->pneumatic_trail_m,
+                          &b->relaxation_length_per_a, &b->pneumatic_trail_per_a,
+                          &b->piston_area_m2, &b->precharge_pressure_pa,
+                          &b->initial_gas_volume_m3, &b->polytropic_exponent,
+                          &b->ambient_pressure_pa, &b->unloaded_radius_m,
+                          &b->vertical_stiffness_npm};
+    assert_int_equal(a->wheels_per_strut, b->wheels_per_strut);
+    for (size_t i = 0; i < sizeof da / sizeof da[0]; i++) {
         if (isnan(*da[i]))
             assert_true(isnan(*db[i]));
         else
@@ -404,6 +464,62 @@ static void write_refuses_what_would_not_read_back(void **state)
     assert_non_null(strstr(f->err, "without a name"));
 }
 
+/* Tyre load: the strut and tyre keys, sigma and t_p as multiples of an a
+ * that comes from the strut load, and the round trip. */
+static void tyre_load_keys(void **state)
+{
+    fixture *f = *state;
+    assert_int_equal(read_text(f, "[gear]\npiston_area = 0.0176714586764\n"
+                                  "wheels_per_strut = 2\nprecharge_pressure = 3e6\n"
+                                  "initial_gas_volume = 0.00795\npolytropic_exponent = 1.1\n"
+                                  "ambient_pressure = 101325\n[tyre]\n"
+                                  "relaxation_length = 3a\npneumatic_trail = 0.04\n"
+                                  "unloaded_radius = 0.56\nvertical_stiffness = 1.9e6\n"),
+                     SHIMMY_OK);
+    const ingest_gear *g = &f->gear;
+    assert_true(g->piston_area_m2 == 0.0176714586764);
+    assert_int_equal(g->wheels_per_strut, 2);
+    assert_true(g->precharge_pressure_pa == 3e6 && g->initial_gas_volume_m3 == 0.00795);
+    assert_true(g->polytropic_exponent == 1.1 && g->ambient_pressure_pa == 101325.0);
+    assert_true(g->unloaded_radius_m == 0.56 && g->vertical_stiffness_npm == 1.9e6);
+    assert_true(isnan(g->half_contact_length_m));
+    assert_true(isnan(g->relaxation_length_m) && g->relaxation_length_per_a == 3.0);
+    assert_true(g->pneumatic_trail_m == 0.04 && isnan(g->pneumatic_trail_per_a));
+    char out[600];
+    snprintf(out, sizeof out, "%s/out.gear", f->dir);
+    assert_int_equal(ingest_gear_write(g, out, f->err, sizeof f->err), SHIMMY_OK);
+    ingest_gear back;
+    ingest_gear_init(&back);
+    assert_int_equal(ingest_gear_read(out, &back, f->err, sizeof f->err), SHIMMY_OK);
+    assert_same_gear(g, &back);
+    ingest_gear_release(&back);
+
+    /* defaults, and multiples of a written as such when a is given */
+    assert_int_equal(read_text(f, "[tyre]\nhalf_contact_length = 0.085\n"
+                                  "pneumatic_trail = 0.5a\n"),
+                     SHIMMY_OK);
+    assert_int_equal(g->wheels_per_strut, 1);
+    assert_true(isnan(g->piston_area_m2) && isnan(g->ambient_pressure_pa));
+    assert_true(g->pneumatic_trail_m == 0.5 * 0.085 && g->pneumatic_trail_per_a == 0.5);
+    assert_int_equal(ingest_gear_write(g, out, f->err, sizeof f->err), SHIMMY_OK);
+    FILE *fp = fopen(out, "r");
+    assert_non_null(fp);
+    char text[1024];
+    size_t n = fread(text, 1, sizeof text - 1, fp);
+    fclose(fp);
+    text[n] = '\0';
+    assert_non_null(strstr(text, "\npneumatic_trail = 0.5a\n"));
+    assert_null(strstr(text, "wheels_per_strut"));
+    ingest_gear_init(&back);
+    assert_int_equal(ingest_gear_read(out, &back, f->err, sizeof f->err), SHIMMY_OK);
+    assert_same_gear(g, &back);
+    ingest_gear_release(&back);
+
+    f->gear.wheels_per_strut = 0;
+    assert_int_equal(ingest_gear_write(g, out, f->err, sizeof f->err), SHIMMY_ERR_INVALID);
+    assert_non_null(strstr(f->err, "wheels_per_strut 0 is not 1 to 64"));
+}
+
 static void role_names_round_trip(void **state)
 {
     (void)state;
@@ -430,6 +546,7 @@ int test_ingest_gear(void)
         cmocka_unit_test_setup_teardown(gear_built_in_memory_round_trips, setup, teardown),
         cmocka_unit_test_setup_teardown(write_refuses_what_would_not_read_back, setup,
                                         teardown),
+        cmocka_unit_test_setup_teardown(tyre_load_keys, setup, teardown),
         cmocka_unit_test(role_names_round_trip),
     };
     return cmocka_run_group_tests_name("ingest/gear", tests, NULL, NULL);
