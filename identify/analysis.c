@@ -31,6 +31,9 @@ void ident_analysis_release(ident_analysis *a)
     ident_char_result_release(&a->result);
     a->n_notes = 0;
     a->from_motion_file = 0;
+    free(a->a_m); /* tyre load */
+    a->a_m = NULL;
+    a->a_source[0] = '\0';
 }
 
 static void add_note(ident_analysis *a, const char *fmt, ...) SHIMMY_PRINTF(2, 3);
@@ -44,20 +47,151 @@ static void add_note(ident_analysis *a, const char *fmt, ...)
     va_end(ap);
 }
 
-/* a from the gear file (required); sigma and t_p from the gear file, else
- * the section 6.1 assumptions sigma = 3a, t_p = 0.5a (figure 2.15). A value
- * set in the parameters (not NAN) wins over the gear file. */
+/* ------------------------------------------------------------ tyre load -- */
+
+static int cmp_double(const void *x, const void *y)
+{
+    double u = *(const double *)x, v = *(const double *)y;
+    return (u > v) - (u < v);
+}
+
+/* Median, min and max of the finite values of x (NAN when none). */
+static void finite_stats(const double *x, size_t n, double *med, double *lo, double *hi,
+                         double *buf)
+{
+    size_t c = 0;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(x[i]))
+            buf[c++] = x[i];
+    *med = *lo = *hi = NAN;
+    if (c == 0)
+        return;
+    qsort(buf, c, sizeof *buf, cmp_double);
+    *med = c % 2 ? buf[c / 2] : 0.5 * (buf[c / 2 - 1] + buf[c / 2]);
+    *lo = buf[0];
+    *hi = buf[c - 1];
+}
+
+/* The first channel of a role in the gear file, "" when none. */
+static const char *channel_of(const ingest_gear *gear, ingest_role role)
+{
+    for (size_t i = 0; i < gear->n_channels; i++)
+        if (gear->channels[i].role == role)
+            return gear->channels[i].name;
+    return "";
+}
+
+/*
+ * a per sample from the strut load (identify.h, section "tyre load": gauge
+ * pressure x A0 or eq. 5.1 -> F_z per tyre -> delta = F_z / c_z -> eq. 4.85)
+ * into a_m (caller's, motion.n values); the pressure when the motion has it,
+ * else the deflection. *src describes it. SHIMMY_ERR_NOT_FOUND when the gear
+ * file and the motion do not allow it (*src then says what is missing).
+ */
+static shimmy_status a_from_load(const ingest_gear *gear, const ident_motion *m,
+                                 double *a_m, char *src, size_t srclen, char *err,
+                                 size_t errlen)
+{
+    ident_tyre_load L;
+    unsigned bits = ident_tyre_load_from_gear(gear, &L);
+    int use_p = (bits & IDENT_TYRE_LOAD_PRESSURE) && m->strut_pa != NULL;
+    int use_d = !use_p && (bits & IDENT_TYRE_LOAD_DEFLECTION) && m->strut_m != NULL;
+    if (!use_p && !use_d) {
+        snprintf(src, srclen, "%s",
+                 bits == 0 ? "" :
+                 bits == IDENT_TYRE_LOAD_PRESSURE
+                     ? " (the gear file's tyre data need the strut pressure, which a "
+                       "motion file does not carry: give the recording, or the eq. 5.1 "
+                       "constants for the strut deflection)"
+                     : " (the motion has no strut deflection)");
+        return SHIMMY_ERR_NOT_FOUND;
+    }
+    size_t n_bad = 0;
+    shimmy_status st = ident_tyre_load_series(&L, use_p ? m->strut_pa : NULL, m->strut_m,
+                                              m->n, a_m, &n_bad, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    char b[3][32];
+    snprintf(src, srclen,
+             "strut load: %s channel %s%s, piston area %s m^2, %u wheel(s) per strut, "
+             "linear tyre c_z = %s N/m, R0 = %s m, eq. 4.85 (r_a1 = %g, r_a2 = %g)%s",
+             use_p ? "strut_pressure" : "strut_deflection",
+             channel_of(gear, use_p ? INGEST_ROLE_STRUT_PRESSURE : INGEST_ROLE_STRUT_DEFLECTION),
+             use_p ? " (gauge) x piston area" : " and eq. 5.1",
+             shimmy_format_double(b[0], sizeof b[0], L.piston_area_m2), L.wheels,
+             shimmy_format_double(b[1], sizeof b[1], L.cz_npm),
+             shimmy_format_double(b[2], sizeof b[2], L.r0_m), L.r_a1, L.r_a2,
+             n_bad ? "; some samples gave no a (no load or out of range)" : "");
+    return SHIMMY_OK;
+}
+
+/* a from the gear file, else from the strut load (a per sample in
+ * out->a_m, nominal a = its median); sigma and t_p from the gear file,
+ * else the section 6.1 assumptions sigma = 3a, t_p = 0.5a (figure 2.15).
+ * A value set in the parameters (not NAN) wins over the gear file. */
 static shimmy_status tyre_from_gear(const ingest_gear *gear, ident_analysis *out,
                                     char *err, size_t errlen)
 {
     ident_tyre_params *t = &out->params.tyre;
-    if (!isfinite(t->a))
+    const ident_motion *m = &out->motion;
+    const char *gname = gear->path ? gear->path : "gear file";
+    snprintf(out->a_source, sizeof out->a_source, "parameters");
+    if (!isfinite(t->a) && isfinite(gear->half_contact_length_m)) {
         t->a = gear->half_contact_length_m;
+        snprintf(out->a_source, sizeof out->a_source, "gear file");
+    }
+    /* tyre load: a from the strut load, or (with a given) only noted */
+    double *a_m = m->n > 0 ? malloc(2 * m->n * sizeof *a_m) : NULL;
+    if (m->n > 0 && a_m == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    char src[IDENT_MOTION_TEXT] = "";
+    shimmy_status st = a_m ? a_from_load(gear, m, a_m, src, sizeof src, err, errlen)
+                           : SHIMMY_ERR_NOT_FOUND;
+    if (st != SHIMMY_OK && st != SHIMMY_ERR_NOT_FOUND) {
+        free(a_m);
+        return st;
+    }
+    double med = NAN, lo = NAN, hi = NAN;
+    if (st == SHIMMY_OK)
+        finite_stats(a_m, m->n, &med, &lo, &hi, a_m + m->n);
+    if (st == SHIMMY_OK && !(med > 0)) {
+        add_note(out, "the strut load gives no a (%s)", src);
+        st = SHIMMY_ERR_NOT_FOUND;
+        src[0] = '\0';
+    }
+    if (isfinite(t->a) && st == SHIMMY_OK) {
+        add_note(out, "a = %.4g m from the %s is used; the %s would give a = %.4g m "
+                      "(median over the record, %.4g-%.4g m)",
+                 t->a, out->a_source, src, med, lo, hi);
+    } else if (!isfinite(t->a) && st == SHIMMY_OK) {
+        t->a = med;
+        out->a_m = a_m;
+        a_m = NULL;
+        snprintf(out->a_source, sizeof out->a_source, "%s", src);
+        add_note(out, "a from the strut load: %.4g-%.4g m over the record (median %.4g m)",
+                 lo, hi, med);
+    }
+    free(a_m);
     if (!(t->a > 0.0))
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "%s: [tyre] half_contact_length (a, m) is needed: the W = 0 "
-                           "circles and eta/a, lambda/a are in units of a",
-                           gear->path ? gear->path : "gear file");
+                           "circles and eta/a, lambda/a are in units of a (or, for a from "
+                           "the strut load, [tyre] unloaded_radius and vertical_stiffness, "
+                           "[gear] piston_area and a strut_pressure channel, or a "
+                           "strut_deflection channel and the eq. 5.1 constants)%s",
+                           gname, src);
+    /* sigma and t_p follow a (with a per sample) when given as multiples of
+     * a or defaulted; in metres they stay */
+    out->params.sigma_follows_a = !isfinite(t->sigma) && !isfinite(gear->relaxation_length_m);
+    out->params.t_p_follows_a = !isfinite(t->t_p) && !isfinite(gear->pneumatic_trail_m);
+    if (!isfinite(t->sigma) && isfinite(gear->relaxation_length_per_a)) {
+        t->sigma = gear->relaxation_length_per_a * t->a;
+        out->params.sigma_follows_a = 1;
+    }
+    if (!isfinite(t->t_p) && isfinite(gear->pneumatic_trail_per_a)) {
+        t->t_p = gear->pneumatic_trail_per_a * t->a;
+        out->params.t_p_follows_a = 1;
+    }
     if (!isfinite(t->sigma)) {
         t->sigma = gear->relaxation_length_m;
         if (!isfinite(t->sigma)) {
@@ -88,6 +222,7 @@ static shimmy_status characterise(const ingest_gear *gear, const ident_analysis_
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     ident_char_input in;
     ident_motion_char_input(&out->motion, reason, &in);
+    in.a_m = out->a_m; /* tyre load: NULL when a is constant */
     st = ident_char_analyse(&in, &out->params, &out->result, err, errlen);
     free(reason);
     (void)p;
@@ -137,6 +272,8 @@ shimmy_status ident_analysis_run_motion(const ingest_gear *gear,
     }
     ident_char_result_release(&out->result);
     out->n_notes = 0;
+    free(out->a_m); /* tyre load */
+    out->a_m = NULL;
     out->params = p->chr;
     out->from_motion_file = 1;
     return characterise(gear, p, out, err, errlen);
@@ -159,5 +296,9 @@ json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_p
     json_t *settings = json_object_get(root, "settings");
     if (settings != NULL)
         json_object_set_new(settings, "motion", ident_motion_settings_json(&a->motion));
+    /* tyre load: where a came from */
+    json_t *tyre = json_object_get(json_object_get(settings, "characteristics"), "tyre");
+    if (tyre != NULL)
+        json_object_set_new(tyre, "a_source", json_string(a->a_source));
     return root;
 }

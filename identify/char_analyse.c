@@ -183,7 +183,7 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
                         const ident_char_params *p, ident_dsfit *fit,
                         const ident_tyre tyres[IDENT_TYRE_N_MODELS])
 {
-    const double a = p->tyre.a;
+    const double a = in->a_m != NULL ? w->a_m : p->tyre.a; /* tyre load */
     size_t i0 = w->i0, n = w->n;
     w->t_start_s = in->t0_s + (double)i0 / in->rate_hz;
     w->t_end_s = in->t0_s + (double)(i0 + n - 1) / in->rate_hz;
@@ -199,6 +199,8 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
     }
     if (!finite)
         reasons |= IDENT_CHAR_NONFINITE;
+    if (!(a > 0))
+        reasons |= IDENT_CHAR_NO_A; /* tyre load: no a in the window */
     size_t nv = 0;
     w->v_mps = finite_mean(in->v, i0, n, &nv);
     if (nv == 0)
@@ -252,6 +254,30 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
             }
     }
     w->present = w->amp_psi_rad >= p->min_amp_psi_rad && w->r2 >= p->min_r2;
+}
+
+/* tyre load: with a per sample, the window's a (mean of the finite
+ * values; NAN when none or not > 0) and the tyre models bound at it. */
+static shimmy_status window_tyres(const ident_char_input *in, const ident_char_params *p,
+                                  ident_char_window *w,
+                                  ident_tyre tyres[IDENT_TYRE_N_MODELS], char *err,
+                                  size_t errlen)
+{
+    double a = finite_mean(in->a_m, w->i0, w->n, NULL);
+    w->a_m = a > 0 ? a : NAN;
+    if (!(a > 0))
+        return SHIMMY_OK;
+    ident_tyre_params tp;
+    char_tyre_at(p, a, &tp);
+    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
+        shimmy_status st = ident_tyre_bind(&tyres[m], (ident_tyre_model)m, &tp, err, errlen);
+        if (st != SHIMMY_OK) {
+            shimmy_err_prefix(err, errlen, "window at %.3f s (a = %.4g m)",
+                              in->t0_s + (double)w->i0 / in->rate_hz, a);
+            return st;
+        }
+    }
+    return SHIMMY_OK;
 }
 
 shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_params *p,
@@ -329,6 +355,11 @@ shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_pa
         window_nan(w);
         w->i0 = k * hn;
         w->n = wn;
+        if (in->a_m != NULL && (st = window_tyres(in, p, w, tyres, err, errlen))) {
+            ident_dsfit_destroy(fit);
+            ident_char_result_release(out);
+            return st;
+        }
         fill_window(w, in, p, fit, tyres);
         if (k % 64 == 0)
             shimmy_progress("characteristics", (double)k / (double)nw);

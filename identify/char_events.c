@@ -67,6 +67,7 @@ static double p_eta_se(const ident_char_window *w) { return w->eta_se_m; }
 static double p_eta_a(const ident_char_window *w) { return w->eta_over_a; }
 static double p_eta_a_se(const ident_char_window *w) { return w->eta_se_m / w->a_m; }
 static double p_amp_y(const ident_char_window *w) { return w->amp_y_m; }
+static double p_a(const ident_char_window *w) { return w->a_m; } /* tyre load */
 static double p_amp_psi(const ident_char_window *w) { return w->amp_psi_rad; }
 static double p_amp_psi_se(const ident_char_window *w) { return w->amp_psi_se_rad; }
 
@@ -240,7 +241,12 @@ shimmy_status char_find_events(ident_char_result *r, const ident_char_params *p,
             e->last = j;
             e->t_start_s = r->windows[k].t_start_s;
             e->t_end_s = r->windows[j].t_end_s;
-            e->a_m = p->tyre.a;
+            /* tyre load: the median and range of the windows' a (all equal
+             * to p->tyre.a when a is constant) */
+            ident_char_stat as = stat_of(r, e, p_a, NULL, buf);
+            e->a_m = as.median;
+            e->a_min_m = as.min;
+            e->a_max_m = as.max;
             e->f_hz = stat_of(r, e, p_f, p_f_se, buf);
             e->v_mps = stat_of(r, e, p_v, NULL, buf);
             e->lambda_m = stat_of(r, e, p_lambda, p_lambda_se, buf);

@@ -21,6 +21,11 @@ shimmy_status char_find_events(ident_char_result *r, const ident_char_params *p,
 shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int have_wheels,
                          char *err, size_t errlen);
 
+/* tyre load: the tyre parameters at half contact length a (m, > 0): p->tyre
+ * with a, and sigma and t_p scaled with a where p->*_follows_a; exactly
+ * p->tyre when a == p->tyre.a. */
+void char_tyre_at(const ident_char_params *p, double a, ident_tyre_params *out);
+
 /* Median of n values (sorts them in place); NAN for n = 0. */
 double char_median(double *x, size_t n);
 

@@ -47,7 +47,7 @@ static json_t *event_json(const ident_char_result *r, const ident_char_event *e,
     put_stat(o, "v_mps", e->v_mps, 1);
     put_stat(o, "lambda_m", e->lambda_m, 1);
     put_stat(o, "lambda_over_a", e->lambda_over_a, 1);
-    ident_char_stat a = {e->a_m, e->a_m, e->a_m, NAN};
+    ident_char_stat a = {e->a_m, e->a_min_m, e->a_max_m, NAN}; /* tyre load */
     put_stat(o, "a_m", a, 1);
     put_stat(o, "eta_m", e->eta_m, 1);
     put_stat(o, "eta_over_a", e->eta_over_a, 1);
@@ -131,8 +131,10 @@ static json_t *settings_json(const ident_char_params *p)
     json_object_set_new(o, "reference_model",
                         json_string(ident_tyre_model_name(p->reference)));
     json_object_set_new(o, "tyre",
-                        json_pack("{s:o, s:o, s:o}", "a_m", num(p->tyre.a), "sigma_m",
-                                  num(p->tyre.sigma), "t_p_m", num(p->tyre.t_p)));
+                        json_pack("{s:o, s:o, s:o, s:b, s:b}", "a_m", num(p->tyre.a),
+                                  "sigma_m", num(p->tyre.sigma), "t_p_m", num(p->tyre.t_p),
+                                  "sigma_follows_a", p->sigma_follows_a, "t_p_follows_a",
+                                  p->t_p_follows_a));
     json_object_set_new(o, "box",
                         json_pack("{s:f, s:f, s:I, s:f, s:f, s:I}", "sigma_min_over_a",
                                   p->box.sigma_min, "sigma_max_over_a", p->box.sigma_max,

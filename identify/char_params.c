@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "identify/identify.h"
+#include "identify/char_internal.h"
 
 void ident_char_params_init(ident_char_params *p)
 {
@@ -35,6 +35,20 @@ void ident_char_params_init(ident_char_params *p)
     p->reference = IDENT_TYRE_STRAIGHT_TANGENT;
     ident_tyre_params_init(&p->tyre, NAN, NAN, NAN);
     ident_tyre_box_init(&p->box);
+    p->sigma_follows_a = p->t_p_follows_a = 1; /* tyre load */
+}
+
+/* tyre load: the tyre parameters at half contact length a (m, > 0). */
+void char_tyre_at(const ident_char_params *p, double a, ident_tyre_params *out)
+{
+    *out = p->tyre;
+    if (a == p->tyre.a)
+        return; /* bit for bit the nominal parameters */
+    out->a = a;
+    if (p->sigma_follows_a)
+        out->sigma = p->tyre.sigma / p->tyre.a * a;
+    if (p->t_p_follows_a)
+        out->t_p = p->tyre.t_p / p->tyre.a * a;
 }
 
 #define BAD(...) shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, __VA_ARGS__)
@@ -106,7 +120,8 @@ shimmy_status ident_char_params_check(const ident_char_params *p, double rate_hz
 }
 
 static const char *const reason_names[IDENT_CHAR_N_REASONS] = {
-    "lateral_invalid", "yaw_invalid", "unreliable", "no_speed", "nonfinite", "low_speed"};
+    "lateral_invalid", "yaw_invalid", "unreliable", "no_speed", "nonfinite", "low_speed",
+    "no_contact_length"};
 
 const char *ident_char_reason_name(unsigned bit_index)
 {

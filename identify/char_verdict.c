@@ -42,7 +42,7 @@ static void forced_check(const ident_char_result *r, const ident_char_params *p,
 static void judge_event(const ident_char_result *r, const ident_char_params *p,
                         int have_wheels, ident_char_event *e)
 {
-    const double a = p->tyre.a;
+    const double a = e->a_m; /* tyre load: the event's a */
     const char *ref = ident_tyre_model_name(p->reference);
     size_t nwin = e->last - e->first + 1;
     ADD(e,
@@ -134,7 +134,9 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
     r->n_reasons = 0;
     for (size_t i = 0; i < r->n_events; i++) {
         ident_char_event *e = &r->events[i];
-        shimmy_status st = ident_tyre_assess(&p->tyre, e->eta_over_a.median,
+        ident_tyre_params tp; /* tyre load: at the event's a */
+        char_tyre_at(p, e->a_m, &tp);
+        shimmy_status st = ident_tyre_assess(&tp, e->eta_over_a.median,
                                              e->xi_deg.median, e->lambda_over_a.median,
                                              &p->box, e->assess, err, errlen);
         if (st) {

@@ -442,7 +442,7 @@ void ident_layout_describe(const ident_layout *layout, char *buf, size_t len);
  * the motion of the axle (issue 4; DESIGN.md sections 2-3; thesis 6.1 and
  * figure 6.10): lateral displacement of the axle centre y_axle, of the
  * contact centre y_c, yaw psi, roll phi, on one uniform time base, with the
- * ground speed and strut deflection interpolated onto it.
+ * ground speed, strut deflection and pressure interpolated onto it.
  *
  * Pipeline (ident_motion_compute):
  *  1. Layout. The displacement/angle channels when they observe lateral
@@ -502,8 +502,9 @@ void ident_layout_describe(const ident_layout *layout, char *buf, size_t len);
  *     that has not spun up, or skids, under-reads: flight228's outboard
  *     wheel spins up to 35 % on the first contact), linearly interpolated
  *     onto the motion's time base (NaN runs bridged linearly, NaN outside the
- *     channel's span); NaN when the gear has neither. Strut deflection: the
- *     first strut_deflection channel, likewise; NULL when absent.
+ *     channel's span); NaN when the gear has neither. Strut deflection and
+ *     pressure: the first strut_deflection and strut_pressure channels,
+ *     likewise; NULL when absent.
  *
  * Default high-pass (4th order, 2.5 Hz), why: the shimmy band is 5-40 Hz;
  * the chain's response relative to the ideal double integral is
@@ -639,6 +640,9 @@ typedef struct ident_motion {
                             roll is not observable) */
     double *v_mps;       /* n: ground speed (m/s), NaN where unknown */
     double *strut_m;     /* n: strut deflection (m), or NULL when none */
+    double *strut_pa;    /* tyre load: n: strut gauge pressure (Pa) of the first
+                            strut_pressure channel, interpolated as strut_m, or
+                            NULL when none; not written to motion files */
     size_t n_wheels;     /* wheel_speed channels (first IDENT_MOTION_MAX_WHEELS) */
     double *wheel_hz[IDENT_MOTION_MAX_WHEELS]; /* n each: wheel rotation
                             frequency (rev/s = rad/s / 2 pi), NaN where
@@ -780,11 +784,13 @@ enum {
     IDENT_CHAR_NO_SPEED = 1u << 3,        /* ground speed missing */
     IDENT_CHAR_NONFINITE = 1u << 4,       /* y_c, psi not finite (set internally) */
     IDENT_CHAR_LOW_SPEED = 1u << 5,       /* window mean speed < v_min (window only) */
-    IDENT_CHAR_N_REASONS = 6
+    IDENT_CHAR_NO_A = 1u << 6,            /* tyre load: a per sample given, but no
+                                             finite a > 0 in the window (window only) */
+    IDENT_CHAR_N_REASONS = 7
 };
 /* Name of reason bit i (0..IDENT_CHAR_N_REASONS-1): "lateral_invalid",
- * "yaw_invalid", "unreliable", "no_speed", "nonfinite", "low_speed"; NULL
- * out of range. */
+ * "yaw_invalid", "unreliable", "no_speed", "nonfinite", "low_speed",
+ * "no_contact_length"; NULL out of range. */
 const char *ident_char_reason_name(unsigned bit_index);
 /* The reason bits as text, names joined by '+' ("ok" for 0); always
  * NUL-terminated (truncated to len). */
@@ -881,8 +887,15 @@ typedef struct ident_char_params {
     double growth_threshold_per_s; /* damped when growth <= this; -0.1 */
     ident_tyre_model reference;    /* verdict model; straight tangent */
     ident_tyre_params tyre;        /* a (> 0), sigma, t_p (m) and overrides;
-                                      init: NAN (must be set) */
+                                      init: NAN (must be set). With a per
+                                      sample (ident_char_input.a_m) tyre.a is
+                                      the nominal a */
     ident_tyre_box box;            /* robustness box; default box */
+    /* tyre load: with a per sample, each window (event) uses its own a,
+     * and sigma (t_p) keeps the ratio tyre.sigma / tyre.a (tyre.t_p /
+     * tyre.a) when sigma_follows_a (t_p_follows_a) is 1, else stays in m.
+     * Default 1 (the thesis gives both as multiples of a). */
+    int sigma_follows_a, t_p_follows_a;
 } ident_char_params;
 void ident_char_params_init(ident_char_params *p);
 
@@ -895,6 +908,11 @@ void ident_char_params_init(ident_char_params *p);
  *   reason per-sample reason bits (IDENT_CHAR_*), n values; NULL: all usable
  *   wheel_hz[w] rotation frequency Omega / 2 pi of wheel w (Hz), n values,
  *          NaN where unknown; n_wheels <= IDENT_CHAR_MAX_WHEELS (0: no check)
+ *   a_m    tyre load: half contact length per sample (m), n values, NaN
+ *          where unknown; NULL: p->tyre.a throughout. A window's a is the
+ *          mean of its finite values (none: reason IDENT_CHAR_NO_A); an
+ *          event's a the median of its windows'. lambda/a, eta/a, W and the
+ *          circles use the window's (event's) a.
  */
 typedef struct ident_char_input {
     size_t n;
@@ -903,6 +921,7 @@ typedef struct ident_char_input {
     const unsigned char *reason;
     size_t n_wheels;
     const double *wheel_hz[IDENT_CHAR_MAX_WHEELS];
+    const double *a_m; /* tyre load */
 } ident_char_input;
 
 /* One row of the characteristics table (DESIGN.md section 7). */
@@ -937,7 +956,8 @@ typedef struct ident_char_event {
     double t_start_s, t_end_s;
     ident_char_stat f_hz, v_mps, lambda_m, lambda_over_a, eta_m, eta_over_a, xi_deg,
         amp_y_m, amp_psi_rad;
-    double a_m;
+    double a_m;               /* median of the windows' a (m) */
+    double a_min_m, a_max_m;  /* tyre load: range of the windows' a (m) */
     double growth_per_s, growth_se_per_s;  /* envelope log-linear fit */
     double growth_t0_s, growth_t1_s;       /* span used for it (t_mid) */
     size_t growth_windows;
@@ -1019,6 +1039,75 @@ struct json_t *ident_char_summary_json(const ident_char_result *r,
 
 /* ====================================== end characteristics and verdict == */
 
+/* ============================================================= tyre load == */
+/*
+ * a from the strut load (thesis section 6.1: "a may be calculated using the
+ * measured (oil) pressure in the strut and the characteristics supplied by
+ * the tyre manufacturer"). Per sample:
+ *   F_strut = p A0                          gauge strut pressure p (Pa), or
+ *   F_strut = P0 A0 (V0/(V0 - A0 s))^n - P_b A0   eq. 5.1, strut deflection s
+ *                                           (m; s < 0, sensor offset or noise
+ *                                           at full extension, taken as 0)
+ *   F_z     = F_strut / wheels              per tyre: the load is shared
+ *                                           equally; the strut's inclination
+ *                                           and the unsprung weight are
+ *                                           neglected
+ *   delta   = F_z / c_z                     tyre deflection, the tyre's
+ *                                           load-deflection taken as linear
+ *   a       = r_a1 R0 (delta/R0 + r_a2 sqrt(delta/R0))   eq. 4.85 (r_a1 = 0.4,
+ *                                           r_a2 = 2.25 for aircraft tyres)
+ * NaN where the input is NaN, F_z <= 0 (no load: no contact patch), A0 s >=
+ * V0 or delta >= 2 R0.
+ */
+#define IDENT_AMBIENT_PRESSURE_DEFAULT 101325.0 /* Pa, ISA sea level: P_b of
+                                                   eq. 5.1 when not given */
+
+typedef struct ident_tyre_load {
+    double piston_area_m2; /* A0 (m^2) > 0 */
+    unsigned wheels;       /* wheels sharing the strut load, >= 1 */
+    double r0_m;           /* unloaded tyre radius R0 (m) > 0 */
+    double cz_npm;         /* tyre vertical stiffness c_z (N/m) > 0 */
+    double r_a1, r_a2;     /* eq. 4.85 coefficients > 0 (IDENT_TYRE_RA1_DEFAULT,
+                              IDENT_TYRE_RA2_DEFAULT) */
+    double p0_pa;          /* eq. 5.1 P0 (Pa, absolute) > 0; NAN: not given
+                              (then only the pressure works) */
+    double v0_m3;          /* eq. 5.1 V0 (m^3) > 0 */
+    double n_poly;         /* eq. 5.1 n, 1..2 */
+    double pb_pa;          /* eq. 5.1 P_b (Pa) >= 0 */
+} ident_tyre_load;
+
+/* Which strut inputs can give a (bits of ident_tyre_load_from_gear). */
+enum {
+    IDENT_TYRE_LOAD_PRESSURE = 1u,  /* tyre data, piston_area, a strut_pressure
+                                       channel */
+    IDENT_TYRE_LOAD_DEFLECTION = 2u /* tyre data, piston_area, the eq. 5.1
+                                       constants, a strut_deflection channel */
+};
+
+/* The tyre-load data of a gear file into *out (eq. 4.85 defaults, P_b
+ * default when absent); returns the IDENT_TYRE_LOAD_* bits the gear allows
+ * (0: a cannot come from the strut load). */
+unsigned ident_tyre_load_from_gear(const ingest_gear *gear, ident_tyre_load *out);
+
+/* a (m) from the strut force F_strut (N) by the chain above; NAN when
+ * F_strut is not finite, F_z <= 0 or delta >= 2 R0. L must be valid
+ * (ident_tyre_load_series checks it). */
+double ident_tyre_load_a(const ident_tyre_load *L, double f_strut_n);
+
+/*
+ * a_m[i] (m) for n samples from the gauge strut pressure (pressure_pa, Pa)
+ * or, when pressure_pa is NULL, the strut deflection (deflection_m, m; needs
+ * the eq. 5.1 constants). a_m: caller's, n values. Errors (SHIMMY_ERR_INVALID,
+ * naming the field): invalid L, both inputs NULL, deflection without the
+ * eq. 5.1 constants. *n_bad (may be NULL): samples with a finite input that
+ * gave NaN.
+ */
+shimmy_status ident_tyre_load_series(const ident_tyre_load *L, const double *pressure_pa,
+                                     const double *deflection_m, size_t n, double *a_m,
+                                     size_t *n_bad, char *err, size_t errlen);
+
+/* ========================================================= end tyre load == */
+
 /* ============================================================== analysis == */
 /*
  * The whole identification in one call, as `shimmy identify` and `shimmy
@@ -1029,6 +1118,13 @@ struct json_t *ident_char_summary_json(const ident_char_result *r,
  * units of a); sigma = relaxation_length and t_p = pneumatic_trail, which
  * default to 3a and 0.5a, the values thesis section 6.1 assumes (figure
  * 2.15), with a note saying so.
+ * Tyre load: without half_contact_length, a comes per sample from the strut
+ * load (section "tyre load") when the gear file has the tyre data and the
+ * piston area, and the motion has the strut pressure (recordings only) or
+ * the strut deflection with the eq. 5.1 constants; pressure first. The
+ * nominal a (settings) is the median over the record; sigma and t_p given
+ * as multiples of a (or defaulted) follow each window's a, in metres they
+ * stay. With both, the gear file's a is used and the strut load's a noted.
  */
 
 /* Motion JSON-ready settings: every motion setting plus "notes" (new
@@ -1054,6 +1150,11 @@ typedef struct ident_analysis {
     ident_char_result result;    /* windows, events, verdict */
     size_t n_notes;              /* what was assumed (tyre defaults) */
     char notes[IDENT_ANALYSIS_MAX_NOTES][IDENT_MOTION_TEXT];
+    /* tyre load */
+    char a_source[IDENT_MOTION_TEXT]; /* where a came from: "gear file",
+                                         "parameters", or "strut load: ..." */
+    double *a_m;                 /* motion.n values: a per sample (m) when from
+                                    the strut load, else NULL (owned) */
 } ident_analysis;
 
 void ident_analysis_init(ident_analysis *a);
@@ -1064,7 +1165,7 @@ void ident_analysis_release(ident_analysis *a);
  * converted with ingest_gear_apply(gear, rec). p may be NULL (defaults).
  * out must be initialised; it is released first. Errors: those of
  * ident_motion_compute and ident_char_analyse, a gear file without
- * [tyre] half_contact_length, and a gear file with neither a ground_speed
+ * [tyre] half_contact_length (nor the strut load data), and a gear file with neither a ground_speed
  * nor a wheel_speed channel (no wavelength, no energy judgement).
  */
 shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear *gear,
@@ -1083,7 +1184,8 @@ shimmy_status ident_analysis_run_motion(const ingest_gear *gear,
  * The JSON summary of DESIGN.md section 7 (schema
  * tests/schema/summary.schema.json): ident_char_summary_json plus
  * "recording" (input path), "input_kind" ("recording" | "motion"), "gear"
- * (gear-file path), "notes", and settings.motion. New reference (caller
+ * (gear-file path), "notes", settings.motion, and
+ * settings.characteristics.tyre.a_source (tyre load). New reference (caller
  * owns), NULL when out of memory.
  */
 struct json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_path,

@@ -48,6 +48,7 @@ void ident_motion_release(ident_motion *m)
     free(m->phi_rad);
     free(m->v_mps);
     free(m->strut_m);
+    free(m->strut_pa); /* tyre load */
     for (size_t k = 0; k < IDENT_MOTION_MAX_WHEELS; k++)
         free(m->wheel_hz[k]);
     free(m->valid);
@@ -292,7 +293,7 @@ static shimmy_status operating(const ingest_recording *rec, const ingest_gear *g
                                size_t errlen)
 {
     shimmy_status st = SHIMMY_OK;
-    const ingest_channel *gs = NULL, *strut = NULL;
+    const ingest_channel *gs = NULL, *strut = NULL, *press = NULL;
     size_t nwheel = 0;
     for (size_t i = 0; i < gear->n_channels; i++) {
         const ingest_gear_channel *gc = &gear->channels[i];
@@ -300,6 +301,8 @@ static shimmy_status operating(const ingest_recording *rec, const ingest_gear *g
             gs = gear_channel_data(rec, gc, err, errlen, &st);
         else if (gc->role == INGEST_ROLE_STRUT_DEFLECTION && strut == NULL)
             strut = gear_channel_data(rec, gc, err, errlen, &st);
+        else if (gc->role == INGEST_ROLE_STRUT_PRESSURE && press == NULL)
+            press = gear_channel_data(rec, gc, err, errlen, &st); /* tyre load */
         else if (gc->role == INGEST_ROLE_WHEEL_SPEED)
             nwheel++;
         if (st != SHIMMY_OK)
@@ -371,6 +374,14 @@ static shimmy_status operating(const ingest_recording *rec, const ingest_gear *g
                  "strut_deflection channel %s, linear interpolation", strut->name);
     } else
         snprintf(m->settings.strut, IDENT_MOTION_TEXT, "none");
+    /* tyre load: the strut pressure, for a from the strut load (not
+     * written to motion files) */
+    if (press != NULL) {
+        m->strut_pa = malloc(n * sizeof *m->strut_pa);
+        if (m->strut_pa == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        mo_interp_channel(rec, press, t0, fs, n, m->strut_pa);
+    }
     return SHIMMY_OK;
 }
 

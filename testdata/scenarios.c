@@ -238,6 +238,13 @@ static void make_flight228(builder *b)
     s->wheels.first_fraction[0] = 1.0;  /* inboard spins up completely */
     s->wheels.first_fraction[1] = 0.35; /* outboard reaches 35 % (figure 6.6) */
     s->wheels.spinup_s[0] = s->wheels.spinup_s[1] = 0.10;
+    /* Tyre load: a 44 in (R0 = 0.56 m) main-gear tyre, twin wheels. Over
+     * 16.0-17.6 s the strut pressure (eq. 5.1, 8-28 mm deflection, about
+     * 30.4 bar gauge) gives F_z = 26.8 kN per tyre; c_z = 1.93 MN/m makes
+     * delta = 13.9 mm and a = 85 mm by eq. 4.85, the value of section 6.1. */
+    s->tyre_r0_m = 0.56;
+    s->tyre_cz_npm = 1.93e6;
+    s->wheels_per_strut = 2;
     s->speed.v_td_mps = vary(b, "v_td_mps", 60.0, 57.0, 63.0);
     s->speed.d1_mps2 = 0.7;
     s->speed.d2_mps2 = 2.6;

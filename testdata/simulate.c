@@ -30,6 +30,16 @@ static shimmy_status fill_gear(const testdata_scenario *scn, ingest_gear *gear, 
     gear->half_contact_length_m = scn->a_m;
     gear->relaxation_length_m = scn->sigma_m;
     gear->pneumatic_trail_m = scn->tp_m;
+    if (scn->tyre_r0_m > 0.0) { /* tyre load */
+        gear->piston_area_m2 = scn->strut.a0_m2;
+        gear->wheels_per_strut = scn->wheels_per_strut;
+        gear->precharge_pressure_pa = scn->strut.p0_pa;
+        gear->initial_gas_volume_m3 = scn->strut.v0_m3;
+        gear->polytropic_exponent = scn->strut.n_poly;
+        gear->ambient_pressure_pa = scn->strut.pb_pa;
+        gear->unloaded_radius_m = scn->tyre_r0_m;
+        gear->vertical_stiffness_npm = scn->tyre_cz_npm;
+    }
     if (gear->time_channel == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     for (size_t k = 0; k < scn->n_sensors; k++) {

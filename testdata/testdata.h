@@ -233,6 +233,11 @@ typedef struct testdata_scenario {
     double rolling_radius_m;     /* R_e */
     double a_m, sigma_m, tp_m;   /* tyre: half contact length, relaxation
                                     length, pneumatic trail (m) */
+    /* tyre load: written to the gear file (with the strut's piston area and
+     * eq. 5.1 constants) when tyre_r0_m > 0, for a from the strut load */
+    double tyre_r0_m;            /* unloaded radius R0 (m); 0: none */
+    double tyre_cz_npm;          /* vertical stiffness c_z (N/m) */
+    unsigned wheels_per_strut;   /* wheels sharing the strut load */
     testdata_event event;
     size_t n_waves;
     testdata_wave fore_aft[TESTDATA_MAX_WAVES]; /* x_axle(t) = sum (m) */

@@ -355,6 +355,11 @@ shimmy_status testdata_truth_write(const testdata_scenario *scn_in, const char *
     setn(tyre, "t_p_m", s.tp_m);
     setn(tyre, "sigma_over_a", s.sigma_m / s.a_m);
     setn(tyre, "t_p_over_a", s.tp_m / s.a_m);
+    if (s.tyre_r0_m > 0.0) { /* tyre load */
+        setn(tyre, "unloaded_radius_m", s.tyre_r0_m);
+        setn(tyre, "vertical_stiffness_npm", s.tyre_cz_npm);
+        json_object_set_new(tyre, "wheels_per_strut", json_integer(s.wheels_per_strut));
+    }
     json_object_set_new(root, "tyre", tyre);
     json_object_set_new(root, "event", event_json(&s));
     operating_json(&s, root);
