@@ -267,7 +267,22 @@ static void print_text(const info_data *d)
             if (i >= 3 && isfinite(g->half_contact_length_m))
                 printf(" (%.4g a)", *vals[i] / g->half_contact_length_m);
             printf("\n");
+        } else if (i >= 3 && isfinite(i == 3 ? g->relaxation_length_per_a
+                                               : g->pneumatic_trail_per_a)) {
+            /* tyre load: a multiple of an a that comes from the strut load */
+            printf("  %-24s %.4g a\n", labels[i],
+                   i == 3 ? g->relaxation_length_per_a : g->pneumatic_trail_per_a);
         }
+    /* tyre load */
+    if (isfinite(g->piston_area_m2))
+        printf("  %-24s %.6g m^2, %u wheel(s) per strut\n", "piston area A0",
+               g->piston_area_m2, g->wheels_per_strut);
+    if (isfinite(g->precharge_pressure_pa))
+        printf("  %-24s P0 %.6g Pa, V0 %.6g m^3, n %.4g\n", "strut gas (eq. 5.1)",
+               g->precharge_pressure_pa, g->initial_gas_volume_m3, g->polytropic_exponent);
+    if (isfinite(g->unloaded_radius_m))
+        printf("  %-24s R0 %.6g m, c_z %.6g N/m\n", "tyre (a from load)",
+               g->unloaded_radius_m, g->vertical_stiffness_npm);
     for (size_t i = 0; i < g->n_channels; i++)
         if (g->channels[i].role == INGEST_ROLE_ACCELERATION ||
             g->channels[i].role == INGEST_ROLE_DISPLACEMENT ||
