@@ -43,51 +43,6 @@ static void info_release(info_data *d)
     ident_layout_release(&d->layout[1]);
 }
 
-static void channel_stats(info_data *d, size_t c)
-{
-    ingest_channel *ch = &d->rec.channels[c];
-    info_channel *s = &d->channels[c];
-    const ingest_timebase *tb = &d->rec.timebases[ch->timebase];
-    const ingest_time_result *tr = &d->time[ch->timebase];
-    s->n = tb->n;
-    /* Explicit times without a nominal rate: the rate of the median interval. */
-    s->rate_hz = tb->rate_hz > 0.0 ? tb->rate_hz
-                 : isfinite(tr->median_dt_s) && tr->median_dt_s > 0.0 ? 1.0 / tr->median_dt_s
-                                                                    : 0.0;
-    s->duration_s = NAN;
-    if (tb->n > 0 && isfinite(tr->median_dt_s))
-        s->duration_s = ingest_channel_time(&d->rec, ch, tb->n - 1) -
-                        ingest_channel_time(&d->rec, ch, 0) + tr->median_dt_s;
-    /* Sums of deviations from a reference sample (shifted data: a constant
-     * channel has its exact mean, and the RMS loses no digits to the mean). */
-    double ref = NAN, sum = 0.0, sum2 = 0.0;
-    size_t finite = 0;
-    s->nan_count = 0;
-    for (size_t i = 0; i < tb->n; i++) {
-        double x = ch->samples[i];
-        if (isnan(x))
-            s->nan_count++;
-        else if (isfinite(x)) {
-            if (finite == 0)
-                ref = x;
-            sum += x - ref;
-            sum2 += (x - ref) * (x - ref);
-            finite++;
-        }
-    }
-    if (finite > 0) {
-        double m = sum / (double)finite; /* mean - ref */
-        s->mean = ref + m;
-        /* mean(x^2) = ref^2 + 2 ref mean(x - ref) + mean((x - ref)^2) */
-        double ms = ref * ref + 2.0 * ref * m + sum2 / (double)finite;
-        s->rms = sqrt(ms > 0.0 ? ms : 0.0);
-    } else
-        s->mean = s->rms = NAN;
-    s->clip_first_s =
-        s->clip.n_runs > 0 ? ingest_channel_time(&d->rec, ch, s->clip.first_index) : NAN;
-    s->gear = d->have_gear ? ingest_gear_find(&d->gear, ch->name) : NULL;
-}
-
 /* Reads, converts and checks everything; prints the error and returns the
  * exit code on failure, 0 on success. */
 static int gather(info_data *d, const char *gear_path)
@@ -123,11 +78,12 @@ static int gather(info_data *d, const char *gear_path)
         }
     }
     for (size_t c = 0; c < d->rec.n_channels; c++) {
-        st = ingest_check_clipping(&d->rec, &d->rec.channels[c], &d->clip_params,
-                                   &d->channels[c].clip, err, sizeof err);
+        ingest_channel *ch = &d->rec.channels[c];
+        st = ingest_channel_stats_compute(&d->rec, ch, &d->clip_params, &d->time[ch->timebase],
+                                          &d->channels[c].st, err, sizeof err);
         if (st != SHIMMY_OK)
             goto fail;
-        channel_stats(d, c);
+        d->channels[c].gear = d->have_gear ? ingest_gear_find(&d->gear, ch->name) : NULL;
     }
     if (d->have_gear) {
         int any[2] = {0, 0};
@@ -226,20 +182,20 @@ static void print_text(const info_data *d)
         if (d->have_gear)
             printf("  %-*s", wrole, s->gear ? ingest_role_name(s->gear->role) : "-");
         unit_text(ch, s, ubuf, sizeof ubuf);
-        printf("  %-*s %9zu", wunit, ubuf, s->n);
-        put_num(s->rate_hz > 0 ? s->rate_hz : NAN, 9);
-        put_num(s->duration_s, 11);
-        put_num(s->clip.min, 11);
-        put_num(s->clip.max, 11);
-        put_num(s->mean, 11);
-        put_num(s->rms, 11);
-        printf(" %6zu  ", s->nan_count);
+        printf("  %-*s %9zu", wunit, ubuf, s->st.n);
+        put_num(s->st.rate_hz > 0 ? s->st.rate_hz : NAN, 9);
+        put_num(s->st.duration_s, 11);
+        put_num(s->st.clip.min, 11);
+        put_num(s->st.clip.max, 11);
+        put_num(s->st.mean, 11);
+        put_num(s->st.rms, 11);
+        printf(" %6zu  ", s->st.nan_count);
         char clip[64];
-        if (s->clip.n_runs > 0)
-            snprintf(clip, sizeof clip, "CLIPPED %zu/%zu@%.6g", s->clip.n_runs,
-                     s->clip.n_samples, s->clip_first_s);
+        if (s->st.clip.n_runs > 0)
+            snprintf(clip, sizeof clip, "CLIPPED %zu/%zu@%.6g", s->st.clip.n_runs,
+                     s->st.clip.n_samples, s->st.clip_first_s);
         else
-            snprintf(clip, sizeof clip, "%s", s->clip.constant ? "constant" : "-");
+            snprintf(clip, sizeof clip, "%s", s->st.clip.constant ? "constant" : "-");
         printf("%-26s ", clip);
         if (tr->n_gaps > 0)
             printf("GAPS %zu@%.6g%s\n", tr->n_gaps, tr->first_gap_s,

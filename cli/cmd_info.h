@@ -7,13 +7,7 @@
 #include "ingest/ingest.h"
 
 typedef struct info_channel {
-    size_t n;             /* samples */
-    double rate_hz;       /* of its time base (0: unknown) */
-    double duration_s;    /* last - first time + one interval; NAN when unknown */
-    double mean, rms;     /* over finite samples; NAN when none */
-    size_t nan_count;     /* NaN samples now */
-    ingest_clip_result clip;
-    double clip_first_s;  /* time of the first clipped run (NAN: none) */
+    ingest_channel_stats st;         /* samples, rate, mean, RMS, clipping */
     const ingest_gear_channel *gear; /* its gear entry, or NULL */
 } info_channel;
 

@@ -37,20 +37,20 @@ static json_t *channel_json(const info_data *d, size_t c)
     const ingest_channel *ch = &d->rec.channels[c];
     const info_channel *s = &d->channels[c];
     const ingest_time_result *tr = &d->time[ch->timebase];
-    json_t *clip = json_pack("{s:b, s:I, s:I, s:o, s:b}", "suspected", s->clip.n_runs > 0,
-                             "runs", (json_int_t)s->clip.n_runs, "samples",
-                             (json_int_t)s->clip.n_samples, "first_time_s",
-                             num(s->clip_first_s), "constant", s->clip.constant);
+    json_t *clip = json_pack("{s:b, s:I, s:I, s:o, s:b}", "suspected", s->st.clip.n_runs > 0,
+                             "runs", (json_int_t)s->st.clip.n_runs, "samples",
+                             (json_int_t)s->st.clip.n_samples, "first_time_s",
+                             num(s->st.clip_first_s), "constant", s->st.clip.constant);
     json_t *o = json_pack(
         "{s:s, s:s, s:s, s:b, s:o, s:I, s:I, s:o, s:o, s:o, s:o, s:o, s:o, s:I, s:o, s:b, "
         "s:b}",
         "name", ch->name, "unit_file", ch->unit_file, "unit", ch->unit, "converted",
         ch->converted, "role",
         s->gear ? json_string(ingest_role_name(s->gear->role)) : json_null(), "timebase",
-        (json_int_t)ch->timebase + 1, "samples", (json_int_t)s->n, "rate_hz",
-        num(s->rate_hz > 0 ? s->rate_hz : NAN), "duration_s", num(s->duration_s), "min",
-        num(s->clip.min), "max", num(s->clip.max), "mean", num(s->mean), "rms", num(s->rms),
-        "nan_count", (json_int_t)s->nan_count, "clipping", clip, "time_gaps",
+        (json_int_t)ch->timebase + 1, "samples", (json_int_t)s->st.n, "rate_hz",
+        num(s->st.rate_hz > 0 ? s->st.rate_hz : NAN), "duration_s", num(s->st.duration_s),
+        "min", num(s->st.clip.min), "max", num(s->st.clip.max), "mean", num(s->st.mean),
+        "rms", num(s->st.rms), "nan_count", (json_int_t)s->st.nan_count, "clipping", clip, "time_gaps",
         tr->n_gaps > 0, "time_jitter", tr->jitter_flag);
     if (o != NULL && s->gear != NULL && s->gear->unit != NULL)
         json_object_set_new(o, "unit_gear", json_string(s->gear->unit));

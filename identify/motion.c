@@ -51,6 +51,7 @@ void ident_motion_release(ident_motion *m)
     for (size_t k = 0; k < IDENT_MOTION_MAX_WHEELS; k++)
         free(m->wheel_hz[k]);
     free(m->valid);
+    free(m->psi_acc_rad_s2);
     for (size_t i = 0; i < m->n_notes; i++)
         free(m->notes[i]);
     free(m->notes);
@@ -547,6 +548,14 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
         }
     }
     if (integrated) {
+        /* Kept for the report's spectrogram: the solved yaw acceleration is
+         * what the sensors measured, before the high-pass and the edges. */
+        m->psi_acc_rad_s2 = malloc(n * sizeof *m->psi_acc_rad_s2);
+        if (m->psi_acc_rad_s2 == NULL) {
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+        memcpy(m->psi_acc_rad_s2, comp[MO_YAW], n * sizeof *m->psi_acc_rad_s2);
         st = integrate(comp, g, used, fs, p, m, err, errlen);
         if (st != SHIMMY_OK)
             goto done;

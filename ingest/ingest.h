@@ -405,4 +405,33 @@ shimmy_status ingest_check_timebase(const ingest_timebase *tb,
                                     ingest_time_result *res, char *err,
                                     size_t errlen);
 
+/* ----------------------------------------------- channel statistics -- */
+
+/* What `shimmy info` and the report's channel table show per channel. */
+typedef struct ingest_channel_stats {
+    size_t n;             /* samples */
+    double rate_hz;       /* of its time base; for explicit times without a
+                             nominal rate 1 / median interval; 0: unknown */
+    double duration_s;    /* last - first time + one median interval (s);
+                             NAN when unknown (no time result, < 2 samples) */
+    double mean, rms;     /* over the finite samples (unit of the channel
+                             now); NAN when there are none */
+    size_t nan_count;     /* NaN samples now */
+    ingest_clip_result clip; /* ingest_check_clipping's result (min, max) */
+    double clip_first_s;  /* time of the first clipped run (s), NAN: none */
+} ingest_channel_stats;
+
+/*
+ * Fills s for channel ch of rec: runs ingest_check_clipping (so ch->flags
+ * are set: INGEST_FLAG_CLIPPED and INGEST_FLAG_MISSING) with clip (NULL:
+ * defaults), and the statistics above. tr is the ingest_check_timebase
+ * result of ch's time base (for the rate of explicit times and the
+ * duration), or NULL. Errors: those of ingest_check_clipping.
+ */
+shimmy_status ingest_channel_stats_compute(const ingest_recording *rec, ingest_channel *ch,
+                                           const ingest_clip_params *clip,
+                                           const ingest_time_result *tr,
+                                           ingest_channel_stats *s, char *err,
+                                           size_t errlen);
+
 #endif /* SHIMMY_INGEST_H */
