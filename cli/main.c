@@ -10,6 +10,7 @@ static const cli_command commands[] = {
     {"simulate", cli_cmd_simulate, "synthetic landing recording with gear and truth files"},
     {"motion", cli_cmd_motion, "axle motion (y_axle, y_c, yaw, roll, speed) from a recording"},
     {"identify", cli_cmd_identify, "shimmy characteristics, events, energy judgement, verdict"},
+    {"analyse", cli_cmd_analyse, "the whole investigation: report (HTML, PDF), figures, data"},
 };
 
 static void print_help(FILE *out)

@@ -162,6 +162,10 @@ shimmy_status report_doc_table(report_doc *d, const report_table *t, char *err, 
                 return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                                    "%s: table column %zu: unknown alignment %d", d->path,
                                    j + 1, (int)t->align[j]);
+    if (!(t->font_pt == 0.0 || (t->font_pt >= 6.0 && t->font_pt <= 12.0)))
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "%s: table font size %g pt (expected 0 or 6 to 12)", d->path,
+                           t->font_pt);
     size_t number = ++d->ntables;
     return nomem(d, d->pdf ? rp_pdf_table(d->pdf, t, number) : rp_html_table(d->html, t, number),
                  err, errlen);

@@ -168,7 +168,11 @@ static const char *align_class(const report_table *t, size_t j)
 
 shimmy_status rp_html_table(rp_html *d, const report_table *t, size_t number)
 {
-    putf(&d->body, "<table id=\"table-%zu\">\n", number);
+    if (t->font_pt > 0.0)
+        putf(&d->body, "<table id=\"table-%zu\" style=\"font-size:%.2fem\">\n", number,
+             0.92 * t->font_pt / 9.0);
+    else
+        putf(&d->body, "<table id=\"table-%zu\">\n", number);
     if (t->caption != NULL && t->caption[0] != '\0') {
         putf(&d->body, "<caption><b>Table %zu:</b> ", number);
         put_text(&d->body, t->caption, 0);

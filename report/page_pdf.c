@@ -369,17 +369,21 @@ static void column_widths(rp_pdf *d, const report_table *t, double size, double 
     }
     g_object_unref(l);
     if (sum > TEXT_W) {
-        /* shrink the wide columns first: cap at an equal share, then scale */
-        double share = TEXT_W / (double)t->ncols, narrow = 0.0, wide = 0.0;
-        for (size_t j = 0; j < t->ncols; j++) {
-            if (cw[j] <= share)
-                narrow += cw[j];
+        /* Water-filling: cap the widest columns at the one width c with
+         * sum(min(w_j, c)) = TEXT_W, so that only they wrap and narrow
+         * columns (names, numbers) keep their words whole. */
+        double lo = 0.0, hi = TEXT_W;
+        for (int it = 0; it < 60; it++) {
+            double c = 0.5 * (lo + hi), tot = 0.0;
+            for (size_t j = 0; j < t->ncols; j++)
+                tot += fmin(cw[j], c);
+            if (tot > TEXT_W)
+                hi = c;
             else
-                wide += cw[j];
+                lo = c;
         }
         for (size_t j = 0; j < t->ncols; j++)
-            if (cw[j] > share)
-                cw[j] *= (TEXT_W - narrow) / wide;
+            cw[j] = fmin(cw[j], lo);
     }
 }
 
@@ -441,7 +445,7 @@ static shimmy_status draw_table(rp_pdf *d, const report_table *t, const char *co
 
 shimmy_status rp_pdf_table(rp_pdf *d, const report_table *t, size_t number)
 {
-    return draw_table(d, t, t->header, number, 9.0);
+    return draw_table(d, t, t->header, number, t->font_pt > 0.0 ? t->font_pt : 9.0);
 }
 
 shimmy_status rp_pdf_kvlist(rp_pdf *d, const report_kv *items, size_t n)
@@ -455,7 +459,7 @@ shimmy_status rp_pdf_kvlist(rp_pdf *d, const report_kv *items, size_t n)
     }
     static const report_align align[2] = {REPORT_ALIGN_LEFT, REPORT_ALIGN_LEFT};
     static const char *const none[2] = {"", ""};
-    report_table t = {NULL, 2, n, none, cells, align};
+    report_table t = {NULL, 2, n, none, cells, align, 0.0};
     shimmy_status st = draw_table(d, &t, NULL, 0, 9.0);
     free(cells);
     return st;

@@ -74,8 +74,14 @@ shimmy_status rp_draw_bars(const report_bars *b, rp_ctx *c)
             PLFLT oy[5] = {yc - 0.32, yc - 0.32, yc + 0.32, yc + 0.32, yc - 0.32};
             plline(5, ox, oy);
             snprintf(text, sizeof text, "%.*f", dec, v);
-            /* value just past the bar end; outside the axis when the bar fills it */
-            rp_ptex(end + 0.012 * (vmax - vmin), yc, 1.0, 0.0, 0.0, text);
+            /* value just past the bar end; inside it, in white, when the bar
+             * (nearly) fills the axis: text is clipped at the axis */
+            if (end > vmax - 0.12 * (vmax - vmin)) {
+                plcol0(RP_WHITE);
+                rp_ptex(end - 0.012 * (vmax - vmin), yc, 1.0, 0.0, 1.0, text);
+                plcol0(RP_BLACK);
+            } else
+                rp_ptex(end + 0.012 * (vmax - vmin), yc, 1.0, 0.0, 0.0, text);
         } else {
             plcol0(RP_BLACK);
             rp_ptex(vmin + 0.012 * (vmax - vmin), yc, 1.0, 0.0, 0.0, "n/a");

@@ -372,26 +372,23 @@ void rp_curve(rp_ctx *c, const report_curve *cv, int style)
             plerry(1, &xx, &lo, &hi);
         }
     }
-    int isolated = 0; /* a lone finite sample of a line would be invisible */
-    if (cv->draw == REPORT_DRAW_LINE) {
-        for (size_t i = 0; i < cv->n && !isolated; i++) {
-            int fin = isfinite(cv->x[i]) && isfinite(cv->y[i]);
+    /* Markers: every point, or for a line only its lone finite samples
+     * (between breaks), which a polyline would not show. */
+    rp_charsize(c, 0.75);
+    const char *m = rp_style_marker(style);
+    for (size_t i = 0; i < cv->n; i++) {
+        if (!(isfinite(cv->x[i]) && isfinite(cv->y[i])))
+            continue;
+        if (cv->draw == REPORT_DRAW_LINE) {
             int before = i > 0 && isfinite(cv->x[i - 1]) && isfinite(cv->y[i - 1]);
             int after = i + 1 < cv->n && isfinite(cv->x[i + 1]) && isfinite(cv->y[i + 1]);
-            isolated = fin && !before && !after;
-        }
-    }
-    if (cv->draw != REPORT_DRAW_LINE || isolated) {
-        rp_charsize(c, 0.75);
-        const char *m = rp_style_marker(style);
-        for (size_t i = 0; i < cv->n; i++) {
-            if (!(isfinite(cv->x[i]) && isfinite(cv->y[i])))
+            if (before || after)
                 continue;
-            PLFLT xx = cv->x[i], yy = cv->y[i];
-            plstring(1, &xx, &yy, m);
         }
-        rp_charsize(c, 1.0);
+        PLFLT xx = cv->x[i], yy = cv->y[i];
+        plstring(1, &xx, &yy, m);
     }
+    rp_charsize(c, 1.0);
     rp_width(c, 0.75);
 }
 

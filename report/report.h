@@ -10,6 +10,8 @@
 #include <stddef.h>
 
 #include "common/common.h"
+#include "identify/identify.h"
+#include "ingest/ingest.h"
 
 /* ======================================================================
  * Figures (PLplot through its cairo devices)
@@ -286,6 +288,9 @@ typedef struct report_table {
                                   empty; may be NULL when nrows == 0 */
     const report_align *align; /* [ncols] or NULL (first column left, the
                                   others right: numbers) */
+    double font_pt;            /* text size of the cells (pt): 0 = the body's
+                                  9 pt, else 6..12, for wide tables (HTML:
+                                  scaled alike) */
 } report_table;
 
 /* Starts a document for path (.pdf, .html or .htm). Returns NULL with err
@@ -328,5 +333,90 @@ size_t report_doc_pages(const report_doc *doc);
 shimmy_status report_doc_finish(report_doc *doc, char *err, size_t errlen);
 /* Abandons a document: frees it, removes the temporary file; NULL is fine. */
 void report_doc_destroy(report_doc *doc);
+
+/* ======================================================================
+ * The investigation report of `shimmy analyse`
+ * ======================================================================
+ *
+ * From a recording, its gear file and the analysis (identify.h: motion,
+ * characteristics, events, energy judgement, verdict) to the figures and
+ * the report a landing-gear engineer files (issue 7):
+ *   figures/NN_name.png and .svg   every figure (PNG 150 dpi, SVG vector)
+ *   report.pdf                     A4, figures vector, page numbers
+ *   report.html                    one self-contained file (inline SVG)
+ * Figures, in order (thesis figure numbers): operating conditions (6.5),
+ * wheel speeds with spin-up (6.6), raw accelerations with clipped, missing
+ * and time-gap stretches shaded (6.7-6.8), spectrogram of the yaw
+ * acceleration with the wheel-rotation frequency and its second harmonic,
+ * axle motion y_c and psi (6.10), characteristics per window with standard
+ * errors (6.11), amplitudes and growth fits, the stability-circle plot per
+ * event (2.15 with the measured windows), robustness per tyre model.
+ * The report: title block, verdict box, per event a table of the
+ * characteristics (medians, ranges, standard errors, units) and the energy
+ * judgement per tyre model, the figures with captions, the settings and
+ * assumptions, and the channel table of `shimmy info`.
+ */
+
+/* Presentation settings (report_analysis_params_init sets the defaults). */
+typedef struct report_analysis_params {
+    double spec_segment_s;   /* spectrogram segment (Hann) length (s), rounded
+                                up to a fast FFT size; > 0; default 0.5 (2 Hz
+                                resolution: the wheel harmonics stay apart
+                                from the shimmy line, 8 segments per second) */
+    double spec_overlap;     /* overlap fraction, 0 <= f < 1; default 0.875 */
+    double spec_range_db;    /* largest colour range (dB): the colours span from
+                                the 5th percentile of the displayed PSD (the
+                                noise floor) to its maximum, at most this
+                                much and at least 20 dB; > 0; default 90 */
+    size_t plot_columns;     /* long series are reduced to the minimum and
+                                maximum of this many time bins (the printed
+                                envelope is unchanged, files stay small);
+                                >= 100; default 1000 */
+    double event_margin_s;   /* shown before and after the events in the
+                                axle-motion and characteristics figures (s);
+                                >= 0; default 1 */
+    size_t max_event_figures;/* stability plots for at most this many events
+                                (the main event first); >= 1; default 6 */
+} report_analysis_params;
+
+void report_analysis_params_init(report_analysis_params *p);
+
+/* What the report is made of (all borrowed). */
+typedef struct report_analysis {
+    const char *recording_path;   /* as given by the user (shown only) */
+    const char *gear_path;        /* likewise */
+    const char *date;             /* date of the analysis, e.g.
+                                     "2024-05-01 12:00 UTC" */
+    const ingest_recording *rec;  /* converted to SI (ingest_gear_apply), with
+                                     the flags of ingest_channel_stats_compute */
+    const ingest_gear *gear;
+    const ingest_channel_stats *stats; /* [rec->n_channels] */
+    const ingest_time_result *time;    /* [rec->n_timebases] */
+    const ingest_time_params *time_params; /* used for time, NULL: defaults */
+    const ident_analysis *an;     /* the analysis of rec (ident_analysis_run) */
+    const ident_landing *landing; /* landing events, or NULL (not shown) */
+    const ident_landing_params *landing_params; /* used, NULL: defaults */
+    const char *const *files;     /* [nfiles] further files of the output
+                                     directory (names relative to it), listed
+                                     in the report; may be NULL */
+    size_t nfiles;
+    /* Progress of the figures and documents, or NULL (e.g. shimmy_progress). */
+    void (*progress)(const char *what, double fraction);
+} report_analysis;
+
+/*
+ * Writes the figures and both documents into the existing directory dir
+ * (figures/ is created in it). p may be NULL (defaults). Every file is
+ * written atomically; on failure the files written so far stay (the caller
+ * builds into a temporary directory). Errors: invalid input (message names
+ * it), SHIMMY_ERR_IO (with the path), those of the figure library.
+ */
+shimmy_status report_analysis_write(const report_analysis *in,
+                                    const report_analysis_params *p, const char *dir,
+                                    char *err, size_t errlen);
+
+/* The main event of the analysis: the first event whose verdict is the
+ * recording's verdict; -1 when there is none. */
+long report_analysis_main_event(const ident_char_result *r);
 
 #endif /* SHIMMY_REPORT_H */

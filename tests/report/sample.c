@@ -373,7 +373,7 @@ shimmy_status sample_report(const char *path, char *err, size_t errlen)
         "growth rate", "1.9", "1.2", "2.6", "0.2", "1/s",
     };
     report_table tab = {"Medians over the event (15 windows of 0.2 s).", 6, 6, hdr, cells,
-                        NULL};
+                        NULL, 0.0};
     TRY(report_doc_table(doc, &tab, err, errlen));
     TRY(report_doc_paragraph(doc,
                              "The lateral position of the contact centre is taken equal to "

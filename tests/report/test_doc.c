@@ -107,7 +107,7 @@ static shimmy_status build(const char *path, size_t nrows, size_t nsentences)
         snprintf(cells[i], 32, i % 3 == 0 ? "w%zu" : "%zu.5", i / 3 + 1);
     }
     report_align al[3] = {REPORT_ALIGN_LEFT, REPORT_ALIGN_RIGHT, REPORT_ALIGN_CENTRE};
-    report_table t = {"Windows.", 3, nrows, hdr, (const char *const *)cells, al};
+    report_table t = {"Windows.", 3, nrows, hdr, (const char *const *)cells, al, 0.0};
     st |= report_doc_table(d, &t, err, sizeof err);
     for (size_t i = 0; i < nrows * 3; i++)
         free(cells[i]);
@@ -246,7 +246,7 @@ static void bad_documents_are_reported(void **state)
         assert_non_null(strstr(err, "heading level 3 (expected 1 or 2)"));
         assert_int_equal(report_doc_paragraph(d, NULL, err, sizeof err), SHIMMY_ERR_INVALID);
         assert_non_null(strstr(err, "paragraph is missing"));
-        report_table t = {NULL, 0, 0, NULL, NULL, NULL};
+        report_table t = {NULL, 0, 0, NULL, NULL, NULL, 0.0};
         assert_int_equal(report_doc_table(d, &t, err, sizeof err), SHIMMY_ERR_INVALID);
         assert_non_null(strstr(err, "table needs 1 to 20 columns"));
         const char *hdr[1] = {"h"}, *cells[1] = {"c"};

@@ -1,0 +1,783 @@
+/* analysis_report.c - the investigation report of `shimmy analyse`
+ * (report.h, "The investigation report"): figures to figures/NN_name.png
+ * and .svg, and the same document as report.pdf and report.html. */
+#include "report/analysis_internal.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#define RAD2DEG 57.295779513082320876798
+#define NOMEM(err, errlen) shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "report: out of memory")
+
+void report_analysis_params_init(report_analysis_params *p)
+{
+    p->spec_segment_s = 0.5;
+    p->spec_overlap = 0.875;
+    p->spec_range_db = 90.0;
+    p->plot_columns = 1000;
+    p->event_margin_s = 1.0;
+    p->max_event_figures = 6;
+}
+
+static shimmy_status check_input(const report_analysis *in, const report_analysis_params *p,
+                                 char *err, size_t errlen)
+{
+    if (in == NULL || in->rec == NULL || in->gear == NULL || in->an == NULL ||
+        in->stats == NULL || in->time == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "report: recording, gear, statistics, time checks and analysis are "
+                           "required");
+    if (in->an->motion.n < 2 || in->an->motion.t_s == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "report: the analysis has no motion (%zu samples)",
+                           in->an->motion.n);
+    if (!(p->spec_segment_s > 0.0) || !(p->spec_overlap >= 0.0 && p->spec_overlap < 1.0) ||
+        !(p->spec_range_db > 0.0) || p->plot_columns < 100 || !(p->event_margin_s >= 0.0) ||
+        p->max_event_figures < 1)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "report: bad presentation settings (spectrogram segment %g s, "
+                           "overlap %g, range %g dB, %zu plot columns, margin %g s, %zu event "
+                           "figures)",
+                           p->spec_segment_s, p->spec_overlap, p->spec_range_db,
+                           p->plot_columns, p->event_margin_s, p->max_event_figures);
+    return SHIMMY_OK;
+}
+
+/* ------------------------------------------------------------- text -- */
+
+/* A growing string in the arena's style (own buffer). */
+typedef struct sbuf {
+    char *s;
+    size_t len, cap;
+    int oom;
+} sbuf;
+
+static void sb_add(sbuf *b, const char *fmt, ...) SHIMMY_PRINTF(2, 3);
+static void sb_add(sbuf *b, const char *fmt, ...)
+{
+    if (b->oom)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    if (n < 0)
+        return;
+    if (b->len + (size_t)n + 1 > b->cap) {
+        size_t cap = 2 * (b->len + (size_t)n + 1);
+        char *s = realloc(b->s, cap);
+        if (s == NULL) {
+            b->oom = 1;
+            return;
+        }
+        b->s = s;
+        b->cap = cap;
+    }
+    va_start(ap, fmt);
+    vsnprintf(b->s + b->len, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    b->len += (size_t)n;
+}
+
+/* A reason as a sentence: capital first letter, full stop. */
+static void sb_sentence(sbuf *b, const char *text)
+{
+    size_t n = strlen(text);
+    if (n == 0)
+        return;
+    sb_add(b, "%s%c%.*s%s", b->len ? " " : "", toupper((unsigned char)text[0]), (int)n - 1,
+           text + 1, text[n - 1] == '.' ? "" : ".");
+}
+
+static const char *num(ra_arena *a, double v, const char *fmt)
+{
+    return isfinite(v) ? ra_printf(a, fmt, v) : "-";
+}
+
+static const char *basename_of(const char *path)
+{
+    const char *s = strrchr(path, '/');
+    return s != NULL ? s + 1 : path;
+}
+
+/* ------------------------------------------------------------ blocks -- */
+
+#define TRY(x)                                 \
+    do {                                       \
+        shimmy_status st_ = (x);               \
+        if (st_ != SHIMMY_OK)                  \
+            return st_;                        \
+    } while (0)
+
+/* The verdict's reasons in one paragraph, from the numbers of the main
+ * event (the per-event reasons of the analysis follow in the event
+ * sections). */
+static void verdict_text(sbuf *b, const report_analysis *in)
+{
+    const ident_char_result *r = &in->an->result;
+    const ident_char_params *cp = &in->an->params;
+    long me = report_analysis_main_event(r);
+    if (me < 0) {
+        for (size_t k = 0; k < r->n_reasons; k++)
+            sb_sentence(b, r->reasons[k]);
+        return;
+    }
+    const ident_char_event *ev = &r->events[me];
+    const ident_tyre_assessment *as = &ev->assess[cp->reference];
+    int n_in = 0;
+    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+        n_in += ev->assess[m].inside;
+    sb_add(b,
+           "A lateral-yaw oscillation at %.2f Hz (%.2f-%.2f Hz) from %.2f to %.2f s, at "
+           "%.1f m/s: wavelength λ = %.2f m = %.1fa, amplitude ratio η = %.3f m = %.2fa, y_c "
+           "leading ψ by ξ = %.0f°, yaw amplitude up to %.2f°.",
+           ev->f_hz.median, ev->f_hz.min, ev->f_hz.max, ev->t_start_s, ev->t_end_s,
+           ev->v_mps.median, ev->lambda_m.median, ev->lambda_over_a.median, ev->eta_m.median,
+           ev->eta_over_a.median, ev->xi_deg.median, RAD2DEG * ev->amp_psi_rad.max);
+    if (ev->verdict == IDENT_VERDICT_FORCED) {
+        sb_add(b,
+               " Its frequency is locked to the wheel rotation (within %.3g %% of harmonic %d "
+               "in %.0f %% of the windows with wheel speed): a forced vibration, e.g. wheel "
+               "unbalance or brakes, not shimmy.",
+               100.0 * cp->lock_tol, ev->lock_harmonic, 100.0 * ev->lock_fraction);
+    } else {
+        if (ev->wheel_data > 0 && isfinite(ev->lock_fraction))
+            sb_add(b,
+                   " Its frequency is not locked to the wheel rotation (within %.3g %% of "
+                   "harmonics 1-%d in %.0f %% of the windows).",
+                   100.0 * cp->lock_tol, cp->lock_harmonics, 100.0 * ev->lock_fraction);
+        else
+            sb_add(b, " No wheel speed: the forced-vibration check was not made.");
+        if (ev->verdict == IDENT_VERDICT_DAMPED)
+            sb_add(b, " It decays (growth %+.2f ± %.2g 1/s, damping ratio %+.3f): a damped "
+                      "transient, not self-excited.",
+                   ev->growth_per_s, ev->growth_se_per_s, ev->damping_ratio);
+        else
+            sb_add(b, " It grows or is sustained (growth %+.2f ± %.2g 1/s, damping ratio "
+                      "%+.3f).",
+                   ev->growth_per_s, ev->growth_se_per_s, ev->damping_ratio);
+    }
+    sb_add(b,
+           " The measured point lies %s the W = 0 circle of the %s model (W = %+.2fa): %s. "
+           "W > 0 in %.0f %% of the plausible tyre-parameter box, and for %d of the %d tyre "
+           "models at the nominal parameters.",
+           as->inside ? "inside" : "outside", ident_tyre_model_name(cp->reference),
+           as->w_over_a,
+           as->inside ? "the tyres feed energy into the gear motion"
+                      : "the tyres take energy out of the motion",
+           100.0 * as->robustness, n_in, IDENT_TYRE_N_MODELS);
+    if (ev->verdict == IDENT_VERDICT_OTHER)
+        sb_add(b, " The growing oscillation does not draw its energy from the tyres.");
+    for (size_t e = 0; e < r->n_events; e++)
+        if ((long)e != me)
+            sb_add(b, " Event %zu (%.2f-%.2f s, %.2f Hz): %s.", e + 1, r->events[e].t_start_s,
+                   r->events[e].t_end_s, r->events[e].f_hz.median,
+                   ident_verdict_name(r->events[e].verdict));
+}
+
+static shimmy_status verdict_box(report_doc *doc, const report_analysis *in, char *err,
+                                 size_t errlen)
+{
+    sbuf b = {0};
+    verdict_text(&b, in);
+    if (b.oom) {
+        free(b.s);
+        return NOMEM(err, errlen);
+    }
+    shimmy_status st = report_doc_verdict(doc, ident_verdict_name(in->an->result.verdict),
+                                          b.s ? b.s : "", err, errlen);
+    free(b.s);
+    return st;
+}
+
+static shimmy_status event_table(report_doc *doc, ra_arena *a, const report_analysis *in,
+                                 size_t e, char *err, size_t errlen)
+{
+    const ident_char_event *ev = &in->an->result.events[e];
+    double av = ev->a_m;
+    const ident_char_stat *S[] = {&ev->f_hz,          &ev->v_mps,   &ev->lambda_m,
+                                  &ev->lambda_over_a, &ev->eta_m,   &ev->eta_over_a,
+                                  &ev->xi_deg,        &ev->amp_psi_rad, &ev->amp_y_m};
+    static const char *const q[] = {"frequency f",        "ground speed V",
+                                    "wavelength λ = V / f", "λ / a",
+                                    "amplitude ratio η",  "η / a",
+                                    "phase ξ (y_c leads ψ)", "yaw amplitude ψ",
+                                    "lateral amplitude y_c"};
+    static const char *const unit[] = {"Hz", "m/s", "m", "-", "m", "-", "deg", "deg", "mm"};
+    static const char *const fmt[] = {"%.2f", "%.1f", "%.3f", "%.1f", "%.3f",
+                                      "%.2f", "%.1f", "%.2f", "%.1f"};
+    static const double scale[] = {1, 1, 1, 1, 1, 1, 1, RAD2DEG, 1e3};
+    enum { NQ = 9, NR = NQ + 2, NC = 5 };
+    const char **cells = ra_alloc(a, NR * NC * sizeof *cells);
+    if (cells == NULL)
+        return NOMEM(err, errlen);
+    for (size_t i = 0; i < NQ; i++) {
+        const char **row = cells + i * NC;
+        row[0] = ra_printf(a, "%s (%s)", q[i], unit[i]);
+        row[1] = num(a, S[i]->median * scale[i], fmt[i]);
+        row[2] = num(a, S[i]->min * scale[i], fmt[i]);
+        row[3] = num(a, S[i]->max * scale[i], fmt[i]);
+        row[4] = num(a, S[i]->se * scale[i], "%.2g");
+    }
+    const char **row = cells + NQ * NC;
+    row[0] = "growth rate (1/s)";
+    row[1] = num(a, ev->growth_per_s, "%+.2f");
+    row[2] = row[3] = "-";
+    row[4] = num(a, ev->growth_se_per_s, "%.2g");
+    row += NC;
+    row[0] = "damping ratio (-)";
+    row[1] = num(a, ev->damping_ratio, "%+.4f");
+    row[2] = row[3] = "-";
+    row[4] = num(a, ev->damping_ratio_se, "%.2g");
+    static const char *const hdr[NC] = {"quantity (unit)", "median", "min", "max", "stderr"};
+    report_table t = {
+        ra_printf(a,
+                  "Characteristics of event %zu: medians, ranges and standard errors of the "
+                  "median over its %zu windows (a = %.4g m); growth rate from the log-linear "
+                  "fit of the yaw envelope over %zu windows (%.2f-%.2f s).",
+                  e + 1, ev->last - ev->first + 1, av, ev->growth_windows, ev->growth_t0_s,
+                  ev->growth_t1_s),
+        NC, NR, hdr, cells, NULL, 0.0};
+    if (t.caption == NULL || a->oom)
+        return NOMEM(err, errlen);
+    TRY(report_doc_table(doc, &t, err, errlen));
+
+    sbuf b = {0};
+    for (size_t k = 0; k < ev->n_reasons; k++)
+        sb_add(&b, "%s• %s", k ? "\n" : "", ev->reasons[k]);
+    if (b.oom) {
+        free(b.s);
+        return NOMEM(err, errlen);
+    }
+    shimmy_status st = report_doc_paragraph(doc, b.s ? b.s : "", err, errlen);
+    free(b.s);
+    return st;
+}
+
+static shimmy_status event_energy(report_doc *doc, ra_arena *a, const report_analysis *in,
+                                  size_t e, char *err, size_t errlen)
+{
+    const ident_char_event *ev = &in->an->result.events[e];
+    const ident_char_params *cp = &in->an->params;
+    enum { MC = 4 };
+    const char **mc = ra_alloc(a, IDENT_TYRE_N_MODELS * MC * sizeof *mc);
+    if (mc == NULL)
+        return NOMEM(err, errlen);
+    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
+        const ident_tyre_assessment *as = &ev->assess[m];
+        const char **r = mc + (size_t)m * MC;
+        r[0] = m == (int)cp->reference ? ra_printf(a, "%s (reference)", ident_tyre_model_name(m))
+                                       : ident_tyre_model_name(m);
+        r[1] = num(a, as->w_over_a, "%+.3f");
+        r[2] = as->inside ? "yes (unstable side)" : "no";
+        r[3] = num(a, 100.0 * as->robustness, "%.0f %%");
+    }
+    static const char *const mh[MC] = {"tyre model", "W / (a_m² C_fα a)", "W > 0",
+                                       "W > 0 in box"};
+    static const report_align al[MC] = {REPORT_ALIGN_LEFT, REPORT_ALIGN_RIGHT,
+                                        REPORT_ALIGN_LEFT, REPORT_ALIGN_RIGHT};
+    report_table mt = {
+        ra_printf(a,
+                  "Energy judgement of event %zu per tyre model at its median point (λ = %.1fa, "
+                  "η = %.2fa, ξ = %.1f°): energy per cycle W (eq. 2.16, phasor form), and the "
+                  "fraction of the tyre-parameter box (σ %.3g-%.3ga, t_p %.3g-%.3ga) with "
+                  "W > 0.",
+                  e + 1, ev->lambda_over_a.median, ev->eta_over_a.median, ev->xi_deg.median,
+                  cp->box.sigma_min, cp->box.sigma_max, cp->box.tp_min, cp->box.tp_max),
+        MC, IDENT_TYRE_N_MODELS, mh, mc, al, 0.0};
+    if (mt.caption == NULL || a->oom)
+        return NOMEM(err, errlen);
+    return report_doc_table(doc, &mt, err, errlen);
+}
+
+static const char *trend_text(int trend)
+{
+    static const char *const t[] = {"none", "offset", "offset + slope",
+                                    "offset + slope + curvature"};
+    return trend >= 0 && trend <= 3 ? t[trend] : "?";
+}
+
+#define MAX_KV 40
+typedef struct kvs {
+    report_kv kv[MAX_KV];
+    size_t n;
+} kvs;
+
+static void kv(kvs *k, const char *key, const char *value)
+{
+    if (k->n < MAX_KV && value != NULL)
+        k->kv[k->n++] = (report_kv){key, value};
+}
+
+static shimmy_status settings(report_doc *doc, ra_arena *a, const report_analysis *in,
+                              const report_analysis_params *p, char *err, size_t errlen)
+{
+    const ident_motion_settings *ms = &in->an->motion.settings;
+    const ident_char_params *cp = &in->an->params;
+    const ident_char_result *r = &in->an->result;
+    const ingest_gear *g = in->gear;
+    double av = cp->tyre.a;
+    ident_landing_params lp;
+    ident_landing_params_init(&lp);
+    if (in->landing_params != NULL)
+        lp = *in->landing_params;
+
+    TRY(report_doc_heading(doc, 1, "Settings and assumptions", err, errlen));
+    TRY(report_doc_heading(doc, 2, "Assumptions and notes", err, errlen));
+    sbuf b = {0};
+    const ident_motion *m = &in->an->motion;
+    for (size_t i = 0; i < in->an->n_notes; i++)
+        sb_add(&b, "%s• %s", b.len ? "\n" : "", in->an->notes[i]);
+    for (size_t i = 0; i < m->n_notes; i++)
+        sb_add(&b, "%s• %s", b.len ? "\n" : "", m->notes[i]);
+    for (size_t i = 0; i < in->rec->n_notes; i++)
+        sb_add(&b, "%s• recording: %s", b.len ? "\n" : "", in->rec->notes[i]);
+    if (b.len == 0)
+        sb_add(&b, "None.");
+    if (b.oom) {
+        free(b.s);
+        return NOMEM(err, errlen);
+    }
+    shimmy_status st = report_doc_paragraph(doc, b.s, err, errlen);
+    free(b.s);
+    if (st != SHIMMY_OK)
+        return st;
+
+    kvs k = {.n = 0};
+    TRY(report_doc_heading(doc, 2, "Axle motion", err, errlen));
+    kv(&k, "sensor layout", ra_printf(a, "%s channels: %s", ms->layout_kind, ms->sensors));
+    kv(&k, "solved motion", ms->layout);
+    kv(&k, "condition number", ra_printf(a, "%.4g (worst over %zu availability patterns: %.4g)",
+                                         ms->condition, ms->n_patterns, ms->condition_worst));
+    kv(&k, "y_c", ms->roll_observable
+                      ? ra_printf(a, "y_axle + R φ, R = %.4g m", ms->loaded_radius_m)
+                      : "y_axle (roll not observable)");
+    if (ms->integrated) {
+        kv(&k, "double integration",
+           ra_printf(a, "trapezoid twice, zero-phase Butterworth high-pass of order %d at "
+                        "%.4g Hz after each",
+                     ms->highpass_order, ms->highpass_hz));
+        kv(&k, "edge padding", ms->padding);
+        kv(&k, "unreliable margin", ra_printf(a, "%.4g s at each end of every segment",
+                                             ms->unreliable_s));
+    } else
+        kv(&k, "integration", "none: displacement and angle channels used as they are");
+    kv(&k, "gaps", ra_printf(a, "bridged up to %.4g s (%zu runs, %zu samples); segments "
+                                "shorter than %.4g s dropped",
+                             ms->max_bridge_s, ms->n_bridged_runs, ms->n_bridged_samples,
+                             ms->min_segment_s));
+    kv(&k, "segments", ra_printf(a, "lateral %zu, yaw %zu, roll %zu", ms->n_segments[0],
+                                 ms->n_segments[1], ms->n_segments[2]));
+    kv(&k, "resampling", ms->resampling);
+    kv(&k, "ground speed", ms->speed);
+    kv(&k, "strut deflection", ms->strut);
+    kv(&k, "wheel speeds", ms->wheels);
+    TRY(report_doc_kvlist(doc, k.kv, k.n, err, errlen));
+
+    k.n = 0;
+    TRY(report_doc_heading(doc, 2, "Characteristics and verdict", err, errlen));
+    kv(&k, "shimmy band", ra_printf(a, "%g-%g Hz", cp->fit.band_lo_hz, cp->fit.band_hi_hz));
+    kv(&k, "dominant frequency",
+       ra_printf(a, "%.4g Hz (%s)", r->f_dom_hz,
+                 isfinite(cp->f_dom_hz) ? "given" : "Welch peak of yaw plus lateral motion"));
+    kv(&k, "windows",
+       ra_printf(a, "%.4g s (%zu samples) every %.4g s (%zu samples): %g and %g periods of the "
+                    "dominant frequency",
+                 r->window_s, r->window_n, r->hop_s, r->hop_n, cp->window_cycles,
+                 cp->hop_cycles));
+    kv(&k, "fit",
+       ra_printf(a, "joint damped sinusoid of y_c and ψ (one f, one growth rate), trend %s, "
+                    "Levenberg-Marquardt (at most %d iterations, tolerance %g), start at the "
+                    "zero-padded (x%g) FFT peak",
+                 trend_text(cp->fit.trend), cp->fit.max_iter, cp->fit.tol, cp->fit.pad_factor));
+    kv(&k, "windows counted",
+       ra_printf(a, "%zu, of which %zu usable and %zu with an oscillation", r->n_windows,
+                 r->n_usable, r->n_present));
+    kv(&k, "oscillation present",
+       ra_printf(a, "yaw amplitude >= %.3g deg and joint R² >= %.2g; events of >= %zu windows; "
+                    "speed >= %.3g m/s",
+                 RAD2DEG * cp->min_amp_psi_rad, cp->min_r2, cp->min_event_windows,
+                 cp->v_min_mps));
+    kv(&k, "growth",
+       ra_printf(a, "envelope fit over the longest run of >= %zu windows with ln-residual RMS "
+                    "<= %.3g; damped when growth <= %.3g 1/s",
+                 cp->growth_min_windows, cp->growth_rms_tol, cp->growth_threshold_per_s));
+    kv(&k, "forced check",
+       ra_printf(a, "f within %.3g %% of harmonic 1-%d of a wheel's rotation (wheels above "
+                    "%.3g Hz) in >= %.0f %% of the windows",
+                 100.0 * cp->lock_tol, cp->lock_harmonics, cp->wheel_min_hz,
+                 100.0 * cp->lock_fraction));
+    kv(&k, "reference tyre model", ident_tyre_model_title(cp->reference));
+    TRY(report_doc_kvlist(doc, k.kv, k.n, err, errlen));
+
+    k.n = 0;
+    TRY(report_doc_heading(doc, 2, "Tyre and gear", err, errlen));
+    kv(&k, "half contact length a", ra_printf(a, "%.4g m", av));
+    kv(&k, "relaxation length σ", ra_printf(a, "%.4g m = %.3ga", cp->tyre.sigma,
+                                            cp->tyre.sigma / av));
+    kv(&k, "pneumatic trail t_p", ra_printf(a, "%.4g m = %.3ga", cp->tyre.t_p,
+                                            cp->tyre.t_p / av));
+    kv(&k, "tyre-parameter box",
+       ra_printf(a, "σ %.3g-%.3ga (%zu points), t_p %.3g-%.3ga (%zu points)", cp->box.sigma_min,
+                 cp->box.sigma_max, cp->box.n_sigma, cp->box.tp_min, cp->box.tp_max,
+                 cp->box.n_tp));
+    kv(&k, "loaded radius R", num(a, g->loaded_radius_m, "%.4g m"));
+    kv(&k, "rolling radius R_e", num(a, g->rolling_radius_m, "%.4g m"));
+    TRY(report_doc_kvlist(doc, k.kv, k.n, err, errlen));
+
+    k.n = 0;
+    TRY(report_doc_heading(doc, 2, "Landing events and figures", err, errlen));
+    kv(&k, "on the ground (strut)",
+       ra_printf(a, "deflection > %.3g mm, held %.3g s; lift-off when below for %.3g s",
+                 1e3 * lp.strut_threshold_m, lp.hold_s, lp.min_air_s));
+    kv(&k, "on the ground (wheel)",
+       ra_printf(a, "rim speed > %.0f %% of V (V > %.3g m/s)", 100.0 * lp.wheel_fraction,
+                 lp.v_min_mps));
+    kv(&k, "spin-up", ra_printf(a, "rim speed reaches %.0f %% of V", 100.0 * lp.spinup_fraction));
+    kv(&k, "spectrogram",
+       ra_printf(a, "Hann segments of %.3g s (rounded up to a fast FFT size), %.0f %% overlap, "
+                    "colours from the 5th percentile to the maximum (at most %.3g dB)",
+                 p->spec_segment_s, 100.0 * p->spec_overlap, p->spec_range_db));
+    kv(&k, "plotting",
+       ra_printf(a, "series longer than %zu points drawn as min/max per bin of %zu bins",
+                 2 * p->plot_columns, p->plot_columns));
+    TRY(report_doc_kvlist(doc, k.kv, k.n, err, errlen));
+    return a->oom ? NOMEM(err, errlen) : SHIMMY_OK;
+}
+
+static shimmy_status channel_table(report_doc *doc, ra_arena *a, const report_analysis *in,
+                                   char *err, size_t errlen)
+{
+    const ingest_recording *rec = in->rec;
+    TRY(report_doc_heading(doc, 1, "Channels", err, errlen));
+    sbuf b = {0};
+    sb_add(&b, "Recording %s (%s%s%s).", in->recording_path, ingest_format_name(rec->format),
+           rec->format_detail ? ", " : "", rec->format_detail ? rec->format_detail : "");
+    for (size_t i = 0; i < rec->n_timebases; i++) {
+        const ingest_timebase *tb = &rec->timebases[i];
+        const ingest_time_result *tr = &in->time[i];
+        sb_add(&b, "\nTime base %zu: %s, %zu samples from %.9g s at %.9g Hz, %s", i + 1,
+               tb->source, tb->n, tb->t0_s, tb->rate_hz,
+               tr->uniform ? "uniform" : "explicit times");
+        if (!tr->uniform && isfinite(tr->median_dt_s))
+            sb_add(&b, ", %zu gap%s, jitter %.3g %%", tr->n_gaps, tr->n_gaps == 1 ? "" : "s",
+                   100.0 * tr->jitter);
+        if (tr->n_gaps > 0)
+            sb_add(&b, "; first gap at %.9g s, largest %.6g s", tr->first_gap_s,
+                   tr->largest_gap_s);
+        sb_add(&b, ".");
+    }
+    if (b.oom) {
+        free(b.s);
+        return NOMEM(err, errlen);
+    }
+    shimmy_status st = report_doc_paragraph(doc, b.s, err, errlen);
+    free(b.s);
+    if (st != SHIMMY_OK)
+        return st;
+    /* Two tables (the 13 columns of `shimmy info` do not fit A4 portrait):
+     * what each channel is, and its values. */
+    enum { NA = 9, NB = 5 };
+    static const char *const ha[NA] = {"channel", "role", "unit", "samples", "rate (Hz)",
+                                       "duration (s)", "NaN", "clipping", "time"};
+    static const report_align aa[NA] = {REPORT_ALIGN_LEFT,  REPORT_ALIGN_LEFT,
+                                        REPORT_ALIGN_LEFT,  REPORT_ALIGN_RIGHT,
+                                        REPORT_ALIGN_RIGHT, REPORT_ALIGN_RIGHT,
+                                        REPORT_ALIGN_RIGHT, REPORT_ALIGN_LEFT,
+                                        REPORT_ALIGN_LEFT};
+    static const char *const hb[NB] = {"channel (unit)", "min", "max", "mean", "RMS"};
+    const char **ca = ra_alloc(a, (rec->n_channels + 1) * NA * sizeof *ca);
+    const char **cb = ra_alloc(a, (rec->n_channels + 1) * NB * sizeof *cb);
+    if (ca == NULL || cb == NULL)
+        return NOMEM(err, errlen);
+    for (size_t c = 0; c < rec->n_channels; c++) {
+        const ingest_channel *ch = &rec->channels[c];
+        const ingest_channel_stats *s = &in->stats[c];
+        const ingest_gear_channel *g = ingest_gear_find(in->gear, ch->name);
+        const ingest_time_result *tr = &in->time[ch->timebase];
+        const char **row = ca + c * NA;
+        const char *from = g && g->unit ? g->unit : ch->unit_file;
+        row[0] = ch->name;
+        row[1] = g ? ingest_role_name(g->role) : "-";
+        row[2] = ch->converted && strcmp(from, ch->unit) != 0
+                     ? ra_printf(a, "%s → %s", from[0] ? from : "?", ch->unit)
+                     : (ch->unit[0] ? ch->unit : "-");
+        row[3] = ra_printf(a, "%zu", s->n);
+        row[4] = num(a, s->rate_hz > 0 ? s->rate_hz : NAN, "%.6g");
+        row[5] = num(a, s->duration_s, "%.6g");
+        row[6] = ra_printf(a, "%zu", s->nan_count);
+        row[7] = s->clip.n_runs > 0
+                     ? ra_printf(a, "CLIPPED: %zu samples in %zu runs from %.6g s",
+                                 s->clip.n_samples, s->clip.n_runs, s->clip_first_s)
+                 : s->clip.constant ? "constant"
+                                    : "-";
+        row[8] = tr->n_gaps > 0 ? ra_printf(a, "GAPS: %zu from %.6g s%s", tr->n_gaps,
+                                            tr->first_gap_s, tr->jitter_flag ? ", JITTER" : "")
+                 : tr->jitter_flag ? "JITTER"
+                                   : "ok";
+        row = cb + c * NB;
+        row[0] = ra_printf(a, "%s (%s)", ch->name, ch->unit[0] ? ch->unit : "-");
+        row[1] = num(a, s->clip.min, "%.5g");
+        row[2] = num(a, s->clip.max, "%.5g");
+        row[3] = num(a, s->mean, "%.5g");
+        row[4] = num(a, s->rms, "%.5g");
+    }
+    report_table t = {"The channels as `shimmy info` gives them: role in the gear file, unit "
+                      "(file or gear file → SI), samples, rate, duration, missing samples, "
+                      "suspected clipping (runs of samples stuck at the channel's extreme) "
+                      "and the time base's gaps and jitter.",
+                      NA, rec->n_channels, ha, ca, aa, 8.0};
+    if (a->oom)
+        return NOMEM(err, errlen);
+    TRY(report_doc_table(doc, &t, err, errlen));
+    report_table tb = {"Values of the channels, in SI after conversion, over their finite "
+                       "samples.",
+                       NB, rec->n_channels, hb, cb, NULL, 8.0};
+    return report_doc_table(doc, &tb, err, errlen);
+}
+
+/* ---------------------------------------------------------- document -- */
+
+typedef struct doc_job {
+    const report_analysis *in;
+    const report_analysis_params *p;
+    const ra_figs *fs;
+    const size_t *order;  /* figure indices in document order */
+    size_t nfig;
+    const char *const *files;
+    size_t nfiles;
+} doc_job;
+
+static shimmy_status add_figure(report_doc *doc, const doc_job *j, size_t k, size_t *done,
+                                char *err, size_t errlen)
+{
+    const ra_fig *f = &j->fs->f[j->order[k]];
+    shimmy_status st = report_doc_figure(doc, &f->fig, f->caption, err, errlen);
+    if (st != SHIMMY_OK)
+        shimmy_err_prefix(err, errlen, "figure %s", f->stem);
+    if (j->in->progress)
+        j->in->progress("report", (double)++*done / (double)(4 * j->nfig + 2));
+    return st;
+}
+
+static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_t *done,
+                           char *err, size_t errlen)
+{
+    const report_analysis *in = j->in;
+    const ident_analysis *an = in->an;
+    const ident_char_result *r = &an->result;
+    const ident_motion *m = &an->motion;
+    const ident_landing *L = in->landing;
+    kvs k = {.n = 0};
+    kv(&k, "Recording", in->recording_path);
+    kv(&k, "Gear file", in->gear_path);
+    kv(&k, "Analysis date", in->date);
+    kv(&k, "Software", "shimmy " SHIMMY_VERSION);
+    kv(&k, "Analysed span", ra_printf(a, "%.3f-%.3f s, %zu samples at %.6g Hz", m->t_s[0],
+                                      m->t_s[m->n - 1], m->n, m->rate_hz));
+    if (L != NULL) {
+        sbuf b = {0};
+        if (isfinite(L->t_touchdown_s))
+            sb_add(&b, "touchdown %.3f s (%s)", L->t_touchdown_s, L->touchdown_by);
+        else
+            sb_add(&b, "%s", L->on_ground_at_start ? "on the ground from the start"
+                                                  : "no touchdown found");
+        for (size_t c = 0; c < L->n_contacts; c++) {
+            if (isfinite(L->t_liftoff_s[c]))
+                sb_add(&b, ", lift-off %.3f s", L->t_liftoff_s[c]);
+            if (c + 1 < L->n_contacts && isfinite(L->t_contact_s[c + 1]))
+                sb_add(&b, ", contact %zu at %.3f s", c + 2, L->t_contact_s[c + 1]);
+        }
+        kv(&k, "Landing", b.s ? ra_printf(a, "%s", b.s) : NULL);
+        free(b.s);
+    }
+    if (a->oom)
+        return NOMEM(err, errlen);
+    TRY(report_doc_title(doc,
+                         ra_printf(a, "Shimmy investigation: %s",
+                                   basename_of(in->recording_path)),
+                         k.kv, k.n, err, errlen));
+    TRY(verdict_box(doc, in, err, errlen));
+
+    TRY(report_doc_heading(doc, 1, "Events", err, errlen));
+    if (r->n_events == 0) {
+        const char *why = ra_printf(
+            a,
+            "No event: no run of at least %zu usable windows with an oscillation (yaw "
+            "amplitude >= %.3g deg, R² >= %.2g). The largest yaw amplitude of the usable "
+            "windows outside events was %s deg. %zu of %zu windows were usable.",
+            an->params.min_event_windows, RAD2DEG * an->params.min_amp_psi_rad,
+            an->params.min_r2, num(a, RAD2DEG * r->max_amp_psi_quiet_rad, "%.3g"),
+            r->n_usable, r->n_windows);
+        TRY(report_doc_paragraph(doc, why, err, errlen));
+    }
+    for (size_t e = 0; e < r->n_events; e++) {
+        const ident_char_event *ev = &r->events[e];
+        TRY(report_doc_heading(doc, 2,
+                               ra_printf(a, "Event %zu: %.2f-%.2f s, %.2f Hz: %s", e + 1,
+                                         ev->t_start_s, ev->t_end_s, ev->f_hz.median,
+                                         ident_verdict_name(ev->verdict)),
+                               err, errlen));
+        /* table and reasons, the stability plot, the energy per model, the
+         * robustness */
+        TRY(event_table(doc, a, in, e, err, errlen));
+        for (size_t q = 0; q < j->nfig; q++)
+            if (j->fs->f[j->order[q]].event == (long)e &&
+                strncmp(j->fs->f[j->order[q]].stem, "stability", 9) == 0)
+                TRY(add_figure(doc, j, q, done, err, errlen));
+        TRY(event_energy(doc, a, in, e, err, errlen));
+        for (size_t q = 0; q < j->nfig; q++)
+            if (j->fs->f[j->order[q]].event == (long)e &&
+                strncmp(j->fs->f[j->order[q]].stem, "stability", 9) != 0)
+                TRY(add_figure(doc, j, q, done, err, errlen));
+    }
+
+    TRY(report_doc_heading(doc, 1, "Measurements", err, errlen));
+    char reasons[256];
+    ident_char_reason_text(r->unusable_reasons, reasons, sizeof reasons);
+    if (r->unusable_reasons == 0)
+        snprintf(reasons, sizeof reasons, "none");
+    TRY(report_doc_paragraph(
+        doc,
+        ra_printf(a,
+                  "From the landing to the axle motion and the characteristics per window. "
+                  "%zu of %zu analysis windows were usable (what made the others unusable: "
+                  "%s).",
+                  r->n_usable, r->n_windows, reasons),
+        err, errlen));
+    for (size_t q = 0; q < j->nfig; q++)
+        if (j->fs->f[j->order[q]].section == RA_SEC_MEASURED)
+            TRY(add_figure(doc, j, q, done, err, errlen));
+
+    TRY(settings(doc, a, in, j->p, err, errlen));
+    TRY(channel_table(doc, a, in, err, errlen));
+
+    TRY(report_doc_heading(doc, 1, "Files", err, errlen));
+    kvs fk = {.n = 0};
+    kv(&fk, "report.pdf, report.html", "this report (A4 PDF; one self-contained HTML file)");
+    kv(&fk, "figures/", ra_printf(a, "the %zu figures as PNG (150 dpi) and SVG, numbered as "
+                                     "here",
+                                  j->nfig));
+    for (size_t i = 0; i < j->nfiles; i++) {
+        const char *name = j->files[i], *what = "";
+        if (strcmp(name, "characteristics.csv") == 0)
+            what = "one row per analysis window (DESIGN.md section 7 columns)";
+        else if (strcmp(name, "motion.mat") == 0)
+            what = "axle motion, MAT v5 (time_s, y_axle_m, y_c_m, psi_deg, v_mps, ...)";
+        else if (strcmp(name, "summary.json") == 0)
+            what = "events, verdicts, reasons and every setting (JSON)";
+        kv(&fk, name, what);
+    }
+    TRY(report_doc_kvlist(doc, fk.kv, fk.n, err, errlen));
+    return a->oom ? NOMEM(err, errlen) : SHIMMY_OK;
+}
+
+static shimmy_status write_doc(const char *path, const doc_job *j, ra_arena *a, size_t *done,
+                               char *err, size_t errlen)
+{
+    report_doc *doc = report_doc_create(path, err, errlen);
+    if (doc == NULL)
+        return SHIMMY_ERR_IO;
+    shimmy_status st = build(doc, a, j, done, err, errlen);
+    if (st != SHIMMY_OK) {
+        report_doc_destroy(doc);
+        shimmy_err_prefix(err, errlen, "%s", path);
+        return st;
+    }
+    st = report_doc_finish(doc, err, errlen);
+    if (st != SHIMMY_OK)
+        shimmy_err_prefix(err, errlen, "%s", path);
+    return st;
+}
+
+shimmy_status report_analysis_write(const report_analysis *in,
+                                    const report_analysis_params *p, const char *dir,
+                                    char *err, size_t errlen)
+{
+    report_analysis_params def;
+    if (p == NULL) {
+        report_analysis_params_init(&def);
+        p = &def;
+    }
+    shimmy_status st = check_input(in, p, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    ra_figs *fs = calloc(1, sizeof *fs);
+    if (fs == NULL)
+        return NOMEM(err, errlen);
+    const ident_motion *m = &in->an->motion;
+    fs->t0 = m->t_s[0];
+    fs->t1 = m->t_s[m->n - 1];
+    size_t *order = NULL;
+    char *path = NULL;
+    size_t plen = strlen(dir) + 128;
+
+    st = ra_fig_stability(in, p, fs, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ra_fig_operating(in, p, fs, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ra_fig_accelerations(in, p, fs, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ra_fig_spectrogram(in, p, fs, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ra_fig_axle(in, p, fs, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ra_fig_characteristics(in, p, fs, err, errlen);
+    if (st != SHIMMY_OK)
+        goto done;
+    order = malloc((fs->n + 1) * sizeof *order);
+    path = malloc(plen);
+    if (order == NULL || path == NULL) {
+        st = NOMEM(err, errlen);
+        goto done;
+    }
+    /* Document order: each event's figures after its tables, then the
+     * measurements; files are numbered in that order. */
+    size_t no = 0;
+    for (size_t e = 0; e < in->an->result.n_events; e++)
+        for (size_t i = 0; i < fs->n; i++)
+            if (fs->f[i].event == (long)e)
+                order[no++] = i;
+    for (size_t i = 0; i < fs->n; i++)
+        if (fs->f[i].section == RA_SEC_MEASURED)
+            order[no++] = i;
+
+    snprintf(path, plen, "%s/figures", dir);
+    if (mkdir(path, 0777) != 0 && errno != EEXIST) {
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot create: %s", path,
+                         strerror(errno));
+        goto done;
+    }
+    size_t done_steps = 0;
+    for (size_t q = 0; q < no && st == SHIMMY_OK; q++) {
+        const ra_fig *f = &fs->f[order[q]];
+        static const char *const ext[2] = {"png", "svg"};
+        for (int x = 0; x < 2 && st == SHIMMY_OK; x++) {
+            snprintf(path, plen, "%s/figures/%02zu_%s.%s", dir, q + 1, f->stem, ext[x]);
+            st = report_figure_render(&f->fig, path, err, errlen);
+            if (st != SHIMMY_OK)
+                shimmy_err_prefix(err, errlen, "%s", path);
+            if (in->progress)
+                in->progress("report", (double)++done_steps / (double)(4 * no + 2));
+        }
+    }
+    doc_job j = {in, p, fs, order, no, in->files, in->files ? in->nfiles : 0};
+    static const char *const docs[2] = {"report.pdf", "report.html"};
+    for (int d = 0; d < 2 && st == SHIMMY_OK; d++) {
+        snprintf(path, plen, "%s/%s", dir, docs[d]);
+        st = write_doc(path, &j, &fs->mem, &done_steps, err, errlen);
+        if (in->progress)
+            in->progress("report", (double)++done_steps / (double)(4 * no + 2));
+    }
+done:
+    ra_free(&fs->mem);
+    free(fs);
+    free(order);
+    free(path);
+    return st;
+}
