@@ -4,7 +4,8 @@
 #   make deps       install the Debian packages the project needs (as root)
 #   make check      deps, build with -Werror, run every test; ends with a summary
 #   make check-asan the suite under AddressSanitizer + UndefinedBehaviorSanitizer
-#   make demo       deps, build, run the main job on the bundled recording
+#   make check-browser  headless Chromium opens the report (deps-browser installs it)
+#   make demo       deps, build, `shimmy analyse` of the bundled recording into out/demo
 #   make bench      the benchmarks, side by side with the reference tools
 #   make clean
 #
@@ -60,8 +61,9 @@ DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-de
                   libcairo2-dev libpango1.0-dev zlib1g-dev \
                   python3-numpy python3-scipy python3-pandas python3-h5py python3-jsonschema \
                   poppler-utils
+BROWSER_PACKAGES = chromium
 
-.PHONY: all deps check check-asan demo bench clean tests FORCE
+.PHONY: all deps deps-browser check check-asan check-browser demo bench clean tests FORCE
 all: $(SHIMMY)
 
 # Rebuild everything when the flags change (e.g. `make check` adds -Werror).
@@ -113,20 +115,30 @@ $(BUILD)/bench/%: $(BUILD)/obj/tests/bench/%.o $(LIBSHIMMY)
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_LDFLAGS) -o $@ $< $(LIBSHIMMY) $(ALL_LDLIBS)
 
-deps:
+# install_missing PACKAGES: installs the Debian packages not yet installed (as root).
+define install_missing
 	@missing=""; \
-	for p in $(DEBIAN_PACKAGES); do \
+	for p in $(1); do \
 	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' \
 	    || missing="$$missing $$p"; \
 	done; \
-	if [ -z "$$missing" ]; then echo "deps: every Debian package is installed"; exit 0; fi; \
-	echo "deps: missing:$$missing"; \
+	if [ -z "$$missing" ]; then echo "$@: every Debian package is installed"; exit 0; fi; \
+	echo "$@: missing:$$missing"; \
 	if [ "$$(id -u)" != 0 ]; then \
-	  echo "deps: run as root, or: sudo apt-get install -y$$missing"; exit 1; \
+	  echo "$@: run as root, or: sudo apt-get install -y$$missing"; exit 1; \
 	fi; \
 	export DEBIAN_FRONTEND=noninteractive; \
 	apt-get install -y --no-install-recommends $$missing \
 	  || { apt-get update && apt-get install -y --no-install-recommends $$missing; }
+endef
+
+deps:
+	$(call install_missing,$(DEBIAN_PACKAGES))
+
+# The browser test's Chromium (Debian's), apart from `make deps`: only
+# `make check-browser` needs it.
+deps-browser:
+	$(call install_missing,$(BROWSER_PACKAGES))
 
 check: deps
 	$(MAKE) WERROR=-Werror tests
@@ -140,9 +152,14 @@ check-asan: deps
 	  SHIMMY=build-asan/shimmy BUILD=build-asan PYTHON=$(PYTHON) sh tests/run.sh \
 	  $(TEST_DIRS:%=build-asan/tests/test_%)
 
+# Headless Chromium opens the report from disk with the network off.
+check-browser: deps-browser
+	$(MAKE) all
+	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/browser/run.sh
+
 demo: deps
 	$(MAKE) all
-	$(SHIMMY) info $(DEMO_RECORDING) --gear $(DEMO_GEAR)
+	$(SHIMMY) analyse $(DEMO_RECORDING) --gear $(DEMO_GEAR) -o out/demo --force
 
 bench: deps
 	$(MAKE) all $(BENCH_BINS)
