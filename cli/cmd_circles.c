@@ -12,12 +12,14 @@
 
 #include "cli/cli.h"
 #include "identify/identify.h"
+#include "report/report.h"
 
 #define CMD "circles"
 #define MAX_LIST 64
 #define BODE_N 200
 #define BODE_MIN 1e-3
 #define BODE_MAX 0.5
+#define MAX_FIG_CIRCLES 20 /* legend entries of one figure */
 
 static void print_help(void)
 {
@@ -54,6 +56,9 @@ static void print_help(void)
         "  --keldysh-cbeta K (N m/rad), --keldysh-kv K (N s/m), --keldysh-kbeta K\n"
         "                     (N m s/rad): Keldysh parameters (default eq. 4.68, no damping)\n"
         "  -o OUT.csv         output file, or - for stdout (not with --point, --bode)\n"
+        "  -o OUT.svg|.png|.pdf  the stability-circle figure instead (thesis figures\n"
+        "                     2.15, 4.24-4.27): the W = 0 circles in units of a with the\n"
+        "                     unstable side shaded and the --point points (not --bode)\n"
         "  -h, --help         this text\n"
         "\n"
         "OUT.csv, one row per model and wavelength:\n"
@@ -72,9 +77,10 @@ static void print_help(void)
         "  from %g to %g): model,a_over_lambda, then NAME_mag,NAME_phase_deg for\n"
         "  fy_alpha mz_alpha fy_phi mz_phi fy_psi mz_psi (side slip, turn slip, pure yaw),\n"
         "  normalised by C_fa, C_ma = -t_p C_fa, and a for turn slip; phases unwrapped.\n"
-        "Figures (OUT.svg, .png, .pdf) come with the report; this version writes CSV.\n"
+        "The figure is the polar plot of `shimmy analyse`: distance eta/a, angle xi;\n"
+        "at most %d circles (models x wavelengths).\n"
         "Exit status: 0 success, 1 processing error, 2 usage error.\n",
-        BODE_N, BODE_MIN, BODE_MAX);
+        BODE_N, BODE_MIN, BODE_MAX, MAX_FIG_CIRCLES);
 }
 
 typedef struct circles_args {
@@ -383,6 +389,87 @@ static char *companion(const char *out, const char *what)
     return s;
 }
 
+/* The stability-circle figure (report_polar, as in the report of `shimmy
+ * analyse`): every model's circle at every wavelength, the points. */
+static int write_figure(const circles_args *ar)
+{
+    circles_job *job = calloc(1, sizeof *job);
+    if (job == NULL) {
+        cli_error("out of memory");
+        return CLI_EXIT_ERROR;
+    }
+    int rc = setup(ar, job);
+    if (rc) {
+        free(job);
+        return rc;
+    }
+    size_t total = (size_t)job->n_models * (size_t)job->n_lambda;
+    if (total > MAX_FIG_CIRCLES) {
+        int nm = job->n_models, nl = job->n_lambda;
+        free(job);
+        return cli_usage_error(CMD, "%zu circles (%d models x %d wavelengths) do not fit one "
+                                    "figure (at most %d): choose --models or fewer --lambda",
+                               total, nm, nl, MAX_FIG_CIRCLES);
+    }
+    double a = job->p.a;
+    report_circle circ[MAX_FIG_CIRCLES];
+    char labels[MAX_FIG_CIRCLES][96];
+    size_t nc = 0, skipped = 0;
+    for (int m = 0; m < job->n_models; m++)
+        for (int l = 0; l < job->n_lambda; l++) {
+            ident_tyre_circle c;
+            ident_tyre_circle_at(&job->tyres[m], job->lambda[l], &c);
+            if (c.kind != IDENT_TYRE_CIRCLE || !(c.r > 0.0) || !isfinite(c.r)) {
+                skipped++;
+                continue;
+            }
+            if (job->n_models > 1)
+                snprintf(labels[nc], sizeof labels[nc], "%s, λ = %.3ga",
+                         ident_tyre_model_name(job->tyres[m].model), job->lambda[l] / a);
+            else
+                snprintf(labels[nc], sizeof labels[nc], "λ = %.3ga", job->lambda[l] / a);
+            circ[nc] = (report_circle){c.xc / a, c.yc / a, c.r / a, labels[nc],
+                                       c.inside_is_unstable, (int)nc};
+            nc++;
+        }
+    if (skipped > 0)
+        fprintf(stderr, "shimmy %s: note: %zu of %zu W = 0 sets are lines or empty, not "
+                        "circles: left out of the figure\n",
+                CMD, skipped, total);
+    double eta_a[MAX_LIST];
+    for (size_t i = 0; i < job->n_points; i++)
+        eta_a[i] = job->eta[i] / a;
+    char title[REPORT_MAX_LABEL];
+    if (job->n_models == 1)
+        snprintf(title, sizeof title, "W = 0 circles, %s (σ = %.3ga, t_p = %.3ga)",
+                 ident_tyre_model_name(job->tyres[0].model), job->tyres[0].sigma / a,
+                 job->tyres[0].t_p / a);
+    else
+        snprintf(title, sizeof title, "W = 0 circles (σ = %.3ga, t_p = %.3ga)",
+                 job->p.sigma / a, job->p.t_p / a);
+    report_polar pl;
+    memset(&pl, 0, sizeof pl);
+    pl.title = title;
+    pl.circles = circ;
+    pl.ncircles = nc;
+    pl.eta_over_a = eta_a;
+    pl.xi_deg = job->xi_deg;
+    pl.npoints = job->n_points;
+    pl.points_label = "measured points";
+    report_figure fig = report_figure_polar(&pl);
+    char err[SHIMMY_ERRLEN];
+    shimmy_status st = nc + job->n_points == 0
+                           ? shimmy_errf(err, sizeof err, SHIMMY_ERR_INVALID,
+                                         "nothing to draw: no circle and no --point")
+                           : report_figure_render(&fig, ar->out, err, sizeof err);
+    free(job);
+    if (st != SHIMMY_OK) {
+        cli_error("%s", err);
+        return cli_exit_for(st);
+    }
+    return CLI_EXIT_OK;
+}
+
 int cli_cmd_circles(int argc, char **argv)
 {
     for (int i = 1; i < argc; i++)
@@ -394,12 +481,12 @@ int cli_cmd_circles(int argc, char **argv)
     int rc = parse_argv(argc, argv, &ar);
     if (rc)
         return rc;
-    if (ar.out && (ends_with(ar.out, ".svg") || ends_with(ar.out, ".png") ||
-                   ends_with(ar.out, ".pdf"))) {
-        cli_error("%s: figures come with the report (not in this version); write the "
-                  "circles as CSV with -o OUT.csv", ar.out);
-        return CLI_EXIT_ERROR;
-    }
+    int figure = ar.out && (ends_with(ar.out, ".svg") || ends_with(ar.out, ".png") ||
+                            ends_with(ar.out, ".pdf"));
+    if (figure && ar.bode)
+        return cli_usage_error(CMD, "--bode writes CSV: give -o OUT.csv");
+    if (figure)
+        return write_figure(&ar);
     if (ar.out && strcmp(ar.out, "-") != 0 && !ends_with(ar.out, ".csv"))
         return cli_usage_error(CMD, "-o %s: the output name must end in .csv (or be - for "
                                     "stdout)", ar.out);

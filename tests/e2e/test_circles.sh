@@ -1,5 +1,5 @@
 # test_circles.sh - `shimmy circles`: CSV contract, numbers against eq. 2.25,
-# measured points, Bode data, and the usage errors.
+# measured points, Bode data, the stability-circle figure, and the usage errors.
 . tests/e2e/lib.sh
 
 T=$E2E_TMP
@@ -54,9 +54,34 @@ if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/b.bode.csv")" -eq 401 ] &&
     awk -F, '$1 == "rogers" && $2 == 0.001 { exit !(($3 - 1)^2 < 1e-4) }' "$T/b.bode.csv"
 then ok "circles --bode: transfer functions per model"; else fail "circles --bode (status $rc)"; fi
 
-expect_error "circles: a figure output says figures come with the report" 1 \
-    "figures come with the report" circles $BASE --lambda 50a -o "$T/c.svg"
-if [ ! -e "$T/c.svg" ]; then ok "circles: no figure file written"; else fail "circles: figure file"; fi
+# the stability-circle figure (figure 2.15) in the three formats
+okfig=1
+for ext in svg png pdf; do
+    # shellcheck disable=SC2086
+    run_shimmy circles $BASE --lambda 20a,40a,60a,80a --models straight_tangent \
+        --point 5.5a,225 -o "$T/fig.$ext"
+    [ "$rc" -eq 0 ] && [ -s "$T/fig.$ext" ] || okfig=0
+done
+if [ "$okfig" = 1 ] && "$PYTHON" - "$T/fig" <<'PY'
+import struct, subprocess, sys, xml.etree.ElementTree as ET
+p = sys.argv[1]
+assert ET.parse(p + ".svg").getroot().tag.endswith("svg")
+head = open(p + ".png", "rb").read(24)
+assert head[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">II", head[16:24])[0] > 500
+text = " ".join(subprocess.run(["pdftotext", p + ".pdf", "-"], capture_output=True,
+                               text=True).stdout.split())
+for t in ("W = 0 circles, straight_tangent", "λ = 20a", "λ = 80a", "measured points",
+          "W > 0 (unstable side)"):
+    assert t in text, t
+PY
+then ok "circles: the stability-circle figure as SVG, PNG and PDF"
+else fail "circles: the stability-circle figure"; fi
+expect_error "circles: too many circles for one figure" 2 "30 circles .* do not fit one figure" \
+    circles $BASE --lambda 50a,60a,70a -o "$T/many.svg"
+expect_error "circles: --bode with a figure is a usage error" 2 "--bode writes CSV" \
+    circles $BASE --lambda 50a --bode -o "$T/b.svg"
+if [ ! -e "$T/many.svg" ] && [ ! -e "$T/b.svg" ]; then ok "circles: no figure on a usage error"
+else fail "circles: figure written despite a usage error"; fi
 expect_error "circles: unwritable output is an error" 1 "no/such/dir" \
     circles $BASE --lambda 50a -o "$T/no/such/dir/c.csv"
 

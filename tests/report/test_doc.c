@@ -251,9 +251,12 @@ static void bad_documents_are_reported(void **state)
         assert_non_null(strstr(err, "table needs 1 to 20 columns"));
         const char *hdr[1] = {"h"}, *cells[1] = {"c"};
         report_align al[1] = {(report_align)7};
-        report_table t2 = {NULL, 1, 1, hdr, cells, al};
+        report_table t2 = {NULL, 1, 1, hdr, cells, al, 0.0};
         assert_int_equal(report_doc_table(d, &t2, err, sizeof err), SHIMMY_ERR_INVALID);
         assert_non_null(strstr(err, "column 1: unknown alignment 7"));
+        report_table t3 = {NULL, 1, 1, hdr, cells, NULL, 3.0};
+        assert_int_equal(report_doc_table(d, &t3, err, sizeof err), SHIMMY_ERR_INVALID);
+        assert_non_null(strstr(err, "table font size 3 pt"));
         report_kv kv[1] = {{NULL, "v"}};
         assert_int_equal(report_doc_kvlist(d, kv, 1, err, sizeof err), SHIMMY_ERR_INVALID);
         assert_non_null(strstr(err, "item key is missing"));
