@@ -78,12 +78,18 @@ static int parse_args(int argc, char **argv, analyse_args *a)
     ident_analysis_params_init(&a->p);
     opterr = 0;
     optind = 1;
-    int c;
+    int c, rc;
     while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'h': print_help(); return CLI_EXIT_OK;
-        case O_GEAR: a->gear = optarg; break;
-        case 'o': a->out = optarg; break;
+        case O_GEAR:
+            if ((rc = cli_set_once(&a->gear, optarg, CMD, "--gear")) >= 0)
+                return rc;
+            break;
+        case 'o':
+            if ((rc = cli_set_once(&a->out, optarg, CMD, "-o")) >= 0)
+                return rc;
+            break;
         case O_FORCE: a->force = 1; break;
         case O_REF: {
             int m = ident_tyre_model_find(optarg);

@@ -94,13 +94,22 @@ static int parse_args(int argc, char **argv, identify_args *a)
     ident_analysis_params_init(&a->p);
     opterr = 0;
     optind = 1;
-    int c;
+    int c, rc;
     while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'h': print_help(); return CLI_EXIT_OK;
-        case O_GEAR: a->gear = optarg; break;
-        case 'o': a->out = optarg; break;
-        case O_JSON: a->json = optarg; break;
+        case O_GEAR:
+            if ((rc = cli_set_once(&a->gear, optarg, CMD, "--gear")) >= 0)
+                return rc;
+            break;
+        case 'o':
+            if ((rc = cli_set_once(&a->out, optarg, CMD, "-o")) >= 0)
+                return rc;
+            break;
+        case O_JSON:
+            if ((rc = cli_set_once(&a->json, optarg, CMD, "--json")) >= 0)
+                return rc;
+            break;
         case O_REF:
             if (parse_model(optarg, &a->p.chr.reference) != 0)
                 return cli_usage_error(CMD, "--reference: unknown tyre model '%s'", optarg);
@@ -191,8 +200,10 @@ int cli_cmd_identify(int argc, char **argv)
         st = ingest_gear_read(a.gear, &gear, err, sizeof err);
         if (st == SHIMMY_OK)
             st = ident_motion_read(a.input, &an.motion, err, sizeof err);
-        if (st == SHIMMY_OK)
-            st = ident_analysis_run_motion(&gear, &a.p, &an, err, sizeof err);
+        if (st == SHIMMY_OK &&
+            (st = ident_analysis_run_motion(&gear, &a.p, &an, err, sizeof err)) != SHIMMY_OK &&
+            strncmp(err, a.gear, strlen(a.gear)) != 0)
+            shimmy_err_prefix(err, sizeof err, "%s", a.input); /* context: the motion file */
     } else {
         st = cli_load_recording(a.input, a.gear, &gear, &rec, err, sizeof err);
         if (st == SHIMMY_OK)

@@ -20,6 +20,8 @@ expect_error "analyse: no recording is a usage error" 2 "expected one RECORDING"
     analyse --gear testdata/flight228.gear -o "$T/x"
 expect_error "analyse: unknown option" 2 "unknown option '--bogus'" \
     analyse $F228 -o "$T/x" --bogus
+expect_error "analyse: --gear twice is a usage error" 2 "--gear" \
+    analyse $F228 --gear testdata/flight228_v5.gear -o "$T/x"
 expect_error "analyse: unknown reference model" 2 "unknown tyre model 'nope'" \
     analyse $F228 -o "$T/x" --reference nope
 
