@@ -11,7 +11,7 @@ int main(int argc, char **argv)
 {
     const char *name = argv[1];
     uint64_t seed = argc > 2 ? strtoull(argv[2], NULL, 10) : 0;
-    int noise = argc > 3 ? atoi(argv[3]) : 1;
+    int noise = argc > 3 ? (int)strtol(argv[3], NULL, 10) : 1;
     char err[1024];
     testdata_scenario s;
     if (testdata_scenario_make(name, seed, &s, err, sizeof err)) { fprintf(stderr, "%s\n", err); return 1; }

@@ -11,15 +11,15 @@
 #include <math.h>
 /* flight228: worst per-window error vs distance from the nearest segment edge, over seeds */
 int main(int argc, char **argv){
- double fc = atof(argv[1]); int nseeds = atoi(argv[2]); double cut = atof(argv[3]); /* 0: no cut (only the clip edge) */
+ double fc = strtod(argv[1], NULL); int nseeds = (int)strtol(argv[2], NULL, 10); double cut = strtod(argv[3], NULL); /* 0: no cut (only the clip edge) */
  double bins[] = {0.05,0.1,0.15,0.2,0.25,0.3,0.4,0.6,100}; enum{NB=9}; double wa[NB]={0}, wp[NB]={0}; int cnt[NB]={0};
  for (int seed = 0; seed < nseeds; seed++) {
  mfx f; mfx_make(&f, "flight228", seed, 1);
  const char *acc[] = {"ACC_JD_X", "ACC_JD_Y", "ACC_WI_X", "ACC_WO_X"};
  if (cut > 0) for (int k=0;k<4;k++) mfx_nan(&f, acc[k], cut, cut+0.01);
  ident_motion m; ident_motion_init(&m); char err[1024]; ident_motion_params p; ident_motion_params_init(&p); p.unreliable_s = 0; p.highpass_hz = fc;
- if (argc > 4) p.ar_order_s = atof(argv[4]);
- if (argc > 5) p.ar_fit_s = atof(argv[5]);
+ if (argc > 4) p.ar_order_s = strtod(argv[4], NULL);
+ if (argc > 5) p.ar_fit_s = strtod(argv[5], NULL);
  if (ident_motion_compute(&f.rec,&f.gear,&p,&m,err,sizeof err)) { puts(err); return 1; }
  /* segment edges of lateral */
  double edges[16]; int ne = 0;
