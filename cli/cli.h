@@ -63,6 +63,13 @@ struct json_t;
 shimmy_status cli_write_json(const struct json_t *root, const char *path, char *err,
                              size_t errlen);
 
+/* The analysis options shared by `identify` and `analyse`: --reference MODEL
+ * (a tyre-model name) and --highpass HZ (> 0). Each stores its value in p
+ * and returns -1, or prints a usage error and returns its exit code. */
+struct ident_analysis_params;
+int cli_option_reference(const char *cmd, const char *text, struct ident_analysis_params *p);
+int cli_option_highpass(const char *cmd, const char *text, struct ident_analysis_params *p);
+
 /* The subcommands (each in its own cmd_*.c). */
 int cli_cmd_info(int argc, char **argv);
 int cli_cmd_identify(int argc, char **argv);

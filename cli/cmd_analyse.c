@@ -91,18 +91,13 @@ static int parse_args(int argc, char **argv, analyse_args *a)
                 return rc;
             break;
         case O_FORCE: a->force = 1; break;
-        case O_REF: {
-            int m = ident_tyre_model_find(optarg);
-            if (m < 0)
-                return cli_usage_error(CMD, "--reference: unknown tyre model '%s'", optarg);
-            a->p.chr.reference = (ident_tyre_model)m;
+        case O_REF:
+            if ((rc = cli_option_reference(CMD, optarg, &a->p)) >= 0)
+                return rc;
             break;
-        }
         case O_HP:
-            if (cli_parse_double(optarg, &a->p.motion.highpass_hz) != 0 ||
-                !(a->p.motion.highpass_hz > 0.0))
-                return cli_usage_error(CMD, "--highpass: '%s' is not a frequency > 0 (Hz)",
-                                       optarg);
+            if ((rc = cli_option_highpass(CMD, optarg, &a->p)) >= 0)
+                return rc;
             break;
         case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
         default: return cli_usage_error(CMD, "unknown option '%s'", argv[optind - 1]);

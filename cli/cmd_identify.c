@@ -49,16 +49,6 @@ static void print_help(void)
         p.motion.highpass_hz);
 }
 
-static int parse_model(const char *text, ident_tyre_model *out)
-{
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
-        if (strcmp(text, ident_tyre_model_name((ident_tyre_model)m)) == 0) {
-            *out = (ident_tyre_model)m;
-            return 0;
-        }
-    return -1;
-}
-
 static int parse_band(const char *text, double *lo, double *hi)
 {
     char buf[64];
@@ -113,8 +103,8 @@ static int parse_args(int argc, char **argv, identify_args *a)
                 return rc;
             break;
         case O_REF:
-            if (parse_model(optarg, &a->p.chr.reference) != 0)
-                return cli_usage_error(CMD, "--reference: unknown tyre model '%s'", optarg);
+            if ((rc = cli_option_reference(CMD, optarg, &a->p)) >= 0)
+                return rc;
             break;
         case O_WIN:
             if (cli_parse_double(optarg, &a->p.chr.window_cycles) != 0 ||
@@ -133,10 +123,8 @@ static int parse_args(int argc, char **argv, identify_args *a)
                                             "0 < LO < HI", optarg);
             break;
         case O_HP:
-            if (cli_parse_double(optarg, &a->p.motion.highpass_hz) != 0 ||
-                !(a->p.motion.highpass_hz > 0.0))
-                return cli_usage_error(CMD, "--highpass: '%s' is not a frequency > 0 (Hz)",
-                                       optarg);
+            if ((rc = cli_option_highpass(CMD, optarg, &a->p)) >= 0)
+                return rc;
             break;
         case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
         default: return cli_usage_error(CMD, "unknown option '%s'", argv[optind - 1]);

@@ -10,6 +10,7 @@
 #include <jansson.h>
 
 #include "cli/cli.h"
+#include "identify/identify.h"
 
 void cli_error(const char *fmt, ...)
 {
@@ -106,5 +107,21 @@ int cli_set_once(const char **slot, const char *value, const char *cmd, const ch
     if (*value == '\0')
         return cli_usage_error(cmd, "%s needs a value", opt);
     *slot = value;
+    return -1;
+}
+
+int cli_option_reference(const char *cmd, const char *text, ident_analysis_params *p)
+{
+    int m = ident_tyre_model_find(text);
+    if (m < 0)
+        return cli_usage_error(cmd, "--reference: unknown tyre model '%s'", text);
+    p->chr.reference = (ident_tyre_model)m;
+    return -1;
+}
+
+int cli_option_highpass(const char *cmd, const char *text, ident_analysis_params *p)
+{
+    if (cli_parse_double(text, &p->motion.highpass_hz) != 0 || !(p->motion.highpass_hz > 0.0))
+        return cli_usage_error(cmd, "--highpass: '%s' is not a frequency > 0 (Hz)", text);
     return -1;
 }
