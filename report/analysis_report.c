@@ -84,6 +84,17 @@ static void sb_add(sbuf *b, const char *fmt, ...)
     b->len += (size_t)n;
 }
 
+/* Emits the built text as a paragraph and frees the builder (also on out
+ * of memory). */
+static shimmy_status sb_paragraph(report_doc *doc, sbuf *b, char *err, size_t errlen)
+{
+    shimmy_status st = b->oom ? NOMEM(err, errlen)
+                              : report_doc_paragraph(doc, b->s ? b->s : "", err, errlen);
+    free(b->s);
+    memset(b, 0, sizeof *b);
+    return st;
+}
+
 /* A reason as a sentence: capital first letter, full stop. */
 static void sb_sentence(sbuf *b, const char *text)
 {
@@ -250,13 +261,7 @@ static shimmy_status event_table(report_doc *doc, ra_arena *a, const report_anal
     sbuf b = {0};
     for (size_t k = 0; k < ev->n_reasons; k++)
         sb_add(&b, "%s• %s", k ? "\n" : "", ev->reasons[k]);
-    if (b.oom) {
-        free(b.s);
-        return NOMEM(err, errlen);
-    }
-    shimmy_status st = report_doc_paragraph(doc, b.s ? b.s : "", err, errlen);
-    free(b.s);
-    return st;
+    return sb_paragraph(doc, &b, err, errlen);
 }
 
 static shimmy_status event_energy(report_doc *doc, ra_arena *a, const report_analysis *in,
@@ -339,12 +344,7 @@ static shimmy_status settings(report_doc *doc, ra_arena *a, const report_analysi
         sb_add(&b, "%s• recording: %s", b.len ? "\n" : "", in->rec->notes[i]);
     if (b.len == 0)
         sb_add(&b, "None.");
-    if (b.oom) {
-        free(b.s);
-        return NOMEM(err, errlen);
-    }
-    shimmy_status st = report_doc_paragraph(doc, b.s, err, errlen);
-    free(b.s);
+    shimmy_status st = sb_paragraph(doc, &b, err, errlen);
     if (st != SHIMMY_OK)
         return st;
 
@@ -472,12 +472,7 @@ static shimmy_status channel_table(report_doc *doc, ra_arena *a, const report_an
                    tr->largest_gap_s);
         sb_add(&b, ".");
     }
-    if (b.oom) {
-        free(b.s);
-        return NOMEM(err, errlen);
-    }
-    shimmy_status st = report_doc_paragraph(doc, b.s, err, errlen);
-    free(b.s);
+    shimmy_status st = sb_paragraph(doc, &b, err, errlen);
     if (st != SHIMMY_OK)
         return st;
     /* Two tables (the 13 columns of `shimmy info` do not fit A4 portrait):
