@@ -36,7 +36,7 @@ ALL_LDFLAGS  = $(SAN) -pthread $(LDFLAGS)
 ALL_LDLIBS   = $(PKG_LIBS) $(CSV_LIBS) $(UDUNITS_LIBS) -lm $(LDLIBS)
 
 # Every library folder is compiled into one archive; cli/ is the command layer.
-LIB_DIRS  = common ingest dsp identify report testdata
+LIB_DIRS  = common ingest dsp model identify report testdata
 LIB_SRCS  = $(foreach d,$(LIB_DIRS),$(wildcard $(d)/*.c))
 CLI_SRCS  = $(wildcard cli/*.c)
 LIB_OBJS  = $(LIB_SRCS:%.c=$(BUILD)/obj/%.o)

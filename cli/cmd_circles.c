@@ -197,10 +197,10 @@ static int int_arg(const char *opt, const char *text, int *out)
 }
 
 typedef struct circles_job {
-    ident_tyre_params p;
+    model_tyre_params p;
     double lambda[MAX_LIST];
     int n_lambda;
-    ident_tyre tyres[IDENT_TYRE_N_MODELS];
+    model_tyre tyres[MODEL_TYRE_N_MODELS];
     int n_models;
     double eta[MAX_LIST], xi_deg[MAX_LIST];
     size_t n_points;
@@ -217,8 +217,8 @@ static int setup(const circles_args *ar, circles_job *job)
         (rc = length_arg("--sigma", ar->sigma, a, 1, &sigma)) ||
         (rc = length_arg("--tp", ar->tp, a, 0, &tp)))
         return rc;
-    ident_tyre_params *p = &job->p;
-    ident_tyre_params_init(p, a, sigma, tp);
+    model_tyre_params *p = &job->p;
+    model_tyre_params_init(p, a, sigma, tp);
     if ((rc = number_arg("--v", ar->v, &p->v)) || (rc = number_arg("--cfa", ar->cfa, &p->cfa)) ||
         (rc = int_arg("--smiley-n", ar->smiley_n, &p->smiley_n)) ||
         (rc = int_arg("--kluiters-n", ar->kluiters_n, &p->kluiters_n)) ||
@@ -250,9 +250,9 @@ static int setup(const circles_args *ar, circles_job *job)
     job->n_lambda = n;
     free(buf);
 
-    int chosen[IDENT_TYRE_N_MODELS], nm = 0;
+    int chosen[MODEL_TYRE_N_MODELS], nm = 0;
     if (ar->models == NULL || strcmp(ar->models, "all") == 0) {
-        for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+        for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
             chosen[nm++] = m;
     } else {
         n = split_list(ar->models, &buf, items);
@@ -262,7 +262,7 @@ static int setup(const circles_args *ar, circles_job *job)
                                         "list of model names", ar->models);
         }
         for (int i = 0; i < n; i++) {
-            int id = ident_tyre_model_find(items[i]);
+            int id = model_tyre_model_find(items[i]);
             int dup = 0;
             for (int k = 0; k < nm; k++)
                 dup |= chosen[k] == id;
@@ -280,8 +280,8 @@ static int setup(const circles_args *ar, circles_job *job)
     }
     char err[SHIMMY_ERRLEN];
     for (int i = 0; i < nm; i++) {
-        if (ident_tyre_bind(&job->tyres[i], (ident_tyre_model)chosen[i], p, err, sizeof err))
-            return cli_usage_error(CMD, "%s: %s", ident_tyre_model_name((ident_tyre_model)chosen[i]),
+        if (model_tyre_bind(&job->tyres[i], (model_tyre_model)chosen[i], p, err, sizeof err))
+            return cli_usage_error(CMD, "%s: %s", model_tyre_model_name((model_tyre_model)chosen[i]),
                                    err);
         if (job->tyres[i].note[0])
             fprintf(stderr, "shimmy %s: note: %s\n", CMD, job->tyres[i].note);
@@ -314,10 +314,10 @@ static void write_circles(FILE *fp, const circles_job *job)
                 "inside_is_unstable\n");
     for (int m = 0; m < job->n_models; m++)
         for (int l = 0; l < job->n_lambda; l++) {
-            ident_tyre_circle c;
-            ident_tyre_circle_at(&job->tyres[m], job->lambda[l], &c);
+            model_tyre_circle c;
+            model_tyre_circle_at(&job->tyres[m], job->lambda[l], &c);
             fprintf(fp, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n",
-                    ident_tyre_model_name(job->tyres[m].model), job->lambda[l],
+                    model_tyre_model_name(job->tyres[m].model), job->lambda[l],
                     job->lambda[l] / a, c.xc / a, c.yc / a, c.r / a, c.xc, c.yc, c.r,
                     c.inside_is_unstable);
         }
@@ -326,23 +326,23 @@ static void write_circles(FILE *fp, const circles_job *job)
 static shimmy_status write_points(FILE *fp, const circles_job *job, char *err, size_t errlen)
 {
     const double a = job->p.a;
-    ident_tyre_box box;
-    ident_tyre_box_init(&box);
+    model_tyre_box box;
+    model_tyre_box_init(&box);
     fprintf(fp, "model,lambda_m,lambda_over_a,eta_m,eta_over_a,xi_deg,W_over_a,inside,"
                 "robustness\n");
     for (size_t i = 0; i < job->n_points; i++)
         for (int l = 0; l < job->n_lambda; l++)
             for (int m = 0; m < job->n_models; m++) {
-                const ident_tyre *t = &job->tyres[m];
+                const model_tyre *t = &job->tyres[m];
                 double xi = job->xi_deg[i] * M_PI / 180.0, frac;
-                double w = ident_tyre_energy(t, job->lambda[l], job->eta[i], xi);
-                shimmy_status st = ident_tyre_robustness(t->model, &job->p, &box,
+                double w = model_tyre_energy(t, job->lambda[l], job->eta[i], xi);
+                shimmy_status st = model_tyre_robustness(t->model, &job->p, &box,
                                                          job->lambda[l], job->eta[i], xi,
                                                          &frac, err, errlen);
                 if (st)
                     return st;
                 fprintf(fp, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.6g\n",
-                        ident_tyre_model_name(t->model), job->lambda[l], job->lambda[l] / a,
+                        model_tyre_model_name(t->model), job->lambda[l], job->lambda[l] / a,
                         job->eta[i], job->eta[i] / a, job->xi_deg[i], w / a, w > 0, frac);
             }
     return SHIMMY_OK;
@@ -350,23 +350,23 @@ static shimmy_status write_points(FILE *fp, const circles_job *job, char *err, s
 
 static shimmy_status write_bode(FILE *fp, const circles_job *job, char *err, size_t errlen)
 {
-    double al[BODE_N], mag[IDENT_TYRE_BODE_N * BODE_N], ph[IDENT_TYRE_BODE_N * BODE_N];
+    double al[BODE_N], mag[MODEL_TYRE_BODE_N * BODE_N], ph[MODEL_TYRE_BODE_N * BODE_N];
     for (int i = 0; i < BODE_N; i++)
         al[i] = BODE_MIN * pow(BODE_MAX / BODE_MIN, i / (BODE_N - 1.0));
     fprintf(fp, "model,a_over_lambda");
-    for (size_t j = 0; j < IDENT_TYRE_BODE_N; j++)
-        fprintf(fp, ",%s_mag,%s_phase_deg", ident_tyre_bode_name(j), ident_tyre_bode_name(j));
+    for (size_t j = 0; j < MODEL_TYRE_BODE_N; j++)
+        fprintf(fp, ",%s_mag,%s_phase_deg", model_tyre_bode_name(j), model_tyre_bode_name(j));
     fputc('\n', fp);
     for (int m = 0; m < job->n_models; m++) {
-        const ident_tyre *t = &job->tyres[m];
-        shimmy_status st = ident_tyre_bode(t, al, BODE_N, mag, ph, err, errlen);
+        const model_tyre *t = &job->tyres[m];
+        shimmy_status st = model_tyre_bode(t, al, BODE_N, mag, ph, err, errlen);
         if (st)
             return st;
         for (int i = 0; i < BODE_N; i++) {
-            fprintf(fp, "%s,%.10g", ident_tyre_model_name(t->model), al[i]);
-            for (size_t j = 0; j < IDENT_TYRE_BODE_N; j++)
-                fprintf(fp, ",%.10g,%.10g", mag[IDENT_TYRE_BODE_N * i + j],
-                        ph[IDENT_TYRE_BODE_N * i + j]);
+            fprintf(fp, "%s,%.10g", model_tyre_model_name(t->model), al[i]);
+            for (size_t j = 0; j < MODEL_TYRE_BODE_N; j++)
+                fprintf(fp, ",%.10g,%.10g", mag[MODEL_TYRE_BODE_N * i + j],
+                        ph[MODEL_TYRE_BODE_N * i + j]);
             fputc('\n', fp);
         }
     }
@@ -417,15 +417,15 @@ static int write_figure(const circles_args *ar)
     size_t nc = 0, skipped = 0;
     for (int m = 0; m < job->n_models; m++)
         for (int l = 0; l < job->n_lambda; l++) {
-            ident_tyre_circle c;
-            ident_tyre_circle_at(&job->tyres[m], job->lambda[l], &c);
-            if (c.kind != IDENT_TYRE_CIRCLE || !(c.r > 0.0) || !isfinite(c.r)) {
+            model_tyre_circle c;
+            model_tyre_circle_at(&job->tyres[m], job->lambda[l], &c);
+            if (c.kind != MODEL_TYRE_CIRCLE || !(c.r > 0.0) || !isfinite(c.r)) {
                 skipped++;
                 continue;
             }
             if (job->n_models > 1)
                 snprintf(labels[nc], sizeof labels[nc], "%s, λ = %.3ga",
-                         ident_tyre_model_name(job->tyres[m].model), job->lambda[l] / a);
+                         model_tyre_model_name(job->tyres[m].model), job->lambda[l] / a);
             else
                 snprintf(labels[nc], sizeof labels[nc], "λ = %.3ga", job->lambda[l] / a);
             circ[nc] = (report_circle){c.xc / a, c.yc / a, c.r / a, labels[nc],
@@ -442,7 +442,7 @@ static int write_figure(const circles_args *ar)
     char title[REPORT_MAX_LABEL];
     if (job->n_models == 1)
         snprintf(title, sizeof title, "W = 0 circles, %s (σ = %.3ga, t_p = %.3ga)",
-                 ident_tyre_model_name(job->tyres[0].model), job->tyres[0].sigma / a,
+                 model_tyre_model_name(job->tyres[0].model), job->tyres[0].sigma / a,
                  job->tyres[0].t_p / a);
     else
         snprintf(title, sizeof title, "W = 0 circles (σ = %.3ga, t_p = %.3ga)",

@@ -1,6 +1,6 @@
 /* cmd_identify.c - `shimmy identify RECORDING|MOTION --gear GEAR -o
  * CHARACTERISTICS.csv [--json SUMMARY.json]`: shimmy characteristics per
- * window, events, energy judgement and verdict (identify.h, "analysis"). */
+ * window, events, energy judgement and verdict (identify/analysis.h). */
 #include <getopt.h>
 #include <jansson.h>
 #include <math.h>

@@ -1,5 +1,5 @@
 /* cmd_motion.c - `shimmy motion RECORDING --gear GEAR -o MOTION.csv|.mat
- * [--highpass HZ]`: the axle motion (identify/identify.h, "axle motion")
+ * [--highpass HZ]`: the axle motion (identify/motion.h)
  * written as a motion file that `shimmy identify` and MATLAB, Octave or
  * Python read. */
 #include <getopt.h>

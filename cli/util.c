@@ -112,10 +112,10 @@ int cli_set_once(const char **slot, const char *value, const char *cmd, const ch
 
 int cli_option_reference(const char *cmd, const char *text, ident_analysis_params *p)
 {
-    int m = ident_tyre_model_find(text);
+    int m = model_tyre_model_find(text);
     if (m < 0)
         return cli_usage_error(cmd, "--reference: unknown tyre model '%s'", text);
-    p->chr.reference = (ident_tyre_model)m;
+    p->chr.reference = (model_tyre_model)m;
     return -1;
 }
 

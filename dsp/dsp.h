@@ -411,7 +411,7 @@ shimmy_status dsp_gaps_process(const double *x, const unsigned char *flags, size
  * An oscillation that goes on past the edge is continued instead of being
  * mirrored (odd extension) or cut (zero padding), so a zero-phase high-pass
  * or a double integrator sees almost no edge step; measured in
- * identify/identify.h ("axle motion").
+ * identify/motion.h.
  */
 
 /*

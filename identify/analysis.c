@@ -1,6 +1,6 @@
 /* analysis.c - the whole identification: recording -> motion ->
  * characteristics and verdict, with the tyre parameters from the gear file
- * (identify.h, section "analysis"). */
+ * (identify/analysis.h). */
 #include <jansson.h>
 #include <math.h>
 #include <stdarg.h>
@@ -82,7 +82,7 @@ static const char *channel_of(const ingest_gear *gear, ingest_role role)
 }
 
 /*
- * a per sample from the strut load (identify.h, section "tyre load": gauge
+ * a per sample from the strut load (model/tyre_load.h: gauge
  * pressure x A0 or eq. 5.1 -> F_z per tyre -> delta = F_z / c_z -> eq. 4.85)
  * into a_m (caller's, motion.n values); the pressure when the motion has it,
  * else the deflection. *src describes it. SHIMMY_ERR_NOT_FOUND when the gear
@@ -92,14 +92,14 @@ static shimmy_status a_from_load(const ingest_gear *gear, const ident_motion *m,
                                  double *a_m, char *src, size_t srclen, char *err,
                                  size_t errlen)
 {
-    ident_tyre_load L;
-    unsigned bits = ident_tyre_load_from_gear(gear, &L);
-    int use_p = (bits & IDENT_TYRE_LOAD_PRESSURE) && m->strut_pa != NULL;
-    int use_d = !use_p && (bits & IDENT_TYRE_LOAD_DEFLECTION) && m->strut_m != NULL;
+    model_tyre_load L;
+    unsigned bits = model_tyre_load_from_gear(gear, &L);
+    int use_p = (bits & MODEL_TYRE_LOAD_PRESSURE) && m->strut_pa != NULL;
+    int use_d = !use_p && (bits & MODEL_TYRE_LOAD_DEFLECTION) && m->strut_m != NULL;
     if (!use_p && !use_d) {
         snprintf(src, srclen, "%s",
                  bits == 0 ? "" :
-                 bits == IDENT_TYRE_LOAD_PRESSURE
+                 bits == MODEL_TYRE_LOAD_PRESSURE
                      ? " (the gear file's tyre data need the strut pressure, which a "
                        "motion file does not carry: give the recording, or the eq. 5.1 "
                        "constants for the strut deflection)"
@@ -107,7 +107,7 @@ static shimmy_status a_from_load(const ingest_gear *gear, const ident_motion *m,
         return SHIMMY_ERR_NOT_FOUND;
     }
     size_t n_bad = 0;
-    shimmy_status st = ident_tyre_load_series(&L, use_p ? m->strut_pa : NULL, m->strut_m,
+    shimmy_status st = model_tyre_load_series(&L, use_p ? m->strut_pa : NULL, m->strut_m,
                                               m->n, a_m, &n_bad, err, errlen);
     if (st != SHIMMY_OK)
         return st;
@@ -132,7 +132,7 @@ static shimmy_status a_from_load(const ingest_gear *gear, const ident_motion *m,
 static shimmy_status tyre_from_gear(const ingest_gear *gear, ident_analysis *out,
                                     char *err, size_t errlen)
 {
-    ident_tyre_params *t = &out->params.tyre;
+    model_tyre_params *t = &out->params.tyre;
     const ident_motion *m = &out->motion;
     const char *gname = gear->path ? gear->path : "gear file";
     snprintf(out->a_source, sizeof out->a_source, "parameters");

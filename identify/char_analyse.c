@@ -1,6 +1,5 @@
 /*
- * char_analyse.c - the characteristics stage (identify.h, "characteristics
- * and verdict"): the dominant frequency, the windows, one joint fit per
+ * char_analyse.c - the characteristics stage (identify/characteristics.h): the dominant frequency, the windows, one joint fit per
  * window and the derived quantities of DESIGN.md section 7; then events and
  * verdict (char_events.c, char_verdict.c).
  */
@@ -155,7 +154,7 @@ static void window_nan(ident_char_window *w)
                    &w->r2_psi, &w->r2, &w->f0_hz};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         *d[i] = NAN;
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
         w->w_over_a[m] = NAN;
     for (int k = 0; k < IDENT_CHAR_MAX_WHEELS; k++)
         w->wheel_hz[k] = NAN;
@@ -181,7 +180,7 @@ static double finite_mean(const double *x, size_t i0, size_t n, size_t *count)
 
 static void fill_window(ident_char_window *w, const ident_char_input *in,
                         const ident_char_params *p, ident_dsfit *fit,
-                        const ident_tyre tyres[IDENT_TYRE_N_MODELS])
+                        const model_tyre tyres[MODEL_TYRE_N_MODELS])
 {
     const double a = in->a_m != NULL ? w->a_m : p->tyre.a; /* tyre load */
     size_t i0 = w->i0, n = w->n;
@@ -238,9 +237,9 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
     w->lambda_m = w->v_mps / w->f_hz;
     w->lambda_over_a = w->lambda_m / a;
     if (isfinite(w->lambda_m) && w->lambda_m > 0 && isfinite(w->eta_m))
-        for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+        for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
             w->w_over_a[m] =
-                ident_tyre_energy(&tyres[m], w->lambda_m, w->eta_m, fr.dphase_rad) / a;
+                model_tyre_energy(&tyres[m], w->lambda_m, w->eta_m, fr.dphase_rad) / a;
     /* forced check, per window: the first wheel and harmonic within lock_tol */
     for (size_t k = 0; k < in->n_wheels && w->locked_wheel < 0; k++) {
         double fw = w->wheel_hz[k];
@@ -260,17 +259,17 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
  * values; NAN when none or not > 0) and the tyre models bound at it. */
 static shimmy_status window_tyres(const ident_char_input *in, const ident_char_params *p,
                                   ident_char_window *w,
-                                  ident_tyre tyres[IDENT_TYRE_N_MODELS], char *err,
+                                  model_tyre tyres[MODEL_TYRE_N_MODELS], char *err,
                                   size_t errlen)
 {
     double a = finite_mean(in->a_m, w->i0, w->n, NULL);
     w->a_m = a > 0 ? a : NAN;
     if (!(a > 0))
         return SHIMMY_OK;
-    ident_tyre_params tp;
+    model_tyre_params tp;
     char_tyre_at(p, a, &tp);
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
-        shimmy_status st = ident_tyre_bind(&tyres[m], (ident_tyre_model)m, &tp, err, errlen);
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
+        shimmy_status st = model_tyre_bind(&tyres[m], (model_tyre_model)m, &tp, err, errlen);
         if (st != SHIMMY_OK) {
             shimmy_err_prefix(err, errlen, "window at %.3f s (a = %.4g m)",
                               in->t0_s + (double)w->i0 / in->rate_hz, a);
@@ -336,9 +335,9 @@ shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_pa
                            "can be measured",
                            (double)in->n / in->rate_hz, in->n, out->window_s,
                            out->window_s * f_dom, f_dom);
-    ident_tyre tyres[IDENT_TYRE_N_MODELS];
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
-        if ((st = ident_tyre_bind(&tyres[m], (ident_tyre_model)m, &p->tyre, err, errlen)))
+    model_tyre tyres[MODEL_TYRE_N_MODELS];
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
+        if ((st = model_tyre_bind(&tyres[m], (model_tyre_model)m, &p->tyre, err, errlen)))
             return st;
     ident_dsfit *fit = NULL;
     if ((st = ident_dsfit_create(wn, in->rate_hz, &p->fit, &fit, err, errlen)))

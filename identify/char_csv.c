@@ -21,8 +21,8 @@ shimmy_status ident_char_write_csv_stream(const ident_char_result *r, FILE *fp)
     fputs("t_start_s,t_end_s,t_mid_s,f_hz,v_mps,lambda_m,a_m,lambda_over_a,amp_y_m,"
           "amp_psi_deg,eta_m,eta_over_a,xi_deg,growth_per_s,damping_ratio",
           fp);
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
-        fprintf(fp, ",W_%s", ident_tyre_model_name((ident_tyre_model)m));
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
+        fprintf(fp, ",W_%s", model_tyre_model_name((model_tyre_model)m));
     fputs(",f_stderr_hz,eta_stderr_m,xi_stderr_deg,growth_stderr_per_s,"
           "amp_psi_stderr_deg,r2_y,r2_psi,r2,f_start_hz",
           fp);
@@ -39,7 +39,7 @@ shimmy_status ident_char_write_csv_stream(const ident_char_result *r, FILE *fp)
                          w->growth_per_s, w->damping_ratio};
         for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++)
             num(fp, cols[c]);
-        for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+        for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
             num(fp, w->w_over_a[m]);
         double extra[] = {w->f_se_hz, w->eta_se_m, w->xi_se_deg, w->growth_se_per_s,
                           w->amp_psi_se_rad * CHAR_DEG, w->r2_y, w->r2_psi, w->r2,

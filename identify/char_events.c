@@ -1,6 +1,6 @@
 /*
- * char_events.c - events from the characteristics table (identify.h,
- * "characteristics and verdict", step 4): runs of usable windows with the
+ * char_events.c - events from the characteristics table (identify/characteristics.h,
+ * step 4): runs of usable windows with the
  * oscillation present, their medians, ranges and standard errors, and the
  * growth rate of the envelope.
  */

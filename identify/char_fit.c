@@ -1,6 +1,6 @@
 /*
  * char_fit.c - joint fit of two damped sinusoids with one frequency and one
- * growth rate (identify.h, "characteristics and verdict", step 2):
+ * growth rate (identify/characteristics.h, step 2):
  *
  *   s_k(tau) = e^{g tau} (a_k sin(w tau) + b_k cos(w tau)) + c_k + d_k tau / T,
  *   k = 0, 1, tau = t - t_mid, w = 2 pi f, T = half the window length,

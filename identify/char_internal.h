@@ -24,7 +24,7 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
 /* tyre load: the tyre parameters at half contact length a (m, > 0): p->tyre
  * with a, and sigma and t_p scaled with a where p->*_follows_a; exactly
  * p->tyre when a == p->tyre.a. */
-void char_tyre_at(const ident_char_params *p, double a, ident_tyre_params *out);
+void char_tyre_at(const ident_char_params *p, double a, model_tyre_params *out);
 
 /* Median of n values (sorts them in place); NAN for n = 0. */
 double char_median(double *x, size_t n);

@@ -82,8 +82,8 @@ static json_t *event_json(const ident_char_result *r, const ident_char_event *e,
                                   num(e->lock_fraction), "harmonic",
                                   (json_int_t)e->lock_harmonic));
     json_t *w = json_object(), *in = json_object(), *rob = json_object();
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
-        const char *name = ident_tyre_model_name((ident_tyre_model)m);
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
+        const char *name = model_tyre_model_name((model_tyre_model)m);
         json_object_set_new(w, name, num(e->assess[m].w_over_a));
         json_object_set_new(in, name, json_boolean(e->assess[m].inside));
         json_object_set_new(rob, name, num(e->assess[m].robustness));
@@ -129,7 +129,7 @@ static json_t *settings_json(const ident_char_params *p)
     json_object_set_new(o, "lock_fraction", num(p->lock_fraction));
     json_object_set_new(o, "wheel_min_hz", num(p->wheel_min_hz));
     json_object_set_new(o, "reference_model",
-                        json_string(ident_tyre_model_name(p->reference)));
+                        json_string(model_tyre_model_name(p->reference)));
     json_object_set_new(o, "tyre",
                         json_pack("{s:o, s:o, s:o, s:b, s:b}", "a_m", num(p->tyre.a),
                                   "sigma_m", num(p->tyre.sigma), "t_p_m", num(p->tyre.t_p),

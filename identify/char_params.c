@@ -1,6 +1,6 @@
 /*
  * char_params.c - the settings of the characteristics and verdict stage,
- * their documented defaults (identify.h) and validation; names of the
+ * their documented defaults (identify/characteristics.h) and validation; names of the
  * reason codes and verdicts.
  */
 #include <math.h>
@@ -32,14 +32,14 @@ void ident_char_params_init(ident_char_params *p)
     p->lock_fraction = 0.7;
     p->wheel_min_hz = 0.5;
     p->growth_threshold_per_s = -0.1;
-    p->reference = IDENT_TYRE_STRAIGHT_TANGENT;
-    ident_tyre_params_init(&p->tyre, NAN, NAN, NAN);
-    ident_tyre_box_init(&p->box);
+    p->reference = MODEL_TYRE_STRAIGHT_TANGENT;
+    model_tyre_params_init(&p->tyre, NAN, NAN, NAN);
+    model_tyre_box_init(&p->box);
     p->sigma_follows_a = p->t_p_follows_a = 1; /* tyre load */
 }
 
 /* tyre load: the tyre parameters at half contact length a (m, > 0). */
-void char_tyre_at(const ident_char_params *p, double a, ident_tyre_params *out)
+void char_tyre_at(const ident_char_params *p, double a, model_tyre_params *out)
 {
     *out = p->tyre;
     if (a == p->tyre.a)
@@ -100,7 +100,7 @@ shimmy_status ident_char_params_check(const ident_char_params *p, double rate_hz
         return BAD("minimum wheel frequency %g Hz: must be >= 0", p->wheel_min_hz);
     if (!isfinite(p->growth_threshold_per_s))
         return BAD("growth threshold %g 1/s: must be finite", p->growth_threshold_per_s);
-    if ((int)p->reference < 0 || p->reference >= IDENT_TYRE_N_MODELS)
+    if ((int)p->reference < 0 || p->reference >= MODEL_TYRE_N_MODELS)
         return BAD("reference tyre model %d: unknown", (int)p->reference);
     if (!(p->tyre.a > 0 && isfinite(p->tyre.a)))
         return BAD("half contact length a = %g m: must be > 0 (give it in the gear "
@@ -110,9 +110,9 @@ shimmy_status ident_char_params_check(const ident_char_params *p, double rate_hz
         return BAD("relaxation length sigma = %g m: must be > 0", p->tyre.sigma);
     if (!(p->tyre.t_p >= 0 && isfinite(p->tyre.t_p)))
         return BAD("pneumatic trail t_p = %g m: must be >= 0", p->tyre.t_p);
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
-        ident_tyre t;
-        shimmy_status st = ident_tyre_bind(&t, (ident_tyre_model)m, &p->tyre, err, errlen);
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
+        model_tyre t;
+        shimmy_status st = model_tyre_bind(&t, (model_tyre_model)m, &p->tyre, err, errlen);
         if (st)
             return st;
     }

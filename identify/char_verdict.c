@@ -1,7 +1,7 @@
 /*
  * char_verdict.c - forced-vibration check, energy judgement and verdict of
- * every event and of the recording (identify.h, "characteristics and
- * verdict", steps 5-7), with the reasons as sentences carrying the numbers
+ * every event and of the recording (identify/characteristics.h,
+ * steps 5-7), with the reasons as sentences carrying the numbers
  * that decided them.
  */
 #include <math.h>
@@ -43,7 +43,7 @@ static void judge_event(const ident_char_result *r, const ident_char_params *p,
                         int have_wheels, ident_char_event *e)
 {
     const double a = e->a_m; /* tyre load: the event's a */
-    const char *ref = ident_tyre_model_name(p->reference);
+    const char *ref = model_tyre_model_name(p->reference);
     size_t nwin = e->last - e->first + 1;
     ADD(e,
         "oscillation from %.2f to %.2f s (%zu windows with yaw amplitude >= %.3g deg "
@@ -86,7 +86,7 @@ static void judge_event(const ident_char_result *r, const ident_char_params *p,
             forced ? "locked to the wheel rotation" : "not locked to the wheel rotation");
     }
     /* energy judgement at the event's medians (always computed) */
-    const ident_tyre_assessment *as = &e->assess[p->reference];
+    const model_tyre_assessment *as = &e->assess[p->reference];
     double w_ref = as->w_over_a;
     int inside = as->inside;
     if (forced) {
@@ -134,9 +134,9 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
     r->n_reasons = 0;
     for (size_t i = 0; i < r->n_events; i++) {
         ident_char_event *e = &r->events[i];
-        ident_tyre_params tp; /* tyre load: at the event's a */
+        model_tyre_params tp; /* tyre load: at the event's a */
         char_tyre_at(p, e->a_m, &tp);
-        shimmy_status st = ident_tyre_assess(&tp, e->eta_over_a.median,
+        shimmy_status st = model_tyre_assess(&tp, e->eta_over_a.median,
                                              e->xi_deg.median, e->lambda_over_a.median,
                                              &p->box, e->assess, err, errlen);
         if (st) {

@@ -1,5 +1,5 @@
 /*
- * kinematics.c - the per-sample rigid-body solve (identify.h, "axle motion",
+ * kinematics.c - the per-sample rigid-body solve (identify/motion.h,
  * step 4): at each sample, least squares over the sensors whose reading is
  * valid, on the unknowns the full layout solves. Availability patterns are
  * few (a clipped or missing channel now and then), so the pseudo-inverse of

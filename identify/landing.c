@@ -1,5 +1,5 @@
 /* landing.c - touchdown, lift-off and wheel spin-up from the operating
- * channels (identify.h, "landing events"): threshold crossings that must
+ * channels (identify/landing.h): threshold crossings that must
  * hold for a short time, interpolated between samples. */
 #include "identify/identify.h"
 

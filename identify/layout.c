@@ -1,5 +1,5 @@
 /* layout.c - observability of the axle's rigid-body motion from a sensor
- * layout (identify.h, section "accelerometer layout"): the design matrix
+ * layout (identify/layout.h): the design matrix
  * [n, r x n] per sensor, the greedy choice of solvable unknowns, and the
  * least-squares solve matrix by SVD (LAPACKE dgesvd). */
 #include "identify/identify.h"

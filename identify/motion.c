@@ -1,5 +1,5 @@
 /*
- * motion.c - the axle-motion pipeline (identify.h, "axle motion"): layout,
+ * motion.c - the axle-motion pipeline (identify/motion.h): layout,
  * per-sample solve, segments, double integration with AR edge padding,
  * validity flags, ground speed and strut deflection.
  */
@@ -100,7 +100,7 @@ static shimmy_status check_params(const ident_motion_params *p, char *err, size_
 }
 
 /* Displacement/angle channels when they observe lateral and yaw, else the
- * accelerometers (identify.h step 1). */
+ * accelerometers (identify/motion.h step 1). */
 static shimmy_status choose_layout(const ingest_gear *gear, const ident_motion_params *p,
                                    ident_layout *L, ident_motion *m, char *err,
                                    size_t errlen)
@@ -149,7 +149,7 @@ typedef struct useg {
     unsigned mask;
 } useg;
 
-/* Double integration of every segment (identify.h step 6). comp[c] holds
+/* Double integration of every segment (identify/motion.h step 6). comp[c] holds
  * accelerations on the segments on entry, displacements on return. */
 static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP],
                                const int used[MO_NCOMP], double fs,
@@ -288,7 +288,7 @@ static const ingest_channel *gear_channel_data(const ingest_recording *rec,
     return *st == SHIMMY_OK ? ch : NULL;
 }
 
-/* Ground speed and strut deflection (identify.h step 8). */
+/* Ground speed and strut deflection (identify/motion.h step 8). */
 static shimmy_status operating(const ingest_recording *rec, const ingest_gear *gear,
                                ident_motion *m, double t0, double fs, char *err,
                                size_t errlen)

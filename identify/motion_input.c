@@ -1,6 +1,6 @@
 /*
  * motion_input.c - the layout's channels on one uniform time base
- * (identify.h, "axle motion", steps 2-3): validity of each reading
+ * (identify/motion.h, steps 2-3): validity of each reading
  * (NaN, ingest's clipping flags, plateaus), polyphase resampling of slower
  * channels to the highest rate, alignment of the starts; and linear
  * interpolation of the slow operating channels onto the motion's time base.
@@ -87,7 +87,7 @@ static double median_of(double *v, size_t m)
     return 0.5 * (lower + upper);
 }
 
-/* Plateaus (identify.h step 3): runs of >= min_run equal samples beyond
+/* Plateaus (identify/motion.h step 3): runs of >= min_run equal samples beyond
  * frac of the largest deviation from the median. Returns samples flagged. */
 static size_t flag_plateaus(const double *x, size_t n, const ingest_clip_params *cp,
                             double frac, unsigned char *bad, char *err, size_t errlen,
@@ -222,7 +222,7 @@ static shimmy_status channel_grid(const ingest_recording *rec, const ingest_chan
     return SHIMMY_OK;
 }
 
-/* Polyphase resampling of c to fs (identify.h step 2). */
+/* Polyphase resampling of c to fs (identify/motion.h step 2). */
 static shimmy_status resample_chan(chan *c, double fs, char *desc, size_t desclen,
                                    char *err, size_t errlen)
 {

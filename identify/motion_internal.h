@@ -31,7 +31,7 @@ void mo_input_init(mo_input *in);
 void mo_input_release(mo_input *in);
 
 /* Gathers the layout's channels: flags (clipping, plateaus, NaN), common
- * rate by polyphase resampling, alignment (identify.h, steps 2-3). Fills
+ * rate by polyphase resampling, alignment (identify/motion.h, steps 2-3). Fills
  * m->settings.resampling and notes. */
 shimmy_status mo_input_build(const ingest_recording *rec, const ingest_gear *gear,
                              const ident_layout *layout, const ident_motion_params *p,
@@ -49,7 +49,7 @@ typedef struct mo_kin_stats {
 } mo_kin_stats;
 
 /*
- * Per-sample least squares over the available sensors (identify.h, step 4):
+ * Per-sample least squares over the available sensors (identify/motion.h, step 4):
  * comp[c] (n values each; NULL to skip) receives component c, NaN where it is
  * not estimable. max_condition: rank threshold.
  */

@@ -1,5 +1,5 @@
 /*
- * motion_io.c - motion files (identify.h, ident_motion_write/_read): CSV
+ * motion_io.c - motion files (identify/motion.h, ident_motion_write/_read): CSV
  * with the settings in `# key: value` lines before the header, or MAT v5
  * with the columns, a `settings` struct and a `notes` cell. One table of
  * setting keys serves both formats, so that what is written reads back.

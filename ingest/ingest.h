@@ -194,7 +194,7 @@ shimmy_status ingest_write_mat(const ingest_recording *rec, const char *path,
  * Reading it (ingest_gear_read) checks its syntax and values; applying it to
  * a recording (ingest_gear_apply) checks the channels exist and converts
  * them to SI. The accelerometer-layout check is ident_layout_from_gear
- * (identify/identify.h), since identify/ builds the kinematics on it.
+ * (identify/layout.h), since identify/ builds the kinematics on it.
  */
 
 typedef enum ingest_role {

@@ -139,9 +139,9 @@ static void verdict_text(sbuf *b, const report_analysis *in)
         return;
     }
     const ident_char_event *ev = &r->events[me];
-    const ident_tyre_assessment *as = &ev->assess[cp->reference];
+    const model_tyre_assessment *as = &ev->assess[cp->reference];
     int n_in = 0;
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
         n_in += ev->assess[m].inside;
     sb_add(b,
            "A lateral-yaw oscillation at %.2f Hz (%.2f-%.2f Hz) from %.2f to %.2f s, at "
@@ -177,11 +177,11 @@ static void verdict_text(sbuf *b, const report_analysis *in)
            " The measured point lies %s the W = 0 circle of the %s model (W = %+.2fa): %s. "
            "W > 0 in %.0f %% of the plausible tyre-parameter box, and for %d of the %d tyre "
            "models at the nominal parameters.",
-           as->inside ? "inside" : "outside", ident_tyre_model_name(cp->reference),
+           as->inside ? "inside" : "outside", model_tyre_model_name(cp->reference),
            as->w_over_a,
            as->inside ? "the tyres feed energy into the gear motion"
                       : "the tyres take energy out of the motion",
-           100.0 * as->robustness, n_in, IDENT_TYRE_N_MODELS);
+           100.0 * as->robustness, n_in, MODEL_TYRE_N_MODELS);
     if (ev->verdict == IDENT_VERDICT_OTHER)
         sb_add(b, " The growing oscillation does not draw its energy from the tyres.");
     for (size_t e = 0; e < r->n_events; e++)
@@ -270,14 +270,14 @@ static shimmy_status event_energy(report_doc *doc, ra_arena *a, const report_ana
     const ident_char_event *ev = &in->an->result.events[e];
     const ident_char_params *cp = &in->an->params;
     enum { MC = 4 };
-    const char **mc = ra_alloc(a, IDENT_TYRE_N_MODELS * MC * sizeof *mc);
+    const char **mc = ra_alloc(a, MODEL_TYRE_N_MODELS * MC * sizeof *mc);
     if (mc == NULL)
         return NOMEM(err, errlen);
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
-        const ident_tyre_assessment *as = &ev->assess[m];
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
+        const model_tyre_assessment *as = &ev->assess[m];
         const char **r = mc + (size_t)m * MC;
-        r[0] = m == (int)cp->reference ? ra_printf(a, "%s (reference)", ident_tyre_model_name(m))
-                                       : ident_tyre_model_name(m);
+        r[0] = m == (int)cp->reference ? ra_printf(a, "%s (reference)", model_tyre_model_name(m))
+                                       : model_tyre_model_name(m);
         r[1] = num(a, as->w_over_a, "%+.3f");
         r[2] = as->inside ? "yes (unstable side)" : "no";
         r[3] = num(a, 100.0 * as->robustness, "%.0f %%");
@@ -294,7 +294,7 @@ static shimmy_status event_energy(report_doc *doc, ra_arena *a, const report_ana
                   "W > 0.",
                   e + 1, ev->lambda_over_a.median, ev->eta_over_a.median, ev->xi_deg.median,
                   cp->box.sigma_min, cp->box.sigma_max, cp->box.tp_min, cp->box.tp_max),
-        MC, IDENT_TYRE_N_MODELS, mh, mc, al, 0.0};
+        MC, MODEL_TYRE_N_MODELS, mh, mc, al, 0.0};
     if (mt.caption == NULL || a->oom)
         return NOMEM(err, errlen);
     return report_doc_table(doc, &mt, err, errlen);
@@ -412,7 +412,7 @@ static shimmy_status settings(report_doc *doc, ra_arena *a, const report_analysi
                     "%.3g Hz) in >= %.0f %% of the windows",
                  100.0 * cp->lock_tol, cp->lock_harmonics, cp->wheel_min_hz,
                  100.0 * cp->lock_fraction));
-    kv(&k, "reference tyre model", ident_tyre_model_title(cp->reference));
+    kv(&k, "reference tyre model", model_tyre_model_title(cp->reference));
     TRY(report_doc_kvlist(doc, k.kv, k.n, err, errlen));
 
     k.n = 0;

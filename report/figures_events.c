@@ -317,9 +317,9 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
 }
 
 /* "straight_tangent" -> "straight tangent" */
-static const char *model_words(ra_arena *a, ident_tyre_model id)
+static const char *model_words(ra_arena *a, model_tyre_model id)
 {
-    char *s = ra_printf(a, "%s", ident_tyre_model_name(id));
+    char *s = ra_printf(a, "%s", model_tyre_model_name(id));
     for (char *q = s; q != NULL && *q; q++)
         if (*q == '_')
             *q = ' ';
@@ -334,8 +334,8 @@ static shimmy_status polar_for_event(const report_analysis *in, size_t e, ra_fig
     const ident_char_params *cp = &in->an->params;
     const ident_char_event *ev = &r->events[e];
     double av = cp->tyre.a;
-    ident_tyre tyre;
-    shimmy_status st = ident_tyre_bind(&tyre, cp->reference, &cp->tyre, err, errlen);
+    model_tyre tyre;
+    shimmy_status st = model_tyre_bind(&tyre, cp->reference, &cp->tyre, err, errlen);
     if (st != SHIMMY_OK)
         return st;
     /* circles at the event's shortest and longest wavelength (and the median
@@ -362,9 +362,9 @@ static shimmy_status polar_for_event(const report_analysis *in, size_t e, ra_fig
         return NOMEM(err, errlen);
     size_t nc = 0;
     for (size_t k = 0; k < nl; k++) {
-        ident_tyre_circle c;
-        ident_tyre_circle_at(&tyre, lam[k], &c);
-        if (c.kind != IDENT_TYRE_CIRCLE || !(c.r > 0.0) || !isfinite(c.r))
+        model_tyre_circle c;
+        model_tyre_circle_at(&tyre, lam[k], &c);
+        if (c.kind != MODEL_TYRE_CIRCLE || !(c.r > 0.0) || !isfinite(c.r))
             continue;
         circ[nc].xc = c.xc / av;
         circ[nc].yc = c.yc / av;
@@ -384,7 +384,7 @@ static shimmy_status polar_for_event(const report_analysis *in, size_t e, ra_fig
     }
     if (nc + np == 0)
         return SHIMMY_OK;
-    const ident_tyre_assessment *as = &ev->assess[cp->reference];
+    const model_tyre_assessment *as = &ev->assess[cp->reference];
     memset(pl, 0, sizeof *pl);
     pl->title = ra_printf(a, "Event %zu, %.2f-%.2f s: %s model, σ = %.3ga, t_p = %.3ga", e + 1,
                           ev->t_start_s, ev->t_end_s, model_words(a, cp->reference),
@@ -412,7 +412,7 @@ static shimmy_status polar_for_event(const report_analysis *in, size_t e, ra_fig
         "%.3ga, t_p = %.3ga) at the event's wavelengths; the shaded side has W > 0, where the "
         "tyre feeds energy into the gear motion. Points: the event's usable windows coloured "
         "by time. The judgement uses the event's median point.",
-        e + 1, ident_tyre_model_title(cp->reference), av, tyre.sigma / av, tyre.t_p / av);
+        e + 1, model_tyre_model_title(cp->reference), av, tyre.sigma / av, tyre.t_p / av);
     char stem[32];
     snprintf(stem, sizeof stem, "stability_event%zu", e + 1);
     if (ra_add_event(fs, stem, (long)e, f, cap))
@@ -445,15 +445,15 @@ shimmy_status ra_fig_stability(const report_analysis *in, const report_analysis_
     if (me < 0)
         return SHIMMY_OK;
     const ident_char_event *ev = &r->events[me];
-    const char **labels = ra_alloc(a, IDENT_TYRE_N_MODELS * sizeof *labels);
-    double *val = ra_doubles(a, IDENT_TYRE_N_MODELS);
+    const char **labels = ra_alloc(a, MODEL_TYRE_N_MODELS * sizeof *labels);
+    double *val = ra_doubles(a, MODEL_TYRE_N_MODELS);
     report_bars *b = ra_alloc(a, sizeof *b);
     if (!labels || !val || !b)
         return NOMEM(err, errlen);
-    for (int k = 0; k < IDENT_TYRE_N_MODELS; k++) {
+    for (int k = 0; k < MODEL_TYRE_N_MODELS; k++) {
         labels[k] = k == (int)cp->reference
-                        ? ra_printf(a, "%s (reference)", ident_tyre_model_name(k))
-                        : ident_tyre_model_name(k);
+                        ? ra_printf(a, "%s (reference)", model_tyre_model_name(k))
+                        : model_tyre_model_name(k);
         val[k] = ev->assess[k].robustness;
     }
     memset(b, 0, sizeof *b);
@@ -461,7 +461,7 @@ shimmy_status ra_fig_stability(const report_analysis *in, const report_analysis_
     b->xlabel = "fraction of the tyre-parameter box with W > 0";
     b->labels = labels;
     b->values = val;
-    b->n = IDENT_TYRE_N_MODELS;
+    b->n = MODEL_TYRE_N_MODELS;
     b->vmin = b->vmax = NAN;
     b->decimals = 2;
     report_figure f = report_figure_bars(b);

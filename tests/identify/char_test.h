@@ -208,7 +208,7 @@ static inline double char_median_copy(const double *x, size_t n)
 static inline void ct_params(const testdata_scenario *s, ident_char_params *p)
 {
     ident_char_params_init(p);
-    ident_tyre_params_init(&p->tyre, s->a_m, s->sigma_m, s->tp_m);
+    model_tyre_params_init(&p->tyre, s->a_m, s->sigma_m, s->tp_m);
 }
 
 #endif

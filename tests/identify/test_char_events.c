@@ -78,7 +78,7 @@ static void sig_make(sig *s, double duration, const burst *b, size_t nb, double 
 static void params(ident_char_params *p)
 {
     ident_char_params_init(p);
-    ident_tyre_params_init(&p->tyre, A_M, 3 * A_M, 0.5 * A_M);
+    model_tyre_params_init(&p->tyre, A_M, 3 * A_M, 0.5 * A_M);
     p->f_dom_hz = 12.0; /* fixed windows: 1/3 s, hop 1/12 s */
 }
 
@@ -136,10 +136,10 @@ static void two_events_and_precedence(void **state)
     assert_true(g->f_hz.min <= g->f_hz.median && g->f_hz.median <= g->f_hz.max);
     assert_true(g->f_hz.se > 0);
     /* energy at the medians: every model, with robustness */
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
         assert_int_equal(g->assess[m].model, m);
-    assert_true(g->assess[IDENT_TYRE_STRAIGHT_TANGENT].inside);
-    assert_true(g->assess[IDENT_TYRE_STRAIGHT_TANGENT].robustness > 0.5);
+    assert_true(g->assess[MODEL_TYRE_STRAIGHT_TANGENT].inside);
+    assert_true(g->assess[MODEL_TYRE_STRAIGHT_TANGENT].robustness > 0.5);
     /* the reasons carry the deciding numbers */
     assert_true(has_reason(g, "growth +1.0"));
     assert_true(has_reason(g, "> -0.1 1/s threshold: growing or sustained"));
@@ -172,7 +172,7 @@ static void other_and_reference_model(void **state)
     assert_int_equal(r.n_events, 1);
     assert_int_equal(r.verdict, IDENT_VERDICT_OTHER);
     assert_true(has_reason(&r.events[0], "the energy does not come from the tyres"));
-    p.reference = IDENT_TYRE_VON_SCHLIPPE;
+    p.reference = MODEL_TYRE_VON_SCHLIPPE;
     assert_int_equal(ident_char_analyse(&s.in, &p, &r, err, sizeof err), SHIMMY_OK);
     assert_true(has_reason(&r.events[0], "outside the von_schlippe W = 0 circle"));
     ident_char_result_release(&r);

@@ -70,9 +70,9 @@ static void csv_table(void **state)
         strcat(want, i ? "," : "");
         strcat(want, section7[i]);
     }
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
         strcat(want, ",W_");
-        strcat(want, ident_tyre_model_name((ident_tyre_model)m));
+        strcat(want, model_tyre_model_name((model_tyre_model)m));
     }
     assert_int_equal(strncmp(text, want, strlen(want)), 0);
     char *eol = strchr(text, '\n');
@@ -148,8 +148,8 @@ static void json_summary_keys(void **state)
         }
     }
     json_t *inside = json_object_get(e, "inside"), *rob = json_object_get(e, "robustness");
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
-        const char *name = ident_tyre_model_name((ident_tyre_model)m);
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
+        const char *name = model_tyre_model_name((model_tyre_model)m);
         /* flight228: inside every model's circle */
         assert_true(json_is_true(json_object_get(inside, name)));
         double f = json_real_value(json_object_get(rob, name));

@@ -191,7 +191,7 @@ static void flight228_figure_6_11(void **state)
     assert_true(e->lambda_over_a.median > 50 && e->lambda_over_a.median < 60);
     assert_true(e->eta_over_a.median > 5 && e->eta_over_a.median < 6);
     assert_true(e->xi_deg.median > 215 && e->xi_deg.median < 235);
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++)
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
         assert_true(e->assess[m].inside);
     size_t marked = 0;
     for (size_t k = 0; k < r.n_windows; k++) {

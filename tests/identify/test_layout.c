@@ -1,4 +1,4 @@
-/* Tests of the accelerometer-layout observability check (identify.h). */
+/* Tests of the accelerometer-layout observability check (identify/layout.h). */
 #include <math.h>
 #include <string.h>
 

@@ -89,7 +89,7 @@ static void feeds_the_characteristics(void **state)
     assert_int_equal(reason[0], IDENT_CHAR_UNRELIABLE);
     ident_char_params cp;
     ident_char_params_init(&cp);
-    ident_tyre_params_init(&cp.tyre, f.scn.a_m, f.scn.sigma_m, f.scn.tp_m);
+    model_tyre_params_init(&cp.tyre, f.scn.a_m, f.scn.sigma_m, f.scn.tp_m);
     ident_char_result r;
     ident_char_result_init(&r);
     assert_int_equal(ident_char_analyse(&in, &cp, &r, err, sizeof err), SHIMMY_OK);

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Edge accuracy of the double-integration chain against the truth (the
-first table of identify/identify.h, "axle motion"): flight228 seed 0, the
+first table of identify/NOTES.md, "Axle motion"): flight228 seed 0, the
 lateral acceleration solved per sample with the full layout, integrated on
 the segment that ends at the first clipped sample, with several padding
 choices and corners; local amplitude and phase of y_axle against the truth in

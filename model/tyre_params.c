@@ -7,7 +7,7 @@
  */
 #include <math.h>
 
-#include "identify/identify.h"
+#include "model/tyre_params.h"
 
 static shimmy_status pos(const char *fn, const char *what, double x, char *err,
                          size_t errlen)
@@ -64,7 +64,7 @@ static shimmy_status positive_result(const char *fn, const char *what, double x,
     return SHIMMY_OK;
 }
 
-shimmy_status ident_tyre_half_contact_sh(double r0, double delta, double *a, char *err,
+shimmy_status model_tyre_half_contact_sh(double r0, double delta, double *a, char *err,
                                          size_t errlen)
 {
     shimmy_status st = deflection("eq. 4.83", r0, delta, err, errlen);
@@ -75,7 +75,7 @@ shimmy_status ident_tyre_half_contact_sh(double r0, double delta, double *a, cha
     return SHIMMY_OK;
 }
 
-shimmy_status ident_tyre_half_contact(double r0, double delta, double r_a1, double r_a2,
+shimmy_status model_tyre_half_contact(double r0, double delta, double r_a1, double r_a2,
                                       double *a, char *err, size_t errlen)
 {
     shimmy_status st;
@@ -88,7 +88,7 @@ shimmy_status ident_tyre_half_contact(double r0, double delta, double r_a1, doub
     return SHIMMY_OK;
 }
 
-shimmy_status ident_tyre_cornering_stiffness(double w_t, double p, double p_r, double r0,
+shimmy_status model_tyre_cornering_stiffness(double w_t, double p, double p_r, double r0,
                                              double delta, double *cfa, char *err,
                                              size_t errlen)
 {
@@ -102,7 +102,7 @@ shimmy_status ident_tyre_cornering_stiffness(double w_t, double p, double p_r, d
                            cfa, err, errlen);
 }
 
-shimmy_status ident_tyre_relaxation_sh(double w_t, double p, double p_r, double r0,
+shimmy_status model_tyre_relaxation_sh(double w_t, double p, double p_r, double r0,
                                        double delta, double *sigma, char *err,
                                        size_t errlen)
 {
@@ -121,7 +121,7 @@ shimmy_status ident_tyre_relaxation_sh(double w_t, double p, double p_r, double 
                            errlen);
 }
 
-shimmy_status ident_tyre_relaxation_alsobrook(double r0, double delta, double delta_max,
+shimmy_status model_tyre_relaxation_alsobrook(double r0, double delta, double delta_max,
                                               double *sigma, char *err, size_t errlen)
 {
     shimmy_status st;
@@ -138,7 +138,7 @@ shimmy_status ident_tyre_relaxation_alsobrook(double r0, double delta, double de
     return SHIMMY_OK;
 }
 
-shimmy_status ident_tyre_relaxation_string(double cfa, double c_v, double a, double *sigma,
+shimmy_status model_tyre_relaxation_string(double cfa, double c_v, double a, double *sigma,
                                            char *err, size_t errlen)
 {
     shimmy_status st;
@@ -149,7 +149,7 @@ shimmy_status ident_tyre_relaxation_string(double cfa, double c_v, double a, dou
     return positive_result("eq. 4.90", "sigma", cfa / c_v - a, sigma, err, errlen);
 }
 
-shimmy_status ident_tyre_lateral_stiffness(double w_t, double p, double p_r, double delta,
+shimmy_status model_tyre_lateral_stiffness(double w_t, double p, double p_r, double delta,
                                            double *c_v, char *err, size_t errlen)
 {
     shimmy_status st;
@@ -161,12 +161,12 @@ shimmy_status ident_tyre_lateral_stiffness(double w_t, double p, double p_r, dou
                            err, errlen);
 }
 
-double ident_tyre_pneumatic_trail(double a, double factor)
+double model_tyre_pneumatic_trail(double a, double factor)
 {
     return factor * a;
 }
 
-shimmy_status ident_strut_force(double p0, double p_b, double a0, double v0, double dl,
+shimmy_status model_strut_force(double p0, double p_b, double a0, double v0, double dl,
                                 double n, double *force, char *err, size_t errlen)
 {
     shimmy_status st;
@@ -188,7 +188,7 @@ shimmy_status ident_strut_force(double p0, double p_b, double a0, double v0, dou
     return SHIMMY_OK;
 }
 
-shimmy_status ident_strut_force_pressure(double p, double p_b, double a0, double *force,
+shimmy_status model_strut_force_pressure(double p, double p_b, double a0, double *force,
                                          char *err, size_t errlen)
 {
     shimmy_status st;

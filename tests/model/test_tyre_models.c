@@ -8,7 +8,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "identify/identify.h"
+#include "model/tyre.h"
 #include "tests/support/test_support.h"
 
 /* the thesis example: a = 85 mm, sigma = 3a, t_p = 0.5a (figure 2.15) */
@@ -16,12 +16,12 @@
 #define SIG (3 * A)
 #define TP (0.5 * A)
 
-static void bind_ok(ident_tyre *t, ident_tyre_model id, const ident_tyre_params *p)
+static void bind_ok(model_tyre *t, model_tyre_model id, const model_tyre_params *p)
 {
     char err[SHIMMY_ERRLEN] = "";
-    shimmy_status st = ident_tyre_bind(t, id, p, err, sizeof err);
+    shimmy_status st = model_tyre_bind(t, id, p, err, sizeof err);
     if (st != SHIMMY_OK)
-        print_error("bind %s: %s\n", ident_tyre_model_name(id), err);
+        print_error("bind %s: %s\n", model_tyre_model_name(id), err);
     assert_int_equal(st, SHIMMY_OK);
 }
 
@@ -136,12 +136,12 @@ static const double complex qs_over_a[] = {0.0628 * I, 0.3 * I, 0.628 * I, 1.256
 
 #define NQ (sizeof qs_over_a / sizeof qs_over_a[0])
 
-static void compare_all(const ident_tyre *t, void (*lit)(double complex q, double complex h[4]),
+static void compare_all(const model_tyre *t, void (*lit)(double complex q, double complex h[4]),
                         double rel)
 {
     for (size_t i = 0; i < NQ; i++) {
         double complex q = qs_over_a[i] / A, h[4], w[4];
-        ident_tyre_transfer(t, q, h);
+        model_tyre_transfer(t, q, h);
         lit(q, w);
         for (int k = 0; k < 4; k++)
             assert_cclose(h[k], w[k], rel, 1e-9 * pow(A, k == 0 ? 0 : (k == 3 ? 2 : 1)));
@@ -158,41 +158,41 @@ static void lit_ro(double complex q, double complex h[4]) { literal_rogers(A, SI
 static void string_models_match_the_thesis_formulas(void **state)
 {
     (void)state;
-    ident_tyre_params p;
-    ident_tyre t;
-    ident_tyre_params_init(&p, A, SIG, TP);
-    bind_ok(&t, IDENT_TYRE_SEGEL, &p);
+    model_tyre_params p;
+    model_tyre t;
+    model_tyre_params_init(&p, A, SIG, TP);
+    bind_ok(&t, MODEL_TYRE_SEGEL, &p);
     compare_all(&t, lit_segel, 1e-10);
-    bind_ok(&t, IDENT_TYRE_VON_SCHLIPPE, &p);
+    bind_ok(&t, MODEL_TYRE_VON_SCHLIPPE, &p);
     compare_all(&t, lit_vs, 1e-11);
-    bind_ok(&t, IDENT_TYRE_SMILEY, &p);
+    bind_ok(&t, MODEL_TYRE_SMILEY, &p);
     compare_all(&t, lit_sm, 1e-12);
-    bind_ok(&t, IDENT_TYRE_PARABOLIC, &p);
+    bind_ok(&t, MODEL_TYRE_PARABOLIC, &p);
     compare_all(&t, lit_par, 1e-12);
-    bind_ok(&t, IDENT_TYRE_KLUITERS, &p);
+    bind_ok(&t, MODEL_TYRE_KLUITERS, &p);
     compare_all(&t, lit_kl, 1e-12);
     p.rogers_eps = 0.02;
-    bind_ok(&t, IDENT_TYRE_ROGERS, &p);
+    bind_ok(&t, MODEL_TYRE_ROGERS, &p);
     compare_all(&t, lit_ro, 1e-12);
 }
 
 static void segel_trail_from_the_string(void **state)
 {
     (void)state;
-    ident_tyre_params p;
-    ident_tyre t;
-    ident_tyre_params_init(&p, A, SIG, TP);
-    bind_ok(&t, IDENT_TYRE_SEGEL, &p);
+    model_tyre_params p;
+    model_tyre t;
+    model_tyre_params_init(&p, A, SIG, TP);
+    bind_ok(&t, MODEL_TYRE_SEGEL, &p);
     /* eq. 4.23 with sigma = 3a: t_p = 37/48 a (thesis p. 96) */
     assert_close(t.t_p, 37.0 / 48.0 * A, 1e-14, 0);
     assert_non_null(strstr(t.note, "0.7708a"));
     assert_non_null(strstr(t.note, "0.5a"));
     p.t_p = 37.0 / 48.0 * A;
-    bind_ok(&t, IDENT_TYRE_SEGEL, &p);
+    bind_ok(&t, MODEL_TYRE_SEGEL, &p);
     assert_string_equal(t.note, "");
     /* reciprocity of the string: H_Fy,phi = -H_Mz,alpha */
     double complex h[4];
-    ident_tyre_transfer(&t, 0.4 * I / A, h);
+    model_tyre_transfer(&t, 0.4 * I / A, h);
     assert_cclose(h[2], -h[1], 1e-14, 0);
 }
 
@@ -200,9 +200,9 @@ static void keldysh_and_moreland_match_the_thesis_formulas(void **state)
 {
     (void)state;
     const double cfa = 3.0e5, v = 40.0;
-    ident_tyre_params p;
-    ident_tyre t;
-    ident_tyre_params_init(&p, A, SIG, TP);
+    model_tyre_params p;
+    model_tyre t;
+    model_tyre_params_init(&p, A, SIG, TP);
     p.cfa = cfa;
     p.v = v;
     p.keldysh_p_alpha = 30.0;
@@ -211,10 +211,10 @@ static void keldysh_and_moreland_match_the_thesis_formulas(void **state)
     p.keldysh_c_beta = 2.0e3;
     p.keldysh_k_v = 500.0;
     p.keldysh_k_beta = 3.0;
-    bind_ok(&t, IDENT_TYRE_KELDYSH, &p);
+    bind_ok(&t, MODEL_TYRE_KELDYSH, &p);
     for (size_t i = 0; i < NQ; i++) {
         double complex q = qs_over_a[i] / A, h[4], w[4];
-        ident_tyre_transfer(&t, q, h);
+        model_tyre_transfer(&t, q, h);
         literal_keldysh(30.0, 9.0, 8.0e5, 2.0e3, 500.0, 3.0, v, cfa, q, w);
         for (int k = 0; k < 4; k++)
             assert_cclose(h[k], w[k], 1e-12, 0);
@@ -223,10 +223,10 @@ static void keldysh_and_moreland_match_the_thesis_formulas(void **state)
     p.moreland_c_v = 1.1e6;
     p.moreland_k_v = 800.0;
     for (int mod = 0; mod < 2; mod++) {
-        bind_ok(&t, mod ? IDENT_TYRE_MODIFIED_MORELAND : IDENT_TYRE_MORELAND, &p);
+        bind_ok(&t, mod ? MODEL_TYRE_MODIFIED_MORELAND : MODEL_TYRE_MORELAND, &p);
         for (size_t i = 0; i < NQ; i++) {
             double complex q = qs_over_a[i] / A, h[4], w[4];
-            ident_tyre_transfer(&t, q, h);
+            model_tyre_transfer(&t, q, h);
             literal_moreland(cfa, TP, 1.1e6, 800.0, 0.01, v, mod, q, w);
             for (int k = 0; k < 4; k++)
                 assert_cclose(h[k], w[k], 1e-12, 1e-300);
@@ -241,13 +241,13 @@ static void pade_order_two_is_eq_4_48(void **state)
      * eq. 4.46 becomes (1 - aq + (aq)^2/3) / (1 + aq + (aq)^2/3), eq. 4.48.
      * The aft-point delay G = y2/y1 is recovered from the model through
      * eq. 4.25: H_Mz,alpha / C_ma = (1 - G) / (2aq (sigma q + 1)). */
-    ident_tyre_params p;
-    ident_tyre t;
-    ident_tyre_params_init(&p, A, SIG, TP);
-    bind_ok(&t, IDENT_TYRE_KLUITERS, &p);
+    model_tyre_params p;
+    model_tyre t;
+    model_tyre_params_init(&p, A, SIG, TP);
+    bind_ok(&t, MODEL_TYRE_KLUITERS, &p);
     for (size_t i = 0; i < NQ; i++) {
         double complex q = qs_over_a[i] / A, h[4];
-        ident_tyre_transfer(&t, q, h);
+        model_tyre_transfer(&t, q, h);
         double complex g = 1.0 - (h[1] / -TP) * 2 * A * q * (SIG * q + 1);
         double complex aq = A * q;
         double complex want = (1.0 - aq + aq * aq / 3) / (1.0 + aq + aq * aq / 3);
@@ -255,17 +255,17 @@ static void pade_order_two_is_eq_4_48(void **state)
     }
     /* any n: order 4 is closer to the pure delay than order 2 at a/lambda = 0.2 */
     double complex q = 2 * M_PI * 0.2 * I / A, h2[4], h4[4], hv[4];
-    ident_tyre_transfer(&t, q, h2);
+    model_tyre_transfer(&t, q, h2);
     p.kluiters_n = 4;
-    bind_ok(&t, IDENT_TYRE_KLUITERS, &p);
-    ident_tyre_transfer(&t, q, h4);
-    bind_ok(&t, IDENT_TYRE_VON_SCHLIPPE, &p);
-    ident_tyre_transfer(&t, q, hv);
+    bind_ok(&t, MODEL_TYRE_KLUITERS, &p);
+    model_tyre_transfer(&t, q, h4);
+    bind_ok(&t, MODEL_TYRE_VON_SCHLIPPE, &p);
+    model_tyre_transfer(&t, q, hv);
     assert_true(cabs(h4[1] - hv[1]) < 0.1 * cabs(h2[1] - hv[1]));
     /* Pade n = 16 is the pure delay (Von Schlippe) to 1e-10 */
     p.kluiters_n = 16;
-    bind_ok(&t, IDENT_TYRE_KLUITERS, &p);
-    ident_tyre_transfer(&t, q, h4);
+    bind_ok(&t, MODEL_TYRE_KLUITERS, &p);
+    model_tyre_transfer(&t, q, h4);
     for (int k = 0; k < 4; k++)
         assert_cclose(h4[k], hv[k], 1e-10, 1e-10);
 }
@@ -273,14 +273,14 @@ static void pade_order_two_is_eq_4_48(void **state)
 static void steady_state_as_s_goes_to_zero(void **state)
 {
     (void)state;
-    ident_tyre_params p;
-    ident_tyre_params_init(&p, A, SIG, TP);
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
-        ident_tyre t;
-        bind_ok(&t, (ident_tyre_model)m, &p);
+    model_tyre_params p;
+    model_tyre_params_init(&p, A, SIG, TP);
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
+        model_tyre t;
+        bind_ok(&t, (model_tyre_model)m, &p);
         for (double qa = 1e-3; qa >= 1e-7; qa /= 10) {
             double complex h[4];
-            ident_tyre_transfer(&t, qa * I / A, h);
+            model_tyre_transfer(&t, qa * I / A, h);
             /* H_Fy,alpha -> C_fa, H_Mz,alpha -> C_ma = -t_p C_fa (section 4.4) */
             assert_cclose(h[0], 1.0, 10 * qa, 0);
             assert_cclose(h[1], -t.t_p, 10 * qa, 0);
@@ -291,15 +291,15 @@ static void steady_state_as_s_goes_to_zero(void **state)
 static void keldysh_with_4_68_is_rogers(void **state)
 {
     (void)state;
-    ident_tyre_params p;
-    ident_tyre tk, tr;
-    ident_tyre_params_init(&p, A, SIG, TP);
-    bind_ok(&tk, IDENT_TYRE_KELDYSH, &p);
-    bind_ok(&tr, IDENT_TYRE_ROGERS, &p);
+    model_tyre_params p;
+    model_tyre tk, tr;
+    model_tyre_params_init(&p, A, SIG, TP);
+    bind_ok(&tk, MODEL_TYRE_KELDYSH, &p);
+    bind_ok(&tr, MODEL_TYRE_ROGERS, &p);
     for (size_t i = 0; i < NQ; i++) {
         double complex q = qs_over_a[i] / A, hk[4], hr[4];
-        ident_tyre_transfer(&tk, q, hk);
-        ident_tyre_transfer(&tr, q, hr);
+        model_tyre_transfer(&tk, q, hk);
+        model_tyre_transfer(&tr, q, hr);
         for (int k = 0; k < 4; k++)
             assert_cclose(hk[k], hr[k], 1e-12, 1e-15);
     }
@@ -308,16 +308,16 @@ static void keldysh_with_4_68_is_rogers(void **state)
 static void moreland_equivalences(void **state)
 {
     (void)state;
-    ident_tyre_params p;
-    ident_tyre tm, tr, ts;
+    model_tyre_params p;
+    model_tyre tm, tr, ts;
     /* tau from eq. 4.81, k_v = 0: side slip identical to Rogers (section 4.3) */
-    ident_tyre_params_init(&p, A, SIG, TP);
-    bind_ok(&tm, IDENT_TYRE_MORELAND, &p);
-    bind_ok(&tr, IDENT_TYRE_ROGERS, &p);
+    model_tyre_params_init(&p, A, SIG, TP);
+    bind_ok(&tm, MODEL_TYRE_MORELAND, &p);
+    bind_ok(&tr, MODEL_TYRE_ROGERS, &p);
     for (size_t i = 0; i < NQ; i++) {
         double complex q = qs_over_a[i] / A, hm[4], hr[4];
-        ident_tyre_transfer(&tm, q, hm);
-        ident_tyre_transfer(&tr, q, hr);
+        model_tyre_transfer(&tm, q, hm);
+        model_tyre_transfer(&tr, q, hr);
         assert_cclose(hm[0], hr[0], 1e-12, 0);
         assert_cclose(hm[1], hr[1], 1e-12, 0);
         assert_true(hm[2] == 0 && hm[3] == 0); /* eq. 4.75-4.76 */
@@ -328,23 +328,23 @@ static void moreland_equivalences(void **state)
     p.v = v;
     p.moreland_tau = A * SIG / ((A + SIG) * v);
     p.moreland_c_v = cfa / (A + SIG);
-    bind_ok(&tm, IDENT_TYRE_MORELAND, &p);
+    bind_ok(&tm, MODEL_TYRE_MORELAND, &p);
     double complex hm[4], hr[4];
-    ident_tyre_transfer(&tm, 0.5 * I / A, hm);
-    ident_tyre_transfer(&tr, 0.5 * I / A, hr);
+    model_tyre_transfer(&tm, 0.5 * I / A, hm);
+    model_tyre_transfer(&tr, 0.5 * I / A, hr);
     assert_cclose(hm[0], hr[0], 1e-12, 0);
     assert_cclose(hm[1], hr[1], 1e-12, 0);
     /* tau = 0, k_v = 0: straight tangent with a = 0, sigma = C_fa / c_v */
-    ident_tyre_params_init(&p, A, SIG, TP);
+    model_tyre_params_init(&p, A, SIG, TP);
     p.moreland_tau = 0.0;
-    bind_ok(&tm, IDENT_TYRE_MORELAND, &p); /* default c_v = C_fa / sigma (eq. 4.82) */
-    ident_tyre_params ps;
-    ident_tyre_params_init(&ps, 0.0, SIG, TP);
-    bind_ok(&ts, IDENT_TYRE_STRAIGHT_TANGENT, &ps);
+    bind_ok(&tm, MODEL_TYRE_MORELAND, &p); /* default c_v = C_fa / sigma (eq. 4.82) */
+    model_tyre_params ps;
+    model_tyre_params_init(&ps, 0.0, SIG, TP);
+    bind_ok(&ts, MODEL_TYRE_STRAIGHT_TANGENT, &ps);
     for (size_t i = 0; i < NQ; i++) {
         double complex q = qs_over_a[i] / A, h1[4], h2[4];
-        ident_tyre_transfer(&tm, q, h1);
-        ident_tyre_transfer(&ts, q, h2);
+        model_tyre_transfer(&tm, q, h1);
+        model_tyre_transfer(&ts, q, h2);
         for (int k = 0; k < 4; k++)
             assert_cclose(h1[k], h2[k], 1e-14, 1e-300);
     }
@@ -352,12 +352,12 @@ static void moreland_equivalences(void **state)
     p.cfa = cfa;
     p.moreland_c_v = cfa / (2.2 * A);
     ps.sigma = 2.2 * A;
-    bind_ok(&tm, IDENT_TYRE_MODIFIED_MORELAND, &p);
-    bind_ok(&ts, IDENT_TYRE_STRAIGHT_TANGENT, &ps);
+    bind_ok(&tm, MODEL_TYRE_MODIFIED_MORELAND, &p);
+    bind_ok(&ts, MODEL_TYRE_STRAIGHT_TANGENT, &ps);
     for (size_t i = 0; i < NQ; i++) {
         double complex q = qs_over_a[i] / A, h1[4], h2[4];
-        ident_tyre_transfer(&tm, q, h1);
-        ident_tyre_transfer(&ts, q, h2);
+        model_tyre_transfer(&tm, q, h1);
+        model_tyre_transfer(&ts, q, h2);
         for (int k = 0; k < 4; k++)
             assert_cclose(h1[k], h2[k], 1e-14, 1e-300);
     }
@@ -368,16 +368,16 @@ static void smiley_order_three_and_general_n(void **state)
     (void)state;
     /* n = 1 of eq. 4.34 is the straight tangent model except for the turn
      * slip force (D2 = 0): H_Fy,alpha, H_Mz,alpha equal */
-    ident_tyre_params p;
-    ident_tyre t, ts;
-    ident_tyre_params_init(&p, A, SIG, TP);
+    model_tyre_params p;
+    model_tyre t, ts;
+    model_tyre_params_init(&p, A, SIG, TP);
     p.smiley_n = 1;
-    bind_ok(&t, IDENT_TYRE_SMILEY, &p);
-    ident_tyre_params_init(&p, A, SIG + A, TP);
-    bind_ok(&ts, IDENT_TYRE_STRAIGHT_TANGENT, &p);
+    bind_ok(&t, MODEL_TYRE_SMILEY, &p);
+    model_tyre_params_init(&p, A, SIG + A, TP);
+    bind_ok(&ts, MODEL_TYRE_STRAIGHT_TANGENT, &p);
     double complex h[4], hs[4];
-    ident_tyre_transfer(&t, 0.7 * I / A, h);
-    ident_tyre_transfer(&ts, 0.7 * I / A, hs);
+    model_tyre_transfer(&t, 0.7 * I / A, h);
+    model_tyre_transfer(&ts, 0.7 * I / A, hs);
     assert_cclose(h[0], hs[0], 1e-14, 0); /* 1 / ((sigma + a) q + 1) */
     assert_cclose(h[1], hs[1], 1e-14, 0);
     assert_true(h[2] == 0 && h[3] == 0);
@@ -389,55 +389,55 @@ static void names_and_validation(void **state)
     static const char *names[] = {"straight_tangent", "segel", "von_schlippe", "smiley",
                                   "parabolic", "kluiters", "rogers", "keldysh", "moreland",
                                   "modified_moreland"};
-    for (int i = 0; i < IDENT_TYRE_N_MODELS; i++) {
-        assert_string_equal(ident_tyre_model_name((ident_tyre_model)i), names[i]);
-        assert_int_equal(ident_tyre_model_find(names[i]), i);
-        assert_non_null(ident_tyre_model_title((ident_tyre_model)i));
-        assert_non_null(ident_tyre_model_params((ident_tyre_model)i));
+    for (int i = 0; i < MODEL_TYRE_N_MODELS; i++) {
+        assert_string_equal(model_tyre_model_name((model_tyre_model)i), names[i]);
+        assert_int_equal(model_tyre_model_find(names[i]), i);
+        assert_non_null(model_tyre_model_title((model_tyre_model)i));
+        assert_non_null(model_tyre_model_params((model_tyre_model)i));
     }
-    assert_int_equal(ident_tyre_model_find("Segel"), -1);
-    assert_int_equal(ident_tyre_model_find(NULL), -1);
-    assert_null(ident_tyre_model_name(IDENT_TYRE_N_MODELS));
+    assert_int_equal(model_tyre_model_find("Segel"), -1);
+    assert_int_equal(model_tyre_model_find(NULL), -1);
+    assert_null(model_tyre_model_name(MODEL_TYRE_N_MODELS));
 
     char err[SHIMMY_ERRLEN];
-    ident_tyre_params p;
-    ident_tyre t;
-    ident_tyre_params_init(&p, A, -1.0, TP);
-    assert_int_equal(ident_tyre_bind(&t, IDENT_TYRE_SEGEL, &p, err, sizeof err),
+    model_tyre_params p;
+    model_tyre t;
+    model_tyre_params_init(&p, A, -1.0, TP);
+    assert_int_equal(model_tyre_bind(&t, MODEL_TYRE_SEGEL, &p, err, sizeof err),
                      SHIMMY_ERR_INVALID);
     assert_non_null(strstr(err, "sigma = -1 m (relaxation length): must be > 0"));
-    ident_tyre_params_init(&p, -0.1, SIG, TP);
-    assert_int_equal(ident_tyre_bind(&t, IDENT_TYRE_SEGEL, &p, err, sizeof err),
+    model_tyre_params_init(&p, -0.1, SIG, TP);
+    assert_int_equal(model_tyre_bind(&t, MODEL_TYRE_SEGEL, &p, err, sizeof err),
                      SHIMMY_ERR_INVALID);
     assert_non_null(strstr(err, "a = -0.1"));
-    ident_tyre_params_init(&p, A, SIG, NAN);
-    assert_int_equal(ident_tyre_bind(&t, IDENT_TYRE_ROGERS, &p, err, sizeof err),
+    model_tyre_params_init(&p, A, SIG, NAN);
+    assert_int_equal(model_tyre_bind(&t, MODEL_TYRE_ROGERS, &p, err, sizeof err),
                      SHIMMY_ERR_INVALID);
     assert_non_null(strstr(err, "t_p = nan"));
-    ident_tyre_params_init(&p, A, SIG, TP);
+    model_tyre_params_init(&p, A, SIG, TP);
     p.kluiters_n = 0;
-    assert_int_equal(ident_tyre_bind(&t, IDENT_TYRE_KLUITERS, &p, err, sizeof err),
+    assert_int_equal(model_tyre_bind(&t, MODEL_TYRE_KLUITERS, &p, err, sizeof err),
                      SHIMMY_ERR_INVALID);
     assert_non_null(strstr(err, "kluiters n = 0: the order must be 1..16"));
-    ident_tyre_params_init(&p, A, SIG, TP);
+    model_tyre_params_init(&p, A, SIG, TP);
     p.moreland_tau = 0.01;
-    assert_int_equal(ident_tyre_bind(&t, IDENT_TYRE_MORELAND, &p, err, sizeof err),
+    assert_int_equal(model_tyre_bind(&t, MODEL_TYRE_MORELAND, &p, err, sizeof err),
                      SHIMMY_ERR_INVALID);
     assert_non_null(strstr(err, "forward speed V"));
-    ident_tyre_params_init(&p, A, SIG, TP);
+    model_tyre_params_init(&p, A, SIG, TP);
     p.keldysh_c_v = 1e6;
-    assert_int_equal(ident_tyre_bind(&t, IDENT_TYRE_KELDYSH, &p, err, sizeof err),
+    assert_int_equal(model_tyre_bind(&t, MODEL_TYRE_KELDYSH, &p, err, sizeof err),
                      SHIMMY_ERR_INVALID);
     assert_non_null(strstr(err, "cornering stiffness"));
-    ident_tyre_params_init(&p, 0.0, SIG, TP);
-    assert_int_equal(ident_tyre_bind(&t, IDENT_TYRE_KELDYSH, &p, err, sizeof err),
+    model_tyre_params_init(&p, 0.0, SIG, TP);
+    assert_int_equal(model_tyre_bind(&t, MODEL_TYRE_KELDYSH, &p, err, sizeof err),
                      SHIMMY_ERR_INVALID);
     assert_non_null(strstr(err, "eq. 4.68 needs a > 0"));
-    assert_int_equal(ident_tyre_bind(&t, (ident_tyre_model)42, &p, err, sizeof err),
+    assert_int_equal(model_tyre_bind(&t, (model_tyre_model)42, &p, err, sizeof err),
                      SHIMMY_ERR_INVALID);
 }
 
-int test_identify_tyre_models(void)
+int test_model_tyre_models(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(string_models_match_the_thesis_formulas),
@@ -450,5 +450,5 @@ int test_identify_tyre_models(void)
         cmocka_unit_test(smiley_order_three_and_general_n),
         cmocka_unit_test(names_and_validation),
     };
-    return cmocka_run_group_tests_name("identify/tyre_models", tests, NULL, NULL);
+    return cmocka_run_group_tests_name("model/tyre_models", tests, NULL, NULL);
 }

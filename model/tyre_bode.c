@@ -5,17 +5,17 @@
  */
 #include <math.h>
 
-#include "identify/identify.h"
+#include "model/tyre.h"
 
-static const char *const bode_names[IDENT_TYRE_BODE_N] = {
+static const char *const bode_names[MODEL_TYRE_BODE_N] = {
     "fy_alpha", "mz_alpha", "fy_phi", "mz_phi", "fy_psi", "mz_psi"};
 
-const char *ident_tyre_bode_name(size_t j)
+const char *model_tyre_bode_name(size_t j)
 {
-    return j < IDENT_TYRE_BODE_N ? bode_names[j] : NULL;
+    return j < MODEL_TYRE_BODE_N ? bode_names[j] : NULL;
 }
 
-shimmy_status ident_tyre_bode(const ident_tyre *t, const double *a_over_lambda,
+shimmy_status model_tyre_bode(const model_tyre *t, const double *a_over_lambda,
                               size_t n, double *mag, double *phase_deg,
                               char *err, size_t errlen)
 {
@@ -30,23 +30,23 @@ shimmy_status ident_tyre_bode(const ident_tyre *t, const double *a_over_lambda,
     const double cma = -t->t_p; /* C_m,alpha / C_f,alpha */
     for (size_t i = 0; i < n; i++) {
         const double complex q = I * 2.0 * M_PI * a_over_lambda[i] / t->a;
-        double complex h[4], r[IDENT_TYRE_BODE_N];
-        ident_tyre_transfer(t, q, h);
+        double complex h[4], r[MODEL_TYRE_BODE_N];
+        model_tyre_transfer(t, q, h);
         r[0] = h[0];
         r[1] = h[1] / cma;
         r[2] = h[2] / t->a;
         r[3] = h[3] / (cma * t->a);
         r[4] = h[0] - q * h[2]; /* eq. 4.13 */
         r[5] = (h[1] - q * h[3]) / cma;
-        for (size_t j = 0; j < IDENT_TYRE_BODE_N; j++) {
+        for (size_t j = 0; j < MODEL_TYRE_BODE_N; j++) {
             double m = cabs(r[j]);
             double ph = m > 0 ? carg(r[j]) * 180.0 / M_PI : 0.0;
             if (i > 0) { /* unwrap along the points */
-                double prev = phase_deg[IDENT_TYRE_BODE_N * (i - 1) + j];
+                double prev = phase_deg[MODEL_TYRE_BODE_N * (i - 1) + j];
                 ph -= 360.0 * round((ph - prev) / 360.0);
             }
-            mag[IDENT_TYRE_BODE_N * i + j] = m;
-            phase_deg[IDENT_TYRE_BODE_N * i + j] = ph;
+            mag[MODEL_TYRE_BODE_N * i + j] = m;
+            phase_deg[MODEL_TYRE_BODE_N * i + j] = ph;
         }
     }
     return SHIMMY_OK;

@@ -5,9 +5,9 @@
  */
 #include <math.h>
 
-#include "identify/identify.h"
+#include "model/tyre.h"
 
-void ident_tyre_box_init(ident_tyre_box *box)
+void model_tyre_box_init(model_tyre_box *box)
 {
     box->sigma_min = 2.0;
     box->sigma_max = 3.5;
@@ -22,7 +22,7 @@ static double grid_value(double lo, double hi, size_t n, size_t i)
     return n <= 1 ? lo : lo + (hi - lo) * (double)i / (double)(n - 1);
 }
 
-static shimmy_status check_box(const ident_tyre_box *b, char *err, size_t errlen)
+static shimmy_status check_box(const model_tyre_box *b, char *err, size_t errlen)
 {
     if (!(isfinite(b->sigma_min) && isfinite(b->sigma_max) && b->sigma_min > 0 &&
           b->sigma_max >= b->sigma_min))
@@ -41,8 +41,8 @@ static shimmy_status check_box(const ident_tyre_box *b, char *err, size_t errlen
     return SHIMMY_OK;
 }
 
-shimmy_status ident_tyre_robustness(ident_tyre_model id, const ident_tyre_params *base,
-                                    const ident_tyre_box *box, double lambda,
+shimmy_status model_tyre_robustness(model_tyre_model id, const model_tyre_params *base,
+                                    const model_tyre_box *box, double lambda,
                                     double eta, double xi, double *fraction,
                                     char *err, size_t errlen)
 {
@@ -52,31 +52,31 @@ shimmy_status ident_tyre_robustness(ident_tyre_model id, const ident_tyre_params
     if (!(isfinite(lambda) && lambda > 0))
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "wavelength %g m: must be > 0", lambda);
-    ident_tyre_params p = *base;
+    model_tyre_params p = *base;
     size_t unstable = 0;
     for (size_t i = 0; i < box->n_sigma; i++) {
         p.sigma = grid_value(box->sigma_min, box->sigma_max, box->n_sigma, i) * base->a;
         for (size_t j = 0; j < box->n_tp; j++) {
             p.t_p = grid_value(box->tp_min, box->tp_max, box->n_tp, j) * base->a;
-            ident_tyre t;
-            if ((st = ident_tyre_bind(&t, id, &p, err, errlen)))
+            model_tyre t;
+            if ((st = model_tyre_bind(&t, id, &p, err, errlen)))
                 return st;
-            unstable += ident_tyre_energy(&t, lambda, eta, xi) > 0;
+            unstable += model_tyre_energy(&t, lambda, eta, xi) > 0;
         }
     }
     *fraction = (double)unstable / (double)(box->n_sigma * box->n_tp);
     return SHIMMY_OK;
 }
 
-shimmy_status ident_tyre_assess(const ident_tyre_params *p, double eta_over_a,
+shimmy_status model_tyre_assess(const model_tyre_params *p, double eta_over_a,
                                 double xi_deg, double lambda_over_a,
-                                const ident_tyre_box *box,
-                                ident_tyre_assessment out[IDENT_TYRE_N_MODELS],
+                                const model_tyre_box *box,
+                                model_tyre_assessment out[MODEL_TYRE_N_MODELS],
                                 char *err, size_t errlen)
 {
-    ident_tyre_box def;
+    model_tyre_box def;
     if (box == NULL) {
-        ident_tyre_box_init(&def);
+        model_tyre_box_init(&def);
         box = &def;
     }
     if (!(isfinite(p->a) && p->a > 0))
@@ -89,18 +89,18 @@ shimmy_status ident_tyre_assess(const ident_tyre_params *p, double eta_over_a,
                            "values and lambda > 0", eta_over_a, xi_deg, lambda_over_a);
     const double lambda = lambda_over_a * p->a, eta = eta_over_a * p->a;
     const double xi = xi_deg * M_PI / 180.0;
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
-        ident_tyre t;
-        shimmy_status st = ident_tyre_bind(&t, (ident_tyre_model)m, p, err, errlen);
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
+        model_tyre t;
+        shimmy_status st = model_tyre_bind(&t, (model_tyre_model)m, p, err, errlen);
         if (st)
             return st;
-        ident_tyre_assessment *o = &out[m];
-        o->model = (ident_tyre_model)m;
-        double w = ident_tyre_energy(&t, lambda, eta, xi);
+        model_tyre_assessment *o = &out[m];
+        o->model = (model_tyre_model)m;
+        double w = model_tyre_energy(&t, lambda, eta, xi);
         o->w_over_a = w / p->a;
         o->inside = w > 0;
-        ident_tyre_circle_at(&t, lambda, &o->circle);
-        st = ident_tyre_robustness((ident_tyre_model)m, p, box, lambda, eta, xi,
+        model_tyre_circle_at(&t, lambda, &o->circle);
+        st = model_tyre_robustness((model_tyre_model)m, p, box, lambda, eta, xi,
                                    &o->robustness, err, errlen);
         if (st)
             return st;

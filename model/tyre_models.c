@@ -3,7 +3,7 @@
  * model its name, parameters, a binder that validates and resolves them, and
  * the evaluation of its four transfer functions H_Fy,alpha, H_Mz,alpha,
  * H_Fy,phi, H_Mz,phi at the path frequency q = s/V, normalised by C_f,alpha
- * (identify.h). Everything else (energy, circles, Bode) is generic.
+ * (model/tyre.h). Everything else (energy, circles, Bode) is generic.
  *
  * Numerics: the string-based models contain the delay e^{-2aq} (eq. 4.24) in
  * combinations like (1 - e^{-2aq}) / q^2 that cancel catastrophically as
@@ -16,7 +16,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "identify/identify.h"
+#include "model/tyre.h"
 
 /* ------------------------------------------------------------ helpers -- */
 
@@ -75,7 +75,7 @@ static shimmy_status need_nonneg(const char *what, double x, const char *unit,
 
 /* ---------------------------------------------- straight tangent 4.9-12 -- */
 
-static void eval_straight_tangent(const ident_tyre *t, double complex q, double complex h[4])
+static void eval_straight_tangent(const model_tyre *t, double complex q, double complex h[4])
 {
     double complex d = t->sigma * q + 1.0;
     h[0] = 1.0 / d;
@@ -101,7 +101,7 @@ static double segel_tp(double a, double s)
     return a * (s * (s + a) + a * a / 3.0) / ((s + a) * (s + a));
 }
 
-static void eval_segel(const ident_tyre *t, double complex q, double complex h[4])
+static void eval_segel(const model_tyre *t, double complex q, double complex h[4])
 {
     const double a = t->a, s = t->sigma, cc = 1.0 / (2.0 * (s + a) * (s + a));
     double complex phi[PHI_N];
@@ -128,10 +128,10 @@ static void eval_segel(const ident_tyre *t, double complex q, double complex h[4
  *   H_Mp / C_fa = 2 a t_p q ((s+a) g2 - 2a g3) / d  [+ t_p eps / (d P(x)), Rogers]
  * (d = sigma q + 1). For a Pade filter G = P(-x)/P(x) the g_k are
  * polynomials N_k(x) / P(x); N_k follows from P exactly (pade_g).
- * ident_tyre.c for Kluiters/Rogers: P in c[0..n]; Rogers' epsilon in
+ * model_tyre.c for Kluiters/Rogers: P in c[0..n]; Rogers' epsilon in
  * c[PADE_STRIDE].
  */
-#define PADE_STRIDE (IDENT_TYRE_MAX_ORDER + 1)
+#define PADE_STRIDE (MODEL_TYRE_MAX_ORDER + 1)
 
 static void pade_coefficients(int n, double *p)
 {
@@ -144,7 +144,7 @@ static void pade_coefficients(int n, double *p)
 static void pade_g(const double *p, int n, double complex x, double complex g[4])
 {
     static const double inv_fact[3] = {1.0, 1.0, 0.5};
-    double num[IDENT_TYRE_MAX_ORDER + 1], next[IDENT_TYRE_MAX_ORDER + 1];
+    double num[MODEL_TYRE_MAX_ORDER + 1], next[MODEL_TYRE_MAX_ORDER + 1];
     for (int k = 0; k <= n; k++) /* N_0(x) = P(-x) */
         num[k] = (k % 2 ? -p[k] : p[k]);
     int deg = n;
@@ -166,7 +166,7 @@ static void pade_g(const double *p, int n, double complex x, double complex g[4]
     }
 }
 
-static void family_eval(const ident_tyre *t, const double complex g[4], double complex q,
+static void family_eval(const model_tyre *t, const double complex g[4], double complex q,
                         double complex den_pade, double eps, double complex h[4])
 {
     const double a = t->a, s = t->sigma;
@@ -179,7 +179,7 @@ static void family_eval(const ident_tyre *t, const double complex g[4], double c
         h[3] += t->t_p * eps / (d * den_pade);
 }
 
-static void eval_von_schlippe(const ident_tyre *t, double complex q, double complex h[4])
+static void eval_von_schlippe(const model_tyre *t, double complex q, double complex h[4])
 {
     double complex phi[PHI_N], g[4];
     phi_functions(-2.0 * t->a * q, phi);
@@ -189,11 +189,11 @@ static void eval_von_schlippe(const ident_tyre *t, double complex q, double comp
 }
 
 /* Kluiters (any n) and Rogers (n = 1, eq. 4.58, with epsilon in c[PADE_STRIDE]). */
-static void eval_pade(const ident_tyre *t, double complex q, double complex h[4])
+static void eval_pade(const model_tyre *t, double complex q, double complex h[4])
 {
     double complex x = 2.0 * t->a * q, g[4];
     pade_g(t->c, t->n, x, g);
-    double eps = t->model == IDENT_TYRE_ROGERS ? t->c[PADE_STRIDE] : 0.0;
+    double eps = t->model == MODEL_TYRE_ROGERS ? t->c[PADE_STRIDE] : 0.0;
     family_eval(t, g, q, poly_eval(t->c, t->n, x), eps, h);
 }
 
@@ -206,7 +206,7 @@ static void eval_pade(const ident_tyre *t, double complex q, double complex h[4]
  *   H_Fa = C_fa D1 / (d_1 D), H_Ma = C_ma / D, H_Fp = C_fa D2 / (d_1 D),
  *   H_Mp = -C_ma q D2 / D;  n = 3 is eq. 4.36-4.39. c[0..n-1] = d_1..d_n.
  */
-static void eval_smiley(const ident_tyre *t, double complex q, double complex h[4])
+static void eval_smiley(const model_tyre *t, double complex q, double complex h[4])
 {
     const double *d = t->c;
     int n = t->n;
@@ -224,7 +224,7 @@ static void eval_smiley(const ident_tyre *t, double complex q, double complex h[
 
 /* ---------------------------------------------- parabolic 4.42-4.45 ----- */
 
-static void eval_parabolic(const ident_tyre *t, double complex q, double complex h[4])
+static void eval_parabolic(const model_tyre *t, double complex q, double complex h[4])
 {
     const double a = t->a, s = t->sigma, k = t->c[0]; /* K = (a/(s+a))^2 (s + 2a/3) */
     double complex d = s * q + 1.0;
@@ -238,7 +238,7 @@ static void eval_parabolic(const ident_tyre *t, double complex q, double complex
 /* c[0] = p_alpha (1/m^2), c[1] = p_beta (1/m), c[2] = c_v/C_fa (1/m),
  * c[3] = c_beta/C_fa (m), c[4] = k_v V / C_fa, c[5] = k_beta V / C_fa (m^2),
  * so that c_v + k_v s = C_fa (c[2] + c[4] q). */
-static void eval_keldysh(const ident_tyre *t, double complex q, double complex h[4])
+static void eval_keldysh(const model_tyre *t, double complex q, double complex h[4])
 {
     const double *c = t->c;
     double complex den = q * q + c[1] * q + c[0];
@@ -252,13 +252,13 @@ static void eval_keldysh(const ident_tyre *t, double complex q, double complex h
 /* ----------------------------------- Moreland 4.73-4.76, modified 4.78 -- */
 /* c[0] = c_v / C_fa (1/m), c[1] = tau V (m), c[2] = k_v V / C_fa: eq. 4.73
  * with s = qV divided by C_fa. */
-static void eval_moreland(const ident_tyre *t, double complex q, double complex h[4])
+static void eval_moreland(const model_tyre *t, double complex q, double complex h[4])
 {
     const double cv = t->c[0], tv = t->c[1], kv = t->c[2];
     double complex num = kv * tv * q * q + (kv + cv * tv) * q + cv;
     double complex den = tv * q * q + (kv + 1.0) * q + cv;
     h[0] = num / den;
-    h[1] = t->model == IDENT_TYRE_MODIFIED_MORELAND ? -t->t_p * num / den /* 4.78 */
+    h[1] = t->model == MODEL_TYRE_MODIFIED_MORELAND ? -t->t_p * num / den /* 4.78 */
                                                      : -t->t_p * (kv * q + cv) / den;
     h[2] = 0.0; /* 4.75, 4.76 */
     h[3] = 0.0;
@@ -266,14 +266,14 @@ static void eval_moreland(const ident_tyre *t, double complex q, double complex 
 
 /* --------------------------------------------------------- binders ------ */
 
-static shimmy_status bind_none(ident_tyre *t, const ident_tyre_params *p, char *err,
+static shimmy_status bind_none(model_tyre *t, const model_tyre_params *p, char *err,
                                size_t errlen)
 {
     (void)t, (void)p, (void)err, (void)errlen;
     return SHIMMY_OK;
 }
 
-static shimmy_status bind_segel(ident_tyre *t, const ident_tyre_params *p, char *err,
+static shimmy_status bind_segel(model_tyre *t, const model_tyre_params *p, char *err,
                                 size_t errlen)
 {
     (void)err, (void)errlen;
@@ -294,13 +294,13 @@ static shimmy_status bind_segel(ident_tyre *t, const ident_tyre_params *p, char 
 
 static shimmy_status bind_order(int n, const char *what, char *err, size_t errlen)
 {
-    if (n < 1 || n > IDENT_TYRE_MAX_ORDER)
+    if (n < 1 || n > MODEL_TYRE_MAX_ORDER)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                           "%s = %d: the order must be 1..%d", what, n, IDENT_TYRE_MAX_ORDER);
+                           "%s = %d: the order must be 1..%d", what, n, MODEL_TYRE_MAX_ORDER);
     return SHIMMY_OK;
 }
 
-static shimmy_status bind_smiley(ident_tyre *t, const ident_tyre_params *p, char *err,
+static shimmy_status bind_smiley(model_tyre *t, const model_tyre_params *p, char *err,
                                  size_t errlen)
 {
     shimmy_status st = bind_order(p->smiley_n, "smiley n", err, errlen);
@@ -316,7 +316,7 @@ static shimmy_status bind_smiley(ident_tyre *t, const ident_tyre_params *p, char
     return SHIMMY_OK;
 }
 
-static shimmy_status bind_parabolic(ident_tyre *t, const ident_tyre_params *p, char *err,
+static shimmy_status bind_parabolic(model_tyre *t, const model_tyre_params *p, char *err,
                                     size_t errlen)
 {
     (void)p, (void)err, (void)errlen;
@@ -325,7 +325,7 @@ static shimmy_status bind_parabolic(ident_tyre *t, const ident_tyre_params *p, c
     return SHIMMY_OK;
 }
 
-static shimmy_status bind_kluiters(ident_tyre *t, const ident_tyre_params *p, char *err,
+static shimmy_status bind_kluiters(model_tyre *t, const model_tyre_params *p, char *err,
                                    size_t errlen)
 {
     shimmy_status st = bind_order(p->kluiters_n, "kluiters n", err, errlen);
@@ -336,7 +336,7 @@ static shimmy_status bind_kluiters(ident_tyre *t, const ident_tyre_params *p, ch
     return SHIMMY_OK;
 }
 
-static shimmy_status bind_rogers(ident_tyre *t, const ident_tyre_params *p, char *err,
+static shimmy_status bind_rogers(model_tyre *t, const model_tyre_params *p, char *err,
                                  size_t errlen)
 {
     if (!isfinite(p->rogers_eps))
@@ -349,7 +349,7 @@ static shimmy_status bind_rogers(ident_tyre *t, const ident_tyre_params *p, char
 }
 
 /* An absolute override x (unit) given: needs C_fa to be normalised. */
-static shimmy_status need_cfa(const char *what, const ident_tyre_params *p, char *err,
+static shimmy_status need_cfa(const char *what, const model_tyre_params *p, char *err,
                               size_t errlen)
 {
     if (!(isfinite(p->cfa) && p->cfa > 0))
@@ -359,7 +359,7 @@ static shimmy_status need_cfa(const char *what, const ident_tyre_params *p, char
     return SHIMMY_OK;
 }
 
-static shimmy_status need_v(const char *what, const ident_tyre_params *p, char *err,
+static shimmy_status need_v(const char *what, const model_tyre_params *p, char *err,
                             size_t errlen)
 {
     if (!(isfinite(p->v) && p->v > 0))
@@ -369,7 +369,7 @@ static shimmy_status need_v(const char *what, const ident_tyre_params *p, char *
     return SHIMMY_OK;
 }
 
-static shimmy_status bind_keldysh(ident_tyre *t, const ident_tyre_params *p, char *err,
+static shimmy_status bind_keldysh(model_tyre *t, const model_tyre_params *p, char *err,
                                   size_t errlen)
 {
     const double a = t->a, s = t->sigma;
@@ -421,7 +421,7 @@ static shimmy_status bind_keldysh(ident_tyre *t, const ident_tyre_params *p, cha
     return SHIMMY_OK;
 }
 
-static shimmy_status bind_moreland(ident_tyre *t, const ident_tyre_params *p, char *err,
+static shimmy_status bind_moreland(model_tyre *t, const model_tyre_params *p, char *err,
                                    size_t errlen)
 {
     const double a = t->a, s = t->sigma;
@@ -465,78 +465,78 @@ typedef struct tyre_model_def {
     const char *name;
     const char *title;
     const char *params;
-    shimmy_status (*bind)(ident_tyre *t, const ident_tyre_params *p, char *err, size_t errlen);
-    void (*eval)(const ident_tyre *t, double complex q, double complex h[4]);
+    shimmy_status (*bind)(model_tyre *t, const model_tyre_params *p, char *err, size_t errlen);
+    void (*eval)(const model_tyre *t, double complex q, double complex h[4]);
 } tyre_model_def;
 
-static const tyre_model_def models[IDENT_TYRE_N_MODELS] = {
-    [IDENT_TYRE_STRAIGHT_TANGENT] = {"straight_tangent", "straight tangent (eq. 4.9-4.12)",
+static const tyre_model_def models[MODEL_TYRE_N_MODELS] = {
+    [MODEL_TYRE_STRAIGHT_TANGENT] = {"straight_tangent", "straight tangent (eq. 4.9-4.12)",
                                      "a sigma t_p", bind_none, eval_straight_tangent},
-    [IDENT_TYRE_SEGEL] = {"segel", "Segel, exact stretched string (eq. 4.19-4.23)",
+    [MODEL_TYRE_SEGEL] = {"segel", "Segel, exact stretched string (eq. 4.19-4.23)",
                           "a sigma (t_p from the string, eq. 4.23)", bind_segel, eval_segel},
-    [IDENT_TYRE_VON_SCHLIPPE] = {"von_schlippe", "Von Schlippe (eq. 4.27-4.30)",
+    [MODEL_TYRE_VON_SCHLIPPE] = {"von_schlippe", "Von Schlippe (eq. 4.27-4.30)",
                                  "a sigma t_p", bind_none, eval_von_schlippe},
-    [IDENT_TYRE_SMILEY] = {"smiley", "Smiley, Taylor order n (eq. 4.34-4.39)",
+    [MODEL_TYRE_SMILEY] = {"smiley", "Smiley, Taylor order n (eq. 4.34-4.39)",
                            "a sigma t_p n (3)", bind_smiley, eval_smiley},
-    [IDENT_TYRE_PARABOLIC] = {"parabolic", "Pacejka parabolic (eq. 4.42-4.45)",
+    [MODEL_TYRE_PARABOLIC] = {"parabolic", "Pacejka parabolic (eq. 4.42-4.45)",
                               "a sigma t_p", bind_parabolic, eval_parabolic},
-    [IDENT_TYRE_KLUITERS] = {"kluiters", "Kluiters, Pade order n (eq. 4.46-4.52)",
+    [MODEL_TYRE_KLUITERS] = {"kluiters", "Kluiters, Pade order n (eq. 4.46-4.52)",
                              "a sigma t_p n (2)", bind_kluiters, eval_pade},
-    [IDENT_TYRE_ROGERS] = {"rogers", "Rogers (eq. 4.54-4.57)", "a sigma t_p epsilon (0)",
+    [MODEL_TYRE_ROGERS] = {"rogers", "Rogers (eq. 4.54-4.57)", "a sigma t_p epsilon (0)",
                            bind_rogers, eval_pade},
-    [IDENT_TYRE_KELDYSH] = {"keldysh", "Keldysh (eq. 4.64-4.67)",
+    [MODEL_TYRE_KELDYSH] = {"keldysh", "Keldysh (eq. 4.64-4.67)",
                             "p_alpha p_beta c_v c_beta (eq. 4.68) k_v k_beta (0)",
                             bind_keldysh, eval_keldysh},
-    [IDENT_TYRE_MORELAND] = {"moreland", "Moreland (eq. 4.72-4.76)",
+    [MODEL_TYRE_MORELAND] = {"moreland", "Moreland (eq. 4.72-4.76)",
                              "sigma t_p tau (eq. 4.81) c_v k_v (0)", bind_moreland,
                              eval_moreland},
-    [IDENT_TYRE_MODIFIED_MORELAND] = {"modified_moreland",
+    [MODEL_TYRE_MODIFIED_MORELAND] = {"modified_moreland",
                                       "modified Moreland (eq. 4.77-4.78)",
                                       "sigma t_p tau (eq. 4.81) c_v k_v (0)", bind_moreland,
                                       eval_moreland},
 };
 
-static const tyre_model_def *def_of(ident_tyre_model id)
+static const tyre_model_def *def_of(model_tyre_model id)
 {
-    return (unsigned)id < IDENT_TYRE_N_MODELS ? &models[id] : NULL;
+    return (unsigned)id < MODEL_TYRE_N_MODELS ? &models[id] : NULL;
 }
 
-const char *ident_tyre_model_name(ident_tyre_model id)
+const char *model_tyre_model_name(model_tyre_model id)
 {
     const tyre_model_def *d = def_of(id);
     return d ? d->name : NULL;
 }
 
-const char *ident_tyre_model_title(ident_tyre_model id)
+const char *model_tyre_model_title(model_tyre_model id)
 {
     const tyre_model_def *d = def_of(id);
     return d ? d->title : NULL;
 }
 
-const char *ident_tyre_model_params(ident_tyre_model id)
+const char *model_tyre_model_params(model_tyre_model id)
 {
     const tyre_model_def *d = def_of(id);
     return d ? d->params : NULL;
 }
 
-int ident_tyre_model_find(const char *name)
+int model_tyre_model_find(const char *name)
 {
     if (name == NULL)
         return -1;
-    for (int i = 0; i < IDENT_TYRE_N_MODELS; i++)
+    for (int i = 0; i < MODEL_TYRE_N_MODELS; i++)
         if (strcmp(models[i].name, name) == 0)
             return i;
     return -1;
 }
 
-void ident_tyre_params_init(ident_tyre_params *p, double a, double sigma, double t_p)
+void model_tyre_params_init(model_tyre_params *p, double a, double sigma, double t_p)
 {
     p->a = a;
     p->sigma = sigma;
     p->t_p = t_p;
     p->cfa = NAN;
     p->v = NAN;
-    p->line_rtol = IDENT_TYRE_LINE_RTOL_DEFAULT;
+    p->line_rtol = MODEL_TYRE_LINE_RTOL_DEFAULT;
     p->smiley_n = 3;
     p->kluiters_n = 2;
     p->rogers_eps = 0.0;
@@ -551,8 +551,8 @@ void ident_tyre_params_init(ident_tyre_params *p, double a, double sigma, double
     p->moreland_k_v = 0.0;
 }
 
-shimmy_status ident_tyre_bind(ident_tyre *t, ident_tyre_model id,
-                              const ident_tyre_params *p, char *err, size_t errlen)
+shimmy_status model_tyre_bind(model_tyre *t, model_tyre_model id,
+                              const model_tyre_params *p, char *err, size_t errlen)
 {
     const tyre_model_def *d = def_of(id);
     if (d == NULL)
@@ -580,15 +580,15 @@ shimmy_status ident_tyre_bind(ident_tyre *t, ident_tyre_model id,
     return d->bind(t, p, err, errlen);
 }
 
-void ident_tyre_transfer(const ident_tyre *t, double complex q, double complex h[4])
+void model_tyre_transfer(const model_tyre *t, double complex q, double complex h[4])
 {
     models[t->model].eval(t, q, h);
 }
 
-void ident_tyre_transfer_yaw(const ident_tyre *t, double complex q, double complex hpsi[2])
+void model_tyre_transfer_yaw(const model_tyre *t, double complex q, double complex hpsi[2])
 {
     double complex h[4];
-    ident_tyre_transfer(t, q, h);
+    model_tyre_transfer(t, q, h);
     hpsi[0] = h[0] - q * h[2]; /* eq. 4.13 */
     hpsi[1] = h[1] - q * h[3];
 }

@@ -8,17 +8,17 @@
 #include <math.h>
 #include <stdint.h>
 
-#include "identify/identify.h"
+#include "model/tyre.h"
 #include "tests/support/test_support.h"
 
 #define A 0.085
 
-static void bind_ok(ident_tyre *t, ident_tyre_model id, const ident_tyre_params *p)
+static void bind_ok(model_tyre *t, model_tyre_model id, const model_tyre_params *p)
 {
     char err[SHIMMY_ERRLEN] = "";
-    shimmy_status st = ident_tyre_bind(t, id, p, err, sizeof err);
+    shimmy_status st = model_tyre_bind(t, id, p, err, sizeof err);
     if (st != SHIMMY_OK)
-        print_error("bind %s: %s\n", ident_tyre_model_name(id), err);
+        print_error("bind %s: %s\n", model_tyre_model_name(id), err);
     assert_int_equal(st, SHIMMY_OK);
 }
 
@@ -47,21 +47,21 @@ static void straight_tangent_is_eq_2_22(void **state)
         double a = uniform(0.02, 0.3), s = uniform(1, 5) * a, tp = uniform(0.1, 1) * a;
         double lambda = uniform(3, 120) * a, eta = uniform(0, 10) * a;
         double xi = uniform(0, 2 * M_PI), v = uniform(1, 150);
-        ident_tyre_params p;
-        ident_tyre t;
-        ident_tyre_params_init(&p, a, s, tp);
+        model_tyre_params p;
+        model_tyre t;
+        model_tyre_params_init(&p, a, s, tp);
         p.v = v; /* the result must not depend on V */
-        bind_ok(&t, IDENT_TYRE_STRAIGHT_TANGENT, &p);
-        double w = ident_tyre_energy(&t, lambda, eta, xi);
+        bind_ok(&t, MODEL_TYRE_STRAIGHT_TANGENT, &p);
+        double w = model_tyre_energy(&t, lambda, eta, xi);
         double want = eq_2_22(a, s, tp, lambda, eta * cos(xi), eta * sin(xi));
         /* relative to the size of the terms (W itself passes through 0) */
         double k = 2 * M_PI / lambda, scale = M_PI * k / (1 + s * s * k * k) *
                                               (eta * eta + (s + a) * (eta + a) + eta / k);
         assert_close(w, want, 1e-12, scale);
         /* the straight-tangent circle: centre eq. 2.25, basis points */
-        ident_tyre_circle c;
-        ident_tyre_circle_at(&t, lambda, &c);
-        assert_int_equal(c.kind, IDENT_TYRE_CIRCLE);
+        model_tyre_circle c;
+        model_tyre_circle_at(&t, lambda, &c);
+        assert_int_equal(c.kind, MODEL_TYRE_CIRCLE);
         assert_int_equal(c.inside_is_unstable, 1);
         assert_close(c.xc, -0.5 * (s + a - tp), 1e-12, a);
         assert_close(c.yc, -(lambda / (4 * M_PI) - M_PI * s / lambda * (tp + a)), 1e-12, a);
@@ -75,22 +75,22 @@ static void quadratic_coefficients_give_the_phasor_energy(void **state)
     (void)state;
     /* for every model: the circle's coefficients reproduce W everywhere,
      * and W vanishes on the circle */
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
-        ident_tyre_params p;
-        ident_tyre t;
-        ident_tyre_params_init(&p, A, 3 * A, 0.5 * A);
-        bind_ok(&t, (ident_tyre_model)m, &p);
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
+        model_tyre_params p;
+        model_tyre t;
+        model_tyre_params_init(&p, A, 3 * A, 0.5 * A);
+        bind_ok(&t, (model_tyre_model)m, &p);
         for (int i = 0; i < 200; i++) {
             double lambda = uniform(5, 100) * A, eta = uniform(0, 8) * A;
             double xi = uniform(0, 2 * M_PI), x = eta * cos(xi), y = eta * sin(xi);
-            ident_tyre_circle c;
-            ident_tyre_circle_at(&t, lambda, &c);
+            model_tyre_circle c;
+            model_tyre_circle_at(&t, lambda, &c);
             double wq = M_PI * (c.q2 * (x * x + y * y) + c.qx * x + c.qy * y + c.q0);
             double scale = fabs(c.q2) * eta * eta + (fabs(c.qx) + fabs(c.qy)) * eta + fabs(c.q0);
-            assert_close(ident_tyre_energy(&t, lambda, eta, xi), wq, 1e-12, M_PI * scale);
-            if (c.kind == IDENT_TYRE_CIRCLE) {
+            assert_close(model_tyre_energy(&t, lambda, eta, xi), wq, 1e-12, M_PI * scale);
+            if (c.kind == MODEL_TYRE_CIRCLE) {
                 double ex = c.xc + c.r * cos(xi), ey = c.yc + c.r * sin(xi);
-                double w0 = ident_tyre_energy(&t, lambda, hypot(ex, ey), atan2(ey, ex));
+                double w0 = model_tyre_energy(&t, lambda, hypot(ex, ey), atan2(ey, ex));
                 double s0 = fabs(c.q2) * (ex * ex + ey * ey) + (fabs(c.qx) + fabs(c.qy)) *
                             hypot(ex, ey) + fabs(c.q0);
                 assert_close(w0, 0.0, 1, 1e-11 * s0);
@@ -100,31 +100,31 @@ static void quadratic_coefficients_give_the_phasor_energy(void **state)
 }
 
 /* |W| at (x, 0) relative to the size of the quadratic's terms there */
-static double rel_energy_at(const ident_tyre *t, double lambda, double x)
+static double rel_energy_at(const model_tyre *t, double lambda, double x)
 {
-    ident_tyre_circle c;
-    ident_tyre_circle_at(t, lambda, &c);
+    model_tyre_circle c;
+    model_tyre_circle_at(t, lambda, &c);
     double scale = M_PI * (fabs(c.q2) * x * x + (fabs(c.qx) + fabs(c.qy)) * fabs(x) + fabs(c.q0));
-    return fabs(ident_tyre_energy(t, lambda, fabs(x), x < 0 ? M_PI : 0.0)) / scale;
+    return fabs(model_tyre_energy(t, lambda, fabs(x), x < 0 ? M_PI : 0.0)) / scale;
 }
 
 static void invariant_points(void **state)
 {
     (void)state;
     const double s = 3 * A, tp = 0.5 * A;
-    static const ident_tyre_model strings[] = {
-        IDENT_TYRE_STRAIGHT_TANGENT, IDENT_TYRE_SEGEL, IDENT_TYRE_VON_SCHLIPPE,
-        IDENT_TYRE_SMILEY, IDENT_TYRE_PARABOLIC, IDENT_TYRE_KLUITERS, IDENT_TYRE_ROGERS,
-        IDENT_TYRE_KELDYSH};
+    static const model_tyre_model strings[] = {
+        MODEL_TYRE_STRAIGHT_TANGENT, MODEL_TYRE_SEGEL, MODEL_TYRE_VON_SCHLIPPE,
+        MODEL_TYRE_SMILEY, MODEL_TYRE_PARABOLIC, MODEL_TYRE_KLUITERS, MODEL_TYRE_ROGERS,
+        MODEL_TYRE_KELDYSH};
     const size_t ns = sizeof strings / sizeof strings[0];
-    ident_tyre_params p, pm;
-    ident_tyre_params_init(&p, A, s, tp);
+    model_tyre_params p, pm;
+    model_tyre_params_init(&p, A, s, tp);
     pm = p;
     pm.moreland_tau = 0.0; /* section 4.4: path dependent, tau = 0 */
     for (double lf = 2; lf <= 200; lf *= 1.13) {
         double lambda = lf * A;
         for (size_t i = 0; i < ns; i++) {
-            ident_tyre t;
+            model_tyre t;
             bind_ok(&t, strings[i], &p);
             /* (-(sigma+a), 0): the leading contact point does not move, the
              * contact line stays straight, forces are elastic: W = 0 */
@@ -134,11 +134,11 @@ static void invariant_points(void **state)
             if (lf < 100)
                 assert_true(rel_energy_at(&t, lambda, -s) > 1e-3);
         }
-        ident_tyre t;
-        bind_ok(&t, IDENT_TYRE_STRAIGHT_TANGENT, &p);
+        model_tyre t;
+        bind_ok(&t, MODEL_TYRE_STRAIGHT_TANGENT, &p);
         assert_close(rel_energy_at(&t, lambda, tp), 0, 1, 1e-12);
         for (int mod = 0; mod < 2; mod++) {
-            bind_ok(&t, mod ? IDENT_TYRE_MODIFIED_MORELAND : IDENT_TYRE_MORELAND, &pm);
+            bind_ok(&t, mod ? MODEL_TYRE_MODIFIED_MORELAND : MODEL_TYRE_MORELAND, &pm);
             assert_close(rel_energy_at(&t, lambda, -s), 0, 1, 1e-12);
             assert_close(rel_energy_at(&t, lambda, tp), 0, 1, 1e-12);
             assert_true(rel_energy_at(&t, lambda, -(s + A)) > 1e-3);
@@ -148,20 +148,20 @@ static void invariant_points(void **state)
 
 /* distance between two circles relative to the reference radius: the
  * larger of |centre - centre_ref| and |r - r_ref|, over r_ref */
-static double circle_distance(const ident_tyre_circle *c, const ident_tyre_circle *ref)
+static double circle_distance(const model_tyre_circle *c, const model_tyre_circle *ref)
 {
     double dc = hypot(c->xc - ref->xc, c->yc - ref->yc);
     return fmax(dc, fabs(c->r - ref->r)) / ref->r;
 }
 
-static void circle_of(ident_tyre_model id, double tp, double lambda_over_a, ident_tyre_circle *c)
+static void circle_of(model_tyre_model id, double tp, double lambda_over_a, model_tyre_circle *c)
 {
-    ident_tyre_params p;
-    ident_tyre t;
-    ident_tyre_params_init(&p, A, 3 * A, tp);
+    model_tyre_params p;
+    model_tyre t;
+    model_tyre_params_init(&p, A, 3 * A, tp);
     bind_ok(&t, id, &p);
-    ident_tyre_circle_at(&t, lambda_over_a * A, c);
-    assert_int_equal(c->kind, IDENT_TYRE_CIRCLE);
+    model_tyre_circle_at(&t, lambda_over_a * A, c);
+    assert_int_equal(c->kind, MODEL_TYRE_CIRCLE);
 }
 
 static void models_agree_at_long_wavelength(void **state)
@@ -170,12 +170,12 @@ static void models_agree_at_long_wavelength(void **state)
     /* figure 4.24 (lambda = 80a, sigma = 3a, t_p = 0.5a): all but Moreland
      * agree. Measured: at most 2.2% (Segel) against the straight tangent
      * circle; Moreland 5.7% (tau from 4.81), 7.8% (tau = 0). */
-    ident_tyre_circle ref, c;
-    circle_of(IDENT_TYRE_STRAIGHT_TANGENT, 0.5 * A, 80, &ref);
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
-        circle_of((ident_tyre_model)m, 0.5 * A, 80, &c);
+    model_tyre_circle ref, c;
+    circle_of(MODEL_TYRE_STRAIGHT_TANGENT, 0.5 * A, 80, &ref);
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
+        circle_of((model_tyre_model)m, 0.5 * A, 80, &c);
         double d = circle_distance(&c, &ref);
-        if (m == IDENT_TYRE_MORELAND || m == IDENT_TYRE_MODIFIED_MORELAND)
+        if (m == MODEL_TYRE_MORELAND || m == MODEL_TYRE_MODIFIED_MORELAND)
             assert_true(d > 0.05);
         else
             assert_true(d < 0.025);
@@ -186,35 +186,35 @@ static void models_at_short_wavelengths(void **state)
 {
     (void)state;
     const double segel_tp = 37.0 / 48.0 * A;
-    ident_tyre_circle vs, c;
+    model_tyre_circle vs, c;
     /* figure 4.26, lambda = 10a: Kluiters 0.4%, Smiley 1.0% from Von
      * Schlippe; Von Schlippe with Segel's t_p 1.8% from Segel; straight
      * tangent 24%, Moreland more than 50% away */
-    circle_of(IDENT_TYRE_VON_SCHLIPPE, 0.5 * A, 10, &vs);
-    circle_of(IDENT_TYRE_KLUITERS, 0.5 * A, 10, &c);
+    circle_of(MODEL_TYRE_VON_SCHLIPPE, 0.5 * A, 10, &vs);
+    circle_of(MODEL_TYRE_KLUITERS, 0.5 * A, 10, &c);
     assert_true(circle_distance(&c, &vs) < 0.01);
-    circle_of(IDENT_TYRE_SMILEY, 0.5 * A, 10, &c);
+    circle_of(MODEL_TYRE_SMILEY, 0.5 * A, 10, &c);
     assert_true(circle_distance(&c, &vs) < 0.02);
-    circle_of(IDENT_TYRE_STRAIGHT_TANGENT, 0.5 * A, 10, &c);
+    circle_of(MODEL_TYRE_STRAIGHT_TANGENT, 0.5 * A, 10, &c);
     assert_true(circle_distance(&c, &vs) > 0.15);
-    circle_of(IDENT_TYRE_MORELAND, 0.5 * A, 10, &c);
+    circle_of(MODEL_TYRE_MORELAND, 0.5 * A, 10, &c);
     assert_true(circle_distance(&c, &vs) > 0.15);
-    circle_of(IDENT_TYRE_MODIFIED_MORELAND, 0.5 * A, 10, &c);
+    circle_of(MODEL_TYRE_MODIFIED_MORELAND, 0.5 * A, 10, &c);
     assert_true(circle_distance(&c, &vs) > 0.15);
-    ident_tyre_circle sg, vs2;
-    circle_of(IDENT_TYRE_SEGEL, 0.5 * A, 10, &sg);
-    circle_of(IDENT_TYRE_VON_SCHLIPPE, segel_tp, 10, &vs2);
+    model_tyre_circle sg, vs2;
+    circle_of(MODEL_TYRE_SEGEL, 0.5 * A, 10, &sg);
+    circle_of(MODEL_TYRE_VON_SCHLIPPE, segel_tp, 10, &vs2);
     assert_true(circle_distance(&vs2, &sg) < 0.03);
 
     /* the spread of the string-based models about Von Schlippe grows as
      * the wavelength shrinks (figures 4.24-4.27) */
-    static const ident_tyre_model others[] = {IDENT_TYRE_SEGEL, IDENT_TYRE_SMILEY,
-                                              IDENT_TYRE_PARABOLIC, IDENT_TYRE_KLUITERS,
-                                              IDENT_TYRE_ROGERS, IDENT_TYRE_KELDYSH};
+    static const model_tyre_model others[] = {MODEL_TYRE_SEGEL, MODEL_TYRE_SMILEY,
+                                              MODEL_TYRE_PARABOLIC, MODEL_TYRE_KLUITERS,
+                                              MODEL_TYRE_ROGERS, MODEL_TYRE_KELDYSH};
     static const double lambdas[] = {80, 20, 10, 6};
     double prev = 0;
     for (size_t l = 0; l < 4; l++) {
-        circle_of(IDENT_TYRE_VON_SCHLIPPE, 0.5 * A, lambdas[l], &vs);
+        circle_of(MODEL_TYRE_VON_SCHLIPPE, 0.5 * A, lambdas[l], &vs);
         double spread = 0;
         for (size_t i = 0; i < sizeof others / sizeof others[0]; i++) {
             circle_of(others[i], 0.5 * A, lambdas[l], &c);
@@ -235,24 +235,24 @@ static void parabolic_circle_turns_inside_out(void **state)
     const double s = 3 * A, k = pow(A / (s + A), 2) * (s + 2 * A / 3);
     const double lambda_line = 2 * M_PI * sqrt(k * s);
     assert_close(lambda_line / A, 5.2098, 1e-4, 0);
-    ident_tyre_params p;
-    ident_tyre t;
-    ident_tyre_params_init(&p, A, s, 0.5 * A);
-    bind_ok(&t, IDENT_TYRE_PARABOLIC, &p);
-    ident_tyre_circle c;
-    ident_tyre_circle_at(&t, lambda_line, &c);
-    assert_int_equal(c.kind, IDENT_TYRE_LINE);
+    model_tyre_params p;
+    model_tyre t;
+    model_tyre_params_init(&p, A, s, 0.5 * A);
+    bind_ok(&t, MODEL_TYRE_PARABOLIC, &p);
+    model_tyre_circle c;
+    model_tyre_circle_at(&t, lambda_line, &c);
+    assert_int_equal(c.kind, MODEL_TYRE_LINE);
     assert_true(isinf(c.r));
     /* the line passes through (-(sigma+a), 0) and W has the side it says */
     assert_close(c.qx * -(s + A) + c.q0, 0, 1, 1e-12 * fabs(c.q0));
     double fx = c.xc, fy = c.yc, n = hypot(fx, fy);
-    double far = ident_tyre_energy(&t, lambda_line, 2 * n, atan2(fy, fx));
+    double far = model_tyre_energy(&t, lambda_line, 2 * n, atan2(fy, fx));
     assert_int_equal(far > 0, c.inside_is_unstable);
-    ident_tyre_circle_at(&t, 5 * A, &c);
-    assert_int_equal(c.kind, IDENT_TYRE_CIRCLE);
+    model_tyre_circle_at(&t, 5 * A, &c);
+    assert_int_equal(c.kind, MODEL_TYRE_CIRCLE);
     assert_int_equal(c.inside_is_unstable, 0);
-    assert_true(ident_tyre_energy(&t, 5 * A, hypot(c.xc, c.yc), atan2(c.yc, c.xc)) < 0);
-    ident_tyre_circle_at(&t, 5.5 * A, &c);
+    assert_true(model_tyre_energy(&t, 5 * A, hypot(c.xc, c.yc), atan2(c.yc, c.xc)) < 0);
+    model_tyre_circle_at(&t, 5.5 * A, &c);
     assert_int_equal(c.inside_is_unstable, 1);
 }
 
@@ -261,18 +261,18 @@ static void section_6_1_event_is_inside_every_circle(void **state)
     (void)state;
     /* 50a < lambda < 60a, 5a < eta < 6a, 215 < xi < 235 deg, sigma = 3a,
      * t_p = 0.5a: W > 0 for every model on a grid including the corners */
-    ident_tyre_params p;
-    ident_tyre_params_init(&p, A, 3 * A, 0.5 * A);
-    for (int m = 0; m < IDENT_TYRE_N_MODELS; m++) {
-        ident_tyre t;
-        bind_ok(&t, (ident_tyre_model)m, &p);
+    model_tyre_params p;
+    model_tyre_params_init(&p, A, 3 * A, 0.5 * A);
+    for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
+        model_tyre t;
+        bind_ok(&t, (model_tyre_model)m, &p);
         double wmin = INFINITY;
         for (int il = 0; il <= 4; il++)
             for (int ie = 0; ie <= 4; ie++)
                 for (int ix = 0; ix <= 8; ix++) {
                     double lambda = (50 + 2.5 * il) * A, eta = (5 + 0.25 * ie) * A;
                     double xi = (215 + 2.5 * ix) * M_PI / 180;
-                    wmin = fmin(wmin, ident_tyre_energy(&t, lambda, eta, xi));
+                    wmin = fmin(wmin, model_tyre_energy(&t, lambda, eta, xi));
                 }
         assert_true(wmin > 0);
     }
@@ -283,28 +283,28 @@ static void empty_and_degenerate_sets(void **state)
     (void)state;
     /* Moreland with a large time constant at long wavelength: whatever the
      * set, the reported side agrees with W at the centre or far away */
-    ident_tyre_params p;
-    ident_tyre t;
-    ident_tyre_params_init(&p, A, 3 * A, 0.5 * A);
+    model_tyre_params p;
+    model_tyre t;
+    model_tyre_params_init(&p, A, 3 * A, 0.5 * A);
     p.v = 30;
     for (double tau = 0; tau <= 0.2; tau += 0.01) {
         p.moreland_tau = tau;
-        bind_ok(&t, IDENT_TYRE_MORELAND, &p);
+        bind_ok(&t, MODEL_TYRE_MORELAND, &p);
         for (double lf = 5; lf < 100; lf *= 1.3) {
-            ident_tyre_circle c;
-            ident_tyre_circle_at(&t, lf * A, &c);
-            if (c.kind == IDENT_TYRE_LINE)
+            model_tyre_circle c;
+            model_tyre_circle_at(&t, lf * A, &c);
+            if (c.kind == MODEL_TYRE_LINE)
                 continue;
-            double wc = ident_tyre_energy(&t, lf * A, hypot(c.xc, c.yc), atan2(c.yc, c.xc));
-            if (c.kind == IDENT_TYRE_CIRCLE && c.r > 0)
+            double wc = model_tyre_energy(&t, lf * A, hypot(c.xc, c.yc), atan2(c.yc, c.xc));
+            if (c.kind == MODEL_TYRE_CIRCLE && c.r > 0)
                 assert_int_equal(wc > 0, c.inside_is_unstable);
-            if (c.kind == IDENT_TYRE_EMPTY) /* W < 0 everywhere iff 'inside unstable' */
+            if (c.kind == MODEL_TYRE_EMPTY) /* W < 0 everywhere iff 'inside unstable' */
                 assert_int_equal(wc < 0, c.inside_is_unstable);
         }
     }
 }
 
-int test_identify_tyre_energy(void)
+int test_model_tyre_energy(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(straight_tangent_is_eq_2_22),
@@ -316,5 +316,5 @@ int test_identify_tyre_energy(void)
         cmocka_unit_test(section_6_1_event_is_inside_every_circle),
         cmocka_unit_test(empty_and_degenerate_sets),
     };
-    return cmocka_run_group_tests_name("identify/tyre_energy", tests, NULL, NULL);
+    return cmocka_run_group_tests_name("model/tyre_energy", tests, NULL, NULL);
 }
