@@ -10,25 +10,25 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "identify/identify.h" /* the tyre transfer functions (one place) */
+#include "model/tyre.h" /* the tyre transfer functions (one place) */
 #include "model/gear.h"        /* model_eig */
 
 /* ---- the tyre-model table (transfer functions) ---- */
-#define TYRE_FIND(name) ident_tyre_model_find(name)
-#define TYRE_NAME(id) ident_tyre_model_name((ident_tyre_model)(id))
-#define TYRE_N_MODELS IDENT_TYRE_N_MODELS
-#define TYRE_STRAIGHT_TANGENT IDENT_TYRE_STRAIGHT_TANGENT
-#define TYRE_SEGEL IDENT_TYRE_SEGEL
-#define TYRE_VON_SCHLIPPE IDENT_TYRE_VON_SCHLIPPE
-#define TYRE_SMILEY IDENT_TYRE_SMILEY
-#define TYRE_KLUITERS IDENT_TYRE_KLUITERS
-#define TYRE_ROGERS IDENT_TYRE_ROGERS
-#define TYRE_KELDYSH IDENT_TYRE_KELDYSH
-typedef ident_tyre tyre_bound;
-typedef ident_tyre_params tyre_params;
-#define TYRE_PARAMS_INIT(p, a, s, t) ident_tyre_params_init((p), (a), (s), (t))
-#define TYRE_BIND(t, id, p, err, n) ident_tyre_bind((t), (ident_tyre_model)(id), (p), (err), (n))
-#define TYRE_TRANSFER(t, q, h) ident_tyre_transfer((t), (q), (h))
+#define TYRE_FIND(name) model_tyre_model_find(name)
+#define TYRE_NAME(id) model_tyre_model_name((model_tyre_model)(id))
+#define TYRE_N_MODELS MODEL_TYRE_N_MODELS
+#define TYRE_STRAIGHT_TANGENT MODEL_TYRE_STRAIGHT_TANGENT
+#define TYRE_SEGEL MODEL_TYRE_SEGEL
+#define TYRE_VON_SCHLIPPE MODEL_TYRE_VON_SCHLIPPE
+#define TYRE_SMILEY MODEL_TYRE_SMILEY
+#define TYRE_KLUITERS MODEL_TYRE_KLUITERS
+#define TYRE_ROGERS MODEL_TYRE_ROGERS
+#define TYRE_KELDYSH MODEL_TYRE_KELDYSH
+typedef model_tyre tyre_bound;
+typedef model_tyre_params tyre_params;
+#define TYRE_PARAMS_INIT(p, a, s, t) model_tyre_params_init((p), (a), (s), (t))
+#define TYRE_BIND(t, id, p, err, n) model_tyre_bind((t), (model_tyre_model)(id), (p), (err), (n))
+#define TYRE_TRANSFER(t, q, h) model_tyre_transfer((t), (q), (h))
 
 int model_tyre_ss_find(const char *name) { return TYRE_FIND(name); }
 const char *model_tyre_ss_name(int model)
@@ -365,7 +365,7 @@ double model_tyre_ss_energy(const model_tyre_ss *t, double lambda, double eta, d
     tyre_bound b;
     if (bind_model(t->model, t->a, t->sigma, t->t_p, &b, NULL, 0))
         return NAN;
-    return ident_tyre_energy(&b, lambda, eta, xi);
+    return model_tyre_energy(&b, lambda, eta, xi);
 }
 
 int model_tyre_ss_circle(const model_tyre_ss *t, double lambda, double *xc, double *yc,
@@ -374,9 +374,9 @@ int model_tyre_ss_circle(const model_tyre_ss *t, double lambda, double *xc, doub
     tyre_bound b;
     if (bind_model(t->model, t->a, t->sigma, t->t_p, &b, NULL, 0))
         return -1;
-    ident_tyre_circle c;
-    ident_tyre_circle_at(&b, lambda, &c);
-    if (c.kind != IDENT_TYRE_CIRCLE)
+    model_tyre_circle c;
+    model_tyre_circle_at(&b, lambda, &c);
+    if (c.kind != MODEL_TYRE_CIRCLE)
         return -1;
     *xc = c.xc;
     *yc = c.yc;
