@@ -11,6 +11,7 @@ static const cli_command commands[] = {
     {"motion", cli_cmd_motion, "axle motion (y_axle, y_c, yaw, roll, speed) from a recording"},
     {"identify", cli_cmd_identify, "shimmy characteristics, events, energy judgement, verdict"},
     {"analyse", cli_cmd_analyse, "the whole investigation: report (HTML, PDF), figures, data"},
+    {"stability", cli_cmd_stability, "gear-model eigenvalues, threshold speed, Nyquist, maps"},
 };
 
 static void print_help(FILE *out)

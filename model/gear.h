@@ -272,8 +272,8 @@ typedef struct model_gear_mode {
 
 /*
  * Eigenvalues of A (dgeev) of the closed-loop gear at v_mps, those with
- * Im >= 0 (one of each conjugate pair), sorted by increasing frequency
- * (real eigenvalues first, by decreasing real part). *n_modes receives the
+ * Im >= 0 (one of each conjugate pair): the oscillatory modes by increasing
+ * frequency, then the real eigenvalues by decreasing real part. *n_modes receives the
  * count (<= MODEL_GEAR_MAX_N). Allocation-free apart from the ports.
  */
 shimmy_status model_gear_modes(const model_gear *g, double v_mps, model_gear_mode *modes,
@@ -334,11 +334,15 @@ shimmy_status model_gear_threshold(const model_gear *g, double v0, double v1, si
 shimmy_status model_gear_open_loop(const model_gear *g, double v_mps, const double *f_hz,
                                    size_t n, double complex *h, char *err, size_t errlen);
 
-/* Gain and phase margins of an open-loop response sampled on increasing
- * frequencies: gain margin 1/|H| (dB: 20 log10) at the phase crossing of
- * -180 deg nearest |H| = 1 from below... simply: the smallest margin over
- * every -180 deg crossing; phase margin 180 + arg H (deg) at each |H| = 1
- * crossing, the smallest. NAN when there is no crossing. */
+/*
+ * Margins of an open-loop response sampled on increasing frequencies
+ * (phase unwrapped along them): the gain margin -20 log10 |H| (dB) at each
+ * crossing of -180 deg (mod 360), the smallest one (< 0: |H| > 1 there, the
+ * loop encircles (-1, 0): unstable, as in figures 2.28-2.29); the phase
+ * margin 180 - |arg H| (deg, >= 0) at each |H| = 1 crossing, the smallest
+ * (the phase distance to -180 deg; its sign is no verdict, the gain margin's
+ * is). NAN when there is no such crossing.
+ */
 typedef struct model_margins {
     double gain_margin_db;   /* > 0: stable side */
     double gain_freq_hz;
@@ -347,5 +351,20 @@ typedef struct model_margins {
 } model_margins;
 void model_margins_compute(const double *f_hz, const double complex *h, size_t n,
                            model_margins *m);
+
+/* ===================================================== stability maps == */
+
+/*
+ * Stability map over two parameters at speed v_mps (figures 2.10, 3.6):
+ * for every p1[i] (i < n1) and p2[j] (j < n2), both in SI, the gear with
+ * `name1` = p1[i] and `name2` = p2[j] (section.key, model_gear_param_set) is
+ * analysed; max_re[i * n2 + j] receives the largest real part (1/s, > 0:
+ * unstable) and least_damping[i * n2 + j] (may be NULL) the damping ratio of
+ * the least damped oscillatory mode (1 when there is none). g is not changed.
+ */
+shimmy_status model_gear_map(const model_gear *g, double v_mps, const char *name1,
+                             const double *p1, size_t n1, const char *name2, const double *p2,
+                             size_t n2, double *max_re, double *least_damping, char *err,
+                             size_t errlen);
 
 #endif /* SHIMMY_MODEL_GEAR_H */

@@ -61,6 +61,8 @@ double model_mac(const double complex *a, const double complex *b, size_t n)
 static int mode_cmp(const void *pa, const void *pb)
 {
     const model_gear_mode *a = pa, *b = pb;
+    if ((a->im > 0) != (b->im > 0))
+        return a->im > 0 ? -1 : 1; /* oscillatory modes first */
     if (a->im != b->im)
         return a->im < b->im ? -1 : 1;
     if (a->re != b->re)
@@ -360,9 +362,6 @@ void model_margins_compute(const double *f_hz, const double complex *h, size_t n
         double ph1 = raw + offs;
         double a0 = cabs(h[k - 1]), a1 = cabs(h[k]);
         /* phase crossing of -180 (mod 360) */
-        double c0 = fmod(ph0 + 180.0, 360.0), c1 = fmod(ph1 + 180.0, 360.0);
-        (void)c0;
-        (void)c1;
         double kk = floor((ph0 + 180.0) / 360.0), kk1 = floor((ph1 + 180.0) / 360.0);
         if (kk != kk1) {
             double target = (kk > kk1 ? kk : kk1) * 360.0 - 180.0;
@@ -375,18 +374,18 @@ void model_margins_compute(const double *f_hz, const double complex *h, size_t n
             }
         }
         if ((a0 - 1) * (a1 - 1) < 0) {
+            /* the phase distance to -180 deg at |H| = 1 */
             double t = (1 - a0) / (a1 - a0);
             double ph = ph0 + t * (ph1 - ph0);
-            double pm = fmod(ph + 180.0, 360.0);
-            if (pm > 180)
-                pm -= 360;
-            if (pm <= -180)
-                pm += 360;
-            if (isnan(m->phase_margin_deg) || fabs(pm) < fabs(m->phase_margin_deg) || pm < m->phase_margin_deg) {
-                if (isnan(m->phase_margin_deg) || pm < m->phase_margin_deg) {
-                    m->phase_margin_deg = pm;
-                    m->phase_freq_hz = f_hz[k - 1] + t * (f_hz[k] - f_hz[k - 1]);
-                }
+            double w = fmod(ph, 360.0);
+            if (w > 180)
+                w -= 360;
+            if (w <= -180)
+                w += 360;
+            double pm = 180.0 - fabs(w);
+            if (isnan(m->phase_margin_deg) || pm < m->phase_margin_deg) {
+                m->phase_margin_deg = pm;
+                m->phase_freq_hz = f_hz[k - 1] + t * (f_hz[k] - f_hz[k - 1]);
             }
         }
         ph0 = ph1;

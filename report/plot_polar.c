@@ -386,7 +386,7 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
             plwind(0.0, 1.0, tmin, tmax > tmin ? tmax : tmin + 1.0);
             PLFLT cw = 0.0, chh = 0.0;
             PLINT label_opt = PL_COLORBAR_LABEL_RIGHT;
-            const char *labels[1] = {"time (s)"};
+            const char *labels[1] = {p->t_label != NULL ? p->t_label : "time (s)"};
             const char *axis_opts[1] = {"bcvtm"};
             PLFLT ticks[1] = {0.0};
             PLINT sub_ticks[1] = {0};

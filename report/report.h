@@ -169,7 +169,8 @@ typedef struct report_circle {
  * distance from the origin is eta/a, the angle is xi, counter-clockwise from
  * the positive x axis, so a point sits at (eta/a cos xi, eta/a sin xi). The
  * plane is drawn with equal scales (circles are round), the axis ranges show
- * every circle, every point and the origin.
+ * every circle, every point and the origin. The points are joined by a thin
+ * path in their order; a non-finite point breaks it.
  */
 typedef struct report_polar {
     const char *title;         /* NULL = none */
@@ -184,6 +185,7 @@ typedef struct report_polar {
     const char *points_label;  /* legend text, NULL = "measured windows" */
     const char *text;          /* box text (the verdict), NULL = none; '\n'
                                   starts a line, long lines are wrapped */
+    const char *t_label;       /* colour-bar label of t, NULL = "time (s)" */
 } report_polar;
 
 /*
