@@ -48,7 +48,8 @@ static void print_help(void)
         "  speed, modes: speed_mps,mode,real_per_s,imag_rad_per_s,freq_hz,damping_ratio,\n"
         "    eta_m,xi_deg,wavelength_m - one row per eigenvalue with Im >= 0 per speed;\n"
         "    oscillatory modes are numbered 1.. by increasing frequency at the first speed\n"
-        "    and keep their number over the sweep; real eigenvalues follow; freq_hz is\n"
+        "    and keep their number over the sweep (a real pair that turns complex\n"
+        "    keeps the numbers of its branches); real eigenvalues follow; freq_hz is\n"
         "    Im/2pi, damping_ratio -Re/|lambda|, eta_m and xi_deg the mode's y_c against\n"
         "    psi (xi: phase lead of y_c), wavelength_m 2 pi V / Im (empty when real).\n"
         "  nyquist: f_hz,re,im,magnitude,phase_deg of H = -H_lg H_tyre (eq. 2.38).\n"
@@ -108,6 +109,8 @@ static shimmy_status write_modes_csv(const model_gear_sweep *s, const char *path
     for (size_t i = 0; i < s->n_speeds; i++)
         for (size_t k = 0; k < s->n_modes; k++) {
             const model_gear_mode *m = &s->modes[i * s->n_modes + k];
+            if (m->im < 0)
+                continue; /* the conjugate of a listed mode */
             put_num(af.fp, s->v_mps[i], 0);
             fprintf(af.fp, "%zu,", k + 1);
             put_num(af.fp, m->re, 0);

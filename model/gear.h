@@ -293,11 +293,15 @@ shimmy_status model_gear_max_real(const model_gear *g, double v_mps, double *max
 double model_mac(const double complex *a, const double complex *b, size_t n);
 
 /*
- * A sweep over speeds with tracked modes: row i (speed v[i]) holds
- * n_modes modes; mode k of row i+1 is the one with the largest MAC against
- * mode k of row i (Hungarian-free greedy assignment on MAC, then frequency
- * distance as the tie-break), so a mode keeps its number through a crossing.
- * Numbers are by increasing frequency at the first speed.
+ * A sweep over speeds with tracked modes: every eigenvalue (conjugates
+ * included, so that a real pair turning complex keeps the count) is a
+ * branch; row i (speed v[i]) holds n_modes = n branches, and branch k of row
+ * i+1 is the eigenvalue that best continues branch k of row i: largest MAC of
+ * the eigenvectors minus 0.1 x the eigenvalue distance relative to |lambda|
+ * (greedy assignment), so a mode keeps its number through a frequency
+ * crossing. Branches are numbered at the first speed: oscillatory (Im > 0) by
+ * increasing frequency, then real ones by decreasing real part, then the
+ * conjugates (Im < 0). Users show the entries with Im >= 0.
  */
 typedef struct model_gear_sweep {
     size_t n_speeds, n_modes;

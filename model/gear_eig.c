@@ -58,11 +58,13 @@ double model_mac(const double complex *a, const double complex *b, size_t n)
     return creal(ab * conj(ab)) / (aa * bb);
 }
 
+static int mode_class(const model_gear_mode *m) { return m->im > 0 ? 0 : m->im == 0 ? 1 : 2; }
+
 static int mode_cmp(const void *pa, const void *pb)
 {
     const model_gear_mode *a = pa, *b = pb;
-    if ((a->im > 0) != (b->im > 0))
-        return a->im > 0 ? -1 : 1; /* oscillatory modes first */
+    if (mode_class(a) != mode_class(b))
+        return mode_class(a) < mode_class(b) ? -1 : 1; /* oscillatory, real, conjugates */
     if (a->im != b->im)
         return a->im < b->im ? -1 : 1;
     if (a->re != b->re)
@@ -70,9 +72,10 @@ static int mode_cmp(const void *pa, const void *pb)
     return 0;
 }
 
-/* Modes of ports p (A, with the output rows 3 = y_c and 4 = psi). */
-static shimmy_status modes_of(const model_gear_ss *p, model_gear_mode *modes, size_t *nm,
-                              char *err, size_t errlen)
+/* Modes of ports p (A, with the output rows 3 = y_c and 4 = psi); with
+ * `all` the conjugates (Im < 0) too, sorted last. */
+static shimmy_status modes_of(const model_gear_ss *p, int all, model_gear_mode *modes,
+                              size_t *nm, char *err, size_t errlen)
 {
     const size_t n = p->n;
     double re[NMAX], im[NMAX];
@@ -82,7 +85,7 @@ static shimmy_status modes_of(const model_gear_ss *p, model_gear_mode *modes, si
         return st;
     size_t k = 0;
     for (size_t j = 0; j < n; j++) {
-        if (im[j] < 0)
+        if (im[j] < 0 && !all)
             continue;
         model_gear_mode *m = &modes[k++];
         memset(m, 0, sizeof *m);
@@ -136,7 +139,7 @@ shimmy_status model_gear_modes(const model_gear *g, double v_mps, model_gear_mod
     model_gear_ss_init(&p);
     shimmy_status st = model_gear_ss_build(g, v_mps, 0, &p, err, errlen);
     if (!st)
-        st = modes_of(&p, modes, n_modes, err, errlen);
+        st = modes_of(&p, 0, modes, n_modes, err, errlen);
     model_gear_ss_release(&p);
     return st;
 }
@@ -174,6 +177,20 @@ void model_gear_sweep_release(model_gear_sweep *s)
     model_gear_sweep_init(s);
 }
 
+/* All n eigenvalues at v (conjugates included), for tracking. */
+static shimmy_status modes_all(const model_gear *g, double v, model_gear_mode *m, size_t *nm,
+                               size_t *nstate, char *err, size_t errlen)
+{
+    model_gear_ss p;
+    model_gear_ss_init(&p);
+    shimmy_status st = model_gear_ss_build(g, v, 0, &p, err, errlen);
+    if (!st)
+        st = modes_of(&p, 1, m, nm, err, errlen);
+    *nstate = p.n;
+    model_gear_ss_release(&p);
+    return st;
+}
+
 shimmy_status model_gear_sweep_run(const model_gear *g, const double *v_mps, size_t n,
                                    model_gear_sweep *out, char *err, size_t errlen)
 {
@@ -181,8 +198,8 @@ shimmy_status model_gear_sweep_run(const model_gear *g, const double *v_mps, siz
     if (n == 0)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "sweep: no speeds");
     model_gear_mode cur[NMAX];
-    size_t nm = 0;
-    shimmy_status st = model_gear_modes(g, v_mps[0], cur, &nm, err, errlen);
+    size_t nm = 0, nstate = 0;
+    shimmy_status st = modes_all(g, v_mps[0], cur, &nm, &nstate, err, errlen);
     if (st)
         return st;
     out->v_mps = malloc(n * sizeof *out->v_mps);
@@ -195,42 +212,29 @@ shimmy_status model_gear_sweep_run(const model_gear *g, const double *v_mps, siz
     out->n_modes = nm;
     memcpy(out->v_mps, v_mps, n * sizeof *v_mps);
     memcpy(out->modes, cur, nm * sizeof *cur);
-    size_t nstate = 0;
-    {
-        model_gear_ss p;
-        model_gear_ss_init(&p);
-        st = model_gear_ss_build(g, v_mps[0], 0, &p, err, errlen);
-        nstate = p.n;
-        model_gear_ss_release(&p);
-        if (st) {
-            model_gear_sweep_release(out);
-            return st;
-        }
-    }
     for (size_t i = 1; i < n; i++) {
         model_gear_mode next[NMAX];
-        size_t nn = 0;
-        st = model_gear_modes(g, v_mps[i], next, &nn, err, errlen);
+        size_t nn = 0, ns2 = 0;
+        st = modes_all(g, v_mps[i], next, &nn, &ns2, err, errlen);
         if (!st && nn != nm)
-            st = shimmy_errf(err, errlen, SHIMMY_ERR_NUMERIC,
-                             "sweep: %zu modes at %g m/s but %zu at %g m/s (a pair of real "
-                             "eigenvalues turned complex); sweep on either side of it",
-                             nm, v_mps[0], nn, v_mps[i]);
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_NUMERIC, "sweep: %zu eigenvalues at %g m/s "
+                             "but %zu at %g m/s", nm, v_mps[0], nn, v_mps[i]);
         if (st) {
             model_gear_sweep_release(out);
             return st;
         }
-        /* greedy assignment on MAC against the previous row: repeatedly the
-         * pair (previous k, new j) of largest MAC minus a small frequency
-         * distance term (tie-break), until every mode is assigned */
+        /* greedy assignment against the previous row: repeatedly the pair
+         * (previous k, new j) of the best score, MAC minus 0.1 x the relative
+         * eigenvalue distance (which keeps a mode and its conjugate, whose
+         * shapes are alike when lightly damped, apart), until all assigned */
         const model_gear_mode *prev = &out->modes[(i - 1) * nm];
         int used_prev[NMAX] = {0}, used_new[NMAX] = {0};
         double score[NMAX][NMAX];
         for (size_t k = 0; k < nm; k++)
             for (size_t j = 0; j < nm; j++) {
-                double df = fabs(prev[k].im - next[j].im) + fabs(prev[k].re - next[j].re);
-                double sc = fmax(fabs(prev[k].im), 1.0);
-                score[k][j] = model_mac(prev[k].vec, next[j].vec, nstate) - 1e-3 * df / sc;
+                double dl = hypot(prev[k].re - next[j].re, prev[k].im - next[j].im);
+                double sc = fmax(hypot(prev[k].re, prev[k].im), 1.0);
+                score[k][j] = model_mac(prev[k].vec, next[j].vec, nstate) - 0.1 * dl / sc;
             }
         model_gear_mode *row = &out->modes[i * nm];
         for (size_t a = 0; a < nm; a++) {

@@ -193,7 +193,7 @@ static void mac_tracking_through_the_crossing(void **state)
     model_gear_sweep_init(&s);
     char err[SHIMMY_ERRLEN];
     assert_int_equal(model_gear_sweep_run(&g, v, 41, &s, err, sizeof err), SHIMMY_OK);
-    assert_int_equal(s.n_modes, 4); /* 1 real + 3 oscillatory */
+    assert_int_equal(s.n_modes, 7); /* 3 oscillatory, 1 real, 3 conjugates */
     const model_gear_mode *m150 = &s.modes[20 * s.n_modes], *m200 = &s.modes[30 * s.n_modes];
     printf("  V* = 200: mode 1 %.2f Hz (%.2f %%), mode 2 %.2f Hz (%.2f %%)\n", m200[0].freq_hz,
            100 * m200[0].damping, m200[1].freq_hz, 100 * m200[1].damping);
@@ -205,7 +205,7 @@ static void mac_tracking_through_the_crossing(void **state)
     assert_true(fabs(m200[1].freq_hz - 17.4) < 0.1);
     /* continuity: neighbouring rows of each oscillatory mode are close in MAC */
     for (size_t i = 1; i < s.n_speeds; i++)
-        for (size_t k = 0; k + 1 < s.n_modes; k++)
+        for (size_t k = 0; k < 3; k++)
             assert_true(model_mac(s.modes[(i - 1) * s.n_modes + k].vec,
                                   s.modes[i * s.n_modes + k].vec, MODEL_GEAR_MAX_N) > 0.8);
     model_gear_sweep_release(&s);
