@@ -22,6 +22,7 @@
 
 #include "cli/cli.h"
 #include "identify/identify.h"
+#include "model/gear.h"
 #include "report/report.h"
 
 #define CMD "analyse"
@@ -50,6 +51,9 @@ static void print_help(void)
         "                       files are replaced, other files are left alone)\n"
         "  --reference MODEL    tyre model of the verdict (default straight_tangent)\n"
         "  --highpass HZ        motion high-pass corner (default %g Hz)\n"
+        "  --model MODEL.ini    a gear model (see `shimmy stability`): its modes at the\n"
+        "                       main event's speed join the event's stability-circle\n"
+        "                       figure and a table \"predicted against measured\"\n"
         "  -h, --help           this text\n\n"
         "stdout: one line per event, the verdict, and the paths of report.html and\n"
         "report.pdf. Progress goes to stderr when it is a terminal.\n"
@@ -59,19 +63,20 @@ static void print_help(void)
 }
 
 typedef struct analyse_args {
-    const char *input, *gear, *out;
+    const char *input, *gear, *out, *model;
     int force;
     ident_analysis_params p;
 } analyse_args;
 
 static int parse_args(int argc, char **argv, analyse_args *a)
 {
-    enum { O_GEAR = 256, O_FORCE, O_REF, O_HP };
+    enum { O_GEAR = 256, O_FORCE, O_REF, O_HP, O_MODEL };
     static const struct option longopts[] = {{"gear", required_argument, NULL, O_GEAR},
                                              {"output", required_argument, NULL, 'o'},
                                              {"force", no_argument, NULL, O_FORCE},
                                              {"reference", required_argument, NULL, O_REF},
                                              {"highpass", required_argument, NULL, O_HP},
+                                             {"model", required_argument, NULL, O_MODEL},
                                              {"help", no_argument, NULL, 'h'},
                                              {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
@@ -97,6 +102,10 @@ static int parse_args(int argc, char **argv, analyse_args *a)
             break;
         case O_HP:
             if ((rc = cli_option_highpass(CMD, optarg, &a->p)) >= 0)
+                return rc;
+            break;
+        case O_MODEL:
+            if ((rc = cli_set_once(&a->model, optarg, CMD, "--model")) >= 0)
                 return rc;
             break;
         case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
@@ -433,12 +442,20 @@ typedef struct run {
     ingest_channel_stats *stats;
     ident_landing landing;
     ident_landing_params lp;
+    model_gear model;                          /* --model, when given */
+    model_gear_mode modes[MODEL_GEAR_MAX_N];   /* its modes at the main event's speed */
+    size_t n_modes;
+    int has_modes;
+    double model_v_mps;
 } run;
 
 static shimmy_status analyse(const analyse_args *a, run *r, char *err, size_t errlen)
 {
     shimmy_progress("analyse", 0.0);
-    shimmy_status st = cli_load_recording(a->input, a->gear, &r->gear, &r->rec, err, errlen);
+    shimmy_status st;
+    if (a->model != NULL && (st = model_gear_read(a->model, NULL, 0, &r->model, err, errlen)))
+        return st;
+    st = cli_load_recording(a->input, a->gear, &r->gear, &r->rec, err, errlen);
     if (st != SHIMMY_OK)
         return st;
     shimmy_progress("analyse", 0.1);
@@ -464,6 +481,16 @@ static shimmy_status analyse(const analyse_args *a, run *r, char *err, size_t er
                                           &r->stats[c], err, errlen);
         if (st != SHIMMY_OK)
             return st;
+    }
+    long me = report_analysis_main_event(&r->an.result);
+    if (a->model != NULL && me >= 0 && r->an.result.events[me].v_mps.median > 0) {
+        r->model_v_mps = r->an.result.events[me].v_mps.median;
+        st = model_gear_modes(&r->model, r->model_v_mps, r->modes, &r->n_modes, err, errlen);
+        if (st != SHIMMY_OK) {
+            shimmy_err_prefix(err, errlen, "%s at %.2f m/s", a->model, r->model_v_mps);
+            return st;
+        }
+        r->has_modes = 1;
     }
     ident_landing_params_init(&r->lp);
     return ident_landing_from_motion(&r->an.motion, r->gear.rolling_radius_m, &r->lp,
@@ -504,6 +531,12 @@ static shimmy_status write_outputs(const analyse_args *a, run *r, const char *tm
         .nfiles = 3,
         .progress = progress,
     };
+    report_prediction pred = {a->model, NAN, r->modes, 0};
+    if (a->model != NULL && r->has_modes) {
+        pred.v_mps = r->model_v_mps;
+        pred.n_modes = r->n_modes;
+        in.prediction = &pred;
+    }
     st = report_analysis_write(&in, NULL, tmp, err, errlen);
     if (st != SHIMMY_OK)
         return st;
@@ -528,7 +561,7 @@ static shimmy_status write_outputs(const analyse_args *a, run *r, const char *tm
     return st;
 }
 
-static void print_result(const ident_char_result *r, const char *out)
+static void print_result(const ident_char_result *r, const run *rn, const char *out)
 {
     for (size_t e = 0; e < r->n_events; e++) {
         const ident_char_event *ev = &r->events[e];
@@ -539,6 +572,12 @@ static void print_result(const ident_char_result *r, const char *out)
                ev->eta_m.median, ev->xi_deg.median, ev->growth_per_s);
     }
     printf("verdict: %s\n", ident_verdict_name(r->verdict));
+    for (size_t k = 0, j = 0; rn->has_modes && k < rn->n_modes; k++)
+        if (rn->modes[k].im > 0)
+            printf("model mode %zu at %.2f m/s: f %.2f Hz, damping %.2f %%, eta %.3f m, xi %.0f "
+                   "deg, lambda %.2f m\n",
+                   ++j, rn->model_v_mps, rn->modes[k].freq_hz, 100 * rn->modes[k].damping,
+                   rn->modes[k].eta_m, rn->modes[k].xi_deg, rn->modes[k].wavelength_m);
     size_t n = strlen(out);
     while (n > 1 && out[n - 1] == '/')
         n--;
@@ -570,6 +609,7 @@ int cli_cmd_analyse(int argc, char **argv)
     ingest_gear_init(&r.gear);
     ingest_recording_init(&r.rec);
     ident_analysis_init(&r.an);
+    model_gear_init(&r.model);
     char *tmp = NULL;
     shimmy_status st = analyse(&a, &r, err, sizeof err);
     if (st == SHIMMY_OK && (tmp = make_temp_dir(a.out, err, sizeof err)) == NULL)
@@ -592,7 +632,7 @@ int cli_cmd_analyse(int argc, char **argv)
     }
     shimmy_progress_done("analyse");
     if (st == SHIMMY_OK)
-        print_result(&r.an.result, a.out);
+        print_result(&r.an.result, &r, a.out);
     else
         cli_error("%s", err);
     free(r.time);
@@ -600,5 +640,6 @@ int cli_cmd_analyse(int argc, char **argv)
     ident_analysis_release(&r.an);
     ingest_recording_release(&r.rec);
     ingest_gear_release(&r.gear);
+    model_gear_release(&r.model);
     return cli_exit_for(st);
 }

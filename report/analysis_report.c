@@ -319,6 +319,55 @@ static void kv(kvs *k, const char *key, const char *value)
         k->kv[k->n++] = (report_kv){key, value};
 }
 
+/* "Predicted against measured": the main event and the model's modes at its
+ * speed (f, damping, eta, xi, lambda). */
+static shimmy_status prediction_table(report_doc *doc, ra_arena *a, const report_analysis *in,
+                                      size_t e, char *err, size_t errlen)
+{
+    const report_prediction *pr = in->prediction;
+    const ident_char_event *ev = &in->an->result.events[e];
+    const double av = in->an->params.tyre.a;
+    enum { PC = 6 };
+    size_t rows = 1;
+    for (size_t k = 0; k < pr->n_modes; k++)
+        rows += pr->modes[k].im > 0;
+    const char **c = ra_alloc(a, rows * PC * sizeof *c);
+    if (c == NULL)
+        return NOMEM(err, errlen);
+    c[0] = ra_printf(a, "measured, event %zu", e + 1);
+    c[1] = num(a, ev->f_hz.median, "%.2f");
+    c[2] = num(a, 100.0 * ev->damping_ratio, "%.2f %%");
+    c[3] = num(a, ev->eta_over_a.median, "%.2f");
+    c[4] = num(a, ev->xi_deg.median, "%.1f");
+    c[5] = num(a, ev->lambda_over_a.median, "%.1f");
+    size_t r = 1;
+    for (size_t k = 0; k < pr->n_modes; k++) {
+        const model_gear_mode *m = &pr->modes[k];
+        if (!(m->im > 0))
+            continue;
+        const char **q = c + r * PC;
+        q[0] = ra_printf(a, "model, mode %zu", r);
+        q[1] = num(a, m->freq_hz, "%.2f");
+        q[2] = num(a, 100.0 * m->damping, "%.2f %%");
+        q[3] = num(a, m->eta_m / av, "%.2f");
+        q[4] = num(a, m->xi_deg, "%.1f");
+        q[5] = num(a, m->wavelength_m / av, "%.1f");
+        r++;
+    }
+    static const char *const h[PC] = {"", "f (Hz)", "damping", "η / a", "ξ (°)", "λ / a"};
+    report_table t = {
+        ra_printf(a,
+                  "Predicted against measured: the modes of the gear model %s (eigenvalues, "
+                  "`shimmy stability`) at the event's median speed %.2f m/s, with each mode's "
+                  "shape at road level, against event %zu (medians; damping from the growth "
+                  "rate, -g / (2 π f)).",
+                  basename_of(pr->model_path), pr->v_mps, e + 1),
+        PC, r, h, c, NULL, 0.0};
+    if (t.caption == NULL || a->oom)
+        return NOMEM(err, errlen);
+    return report_doc_table(doc, &t, err, errlen);
+}
+
 static shimmy_status settings(report_doc *doc, ra_arena *a, const report_analysis *in,
                               const report_analysis_params *p, char *err, size_t errlen)
 {
@@ -626,6 +675,8 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
                 strncmp(j->fs->f[j->order[q]].stem, "stability", 9) == 0)
                 TRY(add_figure(doc, j, q, done, err, errlen));
         TRY(event_energy(doc, a, in, e, err, errlen));
+        if (in->prediction != NULL && (long)e == report_analysis_main_event(r))
+            TRY(prediction_table(doc, a, in, e, err, errlen));
         for (size_t q = 0; q < j->nfig; q++)
             if (j->fs->f[j->order[q]].event == (long)e &&
                 strncmp(j->fs->f[j->order[q]].stem, "stability", 9) != 0)

@@ -396,6 +396,22 @@ static shimmy_status polar_for_event(const report_analysis *in, size_t e, ra_fig
     pl->t = np > 1 ? tm : NULL;
     pl->npoints = np;
     pl->points_label = "windows of the event";
+    const report_prediction *pr = in->prediction;
+    if (pr != NULL && pr->n_modes > 0 && (long)e == report_analysis_main_event(r)) {
+        double *me = ra_doubles(a, pr->n_modes), *mx = ra_doubles(a, pr->n_modes);
+        if (!me || !mx)
+            return NOMEM(err, errlen);
+        size_t nm = 0;
+        for (size_t k = 0; k < pr->n_modes; k++)
+            if (pr->modes[k].im > 0 && isfinite(pr->modes[k].eta_m)) {
+                me[nm] = pr->modes[k].eta_m / av;
+                mx[nm++] = pr->modes[k].xi_deg;
+            }
+        pl->model_eta_over_a = me;
+        pl->model_xi_deg = mx;
+        pl->n_model = nm;
+        pl->model_label = ra_printf(a, "model modes at %.1f m/s", pr->v_mps);
+    }
     pl->text = ra_printf(
         a,
         "Verdict: %s\nmedian: λ = %.1fa\nη = %.2fa, ξ = %.0f°\nW = %+.2fa (%s)\nW > 0 in %.0f %% "

@@ -170,6 +170,15 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
             nt++;
         }
     }
+    for (size_t i = 0; i < p->n_model && p->model_eta_over_a && p->model_xi_deg; i++) {
+        double e = p->model_eta_over_a[i], xi = p->model_xi_deg[i] * pi / 180.0;
+        if (!(isfinite(e) && isfinite(xi)))
+            continue;
+        xlo = fmin(xlo, e * cos(xi));
+        xhi = fmax(xhi, e * cos(xi));
+        ylo = fmin(ylo, e * sin(xi));
+        yhi = fmax(yhi, e * sin(xi));
+    }
     double span = fmax(xhi - xlo, yhi - ylo);
     if (!(span > 0.0))
         span = 2.0;
@@ -302,6 +311,19 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
         rp_ptex(lx, ly, 1.0, 0.0, 0.5, cc->label);
         rp_charsize(c, 1.0);
     }
+    /* predicted modes of a gear model: their own marker and colour */
+    if (p->n_model > 0 && p->model_eta_over_a != NULL && p->model_xi_deg != NULL) {
+        rp_charsize(c, 1.1);
+        for (size_t i = 0; i < p->n_model; i++) {
+            double e = p->model_eta_over_a[i], xi = p->model_xi_deg[i] * pi / 180.0;
+            if (!(isfinite(e) && isfinite(xi)))
+                continue;
+            PLFLT mx = e * cos(xi), my = e * sin(xi);
+            plcol0(rp_style_colour(3));
+            plstring(1, &mx, &my, rp_style_marker(3));
+        }
+        rp_charsize(c, 1.0);
+    }
 
     /* measured points: a thin path in the given order, then markers */
     if (p->npoints > 0) {
@@ -349,6 +371,10 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
         rp_legend_line(&lg, p->points_label != NULL && p->points_label[0] ? p->points_label
                                                                           : "measured windows",
                        100 + RP_GREY, 0, 1);
+    if (p->n_model > 0 && p->model_eta_over_a != NULL && p->model_xi_deg != NULL)
+        rp_legend_line(&lg, p->model_label != NULL && p->model_label[0] ? p->model_label
+                                                                        : "model modes",
+                       3, 0, 1);
     int has_unstable_entry = p->ncircles > 0;
     if (has_unstable_entry)
         rp_legend_box(&lg, "W > 0 (unstable side)", RP_UNSTABLE, 0);

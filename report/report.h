@@ -11,6 +11,7 @@
 
 #include "common/common.h"
 #include "identify/identify.h"
+#include "model/gear.h"
 #include "ingest/ingest.h"
 
 /* ======================================================================
@@ -186,6 +187,12 @@ typedef struct report_polar {
     const char *text;          /* box text (the verdict), NULL = none; '\n'
                                   starts a line, long lines are wrapped */
     const char *t_label;       /* colour-bar label of t, NULL = "time (s)" */
+    /* Predicted modes of a gear model (`shimmy analyse --model`), drawn with
+     * their own marker; NULL / 0 = none. */
+    const double *model_eta_over_a; /* [n_model] amplitude ratio / a */
+    const double *model_xi_deg;     /* [n_model] phase lead, deg */
+    size_t n_model;
+    const char *model_label;        /* legend text, NULL = "model modes" */
 } report_polar;
 
 /*
@@ -404,7 +411,19 @@ typedef struct report_analysis {
     size_t nfiles;
     /* Progress of the figures and documents, or NULL (e.g. shimmy_progress). */
     void (*progress)(const char *what, double fraction);
+    /* A gear model's modes at the main event's speed (`analyse --model`), or
+     * NULL: they join the event's stability-circle figure and a table
+     * "predicted against measured". */
+    const struct report_prediction *prediction;
 } report_analysis;
+
+/* The modes of a gear model at a speed (borrowed). */
+typedef struct report_prediction {
+    const char *model_path;         /* shown */
+    double v_mps;                   /* speed of the modes (the main event's) */
+    const model_gear_mode *modes;   /* [n_modes], Im >= 0 (model_gear_modes) */
+    size_t n_modes;
+} report_prediction;
 
 /*
  * Writes the figures and both documents into the existing directory dir

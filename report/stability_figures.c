@@ -169,9 +169,15 @@ shimmy_status report_stability_modes(const model_gear *g, const model_gear_sweep
             nc++;
         }
     }
-    report_polar pol = {title, circles, nc, eta, xi, ns > 1 ? tv : NULL, np,
-                        "modes at road level (path: speed)", NULL,
-                        "speed"};
+    report_polar pol = {.title = title,
+                        .circles = circles,
+                        .ncircles = nc,
+                        .eta_over_a = eta,
+                        .xi_deg = xi,
+                        .t = ns > 1 ? tv : NULL,
+                        .npoints = np,
+                        .points_label = "modes at road level (path: speed)",
+                        .t_label = "speed"};
     report_figure fig = report_figure_polar(&pol);
     st = report_figure_render(&fig, path, err, errlen);
     free(eta);

@@ -51,4 +51,15 @@ expect_error "stability: bad --map key" 2 'not a numeric model key' stability mo
 expect_error "stability: bad extension" 2 'expected .csv' stability models/table_3_1.ini --speed 100 -o "$T/x.txt"
 expect_error "stability: missing file" 1 'cannot open' stability "$T/none.ini" --speed 100 -o "$T/x.csv"
 [ -e "$T/x.csv" ] && fail "stability: no output after an error" || ok "stability: no output after an error"
+
+# shimmy analyse --model: the model's modes at the main event's speed in the report
+expect_stdout "analyse --model: the model's modes at the event's speed" \
+    '^model mode 1 at 57\.[0-9]+ m/s: f [0-9.]+ Hz' \
+    analyse testdata/flight228.csv --gear testdata/flight228.gear --model models/table_3_1.ini -o "$T/an"
+if grep -q 'Predicted against measured' "$T/an/report.html" &&
+   grep -q 'model, mode 3' "$T/an/report.html" && [ -s "$T/an/figures/01_stability_event1.svg" ]
+then ok "analyse --model: the table of the report"; else fail "analyse --model: the table of the report"; fi
+expect_error "analyse --model: a bad model file fails before the analysis" 1 'bad\.ini:7: unknown key' \
+    analyse testdata/flight228.csv --gear testdata/flight228.gear --model "$T/bad.ini" -o "$T/an2"
+[ -e "$T/an2" ] && fail "analyse --model: no OUTDIR after the error" || ok "analyse --model: no OUTDIR after the error"
 e2e_finish
