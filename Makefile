@@ -7,6 +7,7 @@
 #   make check-browser  headless Chromium opens the report (deps-browser installs it)
 #   make demo       deps, build, `shimmy analyse` of the bundled recording into out/demo
 #   make bench      the benchmarks, side by side with the reference tools
+#   make fuzz       libFuzzer targets of tests/fuzz/ (clang, ASan + UBSan), FUZZ_SECONDS each
 #   make clean
 #
 # Libraries are found with pkg-config; libcsv and UDUNITS-2 ship no .pc file,
@@ -46,7 +47,7 @@ SHIMMY    = $(BUILD)/shimmy
 
 # One cmocka test program per folder: tests/<folder>/*.c -> build/tests/test_<folder>
 # (support/ holds helpers linked into every program).
-TEST_DIRS  = $(filter-out support e2e bench golden data,$(patsubst tests/%/,%,$(sort $(dir $(wildcard tests/*/*.c)))))
+TEST_DIRS  = $(filter-out support e2e bench golden data fuzz,$(patsubst tests/%/,%,$(sort $(dir $(wildcard tests/*/*.c)))))
 TEST_BINS  = $(TEST_DIRS:%=$(BUILD)/tests/test_%)
 TEST_SUPPORT_SRCS = $(wildcard tests/support/*.c)
 TEST_SUPPORT_OBJS = $(TEST_SUPPORT_SRCS:%.c=$(BUILD)/obj/%.o)
@@ -63,7 +64,7 @@ DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-de
                   poppler-utils
 BROWSER_PACKAGES = chromium
 
-.PHONY: all deps deps-browser check check-asan check-browser demo bench clean tests FORCE
+.PHONY: all deps deps-browser check check-asan check-browser demo bench fuzz fuzz-bins clean tests FORCE
 all: $(SHIMMY)
 
 # Rebuild everything when the flags change (e.g. `make check` adds -Werror).
@@ -165,8 +166,29 @@ bench: deps
 	$(MAKE) all $(BENCH_BINS)
 	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/bench/run.sh
 
+# libFuzzer targets (tests/fuzz/fuzz_<name>.c): the library is built with
+# clang into build-fuzz/ with coverage instrumentation, each target linked with
+# -fsanitize=fuzzer; tests/fuzz/run.sh runs each for FUZZ_SECONDS with seed
+# corpora from tests/data and testdata/. Failing inputs land in
+# build-fuzz/artifacts/<target>/ (copy them into tests/data/fuzz/ as tests).
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS  = csv mat gear roundtrip
+FUZZ_SAN      = -fsanitize=address,undefined -fno-sanitize-recover=all
+FUZZ_BINS     = $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
+fuzz: deps
+	$(MAKE) BUILD=build-fuzz CC=clang OPT="-O1 -g -fno-omit-frame-pointer" \
+	  SAN="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" fuzz-bins
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) BUILD=build-fuzz sh tests/fuzz/run.sh $(FUZZ_TARGETS)
+fuzz-bins: $(FUZZ_BINS)
+.PRECIOUS: $(BUILD)/obj/tests/fuzz/%.o
+$(BUILD)/fuzz/fuzz_%: $(BUILD)/obj/tests/fuzz/fuzz_%.o $(BUILD)/obj/tests/fuzz/fuzz_common.o \
+                      $(LIBSHIMMY)
+	@mkdir -p $(dir $@)
+	$(CC) $(SAN) -fsanitize=fuzzer -pthread $(LDFLAGS) -o $@ $(filter %.o,$^) $(LIBSHIMMY) \
+	  $(ALL_LDLIBS)
+
 clean:
-	rm -rf build build-asan out
+	rm -rf build build-asan build-fuzz out
 
 -include $(LIB_OBJS:.o=.d) $(CLI_OBJS:.o=.d) $(TEST_SUPPORT_OBJS:.o=.d) \
          $(wildcard $(BUILD)/obj/tests/*/*.d)

@@ -143,10 +143,11 @@ static shimmy_status get_base(ingest_mat_reader *r, const ingest_mat_base_req *q
             return st;
         for (size_t i = 0; i < nt; i++)
             if (!isfinite(t[i])) {
+                double bad = t[i]; /* read before t is freed */
                 free(t);
                 return shimmy_errf(r->err, r->errlen, SHIMMY_ERR_FORMAT,
                                    "%s: time vector '%s': sample %zu is %g, not a time",
-                                   r->path, q->time_name, i + 1, t[i]);
+                                   r->path, q->time_name, i + 1, bad);
             }
         st = ingest_recording_add_timebase(r->rec, nt, rate_from_times(t, nt),
                                            nt ? t[0] : 0.0, t, q->time_name, index, r->err,

@@ -63,7 +63,30 @@ typedef struct chk {
     int swap;       /* file byte order differs from the host's */
     size_t index;   /* 1-based number of the top-level variable */
     char var[80];   /* its name once known */
+    ingest_mat_info *info; /* where opaque objects are listed */
 } chk;
+
+void ingest_mat_info_release(ingest_mat_info *info)
+{
+    free(info->opaque);
+    info->opaque = NULL;
+    info->n_opaque = 0;
+}
+
+/* Lists top-level variable c->index (named c->var) as an opaque object. */
+static shimmy_status note_opaque(chk *c)
+{
+    struct ingest_mat_opaque *n =
+        realloc(c->info->opaque, (c->info->n_opaque + 1) * sizeof *n);
+    if (n == NULL)
+        return shimmy_errf(c->err, c->errlen, SHIMMY_ERR_NOMEM, "%s: out of memory",
+                           c->path);
+    c->info->opaque = n;
+    n[c->info->n_opaque].index = c->index;
+    memcpy(n[c->info->n_opaque].name, c->var, sizeof c->var);
+    c->info->n_opaque++;
+    return SHIMMY_OK;
+}
 
 static int host_big_endian(void)
 {
@@ -317,6 +340,24 @@ static shimmy_status check_matrix(chk *c, const src *s, uint64_t pos, uint64_t l
     uint32_t flags = get_u32(buf, c->swap);
     unsigned cls = flags & 0xffu;
     int cplx = (flags & 0x0800u) != 0;
+
+    if (cls == 17) {
+        /* An opaque object (MATLAB string, table, datetime, classdef objects):
+         * flags, the name, the type system ("MCOS") and the class name, then
+         * the object's data - no dimensions. The reader skips it with a note;
+         * only the name is needed here (the element already lies within its
+         * enclosing element). */
+        st = read_elem(c, s, e.next, end, &e, "the array name");
+        if (st != SHIMMY_OK)
+            return st;
+        if ((e.type != MI_INT8 && e.type != MI_UTF8 && e.type != MI_UINT8) ||
+            e.nbytes > MAX_NAME)
+            return fail(c, "array name is not text of at most %d bytes", MAX_NAME);
+        if (depth > 0)
+            return SHIMMY_OK;
+        set_name(c, s, &e);
+        return note_opaque(c);
+    }
 
     st = read_elem(c, s, e.next, end, &e, "the dimensions");
     if (st != SHIMMY_OK)
@@ -663,7 +704,7 @@ shimmy_status ingest_mat_check(const char *path, ingest_mat_info *info, char *er
                                size_t errlen)
 {
     memset(info, 0, sizeof *info);
-    chk c = {.path = path, .err = err, .errlen = errlen};
+    chk c = {.path = path, .err = err, .errlen = errlen, .info = info};
     FILE *fp = fopen(path, "rb");
     if (fp == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot open: %s", path,
@@ -683,25 +724,36 @@ shimmy_status ingest_mat_check(const char *path, ingest_mat_info *info, char *er
     if (size == 0) {
         st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: empty file, not a MAT-file",
                          path);
-    } else if (size >= 520 && fseeko(fp, 512, SEEK_SET) == 0 &&
-               fread(sig, 1, 8, fp) == 8 && memcmp(sig, hdf5_sig, 8) == 0) {
-        info->format = INGEST_FORMAT_MAT_V73;
-        st = SHIMMY_OK;
     } else if (got == sizeof hdr && ((hdr[126] == 'I' && hdr[127] == 'M') ||
                                      (hdr[126] == 'M' && hdr[127] == 'I'))) {
+        /* The header decides the version: an HDF5 signature at 512 alone
+         * does not make a v7.3 file (a v4 or v5 file may hold those bytes,
+         * and matio would then read it unchecked). */
         unsigned ver = hdr[126] == 'I' ? hdr[124] | (unsigned)hdr[125] << 8
                                        : (unsigned)hdr[124] << 8 | hdr[125];
-        if (ver == 0x0100)
+        int has_hdf5 = size >= 520 && fseeko(fp, 512, SEEK_SET) == 0 &&
+                       fread(sig, 1, 8, fp) == 8 && memcmp(sig, hdf5_sig, 8) == 0;
+        if (ver == 0x0100) {
             st = check_v5(&c, fp, size, hdr, info);
-        else if (ver == 0x0200)
+        } else if (ver == 0x0200 && has_hdf5) {
+            info->format = INGEST_FORMAT_MAT_V73;
+            st = ingest_mat_check_hdf5(path, fp, size, 512, err, errlen);
+        } else if (ver == 0x0200) {
             st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
-                             "%s: MAT v7.3 header but no HDF5 data: the file is truncated",
-                             path);
-        else
+                             "%s: MAT v7.3 header but no HDF5 data at byte 512: the file "
+                             "is truncated or corrupt", path);
+        } else
             st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
                              "%s: MAT header with unknown version 0x%04x", path, ver);
     } else if (looks_like_v4(hdr, got, &swap)) {
         st = check_v4(&c, fp, size, swap, info);
+    } else if ((got >= 8 && memcmp(hdr, hdf5_sig, 8) == 0) ||
+               (size >= 520 && fseeko(fp, 512, SEEK_SET) == 0 && fread(sig, 1, 8, fp) == 8 &&
+                memcmp(sig, hdf5_sig, 8) == 0)) {
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                         "%s: an HDF5 file, but not a MAT v7.3 file (no MAT-file header "
+                         "of version 0x0200 in its first 128 bytes); save it with MATLAB "
+                         "-v7.3, or with hdf5storage, which write that header", path);
     } else if (got >= 6 && memcmp(hdr, "MATLAB", 6) == 0) {
         st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
                          "%s: the MAT-file header is incomplete (%llu bytes): the file is "
@@ -713,7 +765,9 @@ shimmy_status ingest_mat_check(const char *path, ingest_mat_info *info, char *er
     }
 done:
     fclose(fp);
-    if (st != SHIMMY_OK)
+    if (st != SHIMMY_OK) {
+        ingest_mat_info_release(info);
         memset(info, 0, sizeof *info);
+    }
     return st;
 }

@@ -152,12 +152,53 @@ static shimmy_status matio_failure(const char *path, const matvar_t *v, size_t i
  * workspaces, class definitions), not user data: *out = NULL, *skip = 1.
  * Any other unnamed variable is one matio failed to decode.
  */
-static shimmy_status next_var(mat_t *mat, int info_only, size_t *seen, matvar_t **out,
-                              int *skip, const char *path, char *err, size_t errlen)
+/* The opaque object (string, table, datetime, classdef) that the check
+ * found as top-level variable `index`, or NULL. */
+static const struct ingest_mat_opaque *opaque_at(const ingest_mat_info *info, size_t index)
+{
+    for (size_t i = 0; i < info->n_opaque; i++)
+        if (info->opaque[i].index == index)
+            return &info->opaque[i];
+    return NULL;
+}
+
+/* An empty variable of class MAT_C_OPAQUE named `name`, standing for an
+ * object matio cannot decode (the readers skip it with a note). */
+static matvar_t *opaque_placeholder(const char *name)
+{
+    matvar_t *v = Mat_VarCalloc();
+    if (v == NULL)
+        return NULL;
+    v->name = shimmy_strdup(name[0] != '\0' ? name : "(unnamed object)");
+    v->dims = calloc(2, sizeof *v->dims);
+    if (v->name == NULL || v->dims == NULL) {
+        Mat_VarFree(v);
+        return NULL;
+    }
+    v->rank = 2;
+    v->class_type = MAT_C_OPAQUE;
+    return v;
+}
+
+static shimmy_status next_var(mat_t *mat, const ingest_mat_info *info, int info_only,
+                              size_t *seen, matvar_t **out, int *skip, const char *path,
+                              char *err, size_t errlen)
 {
     *out = NULL;
     *skip = 0;
     matvar_t *v = info_only ? Mat_VarReadNextInfo(mat) : Mat_VarReadNext(mat);
+    const struct ingest_mat_opaque *obj = opaque_at(info, *seen + 1);
+    if (obj != NULL) {
+        /* matio 1.5 decodes no opaque object (and logs nothing useful): the
+         * check walked it, so the file stays readable; keep a placeholder. */
+        Mat_VarFree(v);
+        ingest_mat_log_begin();
+        (*seen)++;
+        *out = opaque_placeholder(obj->name);
+        if (*out == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+        return SHIMMY_OK;
+    }
     const char *msg = ingest_mat_log_message(0);
     if (msg != NULL) {
         shimmy_status st = matio_failure(path, v, *seen, msg, err, errlen);
@@ -221,7 +262,7 @@ static shimmy_status read_sequential(mat_t *mat, ingest_mat_file *f, size_t *see
     for (;;) {
         matvar_t *v;
         int skip;
-        shimmy_status st = next_var(mat, 0, seen, &v, &skip, path, err, errlen);
+        shimmy_status st = next_var(mat, &f->info, 0, seen, &v, &skip, path, err, errlen);
         if (st != SHIMMY_OK)
             return st;
         if (skip)
@@ -250,7 +291,7 @@ static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *see
     for (;;) {
         matvar_t *v;
         int skip;
-        st = next_var(mat, 1, seen, &v, &skip, path, err, errlen);
+        st = next_var(mat, &f->info, 1, seen, &v, &skip, path, err, errlen);
         if (st != SHIMMY_OK || v == NULL)
             break;
         if (!skip && (st = append(f, &cap, v, path, err, errlen)) != SHIMMY_OK)
@@ -277,6 +318,8 @@ static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *see
             st = read_numeric(mat, v, path, err, errlen);
             continue;
         }
+        if (v->class_type == MAT_C_OPAQUE)
+            continue; /* placeholder of next_var */
         matvar_t *full = Mat_VarRead(mat, v->name);
         const char *msg = ingest_mat_log_message(0);
         if (full == NULL || msg != NULL) {
@@ -302,11 +345,12 @@ shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *e
     ingest_mat_log_begin();
     mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
     if (mat == NULL) {
+        ingest_mat_info_release(&info);
         const char *msg = ingest_mat_log_message(1);
         return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: cannot read as MAT-file%s%s",
                            path, msg ? ": " : "", msg ? msg : "");
     }
-    f->info = info;
+    f->info = info; /* f->info.opaque is released below: nothing after needs it */
     size_t seen = 0;
     int used = 0;
     st = read_by_headers(mat, f, &seen, &used, path, err, errlen);
@@ -325,6 +369,7 @@ shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *e
                          msg ? ": " : "", msg ? msg : "");
     }
     Mat_Close(mat);
+    ingest_mat_info_release(&f->info);
     if (st != SHIMMY_OK)
         ingest_mat_file_release(f);
     return st;

@@ -14,6 +14,8 @@
 #define SHIMMY_INGEST_MAT_INTERNAL_H
 
 #include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
 
 #include <matio.h>
 
@@ -28,7 +30,17 @@ typedef struct ingest_mat_info {
     int compressed;       /* v5: at least one variable is zlib-compressed */
     size_t n_vars;        /* v4/v5: number of top-level variables (including
                              unnamed subsystem data); v7.3: 0 (unknown) */
+    /* v5: the top-level MATLAB objects of the opaque class (string, table,
+     * datetime, classdef objects), which have no dimensions and which matio
+     * 1.5 returns without a name; the reader skips them with a note. */
+    size_t n_opaque;
+    struct ingest_mat_opaque {
+        size_t index;  /* 1-based number of the top-level variable */
+        char name[80]; /* its name (truncated to 79 bytes) */
+    } *opaque;         /* owned; free with ingest_mat_info_release */
 } ingest_mat_info;
+
+void ingest_mat_info_release(ingest_mat_info *info);
 
 /*
  * Recognises a MAT-file by its content (v5 header, HDF5 signature at 512,
@@ -41,6 +53,21 @@ typedef struct ingest_mat_info {
  */
 shimmy_status ingest_mat_check(const char *path, ingest_mat_info *info, char *err,
                                size_t errlen);
+
+/* ----------------------------------------------------- mat_hdf5.c -- */
+
+/*
+ * Structural check of the HDF5 part of a v7.3 file (at byte `base`, fp open
+ * on the file of `size` bytes), before libhdf5 reads it: the superblock,
+ * and, for the symbol-table groups MATLAB and h5py write, every B-tree node,
+ * symbol-table node, local heap and object header reachable from the root
+ * group lie inside the file, object-header messages inside their header,
+ * and link names NUL-terminated inside their heap. What it cannot see
+ * (chunk indexes, fractal heaps of new-style groups, the data of messages)
+ * remains libhdf5's to check.
+ */
+shimmy_status ingest_mat_check_hdf5(const char *path, FILE *fp, uint64_t size,
+                                    uint64_t base, char *err, size_t errlen);
 
 /* ----------------------------------------------------- mat_file.c -- */
 

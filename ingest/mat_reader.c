@@ -241,7 +241,10 @@ static shimmy_status read_item(ingest_mat_reader *r, ingest_mat_scope *s, ingest
     if (reason != NULL) {
         if (strcmp(reason, "empty") == 0)
             return SHIMMY_OK;
-        snprintf(why, sizeof why, "%s %s", dims, reason);
+        if (v->class_type == MAT_C_OPAQUE) /* no dimensions in the file */
+            snprintf(why, sizeof why, "MATLAB %s", reason);
+        else
+            snprintf(why, sizeof why, "%s %s", dims, reason);
         return ingest_mat_skip(r, path, it->name, why);
     }
     if (numel <= 1)

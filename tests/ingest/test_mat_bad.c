@@ -73,9 +73,9 @@ static void truncated_files_fail_clearly(void **state)
         {"matio_test_cases_v4_be.mat", 900, "the file is truncated"},
         {"matio_test_cases_v4_le.mat", 130, "variable 'var1': needs 165 bytes"},
         {"matio_test_le_v6.mat", 100, "the MAT-file header is incomplete"},
-        {"matio_test_le_hdf5.mat", 30000, "HDF5: "},
+        {"matio_test_le_hdf5.mat", 30000, "the file is truncated: its HDF5 superblock"},
         {"matio_test_le_hdf5.mat", 400, "MAT v7.3 header but no HDF5 data"},
-        {"matjl_v7.3_struct.mat", -100, "HDF5: "},
+        {"matjl_v7.3_struct.mat", -100, "the file is truncated: its HDF5 superblock gives 11104"},
     };
     char *dir = test_support_tmpdir();
     assert_non_null(dir);

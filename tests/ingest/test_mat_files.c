@@ -166,6 +166,7 @@ static void formats_and_byte_orders_are_detected(void **state)
             assert_int_equal(info.big_endian, cases[i].big);
             assert_int_equal(info.compressed, cases[i].compressed);
         }
+        ingest_mat_info_release(&info);
         free(p);
     }
 }

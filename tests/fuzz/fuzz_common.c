@@ -1,0 +1,40 @@
+/* fuzz_common.c - the per-process temporary input file of the fuzz targets. */
+#include "tests/fuzz/fuzz_common.h"
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static char path[4096];
+
+static void remove_input(void)
+{
+    if (path[0] != '\0')
+        unlink(path);
+}
+
+const char *fuzz_input_file(const uint8_t *data, size_t size, const char *suffix)
+{
+    if (path[0] == '\0') {
+        const char *dir = getenv("TMPDIR");
+        snprintf(path, sizeof path, "%s/shimmy-fuzz-%ld%s", dir && *dir ? dir : "/tmp",
+                 (long)getpid(), suffix);
+        atexit(remove_input);
+    }
+    int fd = open(path, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    if (fd < 0)
+        return NULL;
+    size_t done = 0;
+    while (done < size) {
+        ssize_t w = write(fd, data + done, size - done);
+        if (w <= 0) {
+            close(fd);
+            return NULL;
+        }
+        done += (size_t)w;
+    }
+    close(fd);
+    return path;
+}
