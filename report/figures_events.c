@@ -243,7 +243,24 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
             ncv++;
         }
         if (q == Q_APSI) {
-            /* growth fits: A = A0 exp(g t) over the span the event's fit used */
+            /* growth fits: A = A0 exp(g t) over the span the event's fit used.
+             * Up to GROWTH_CURVES events get a curve (and legend entry) each;
+             * with more, all fits share one curve, separated by NaN (a break
+             * in the line), so a panel never exceeds its curve limit. */
+            enum { NG = 60, GROWTH_CURVES = 3 };
+            size_t nfit = 0;
+            for (size_t e = 0; e < r->n_events; e++)
+                nfit += isfinite(r->events[e].growth_per_s) &&
+                        r->events[e].growth_t1_s > r->events[e].growth_t0_s;
+            int shared = nfit > GROWTH_CURVES;
+            double *sx = NULL, *sy = NULL;
+            size_t sn = 0;
+            if (shared) {
+                sx = ra_doubles(a, nfit * (NG + 1));
+                sy = ra_doubles(a, nfit * (NG + 1));
+                if (!sx || !sy)
+                    return NOMEM(err, errlen);
+            }
             for (size_t e = 0; e < r->n_events; e++) {
                 const ident_char_event *ev = &r->events[e];
                 if (!isfinite(ev->growth_per_s) || !(ev->growth_t1_s > ev->growth_t0_s))
@@ -261,8 +278,8 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
                 }
                 if (cnt == 0)
                     continue;
-                enum { NG = 60 };
-                double *gx = ra_doubles(a, NG), *gy = ra_doubles(a, NG);
+                double *gx = shared ? sx + sn : ra_doubles(a, NG);
+                double *gy = shared ? sy + sn : ra_doubles(a, NG);
                 if (!gx || !gy)
                     return NOMEM(err, errlen);
                 for (int i = 0; i < NG; i++) {
@@ -270,10 +287,21 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
                             (ev->growth_t1_s - ev->growth_t0_s) * (double)i / (NG - 1);
                     gy[i] = exp(sum / (double)cnt + ev->growth_per_s * gx[i]);
                 }
+                if (shared) {
+                    sn += NG;
+                    sx[sn] = NAN; /* break the line between events */
+                    sy[sn] = NAN;
+                    sn++;
+                    continue;
+                }
                 cv[ncv++] = ra_curve(ra_printf(a, "event %zu growth fit: %+.2f 1/s", e + 1,
                                                ev->growth_per_s),
                                      gx, gy, NG, REPORT_DRAW_LINE, 3 + (int)(e % 3));
             }
+            if (shared && sn > 1)
+                cv[ncv++] = ra_curve(ra_printf(a, "growth fits of %zu events (rates in the "
+                                               "events table)", nfit),
+                                     sx, sy, sn - 1, REPORT_DRAW_LINE, 3);
         }
         pn[q] = ra_panel(ylab[q], cv + first, ncv - first);
         pn[q].shades = q == Q_F || q == Q_APSI ? sh : sh0;

@@ -62,6 +62,18 @@ read_ok "v7 file with a MATLAB string object: the object skipped with a note" \
 grep -q "variable 'c' (MATLAB object (string, table, datetime or other class)): skipped" \
     "$E2E_TMP/out" && ok "v7 string object: the note names it" || fail "v7 string object: the note names it"
 
+# Many events: 14 (7 copies of flight228's two events) gave "panel 1: 16
+# curves (at most 12)"; about 100 overflowed a heap buffer. The growth fits
+# of more than 3 events now share one curve.
+"$PYTHON" tests/e2e/make_many_events.py 7 14.5 21 "$E2E_TMP/many.csv"
+bounded analyse "$E2E_TMP/many.csv" --gear testdata/flight228.gear -o "$E2E_TMP/many"
+if [ "$rc" -eq 0 ] && [ "$(grep -c '^event' "$E2E_TMP/out")" -eq 14 ] &&
+    [ -s "$E2E_TMP/many/figures/15_amplitudes.svg" ]; then
+    ok "analyse: 14 events, the amplitude figure drawn (one shared growth-fit curve)"
+else
+    fail "analyse: 14 events (status $rc)"; sed 's/^/    /' "$E2E_TMP/err" | head -5
+fi
+
 # Every input a fuzz target ever failed on: never a crash, hang or sanitizer
 # report; status 0 (read) or 1 (refused with a message naming the file).
 for f in tests/data/fuzz/*/*; do
