@@ -16,7 +16,8 @@
  *                       F_s, figure 5.24, and velocity-squared damping, eq.
  *                       5.16) in series with the yaw stiffness c_psi: the
  *                       moment through the element is c_psi (d_psi - x_d) =
- *                       F_s(x_d) + k_q x_d' |x_d'|, x_d the damper's rotation.
+ *                       F_s(x_d) + k_l x_d' + k_q x_d' |x_d'|, x_d the
+ *                       damper's rotation (regularised below w_d, below).
  *   [tyre_saturation]   the tyre's lateral force saturates at the friction
  *                       limit: F_applied = sat(F_linear, mu F_z n_tyres).
  *
@@ -97,7 +98,16 @@ typedef struct model_nl_damper {
     double centre_stiffness;     /* c_1 (N m/rad), > 0 */
     double off_centre_stiffness; /* c_2 (N m/rad), >= 0, <= c_1 */
     double preload_nm;           /* F_p (N m), >= 0 */
-    double quadratic_damping;    /* k_sd,q (N m s^2/rad^2), > 0 */
+    double quadratic_damping;    /* k_sd,q (N m s^2/rad^2), >= 0 */
+    double linear_damping;       /* k_l (N m s/rad), >= 0, default 0; k_q + k_l > 0
+                                    (the linear damper of section 3.6 is c_1 = c_2
+                                    = c_sd, F_p = 0, k_q = 0, k_l = k_sd) */
+    double regularisation_rps;   /* w_d (rad/s), > 0, default
+                                    MODEL_DAMPER_REG_DEFAULT: below this damper
+                                    rate the quadratic term is k_q w_d x_d'
+                                    (continuous at w_d), which bounds the
+                                    stiffness of the series node; key
+                                    regularisation_rate */
     unsigned line;
 } model_nl_damper;
 
@@ -115,6 +125,14 @@ typedef struct model_nonlinear {
     model_nl_damper damper;
     model_tyre_saturation saturation;
 } model_nonlinear;
+
+/* A linear shimmy damper (thesis section 3.6: c_sd in parallel with k_sd, in
+ * series with the yaw stiffness) as the element above. */
+void model_nl_damper_linear(model_nl_damper *d, double c_sd, double k_sd);
+
+/* Default damper regularisation rate (rad/s): shimmy moves the damper at
+ * tenths of a rad/s, so eq. 5.19 holds to a fraction of a per cent. */
+#define MODEL_DAMPER_REG_DEFAULT 0.01
 
 /* Default friction regularisation rate (rad/s): well below the yaw rates of
  * shimmy (a few rad/s at 0.5 deg and 13 Hz), so eq. 5.7 holds to about 1 %. */

@@ -19,6 +19,8 @@ void model_nonlinear_init(model_nonlinear *nl)
     nl->friction.moment_nm = NAN;
     nl->damper.centre_stiffness = nl->damper.off_centre_stiffness = NAN;
     nl->damper.preload_nm = nl->damper.quadratic_damping = NAN;
+    nl->damper.linear_damping = NAN;
+    nl->damper.regularisation_rps = NAN;
     nl->saturation.friction_coefficient = nl->saturation.vertical_load_n = NAN;
 }
 
@@ -52,8 +54,12 @@ static const key_spec KEYS[] = {
     {"nonlinear_damper", "off_centre_stiffness", OFF(damper.off_centre_stiffness),
      R_NONNEGATIVE, 1, 1.0, 1, "N m/rad"},
     {"nonlinear_damper", "preload", OFF(damper.preload_nm), R_NONNEGATIVE, 1, 1.0, 1, "N m"},
-    {"nonlinear_damper", "quadratic_damping", OFF(damper.quadratic_damping), R_POSITIVE, 1,
-     1.0, 1, "N m s^2/rad^2"},
+    {"nonlinear_damper", "quadratic_damping", OFF(damper.quadratic_damping), R_NONNEGATIVE,
+     1, 1.0, 1, "N m s^2/rad^2"},
+    {"nonlinear_damper", "linear_damping", OFF(damper.linear_damping), R_NONNEGATIVE, 0, 1.0,
+     1, "N m s/rad"},
+    {"nonlinear_damper", "regularisation_rate", OFF(damper.regularisation_rps), R_POSITIVE, 0,
+     1.0, 0, "rad/s"},
     {"tyre_saturation", "friction_coefficient", OFF(saturation.friction_coefficient),
      R_POSITIVE, 1, 1.0, 0, ""},
     {"tyre_saturation", "vertical_load", OFF(saturation.vertical_load_n), R_POSITIVE, 0, 1.0,
@@ -184,6 +190,16 @@ shimmy_status model_nonlinear_finish(model_nonlinear *nl, const char *path,
         else if (!isnan(*v) && k->scale == 2)
             *v *= force_ref_n;
     }
+    if (nl->damper.present && isnan(nl->damper.linear_damping))
+        nl->damper.linear_damping = 0.0;
+    if (nl->damper.present && isnan(nl->damper.regularisation_rps))
+        nl->damper.regularisation_rps = MODEL_DAMPER_REG_DEFAULT;
+    if (nl->damper.present &&
+        !(nl->damper.quadratic_damping + nl->damper.linear_damping > 0.0))
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "%s:%u: [nonlinear_damper]: quadratic_damping or linear_damping "
+                           "must be > 0 (a damper without damping locks the series spring)",
+                           path, nl->damper.line);
     if (nl->friction.present && isnan(nl->friction.regularisation_rps))
         nl->friction.regularisation_rps = MODEL_FRICTION_REG_DEFAULT;
     if (nl->damper.present && nl->damper.off_centre_stiffness > nl->damper.centre_stiffness)
@@ -293,6 +309,17 @@ shimmy_status model_nonlinear_read(const char *path, model_nonlinear *nl, char *
     return model_nonlinear_finish(nl, path, f, l, err, errlen);
 }
 
+void model_nl_damper_linear(model_nl_damper *d, double c_sd, double k_sd)
+{
+    memset(d, 0, sizeof *d);
+    d->present = 1;
+    d->centre_stiffness = d->off_centre_stiffness = c_sd;
+    d->preload_nm = 0.0;
+    d->quadratic_damping = 0.0;
+    d->linear_damping = k_sd;
+    d->regularisation_rps = MODEL_DAMPER_REG_DEFAULT;
+}
+
 void model_nonlinear_print(const model_nonlinear *nl, FILE *fp)
 {
     if (nl->freeplay.present)
@@ -303,9 +330,11 @@ void model_nonlinear_print(const model_nonlinear *nl, FILE *fp)
     if (nl->damper.present)
         fprintf(fp,
                 "[nonlinear_damper]\ncentre_stiffness = %.17g\noff_centre_stiffness = "
-                "%.17g\npreload = %.17g\nquadratic_damping = %.17g\n",
+                "%.17g\npreload = %.17g\nquadratic_damping = %.17g\nlinear_damping = %.17g\n"
+                "regularisation_rate = %.17g\n",
                 nl->damper.centre_stiffness, nl->damper.off_centre_stiffness,
-                nl->damper.preload_nm, nl->damper.quadratic_damping);
+                nl->damper.preload_nm, nl->damper.quadratic_damping,
+                nl->damper.linear_damping, nl->damper.regularisation_rps);
     if (nl->saturation.present) {
         fprintf(fp, "[tyre_saturation]\nfriction_coefficient = %.17g\n",
                 nl->saturation.friction_coefficient);

@@ -136,7 +136,8 @@ shimmy_status model_sim_linearised(const model_sim_plant *plant, const model_non
             const model_nl_damper *d = &nl->damper;
             g.c_eq = model_df_preload_spring(d->centre_stiffness, d->off_centre_stiffness,
                                              d->preload_nm, a_m);
-            g.k_eq = model_df_quadratic_damping(d->quadratic_damping, a_m, omega);
+            g.k_eq = d->linear_damping +
+                     model_df_quadratic_damping(d->quadratic_damping, a_m, omega);
         }
         closed_loop(&m, plant->yaw_stiffness, &g, acl);
         st = eig(acl, nn, wr, wi, vr, err, errlen);
@@ -180,5 +181,40 @@ shimmy_status model_sim_linearised(const model_sim_plant *plant, const model_non
     }
     free(acl);
     sim_mats_release(&m);
+    return st;
+}
+
+shimmy_status model_sim_limit_cycle(const model_sim_plant *plant, const model_nonlinear *nl,
+                                    double v_mps, double a0, double a1, size_t n_points,
+                                    double *damping, double *freq_hz, double *a_cycle,
+                                    double *f_cycle, char *err, size_t errlen)
+{
+    if (!(a0 > 0.0) || !(a1 > a0) || n_points < 2 || !isfinite(a1))
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "amplitude range %g:%g:%zu: needs 0 < A0 < A1 and N >= 2", a0, a1,
+                           n_points);
+    *a_cycle = NAN;
+    *f_cycle = NAN;
+    shimmy_status st = SHIMMY_OK;
+    for (size_t i = 0; i < n_points && st == SHIMMY_OK; i++) {
+        double a = a0 + (a1 - a0) * (double)i / (double)(n_points - 1);
+        st = model_sim_linearised(plant, nl, v_mps, a, &damping[i], &freq_hz[i], err, errlen);
+        /* the first crossing from unstable (< 0) to stable: a stable limit cycle */
+        if (st == SHIMMY_OK && i > 0 && isnan(*a_cycle) && damping[i - 1] < 0.0 &&
+            damping[i] >= 0.0) {
+            double lo = a - (a1 - a0) / (double)(n_points - 1), hi = a, zl = damping[i - 1];
+            double z, f = freq_hz[i];
+            for (int it = 0; it < 60 && st == SHIMMY_OK && hi - lo > 1e-12 * hi; it++) {
+                double mid = 0.5 * (lo + hi);
+                st = model_sim_linearised(plant, nl, v_mps, mid, &z, &f, err, errlen);
+                if ((z < 0.0) == (zl < 0.0))
+                    lo = mid;
+                else
+                    hi = mid;
+            }
+            *a_cycle = 0.5 * (lo + hi);
+            *f_cycle = f;
+        }
+    }
     return st;
 }

@@ -136,11 +136,17 @@ static double yaw_moment(const sim_ctx *c, double d, double dr, double xd, doubl
     double m_link = cpsi * link;
     if (c->damper) {
         const model_nl_damper *dm = &nl->damper;
-        /* series: c_psi (d - x_d) = F_s(x_d) + k_q x_d' |x_d'| (eq. 5.16) */
+        /* series: c_psi (d - x_d) = F_s(x_d) + k_l x_d' + k_q x_d' |x_d'| (eq. 5.16):
+         * |x_d'| solves k_q r^2 + k_l r = |g| */
         double g = m_link - model_preload_spring_force(dm->centre_stiffness,
                                                        dm->off_centre_stiffness,
                                                        dm->preload_nm, xd);
-        double r = sqrt(fabs(g) / dm->quadratic_damping);
+        double kq = dm->quadratic_damping, kl = dm->linear_damping, ag = fabs(g), r;
+        double wd = dm->regularisation_rps, g_reg = (kl + kq * wd) * wd;
+        if (ag <= g_reg) /* below w_d the quadratic term is k_q w_d x_d' (continuous) */
+            r = ag / (kl + kq * wd);
+        else
+            r = 2.0 * ag / (kl + sqrt(kl * kl + 4.0 * kq * ag));
         *xd_rate = g < 0.0 ? -r : r;
     }
     double m = -m_link - c->plant->yaw_damping * dr;
@@ -214,9 +220,11 @@ static void events(sim_ctx *c, double t, const double *z, signed char *sign)
         double xp = nl->damper.preload_nm / nl->damper.centre_stiffness;
         g[2] = xd - xp;
         g[3] = xd + xp;
-        double rate;
-        (void)yaw_moment(c, d, dr, xd, &rate);
-        g[4] = rate;
+        if (nl->damper.quadratic_damping > 0.0) { /* the regularisation's edges */
+            double rate;
+            (void)yaw_moment(c, d, dr, xd, &rate);
+            g[4] = fabs(rate) - nl->damper.regularisation_rps;
+        }
     }
     if (c->friction) {
         g[5] = dr - nl->friction.regularisation_rps;
@@ -270,18 +278,17 @@ static void record(sim_ctx *c, double t, const double *z, double **cols, size_t 
     cols[k++][i] = y[MODEL_SIM_Y_DPSI];
     cols[k++][i] = u[MODEL_SIM_U_YAW_MOMENT];
     cols[k++][i] = y[MODEL_SIM_Y_TYRE_FORCE] + u[MODEL_SIM_U_TYRE_FORCE];
+    if (c->damper)
+        cols[k++][i] = z[n];
     if (n_sensors == 0)
         return;
-    /* accelerations: derivatives of the rate outputs, C_row dx/dt */
-    double psi_dd = sim_row_dot(m->c + MODEL_SIM_Y_PSI_RATE * n, dz, n);
-    double roll_dd = c->plant->roll_rate_row >= 0
-                         ? sim_row_dot(m->c + (size_t)c->plant->roll_rate_row * n, dz, n)
-                         : 0.0;
-    double yaxle_dd =
-        c->plant->y_axle_rate_row >= 0
-            ? sim_row_dot(m->c + (size_t)c->plant->y_axle_rate_row * n, dz, n)
-            : sim_row_dot(m->c + MODEL_SIM_Y_YC_RATE * n, dz, n) -
-                  c->plant->loaded_radius_m * roll_dd;
+    /* accelerations: the plant's rows, or derivatives of the rate outputs */
+    const int *ar = c->plant->acc_row;
+    double yaxle_dd = ar[0] >= 0 ? y[ar[0]]
+                                 : sim_row_dot(m->c + MODEL_SIM_Y_YC_RATE * n, dz, n);
+    double psi_dd = ar[1] >= 0 ? y[ar[1]]
+                               : sim_row_dot(m->c + MODEL_SIM_Y_PSI_RATE * n, dz, n);
+    double roll_dd = ar[2] >= 0 ? y[ar[2]] : 0.0;
     double ax = -c->p->decel_mps2;
     for (size_t s = 0; s < n_sensors; s++) {
         const double *r = sensors[s].position_m, *nv = sensors[s].axis;
@@ -386,7 +393,8 @@ shimmy_status model_sim_run(const model_sim_plant *plant, const model_nonlinear 
         return st;
     gsl_set_error_handler_off(); /* GSL's default handler aborts */
     double n_out_d = floor(p->duration_s * p->rate_hz + 1e-9) + 1.0;
-    size_t n_ch = CH_FIXED + plant->n_wheels + n_sensors;
+    int has_damper = nl != NULL && !p->linear_only && nl->damper.present;
+    size_t n_ch = CH_FIXED + plant->n_wheels + (has_damper ? 1 : 0) + n_sensors;
     if (n_out_d * (double)n_ch > (double)p->max_samples)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "simulation: %g s at %g Hz would write %.0f values (%zu channels), "
@@ -447,7 +455,7 @@ shimmy_status model_sim_run(const model_sim_plant *plant, const model_nonlinear 
     signed char s_prev[N_EVENTS], s_new[N_EVENTS];
     record(&c, 0.0, z, cols, 0, sensors, n_sensors);
     events(&c, t, z, s_prev);
-    size_t max_steps = 2000 * n_out + 1000000, events_n = 0;
+    size_t max_steps = 200 * n_out + 100000, events_n = 0, steps = 0, rejected = 0;
     for (size_t i = 1; i < n_out; i++) {
         double t_out = (double)i * dt;
         while (t < t_out) {
@@ -466,7 +474,7 @@ shimmy_status model_sim_run(const model_sim_plant *plant, const model_nonlinear 
                                  gsl_strerror(rc));
                 goto done;
             }
-            if (ev->count > max_steps) {
+            if (steps + ev->count > max_steps) {
                 st = shimmy_errf(err, errlen, SHIMMY_ERR_NUMERIC,
                                  "simulation: more than %zu steps before t = %.9g s (the "
                                  "model is too stiff for the explicit integrator)",
@@ -495,11 +503,15 @@ shimmy_status model_sim_run(const model_sim_plant *plant, const model_nonlinear 
                     t = t0 + hi;
                 }
                 events(&c, t, z, s_prev);
+                steps += ev->count;
+                rejected += ev->failed_steps;
                 gsl_odeiv2_evolve_reset(ev);
                 gsl_odeiv2_step_reset(step);
                 events_n++;
             }
             if (pulse && (t == pulse_a || t == pulse_b)) {
+                steps += ev->count;
+                rejected += ev->failed_steps;
                 gsl_odeiv2_evolve_reset(ev);
                 gsl_odeiv2_step_reset(step);
             }
@@ -508,8 +520,8 @@ shimmy_status model_sim_run(const model_sim_plant *plant, const model_nonlinear 
         record(&c, t, z, cols, i, sensors, n_sensors);
     }
     if (stats != NULL) {
-        stats->steps = ev->count;
-        stats->rejected = ev->failed_steps;
+        stats->steps = steps + ev->count;
+        stats->rejected = rejected + ev->failed_steps;
         stats->events = events_n;
         stats->rhs_calls = c.rhs_calls;
     }
@@ -539,6 +551,11 @@ shimmy_status model_sim_run(const model_sim_plant *plant, const model_nonlinear 
             st = ingest_recording_add_channel(rec, rest[r], rest_u[r], cols[k], tb, err,
                                               errlen);
             cols[k] = NULL;
+        }
+        if (st == SHIMMY_OK && c.damper) {
+            st = ingest_recording_add_channel(rec, "damper_angle", "rad", cols[k], tb, err,
+                                              errlen);
+            cols[k++] = NULL;
         }
         for (size_t s = 0; st == SHIMMY_OK && s < n_sensors; s++, k++) {
             st = ingest_recording_add_channel(rec, sensors[s].name, "m/s^2", cols[k], tb, err,

@@ -66,10 +66,11 @@ enum {
 /*
  * The linear plant at one speed: the builder fills row-major A (n x n),
  * B (n x MODEL_SIM_NU), C (ny x n), D (ny x MODEL_SIM_NU); ny >=
- * MODEL_SIM_NY. Rows y_axle_rate_row and roll_rate_row (when >= 0) give
- * dy_axle/dt and droll/dt for the accelerometers (their rates' derivative
- * is C_row (A x + B u)); when < 0, y_axle is taken as y_c - R roll and roll
- * as constant zero acceleration (models without roll).
+ * MODEL_SIM_NY. acc_row[0..2] (when >= 0) are the output rows of
+ * d2y_axle/dt2, d2psi/dt2 and d2roll/dt2 (C x + D u; model_gear_ports gives
+ * them as y[9], y[10], y[11]); a row < 0 is derived instead: psi'' as the
+ * derivative of the dpsi/dt output, C_6 dx/dt, y_axle'' as that of dy_c/dt
+ * (models without roll, y_axle = y_c), roll'' as 0.
  */
 typedef shimmy_status (*model_sim_build_fn)(void *ctx, double v_mps, double *a, double *b,
                                             double *c, double *d, char *err, size_t errlen);
@@ -88,7 +89,7 @@ typedef struct model_sim_plant {
     size_t n_wheels;           /* 1..MODEL_SIM_MAX_WHEELS */
     double wheel_y_m[MODEL_SIM_MAX_WHEELS]; /* lateral position of each wheel (m):
                                   its ground speed is V - psi' y */
-    int y_axle_rate_row, roll_rate_row;
+    int acc_row[3];
 } model_sim_plant;
 
 typedef enum model_sim_disturbance_kind {
@@ -139,7 +140,7 @@ typedef struct model_sim_stats {
  * base "time" at rate_hz from 0 to duration (both ends) and the channels
  *   y_c [m], psi [rad], ground_speed [m/s], wheel_1_speed .. [rad/s],
  *   y_axle [m], roll [rad], yaw_element_angle [rad], yaw_element_moment [N m],
- *   tyre_force [N],
+ *   tyre_force [N], damper_angle [rad] (x_d, with a [nonlinear_damper]),
  * then one channel per sensor [m/s^2]. Accelerations a = (V'(t), y_axle'',
  * 0) and alpha = (roll'', 0, psi'') are exact derivatives of the state
  * (the linear small-angle model of testdata.h that identify/ inverts).
@@ -168,6 +169,20 @@ shimmy_status model_sim_run(const model_sim_plant *plant, const model_nonlinear 
 shimmy_status model_sim_linearised(const model_sim_plant *plant, const model_nonlinear *nl,
                                    double v_mps, double a_m, double *damping, double *freq_hz,
                                    char *err, size_t errlen);
+
+/*
+ * The least damping against amplitude (figure 5.27): model_sim_linearised at
+ * n_points amplitudes evenly spaced over [a0, a1] (rad; 0 < a0 < a1,
+ * n_points >= 2) into damping[] and freq_hz[] (caller's, n_points each), and
+ * the predicted limit-cycle amplitude: the first amplitude where the least
+ * damping crosses zero from below (unstable to stable: a stable limit
+ * cycle), refined by bisection, with its frequency; NAN in both when there
+ * is no such crossing in the range.
+ */
+shimmy_status model_sim_limit_cycle(const model_sim_plant *plant, const model_nonlinear *nl,
+                                    double v_mps, double a0, double a1, size_t n_points,
+                                    double *damping, double *freq_hz, double *a_cycle,
+                                    double *f_cycle, char *err, size_t errlen);
 
 /*
  * The linear closed loop's eigenvalues at v (the yaw element closed with
