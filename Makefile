@@ -21,7 +21,7 @@ SAN      ?=
 # Debian's interpreter with NumPy/SciPy/pandas (the first python3 on PATH may lack them).
 PYTHON   ?= /usr/bin/python3
 
-PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo
+PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo gsl
 CSV_CFLAGS    ?=
 CSV_LIBS      ?= -lcsv
 UDUNITS_CFLAGS ?=
@@ -58,7 +58,7 @@ DEMO_GEAR      ?= testdata/flight228.gear
 
 DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-dev \
                   libinih-dev libudunits2-dev libplplot-dev plplot-driver-cairo \
-                  liblapacke-dev libcmocka-dev libjansson-dev \
+                  liblapacke-dev libcmocka-dev libjansson-dev libgsl-dev \
                   libcairo2-dev libpango1.0-dev zlib1g-dev \
                   python3-numpy python3-scipy python3-pandas python3-h5py python3-jsonschema \
                   poppler-utils
