@@ -66,22 +66,32 @@ BROWSER_PACKAGES = chromium
 .PHONY: all deps deps-browser check check-asan check-browser demo bench clean tests FORCE
 all: $(SHIMMY)
 
-# Rebuild everything when the flags change (e.g. `make check` adds -Werror).
+# Rebuild everything when the flags that change the objects change. -Werror
+# changes no object, so it is left out of the stamp: `make check` (-Werror)
+# and `make demo` / `make` share the objects. Instead every compile keeps its
+# warnings in OBJ.warn, and `make check` fails while any .warn file is
+# non-empty (an object compiled earlier without -Werror is not let through).
+STAMP_FLAGS = $(CC) $(ALL_CPPFLAGS) $(filter-out $(WERROR),$(ALL_CFLAGS)) $(ALL_LDFLAGS)
 FLAGS_STAMP = $(BUILD)/.flags
 $(FLAGS_STAMP): FORCE
 	@mkdir -p $(BUILD)
-	@echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(ALL_LDFLAGS)' | cmp -s - $@ || \
-	  echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(ALL_LDFLAGS)' > $@
+	@echo '$(STAMP_FLAGS)' | cmp -s - $@ || echo '$(STAMP_FLAGS)' > $@
+
+# compile FLAGS: $< -> $@ with dependency file, warnings also kept in $@.warn.
+define compile
+	@mkdir -p $(dir $@)
+	@echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(1) -MMD -MP -c $< -o $@'
+	@$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(1) -MMD -MP -c $< -o $@ 2>$@.warn; \
+	  st=$$?; cat $@.warn >&2; exit $$st
+endef
 
 # Test files define their groups without separate prototypes (the generated
 # main declares them), so -Wmissing-prototypes is relaxed for tests/ only.
 $(BUILD)/obj/tests/%.o: tests/%.c $(FLAGS_STAMP)
-	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -Wno-missing-prototypes -MMD -MP -c $< -o $@
+	$(call compile,-Wno-missing-prototypes)
 
 $(BUILD)/obj/%.o: %.c $(FLAGS_STAMP)
-	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+	$(call compile,)
 
 $(LIBSHIMMY): $(LIB_OBJS)
 	@rm -f $@
@@ -142,6 +152,10 @@ deps-browser:
 
 check: deps
 	$(MAKE) WERROR=-Werror tests
+	@warned=$$(find $(BUILD)/obj -name '*.warn' -size +0 2>/dev/null); \
+	  if [ -n "$$warned" ]; then \
+	    echo "make check: compiler warnings (see these files; touch the sources to rebuild):"; \
+	    echo "$$warned"; exit 1; fi
 	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/run.sh $(TEST_BINS)
 
 check-asan: deps

@@ -7,6 +7,8 @@
 #ifndef SHIMMY_CLI_H
 #define SHIMMY_CLI_H
 
+#include <stdio.h>
+
 #include "common/common.h"
 #include "ingest/ingest.h"
 
@@ -69,6 +71,12 @@ shimmy_status cli_write_json(const struct json_t *root, const char *path, char *
 struct ident_analysis_params;
 int cli_option_reference(const char *cmd, const char *text, struct ident_analysis_params *p);
 int cli_option_highpass(const char *cmd, const char *text, struct ident_analysis_params *p);
+
+/* The plausibility findings of an analysis on fp (issue 13): every warning
+ * and error as "warning: TEXT", then the axis-sensitivity sentences of
+ * changed verdicts and the roll bound as "check: TEXT". */
+struct ident_plaus;
+void cli_print_plausibility(FILE *fp, const struct ident_plaus *pl);
 
 /* The subcommands (each in its own cmd_*.c). */
 int cli_cmd_info(int argc, char **argv);

@@ -591,8 +591,10 @@ int cli_cmd_analyse(int argc, char **argv)
         free(tmp);
     }
     shimmy_progress_done("analyse");
-    if (st == SHIMMY_OK)
+    if (st == SHIMMY_OK) {
         print_result(&r.an.result, a.out);
+        cli_print_plausibility(stdout, &r.an.plaus);
+    }
     else
         cli_error("%s", err);
     free(r.time);

@@ -204,8 +204,10 @@ int cli_cmd_identify(int argc, char **argv)
     if (st == SHIMMY_OK && a.json != NULL)
         st = write_json(&an, &a, err, sizeof err);
     if (st == SHIMMY_OK && strcmp(a.out, "-") != 0 &&
-        (a.json == NULL || strcmp(a.json, "-") != 0))
+        (a.json == NULL || strcmp(a.json, "-") != 0)) {
         print_verdicts(&an.result);
+        cli_print_plausibility(stdout, &an.plaus);
+    }
     if (st != SHIMMY_OK)
         cli_error("%s", err);
     ident_analysis_release(&an);

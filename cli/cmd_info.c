@@ -109,6 +109,10 @@ static int gather(info_data *d, const char *gear_path)
                 goto fail;
             d->have_layout[k] = 1;
         }
+        ident_plaus_params pp;
+        ident_plaus_params_init(&pp);
+        ident_plaus_gear(&d->gear, &pp, &d->plaus);
+        ident_plaus_recording(&d->rec, &d->gear, &pp, &d->plaus);
     }
     return 0;
 fail:
@@ -259,8 +263,20 @@ static void print_text(const info_data *d)
                k == IDENT_LAYOUT_ACCELERATION ? "accelerometer" : "displacement-sensor",
                d->layout[k].n_sensors, text, d->layout[k].condition);
     }
-    printf("validation: ok (every gear channel found and converted to SI; lateral "
-           "translation and yaw observable)\n");
+    for (size_t i = 0; i < d->plaus.n; i++)
+        printf("plausibility: %s: %s\n", ident_plaus_level_name(d->plaus.items[i].level),
+               d->plaus.items[i].text);
+    int worst = ident_plaus_worst(&d->plaus);
+    if (worst == IDENT_PLAUS_ERROR)
+        printf("validation: FAILED (the plausibility error above: the gear file cannot be "
+               "right)\n");
+    else if (worst == IDENT_PLAUS_WARNING)
+        printf("validation: ok, with warnings (every gear channel found and converted to "
+               "SI; lateral translation and yaw observable; see the plausibility warnings "
+               "above)\n");
+    else
+        printf("validation: ok (every gear channel found and converted to SI; lateral "
+               "translation and yaw observable)\n");
 }
 
 int cli_cmd_info(int argc, char **argv)
@@ -304,6 +320,7 @@ int cli_cmd_info(int argc, char **argv)
     ingest_gear_init(&d.gear);
     ident_layout_init(&d.layout[0]);
     ident_layout_init(&d.layout[1]);
+    ident_plaus_init(&d.plaus);
     ingest_clip_params_init(&d.clip_params);
     ingest_time_params_init(&d.time_params);
     ident_layout_params_init(&d.layout_params);
@@ -313,6 +330,8 @@ int cli_cmd_info(int argc, char **argv)
             rc = cli_info_print_json(&d) == 0 ? CLI_EXIT_OK : CLI_EXIT_ERROR;
         else
             print_text(&d);
+        if (rc == 0 && ident_plaus_worst(&d.plaus) == IDENT_PLAUS_ERROR)
+            rc = CLI_EXIT_ERROR;
         if (fflush(stdout) != 0 || ferror(stdout)) {
             cli_error("cannot write to stdout");
             rc = CLI_EXIT_ERROR;

@@ -23,6 +23,7 @@ typedef struct info_data {
     info_channel *channels;    /* one per channel */
     int have_layout[2];        /* by ident_layout_kind */
     ident_layout layout[2];
+    ident_plaus plaus;         /* plausibility checks (with a gear file) */
 } info_data;
 
 /* Writes the JSON document of `shimmy info --json` to stdout. Returns 0 on

@@ -105,7 +105,13 @@ static json_t *gear_json(const info_data *d)
                                 json_pack("[f, f, f]", gc->axis[0], gc->axis[1], gc->axis[2]));
         json_array_append_new(chans, o);
     }
-    return json_pack("{s:s, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:b}", "path",
+    json_t *plaus = ident_plaus_json(&d->plaus);
+    if (plaus != NULL) {
+        json_object_del(plaus, "axis_sensitivity"); /* analyses only */
+        json_object_del(plaus, "roll_bound");
+    }
+    return json_pack("{s:s, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:b}",
+                     "plausibility", plaus ? plaus : json_null(), "path",
                      g->path, "time_channel", str_or_null(g->time_channel), "rate_hz",
                      num(g->rate_hz > 0 ? g->rate_hz : NAN), "loaded_radius_m",
                      num(g->loaded_radius_m), "rolling_radius_m", num(g->rolling_radius_m),
@@ -114,7 +120,7 @@ static json_t *gear_json(const info_data *d)
                      num(g->pneumatic_trail_m), "channels", chans, "layouts", layouts,
                      "settings",
                      json_pack("{s:f}", "max_condition", d->layout_params.max_condition),
-                     "valid", 1);
+                     "valid", ident_plaus_worst(&d->plaus) != IDENT_PLAUS_ERROR);
 }
 
 int cli_info_print_json(const info_data *d)

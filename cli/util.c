@@ -125,3 +125,18 @@ int cli_option_highpass(const char *cmd, const char *text, ident_analysis_params
         return cli_usage_error(cmd, "--highpass: '%s' is not a frequency > 0 (Hz)", text);
     return -1;
 }
+
+void cli_print_plausibility(FILE *fp, const ident_plaus *pl)
+{
+    for (size_t i = 0; i < pl->n; i++)
+        if (pl->items[i].level != IDENT_PLAUS_NOTE)
+            fprintf(fp, "%s: %s\n", ident_plaus_level_name(pl->items[i].level),
+                    pl->items[i].text);
+    for (size_t i = 0; i < pl->n; i++) {
+        const ident_plaus_item *it = &pl->items[i];
+        if (it->level == IDENT_PLAUS_NOTE &&
+            ((strcmp(it->check, "axis") == 0 && it->channel[0] != '\0') ||
+             strcmp(it->check, "roll") == 0))
+            fprintf(fp, "check: %s\n", it->text);
+    }
+}

@@ -14,11 +14,14 @@ void ident_analysis_params_init(ident_analysis_params *p)
 {
     ident_motion_params_init(&p->motion);
     ident_char_params_init(&p->chr);
+    ident_plaus_params_init(&p->plaus);
+    p->checks = 1;
 }
 
 void ident_analysis_init(ident_analysis *a)
 {
     memset(a, 0, sizeof *a);
+    ident_plaus_init(&a->plaus);
     ident_motion_init(&a->motion);
     ident_char_result_init(&a->result);
 }
@@ -34,6 +37,7 @@ void ident_analysis_release(ident_analysis *a)
     free(a->a_m); /* tyre load */
     a->a_m = NULL;
     a->a_source[0] = '\0';
+    ident_plaus_init(&a->plaus);
 }
 
 static void add_note(ident_analysis *a, const char *fmt, ...) SHIMMY_PRINTF(2, 3);
@@ -229,6 +233,22 @@ static shimmy_status characterise(const ingest_gear *gear, const ident_analysis_
     return st;
 }
 
+/* The gear file's own checks (positions); an error among them stops the
+ * analysis with its sentence. */
+static shimmy_status gear_checks(const ingest_gear *gear, const ident_analysis_params *p,
+                                 ident_analysis *out, char *err, size_t errlen)
+{
+    ident_plaus_init(&out->plaus);
+    if (!p->checks)
+        return SHIMMY_OK;
+    ident_plaus_gear(gear, &p->plaus, &out->plaus);
+    for (size_t i = 0; i < out->plaus.n; i++)
+        if (out->plaus.items[i].level == IDENT_PLAUS_ERROR)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "%s",
+                               out->plaus.items[i].text);
+    return SHIMMY_OK;
+}
+
 shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear *gear,
                                  const ident_analysis_params *p, ident_analysis *out,
                                  char *err, size_t errlen)
@@ -253,9 +273,21 @@ shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear 
                            "judgement (give a channel with role = ground_speed, or "
                            "wheel_speed channels and [gear] rolling_radius)",
                            gear->path ? gear->path : "gear file");
-    shimmy_status st = ident_motion_compute(rec, gear, &p->motion, &out->motion, err, errlen);
+    shimmy_status st = gear_checks(gear, p, out, err, errlen);
+    if (st != SHIMMY_OK) {
+        ident_analysis_release(out);
+        return st;
+    }
+    if (p->checks)
+        ident_plaus_recording(rec, gear, &p->plaus, &out->plaus);
+    st = ident_motion_compute(rec, gear, &p->motion, &out->motion, err, errlen);
     if (st == SHIMMY_OK)
         st = characterise(gear, p, out, err, errlen);
+    if (st == SHIMMY_OK && p->checks) {
+        ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus);
+        if (p->plaus.axis_sensitivity)
+            st = ident_plaus_axis_run(rec, gear, p, out, err, errlen);
+    }
     if (st != SHIMMY_OK)
         ident_analysis_release(out);
     return st;
@@ -276,7 +308,12 @@ shimmy_status ident_analysis_run_motion(const ingest_gear *gear,
     out->a_m = NULL;
     out->params = p->chr;
     out->from_motion_file = 1;
-    return characterise(gear, p, out, err, errlen);
+    shimmy_status st = gear_checks(gear, p, out, err, errlen);
+    if (st == SHIMMY_OK)
+        st = characterise(gear, p, out, err, errlen);
+    if (st == SHIMMY_OK && p->checks)
+        ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus);
+    return st;
 }
 
 json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_path,
@@ -293,6 +330,7 @@ json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_p
     for (size_t i = 0; i < a->n_notes; i++)
         json_array_append_new(notes, json_string(a->notes[i]));
     json_object_set_new(root, "notes", notes);
+    json_object_set_new(root, "plausibility", ident_plaus_json(&a->plaus));
     json_t *settings = json_object_get(root, "settings");
     if (settings != NULL)
         json_object_set_new(settings, "motion", ident_motion_settings_json(&a->motion));
