@@ -499,7 +499,7 @@ static double wrap360(double d)
 }
 
 /* 1 when the point (x, y) (m) is on the unstable side of circle c. */
-static int unstable_side(const ident_tyre_circle *c, double x, double y)
+static int unstable_side(const model_tyre_circle *c, double x, double y)
 {
     double d = hypot(x - c->xc, y - c->yc);
     int in = d < c->r;
@@ -566,8 +566,8 @@ void ident_plaus_roll_bound(const ident_analysis *a, const ingest_gear *gear,
     rb->xi_max_deg = ev->xi_deg.median + half;
     rb->inside_fraction = NAN;
     rb->ratio_to_cross = NAN;
-    const ident_tyre_assessment *as = &ev->assess[a->params.reference];
-    if (as->circle.kind == IDENT_TYRE_CIRCLE && cabs(g) > 0) {
+    const model_tyre_assessment *as = &ev->assess[a->params.reference];
+    if (as->circle.kind == MODEL_TYRE_CIRCLE && cabs(g) > 0) {
         int base = unstable_side(&as->circle, creal(z), cimag(z));
         size_t same = 0, n_ph = 360;
         for (size_t k = 0; k < n_ph; k++) {
@@ -589,7 +589,7 @@ void ident_plaus_roll_bound(const ident_analysis *a, const ingest_gear *gear,
                  "; the point stays %s the %s circle for %.0f %% of the roll phases at that "
                  "amplitude, and a roll of %.2f x the yaw amplitude at the worst phase "
                  "would reach it", inside ? "inside" : "outside",
-                 ident_tyre_model_title(a->params.reference), 100.0 * keep,
+                 model_tyre_model_title(a->params.reference), 100.0 * keep,
                  rb->ratio_to_cross);
     }
     char xis[96], psis[64] = "";
