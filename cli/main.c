@@ -11,6 +11,7 @@ static const cli_command commands[] = {
     {"motion", cli_cmd_motion, "axle motion (y_axle, y_c, yaw, roll, speed) from a recording"},
     {"identify", cli_cmd_identify, "shimmy characteristics, events, energy judgement, verdict"},
     {"analyse", cli_cmd_analyse, "the whole investigation: report (HTML, PDF), figures, data"},
+    {"compare", cli_cmd_compare, "a measured event against its simulation: differences, report"},
 };
 
 static void print_help(FILE *out)

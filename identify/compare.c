@@ -18,7 +18,7 @@ void ident_compare_params_init(ident_compare_params *p)
     p->shift_s = NAN;
     p->band_factor = 1.6;
     p->envelope_lp_hz = 2.0;
-    p->onset_fraction = 0.5;
+    p->onset_fraction = 0.25;
     p->gate_margin_s = 1.0;
     p->search_s = 1.0;
     p->max_factor = 1000;

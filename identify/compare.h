@@ -97,7 +97,7 @@ typedef struct ident_compare_params {
     double band_factor;      /* envelope band-pass [f/k, f k], > 1; 1.6 */
     double envelope_lp_hz;   /* envelope smoothing corner (Hz), > 0; 2 */
     double onset_fraction;   /* onset: envelope reaches this fraction of its
-                                event maximum, 0 < x < 1; 0.5 */
+                                event maximum, 0 < x < 1; 0.25 */
     double gate_margin_s;    /* envelope gate: main event +- this (s), >= 0; 1 */
     double search_s;         /* refinement lags: first estimate +- this (s),
                                 > 0; 1 */
@@ -211,7 +211,7 @@ double ident_compare_wrap_deg(double x);
  * The summary paragraph: sentences with the numbers, on the main pair
  * (the pair of the two main events, else the first), e.g. "The
  * simulation's frequency is 4.0 % higher than the measured one (13.62 Hz
- * against 13.10 Hz, +-0.3 points)." Written into buf (always
+ * against 13.10 Hz, +0.520 +- 0.010 Hz)." Written into buf (always
  * NUL-terminated, truncated to len).
  */
 void ident_compare_summary(const ident_comparison *c, const ident_analysis *measured,

@@ -31,15 +31,15 @@ static void add(text *t, const char *fmt, ...)
         t->used = t->used + (size_t)k < t->len ? t->used + (size_t)k : t->len - 1;
 }
 
-/* "4.0 % higher" / "3.9 % lower" / "the same": the word pair by sign. */
+/* "4.0 % higher than" / "3.9 % lower than" / "the same as": by sign. */
 static void pct_words(text *t, double v, const char *more, const char *less)
 {
     if (!isfinite(v))
-        add(t, "not comparable");
+        add(t, "not comparable with");
     else if (fabs(v) < 0.05)
-        add(t, "the same (%+.1f %%)", v);
+        add(t, "the same (%+.1f %%) as", v);
     else
-        add(t, "%.1f %% %s", fabs(v), v > 0 ? more : less);
+        add(t, "%.1f %% %s than", fabs(v), v > 0 ? more : less);
 }
 
 void ident_compare_summary(const ident_comparison *c, const ident_analysis *measured,
@@ -74,15 +74,15 @@ void ident_compare_summary(const ident_comparison *c, const ident_analysis *meas
         pr->measured + 1, em->t_start_s, em->t_end_s, pr->simulated + 1,
         es->t_start_s + c->shift_s, es->t_end_s + c->shift_s);
     pct_words(&t, d->f_pct.value, "higher", "lower");
-    add(&t, " than the measured one (%.2f Hz against %.2f Hz, %+.3f +- %.3f Hz).",
+    add(&t, " the measured one (%.2f Hz against %.2f Hz, %+.3f +- %.3f Hz).",
         es->f_hz.median, em->f_hz.median, d->f_hz.value, d->f_hz.se);
     add(&t, " Its wavelength is ");
     pct_words(&t, d->lambda_pct.value, "longer", "shorter");
-    add(&t, " (%.2f m against %.2f m, +- %.1f points).", es->lambda_m.median,
+    add(&t, " the measured (%.2f m against %.2f m, +- %.1f points).", es->lambda_m.median,
         em->lambda_m.median, d->lambda_pct.se);
     add(&t, " The amplitude ratio eta is ");
     pct_words(&t, d->eta_pct.value, "larger", "smaller");
-    add(&t, " (%.3f m against %.3f m, +- %.1f points)", es->eta_m.median, em->eta_m.median,
+    add(&t, " the measured (%.3f m against %.3f m, +- %.1f points)", es->eta_m.median, em->eta_m.median,
         d->eta_pct.se);
     if (isfinite(d->eta_pct.value) && d->eta_pct.value < -0.05)
         add(&t, ": in the simulation the lateral motion is too small relative to the yaw");

@@ -24,9 +24,19 @@ shimmy_status rp_check_polar(const report_polar *p, char *err, size_t errlen)
     if (p == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "polar plot: no description");
     if (rp_check_text("polar plot: title", p->title, 0, err, errlen) ||
-        rp_check_text("polar plot: points label", p->points_label, 0, err, errlen))
+        rp_check_text("polar plot: points label", p->points_label, 0, err, errlen) ||
+        rp_check_text("polar plot: second points label", p->points2_label, 0, err, errlen))
         return SHIMMY_ERR_INVALID;
-    if (p->ncircles + p->npoints == 0)
+    if (p->npoints2 > 0 && (p->eta2_over_a == NULL || p->xi2_deg == NULL))
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "polar plot: %zu second points but no eta/a or xi arrays",
+                           p->npoints2);
+    for (size_t i = 0; i < p->npoints2; i++)
+        if (isfinite(p->eta2_over_a[i]) && p->eta2_over_a[i] < 0.0)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                               "polar plot: second point %zu: eta/a = %g is negative", i + 1,
+                               p->eta2_over_a[i]);
+    if (p->ncircles + p->npoints + p->npoints2 == 0)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "polar plot: nothing to draw (no circles, no points)");
     if (p->ncircles > 0 && p->circles == NULL)
@@ -169,6 +179,15 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
                 tmax = p->t[i];
             nt++;
         }
+    }
+    for (size_t i = 0; i < p->npoints2; i++) {
+        double e = p->eta2_over_a[i], xi = p->xi2_deg[i] * pi / 180.0;
+        if (!(isfinite(e) && isfinite(xi)))
+            continue;
+        xlo = fmin(xlo, e * cos(xi));
+        xhi = fmax(xhi, e * cos(xi));
+        ylo = fmin(ylo, e * sin(xi));
+        yhi = fmax(yhi, e * sin(xi));
     }
     double span = fmax(xhi - xlo, yhi - ylo);
     if (!(span > 0.0))
@@ -333,6 +352,29 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
         rp_charsize(c, 1.0);
     }
 
+    /* the second set: a dashed path, open triangles */
+    if (p->npoints2 > 0) {
+        double *px = rp_alloc(c, p->npoints2 * sizeof *px);
+        double *py = rp_alloc(c, p->npoints2 * sizeof *py);
+        if (px == NULL || py == NULL)
+            return SHIMMY_ERR_NOMEM;
+        for (size_t i = 0; i < p->npoints2; i++) {
+            double e = p->eta2_over_a[i], xi = p->xi2_deg[i] * pi / 180.0;
+            px[i] = e * cos(xi);
+            py[i] = e * sin(xi);
+        }
+        rp_style(c, 1);
+        rp_width(c, 0.5);
+        rp_polyline(px, py, p->npoints2);
+        pllsty(1);
+        rp_charsize(c, 0.9);
+        plcol0(rp_style_colour(1));
+        for (size_t i = 0; i < p->npoints2; i++)
+            if (isfinite(px[i]) && isfinite(py[i]))
+                plstring(1, &px[i], &py[i], "△");
+        rp_charsize(c, 1.0);
+    }
+
     plcol0(RP_BLACK);
     rp_width(c, 0.75);
     plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
@@ -349,6 +391,12 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
         rp_legend_line(&lg, p->points_label != NULL && p->points_label[0] ? p->points_label
                                                                           : "measured windows",
                        100 + RP_GREY, 0, 1);
+    if (p->npoints2 > 0)
+        rp_legend_line(&lg, p->points2_label != NULL && p->points2_label[0] ? p->points2_label
+                                                                            : "second set",
+                       1, 1, 1);
+    if (p->npoints2 > 0 && lg.n > 0 && (lg.opt[lg.n - 1] & PL_LEGEND_SYMBOL))
+        lg.symbol[lg.n - 1] = "△";
     int has_unstable_entry = p->ncircles > 0;
     if (has_unstable_entry)
         rp_legend_box(&lg, "W > 0 (unstable side)", RP_UNSTABLE, 0);

@@ -184,6 +184,13 @@ typedef struct report_polar {
     const char *points_label;  /* legend text, NULL = "measured windows" */
     const char *text;          /* box text (the verdict), NULL = none; '\n'
                                   starts a line, long lines are wrapped */
+    /* A second set of points (a simulation against the measurement, say),
+     * drawn as open triangles in the second style colour along a dashed
+     * path, not coloured by time. npoints2 = 0: none. */
+    const double *eta2_over_a; /* [npoints2] amplitude ratio / a, >= 0 */
+    const double *xi2_deg;     /* [npoints2] deg */
+    size_t npoints2;
+    const char *points2_label; /* legend text, NULL = "second set" */
 } report_polar;
 
 /*
@@ -418,5 +425,54 @@ shimmy_status report_analysis_write(const report_analysis *in,
 /* The main event of the analysis: the first event whose verdict is the
  * recording's verdict; -1 when there is none. */
 long report_analysis_main_event(const ident_char_result *r);
+
+/* ======================================================================
+ * The comparison report of `shimmy compare`
+ * ======================================================================
+ *
+ * A measured event against its simulation (thesis section 6.2), from the
+ * two analyses and their comparison (identify/compare.h):
+ *   figures/NN_name.png and .svg   stability (both window sets on one
+ *                                  stability-circle plot with the W = 0
+ *                                  circles of the reference model at each
+ *                                  side's median wavelength), axle_motion
+ *                                  (overlaid y_c, psi and the yaw envelopes
+ *                                  of the alignment), characteristics
+ *                                  (f, lambda/a, eta/a, xi per window of
+ *                                  both sides against time: figures 6.11
+ *                                  and 6.19 on one set of axes),
+ *                                  differences (per window pair)
+ *   report.pdf, report.html        title block naming both recordings and
+ *                                  gear files, the summary paragraph, the
+ *                                  table of differences per event pair, the
+ *                                  Sprague & Geers table with its formulas
+ *                                  and window, the figures, the method
+ * A figure without data is left out.
+ */
+
+struct ident_comparison;
+
+/* What the report is made of (all borrowed). */
+typedef struct report_comparison {
+    const char *measured_path, *measured_gear;   /* as given (shown only) */
+    const char *simulated_path, *simulated_gear;
+    const char *date;                            /* e.g. "2024-05-01 12:00 UTC" */
+    const ident_analysis *measured, *simulated;
+    const struct ident_comparison *cmp;          /* ident_compare of the two */
+    const char *const *files;                    /* further files of the
+                                                    directory, listed; may be NULL */
+    size_t nfiles;
+    void (*progress)(const char *what, double fraction); /* or NULL */
+} report_comparison;
+
+/*
+ * Writes the figures and both documents into the existing directory dir
+ * (figures/ is created in it). Each file is written atomically; on failure
+ * the files written so far stay (the caller builds into a temporary
+ * directory). Errors: missing input, SHIMMY_ERR_IO with the path, those of
+ * the figure library.
+ */
+shimmy_status report_comparison_write(const report_comparison *in, const char *dir, char *err,
+                                      size_t errlen);
 
 #endif /* SHIMMY_REPORT_H */

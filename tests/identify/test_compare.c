@@ -210,7 +210,7 @@ static void against_itself(void **state)
     }
     char sum[4096];
     ident_compare_summary(&c, &an, &an, sum, sizeof sum);
-    assert_non_null(strstr(sum, "the same (+0.0 %)"));
+    assert_non_null(strstr(sum, "frequency is the same (+0.0 %) as the measured one"));
     ident_comparison_release(&c);
     ident_analysis_release(&an);
 }
@@ -286,7 +286,7 @@ static void imposed_differences(void **state)
     char sum[4096];
     ident_compare_summary(&c, &am, &as, sum, sizeof sum);
     assert_non_null(strstr(sum, "% higher than the measured one"));
-    assert_non_null(strstr(sum, "% smaller"));
+    assert_non_null(strstr(sum, "% smaller than the measured"));
 
     /* a given shift is used as is; a shift that leaves no overlap is refused */
     ident_compare_params cp;
