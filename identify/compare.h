@@ -70,7 +70,7 @@
 #include <stddef.h>
 
 #include "common/common.h"
-#include "identify/identify.h"
+#include "identify/analysis.h"
 
 /* ------------------------------------------------------ Sprague & Geers -- */
 

@@ -323,8 +323,8 @@ static shimmy_status fig_stability(const report_comparison *in, ra_figs *fs, cha
     const ident_char_event *ev[2] = {&in->measured->result.events[pr->measured],
                                      &in->simulated->result.events[pr->simulated]};
     const ident_char_result *r[2] = {&in->measured->result, &in->simulated->result};
-    ident_tyre tyre;
-    TRY(ident_tyre_bind(&tyre, cp->reference, &cp->tyre, err, errlen));
+    model_tyre tyre;
+    TRY(model_tyre_bind(&tyre, cp->reference, &cp->tyre, err, errlen));
     report_circle *circ = ra_alloc(a, 2 * sizeof *circ);
     report_polar *pl = ra_alloc(a, sizeof *pl);
     if (!circ || !pl)
@@ -335,9 +335,9 @@ static shimmy_status fig_stability(const report_comparison *in, ra_figs *fs, cha
         double lam = ev[s]->lambda_m.median;
         if (!isfinite(lam) || !(lam > 0.0))
             continue;
-        ident_tyre_circle tc;
-        ident_tyre_circle_at(&tyre, lam, &tc);
-        if (tc.kind != IDENT_TYRE_CIRCLE || !(tc.r > 0.0) || !isfinite(tc.r))
+        model_tyre_circle tc;
+        model_tyre_circle_at(&tyre, lam, &tc);
+        if (tc.kind != MODEL_TYRE_CIRCLE || !(tc.r > 0.0) || !isfinite(tc.r))
             continue;
         circ[nc].xc = tc.xc / av;
         circ[nc].yc = tc.yc / av;
@@ -371,7 +371,7 @@ static shimmy_status fig_stability(const report_comparison *in, ra_figs *fs, cha
         return SHIMMY_OK;
     memset(pl, 0, sizeof *pl);
     pl->title = ra_printf(a, "Event pair %ld: %s model, σ = %.3ga, t_p = %.3ga", mp + 1,
-                          ident_tyre_model_name(cp->reference), tyre.sigma / av, tyre.t_p / av);
+                          model_tyre_model_name(cp->reference), tyre.sigma / av, tyre.t_p / av);
     pl->circles = circ;
     pl->ncircles = nc;
     pl->eta_over_a = eta[0];
@@ -397,7 +397,7 @@ static shimmy_status fig_stability(const report_comparison *in, ra_figs *fs, cha
         "(filled circles, coloured by time) and of simulated event %zu (open triangles): "
         "distance η/a, angle ξ; the W = 0 circles of the %s tyre model at the median "
         "wavelength of each side, the unstable side (W > 0) shaded; a = %.4g m.",
-        pr->measured + 1, pr->simulated + 1, ident_tyre_model_name(cp->reference), av);
+        pr->measured + 1, pr->simulated + 1, model_tyre_model_name(cp->reference), av);
     if (a->oom || ra_add(fs, "stability", RA_SEC_EVENTS, f, cap))
         return NOMEM(err, errlen);
     return SHIMMY_OK;
