@@ -15,6 +15,7 @@
 #include "common/common.h"
 #include "identify/characteristics.h"
 #include "identify/motion.h"
+#include "identify/plausible.h"
 #include "ingest/ingest.h"
 
 /*
@@ -44,6 +45,9 @@ typedef struct ident_analysis_params {
     ident_char_params chr;       /* defaults of ident_char_params_init; its
                                     tyre a, sigma, t_p are filled from the
                                     gear file where NAN */
+    ident_plaus_params plaus;    /* plausibility checks (ident_plaus_params_init) */
+    int checks;                  /* 1 (default): run the plausibility checks and
+                                    the axis sensitivity; 0: none */
 } ident_analysis_params;
 
 void ident_analysis_params_init(ident_analysis_params *p);
@@ -52,6 +56,8 @@ void ident_analysis_params_init(ident_analysis_params *p);
 
 /* Caller-owned result (ident_analysis_init / ident_analysis_release). */
 typedef struct ident_analysis {
+    ident_plaus plaus;           /* plausibility checks, roll bound, axis
+                                    sensitivity (empty with checks = 0) */
     int from_motion_file;        /* 1: motion read from a file, not computed */
     ident_motion motion;         /* the axle motion analysed */
     ident_char_params params;    /* characteristics parameters as used */

@@ -243,7 +243,24 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
             ncv++;
         }
         if (q == Q_APSI) {
-            /* growth fits: A = A0 exp(g t) over the span the event's fit used */
+            /* growth fits: A = A0 exp(g t) over the span the event's fit used.
+             * Up to GROWTH_CURVES events get a curve (and legend entry) each;
+             * with more, all fits share one curve, separated by NaN (a break
+             * in the line), so a panel never exceeds its curve limit. */
+            enum { NG = 60, GROWTH_CURVES = 3 };
+            size_t nfit = 0;
+            for (size_t e = 0; e < r->n_events; e++)
+                nfit += isfinite(r->events[e].growth_per_s) &&
+                        r->events[e].growth_t1_s > r->events[e].growth_t0_s;
+            int shared = nfit > GROWTH_CURVES;
+            double *sx = NULL, *sy = NULL;
+            size_t sn = 0;
+            if (shared) {
+                sx = ra_doubles(a, nfit * (NG + 1));
+                sy = ra_doubles(a, nfit * (NG + 1));
+                if (!sx || !sy)
+                    return NOMEM(err, errlen);
+            }
             for (size_t e = 0; e < r->n_events; e++) {
                 const ident_char_event *ev = &r->events[e];
                 if (!isfinite(ev->growth_per_s) || !(ev->growth_t1_s > ev->growth_t0_s))
@@ -261,8 +278,8 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
                 }
                 if (cnt == 0)
                     continue;
-                enum { NG = 60 };
-                double *gx = ra_doubles(a, NG), *gy = ra_doubles(a, NG);
+                double *gx = shared ? sx + sn : ra_doubles(a, NG);
+                double *gy = shared ? sy + sn : ra_doubles(a, NG);
                 if (!gx || !gy)
                     return NOMEM(err, errlen);
                 for (int i = 0; i < NG; i++) {
@@ -270,10 +287,21 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
                             (ev->growth_t1_s - ev->growth_t0_s) * (double)i / (NG - 1);
                     gy[i] = exp(sum / (double)cnt + ev->growth_per_s * gx[i]);
                 }
+                if (shared) {
+                    sn += NG;
+                    sx[sn] = NAN; /* break the line between events */
+                    sy[sn] = NAN;
+                    sn++;
+                    continue;
+                }
                 cv[ncv++] = ra_curve(ra_printf(a, "event %zu growth fit: %+.2f 1/s", e + 1,
                                                ev->growth_per_s),
                                      gx, gy, NG, REPORT_DRAW_LINE, 3 + (int)(e % 3));
             }
+            if (shared && sn > 1)
+                cv[ncv++] = ra_curve(ra_printf(a, "growth fits of %zu events (rates in the "
+                                               "events table)", nfit),
+                                     sx, sy, sn - 1, REPORT_DRAW_LINE, 3);
         }
         pn[q] = ra_panel(ylab[q], cv + first, ncv - first);
         pn[q].shades = q == Q_F || q == Q_APSI ? sh : sh0;
@@ -398,19 +426,25 @@ static shimmy_status polar_for_event(const report_analysis *in, size_t e, ra_fig
     pl->points_label = "windows of the event";
     const report_prediction *pr = in->prediction;
     if (pr != NULL && pr->n_modes > 0 && (long)e == report_analysis_main_event(r)) {
-        double *me = ra_doubles(a, pr->n_modes), *mx = ra_doubles(a, pr->n_modes);
+        /* the model's modes as the second point set, a break between modes
+         * (they are not a path) */
+        double *me = ra_doubles(a, 2 * pr->n_modes), *mx = ra_doubles(a, 2 * pr->n_modes);
         if (!me || !mx)
             return NOMEM(err, errlen);
         size_t nm = 0;
         for (size_t k = 0; k < pr->n_modes; k++)
             if (pr->modes[k].im > 0 && isfinite(pr->modes[k].eta_m)) {
+                if (nm > 0) {
+                    me[nm] = mx[nm] = NAN;
+                    nm++;
+                }
                 me[nm] = pr->modes[k].eta_m / av;
                 mx[nm++] = pr->modes[k].xi_deg;
             }
-        pl->model_eta_over_a = me;
-        pl->model_xi_deg = mx;
-        pl->n_model = nm;
-        pl->model_label = ra_printf(a, "model modes at %.1f m/s", pr->v_mps);
+        pl->eta2_over_a = me;
+        pl->xi2_deg = mx;
+        pl->npoints2 = nm;
+        pl->points2_label = ra_printf(a, "model modes at %.1f m/s", pr->v_mps);
     }
     pl->text = ra_printf(
         a,
