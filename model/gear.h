@@ -112,7 +112,10 @@ void model_gear_release(model_gear *g);
  * errors name "--set section.key". Errors (SHIMMY_ERR_FORMAT, message
  * "file:line: ..."): syntax, unknown section or key, a key given twice,
  * a value that is not a number (or yes/no, a model name), a missing required
- * key, eq. 1.1 violated, a value out of range (negative mass ...).
+ * key, eq. 1.1 violated, a value out of range (negative mass ...). The
+ * sections of the non-linear elements (model/nonlinear.h: [freeplay],
+ * [friction], [nonlinear_damper], [tyre_saturation]) are skipped here, as
+ * are --set overrides of their keys: model_nonlinear_read checks them.
  */
 shimmy_status model_gear_read(const char *path, const char *const *overrides,
                               size_t n_overrides, model_gear *g, char *err, size_t errlen);

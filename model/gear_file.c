@@ -8,6 +8,7 @@
  * it is required, its default and its valid range.
  */
 #include "model/gear.h"
+#include "model/nonlinear.h"
 
 #include <errno.h>
 #include <ini.h>
@@ -33,7 +34,7 @@ typedef enum dim {
 } dim;
 
 enum { T_TW = 1, T_TWIN = 2, T_ALL = 3 };
-enum { SEC_MODEL, SEC_STRUCTURE, SEC_TYRE, N_SEC };
+enum { SEC_MODEL, SEC_STRUCTURE, SEC_TYRE, N_SEC, SEC_SKIP = 99 };
 static const char *const sec_names[N_SEC] = {"model", "structure", "tyre"};
 
 typedef enum range { R_ANY, R_POS, R_NONNEG, R_POS_INF, R_UNIT } range;
@@ -255,9 +256,13 @@ static char *read_line(char *str, int num, void *stream)
         *e = '\0';
         char *nm = trim(s + 1);
         r->section = find_section(nm);
-        if (r->section < 0) {
+        if (r->section < 0 && model_nonlinear_is_section(nm))
+            r->section = SEC_SKIP; /* the non-linear elements' reader checks it */
+        else if (r->section < 0) {
             fail(r, SHIMMY_ERR_FORMAT,
-                 "%s:%u: unknown section [%s] (expected [model], [structure] or [tyre])",
+                 "%s:%u: unknown section [%s] (expected [model], [structure], [tyre] or an "
+                 "element section: [freeplay], [friction], [nonlinear_damper], "
+                 "[tyre_saturation])",
                  r->name, r->line, nm);
             return NULL;
         }
@@ -285,6 +290,8 @@ static int handler(void *user, const char *section, const char *name, const char
     if (r->section < 0)
         return fail(r, SHIMMY_ERR_FORMAT, "%s:%u: key '%s' before any [section]", r->name,
                     r->line, name);
+    if (r->section == SEC_SKIP)
+        return 1; /* a non-linear element's key (model/nonlinear.h reads them) */
     int k = find_key(r->section, name);
     if (k < 0)
         return fail(r, SHIMMY_ERR_FORMAT, "%s:%u: unknown key '%s' in [%s]", r->name, r->line,
@@ -328,6 +335,8 @@ static int apply_override(reader *r, const char *text)
     memcpy(key, dot + 1, lk);
     key[lk] = '\0';
     int s = find_section(trim(sec));
+    if (s < 0 && model_nonlinear_is_section(sec))
+        return 1; /* an element key: the linear gear does not use it */
     if (s < 0)
         return fail(r, SHIMMY_ERR_FORMAT, "--set %s: unknown section [%s]", text, sec);
     int k = find_key(s, trim(key));

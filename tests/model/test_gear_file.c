@@ -159,6 +159,26 @@ static void bad_files(void **state)
     assert_non_null(strstr(err, "no/such/model.ini: cannot open"));
 }
 
+/* The non-linear elements' sections belong to the same file: skipped here. */
+static void element_sections_are_skipped(void **state)
+{
+    (void)state;
+    char text[4096];
+    snprintf(text, sizeof text, "%s[freeplay]\nhalf_gap = 0.5\n[friction]\nmoment = 3\n",
+             tw_text(""));
+    model_gear g;
+    char err[SHIMMY_ERRLEN];
+    model_gear_init(&g);
+    const char *set[] = {"freeplay.half_gap=0.25"};
+    assert_int_equal(model_gear_read_string(text, "fp.ini", set, 1, &g, err, sizeof err), SHIMMY_OK);
+    assert_close(g.c_psi, 15, 1e-15, 0);
+    snprintf(text, sizeof text, "%s[freeply]\nhalf_gap = 0.5\n", tw_text(""));
+    assert_int_equal(model_gear_read_string(text, "fp.ini", NULL, 0, &g, err, sizeof err),
+                     SHIMMY_ERR_FORMAT);
+    assert_non_null(strstr(err, "fp.ini:15: unknown section [freeply]"));
+    model_gear_release(&g);
+}
+
 /* Every bundled model reads. */
 static void bundled_models_read(void **state)
 {
@@ -192,6 +212,7 @@ int test_model_gear_file(void)
         cmocka_unit_test(units_of_chapter_1),
         cmocka_unit_test(overrides_replace_lines),
         cmocka_unit_test(bad_files),
+        cmocka_unit_test(element_sections_are_skipped),
         cmocka_unit_test(bundled_models_read),
     };
     return cmocka_run_group_tests_name("model/gear_file", tests, NULL, NULL);
