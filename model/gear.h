@@ -340,6 +340,11 @@ shimmy_status model_gear_threshold(const model_gear *g, double v0, double v1, si
  */
 shimmy_status model_gear_open_loop(const model_gear *g, double v_mps, const double *f_hz,
                                    size_t n, double complex *h, char *err, size_t errlen);
+/* The same at complex s (1/s): a closed-loop eigenvalue lambda of the gear
+ * gives H(lambda) = -1 (the loop's characteristic equation). */
+shimmy_status model_gear_open_loop_s(const model_gear *g, double v_mps,
+                                     const double complex *s_per_s, size_t n, double complex *h,
+                                     char *err, size_t errlen);
 
 /*
  * Margins of an open-loop response sampled on increasing frequencies

@@ -299,8 +299,9 @@ shimmy_status model_gear_threshold(const model_gear *g, double v0, double v1, si
 
 /* --------------------------------------------------------- open loop -- */
 
-shimmy_status model_gear_open_loop(const model_gear *g, double v_mps, const double *f_hz,
-                                   size_t n, double complex *h, char *err, size_t errlen)
+shimmy_status model_gear_open_loop_s(const model_gear *g, double v_mps,
+                                     const double complex *s_per_s, size_t n, double complex *h,
+                                     char *err, size_t errlen)
 {
     if (!(v_mps > 0))
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "open loop: speed must be > 0");
@@ -320,7 +321,7 @@ shimmy_status model_gear_open_loop(const model_gear *g, double v_mps, const doub
         ca[j] = p.C[4 * N + j] - g->a / v_mps * p.C[6 * N + j] - p.C[5 * N + j] / v_mps;
     const double ntyre = g->type == MODEL_GEAR_TWIN_WHEEL ? 2.0 : 1.0;
     for (size_t k = 0; k < n; k++) {
-        double complex s = I * 2 * M_PI * f_hz[k];
+        double complex s = s_per_s[k];
         lapack_complex_double Mz[NMAX * NMAX], bz[NMAX];
         lapack_int ipiv[NMAX];
         for (size_t i = 0; i < N; i++) {
@@ -333,16 +334,28 @@ shimmy_status model_gear_open_loop(const model_gear *g, double v_mps, const doub
         if (info != 0) {
             model_gear_ss_release(&p);
             return shimmy_errf(err, errlen, SHIMMY_ERR_NUMERIC,
-                               "open loop: singular at %g Hz (an undamped structural mode)",
-                               f_hz[k]);
+                               "open loop: singular at s = %g%+gi (a pole of the structure)",
+                               creal(s), cimag(s));
         }
         double complex hlg = 0;
         for (size_t j = 0; j < N; j++)
-            hlg += ca[j] * bz[j];
+            hlg += ca[j] * bz[j];                                             /* eq. 2.37 */
         double complex htyre = ntyre * g->cfa / (g->sigma / v_mps * s + 1.0); /* eq. 2.29 */
         h[k] = -hlg * htyre;                                                  /* eq. 2.38 */
     }
     model_gear_ss_release(&p);
+    return SHIMMY_OK;
+}
+
+shimmy_status model_gear_open_loop(const model_gear *g, double v_mps, const double *f_hz,
+                                   size_t n, double complex *h, char *err, size_t errlen)
+{
+    for (size_t k = 0; k < n; k++) {
+        double complex s = I * 2 * M_PI * f_hz[k];
+        shimmy_status st = model_gear_open_loop_s(g, v_mps, &s, 1, &h[k], err, errlen);
+        if (st)
+            return st;
+    }
     return SHIMMY_OK;
 }
 
