@@ -61,7 +61,7 @@ static const key_def keys[] = {
     /* trailing wheel (eq. 2.3, 2.10, 2.26) */
     {SEC_STRUCTURE, "mass", D_MASS, T_TW, T_TW, 0, R_POS, OFF(mass)},
     {SEC_STRUCTURE, "yaw_inertia", D_INERTIA, T_TW, T_TW, 0, R_NONNEG, OFF(yaw_inertia)},
-    {SEC_STRUCTURE, "rolling_radius", D_LENGTH, T_TW, 0, 1, R_POS, OFF(rolling_radius)},
+    {SEC_STRUCTURE, "rolling_radius", D_LENGTH, T_TW, 0, 1, R_POS, OFF(rolling_radius)}, /* needed with gyroscopes */
     {SEC_STRUCTURE, "lateral_damping", D_LSTIFF, T_TW, 0, 0, R_NONNEG, OFF(lateral_damping)},
     {SEC_STRUCTURE, "yaw_damping", D_RSTIFF, T_TW, 0, 0, R_NONNEG, OFF(yaw_damping)},
     /* shared */
@@ -548,6 +548,15 @@ static void interpret(reader *r, model_gear *g)
                  r->name, ratio);
             return;
         }
+    }
+    if (g->type == MODEL_GEAR_TRAILING_WHEEL && isfinite(g->gear_length) &&
+        g->polar_inertia > 0 && g->gyroscopic &&
+        r->ent[find_key(SEC_STRUCTURE, "rolling_radius")].value == NULL) {
+        fail(r, SHIMMY_ERR_FORMAT,
+             "%s: [structure] rolling_radius is missing: the gyroscopic coupling (finite "
+             "gear_length, wheel_polar_inertia > 0, eq. 2.26-2.27) needs R_e",
+             r->name);
+        return;
     }
     if (g->type == MODEL_GEAR_TWIN_WHEEL) {
         double delta = g->F_z / g->c_z;

@@ -133,6 +133,11 @@ static void bad_files(void **state)
         {"[model]\ntype = trailing_wheel\n[structure]\nmass = abc\n", "bad.ini:4: [structure] mass = 'abc' is not a number"},
         {"[model]\ntype = bogie\n", "bad.ini:2: [model] type = bogie: expected"},
         {"[modle]\n", "bad.ini:1: unknown section [modle]"},
+        {"[model]\ntype = trailing_wheel\n[structure]\nmass = 1\nyaw_inertia = 0.5\n"
+         "mechanical_trail = 0.4\nyaw_stiffness = 15\ngear_length = 3\n"
+         "wheel_polar_inertia = 0.2\n[tyre]\nhalf_contact_length = 0.4\n"
+         "relaxation_length = 1.2\npneumatic_trail = 0.2\ncornering_stiffness = 10\n",
+         "bad.ini: [structure] rolling_radius is missing: the gyroscopic coupling"},
         {"[model]\ntype = trailing_wheel\ntype = trailing_wheel\n", "bad.ini:3: [model] type given twice"},
         {"[model]\ntype = trailing_wheel\n[structure]\nstrut_mass = 1\n",
          "bad.ini:4: [structure] strut_mass is not a key of a trailing_wheel model"},
