@@ -152,6 +152,15 @@ static void print_text(const info_data *d)
         if (tr->n_gaps > 0)
             printf("; first gap at %.9g s, largest %.6g s", tr->first_gap_s,
                    tr->largest_gap_s);
+        if (tb->fitted)
+            printf("; rate and start fitted to the times: resolution %.3g s, residual %.3g s "
+                   "(RMS %.3g s)%s",
+                   tb->resolution_s, tb->residual_s, tb->residual_rms_s,
+                   tb->jittered ? ", JITTER beyond the resolution" : "");
+        char clock[64];
+        ingest_timebase_clock(tb, tb->t0_s, clock, sizeof clock);
+        if (clock[0] != '\0')
+            printf("; starts %s", clock);
         printf("\n");
     }
 

@@ -22,14 +22,27 @@ static json_t *str_or_null(const char *s)
 static json_t *timebase_json(const ingest_timebase *tb, const ingest_time_result *tr,
                              size_t index)
 {
-    return json_pack("{s:I, s:o, s:I, s:o, s:o, s:b, s:o, s:I, s:o, s:o, s:o, s:b}", "index",
-                     (json_int_t)index + 1, "source", str_or_null(tb->source), "samples",
-                     (json_int_t)tb->n, "t0_s", num(tb->t0_s), "rate_hz",
-                     num(tb->rate_hz > 0 ? tb->rate_hz : 1.0 / tr->median_dt_s), "uniform", tr->uniform,
-                     "median_interval_s", num(tr->median_dt_s), "gaps",
-                     (json_int_t)tr->n_gaps, "first_gap_s", num(tr->first_gap_s),
-                     "largest_gap_s", num(tr->n_gaps ? tr->largest_gap_s : NAN), "jitter",
-                     num(tr->jitter), "jitter_flag", tr->jitter_flag);
+    json_t *o = json_pack(
+        "{s:I, s:o, s:I, s:o, s:o, s:b, s:o, s:I, s:o, s:o, s:o, s:b}", "index",
+        (json_int_t)index + 1, "source", str_or_null(tb->source), "samples", (json_int_t)tb->n,
+        "t0_s", num(tb->t0_s), "rate_hz",
+        num(tb->rate_hz > 0 ? tb->rate_hz : 1.0 / tr->median_dt_s), "uniform", tr->uniform,
+        "median_interval_s", num(tr->median_dt_s), "gaps", (json_int_t)tr->n_gaps,
+        "first_gap_s", num(tr->first_gap_s), "largest_gap_s",
+        num(tr->n_gaps ? tr->largest_gap_s : NAN), "jitter", num(tr->jitter), "jitter_flag",
+        tr->jitter_flag || tb->jittered);
+    if (o == NULL)
+        return NULL;
+    /* how the times were judged (timebase.c) */
+    char clock[64];
+    ingest_timebase_clock(tb, tb->t0_s, clock, sizeof clock);
+    json_object_set_new(o, "fitted", json_boolean(tb->fitted));
+    json_object_set_new(o, "resolution_s", num(tb->fitted ? tb->resolution_s : NAN));
+    json_object_set_new(o, "residual_s", num(tb->fitted ? tb->residual_s : NAN));
+    json_object_set_new(o, "residual_rms_s", num(tb->fitted ? tb->residual_rms_s : NAN));
+    json_object_set_new(o, "inserted_rows", json_integer((json_int_t)tb->n_inserted));
+    json_object_set_new(o, "start_clock", clock[0] ? json_string(clock) : json_null());
+    return o;
 }
 
 static json_t *channel_json(const info_data *d, size_t c)

@@ -625,6 +625,8 @@ typedef struct ident_motion_settings {
     char speed[IDENT_MOTION_TEXT];      /* source of v_mps */
     char strut[IDENT_MOTION_TEXT];      /* source of strut_m, "none" */
     char wheels[IDENT_MOTION_TEXT];     /* channels of wheel_hz[], in order, "none" */
+    char time_base[IDENT_MOTION_TEXT];  /* the layout's time base as read
+                                           (ingest_timebase_describe) */
 } ident_motion_settings;
 
 /* Caller-owned result (ident_motion_init / ident_motion_release). */

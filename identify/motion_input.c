@@ -215,9 +215,15 @@ static shimmy_status channel_grid(const ingest_recording *rec, const ingest_chan
         }
         if (!(worst <= MO_UNIFORM_TOL / *fs))
             return shimmy_errf(err, errlen, SHIMMY_ERR_UNSUPPORTED,
-                               "channel '%s': sample times are not uniform (sample %zu is "
-                               "%.3g s off the %.9g Hz grid); motion needs uniform sampling",
-                               ch->name, at, worst, *fs);
+                               "channel '%s': sample times are not uniform: they jitter by "
+                               "up to %.3g s (sample %zu) about the %.9g Hz grid fitted to "
+                               "them, beyond their printed resolution %.3g s and beyond the "
+                               "tolerance of %g %% of an interval (%.3g s); motion needs "
+                               "uniform sampling: resample the recording onto a uniform "
+                               "grid, or give the times with more digits if they are rounded",
+                               ch->name, tb->fitted ? tb->residual_s : worst, at, *fs,
+                               tb->resolution_s, 100.0 * MO_UNIFORM_TOL,
+                               MO_UNIFORM_TOL / *fs);
     }
     return SHIMMY_OK;
 }
@@ -337,6 +343,9 @@ shimmy_status mo_input_build(const ingest_recording *rec, const ingest_gear *gea
         st = channel_grid(rec, ch, &c[s].fs, &c[s].t0, err, errlen);
         if (st != SHIMMY_OK)
             break;
+        if (s == 0)
+            ingest_timebase_describe(&rec->timebases[ch->timebase], m->settings.time_base,
+                                     sizeof m->settings.time_base);
         c[s].n = ingest_channel_length(rec, ch);
         c[s].x = malloc((c[s].n ? c[s].n : 1) * sizeof *c[s].x);
         c[s].bad = malloc(c[s].n ? c[s].n : 1);

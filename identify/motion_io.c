@@ -57,6 +57,7 @@ static const setting_key keys[] = {
     S_TEXT("speed", speed),
     S_TEXT("strut", strut),
     S_TEXT("wheels", wheels),
+    S_TEXT("time_base", time_base),
 };
 #define N_KEYS (sizeof keys / sizeof keys[0])
 

@@ -151,6 +151,13 @@ long ingest_csv_find_time_column(char *const *names, const int *usable, size_t n
 double ingest_csv_time_factor(const char *name, const char *unit, int *known,
                               const char **what);
 
+/* Printed resolution of a column of times as read (in the column's own
+ * unit): *quantum the unit of the last decimal printed in any cell (10^-d
+ * for the largest d), *digits the most significant digits printed in any
+ * cell (%.9g: 9). A cell that is a binary double printed in full (17
+ * digits, or no short decimal) makes both 0 (exact). */
+void ingest_csv_time_resolution(const double *t, size_t n, double *quantum, int *digits);
+
 /* ------------------------------------------------------- csv_parse.c -- */
 
 /* Bytes read per block by each worker: the parse holds one block per

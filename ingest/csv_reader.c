@@ -207,12 +207,27 @@ static int all_integers_from(const double *t, size_t n, double min)
     return 1;
 }
 
-/* Converts the time column to seconds (see the file comment). */
-static void time_to_seconds(csv_job *job, size_t tc, double *t, size_t n)
+/* Epoch ranges without a unit: values from 2000-01-01 to 2100-01-01 in s,
+ * ms or us are Unix times in that unit (ns: from NS_TIMESTAMP_MIN). */
+#define EPOCH_MIN_S 946684800.0
+#define EPOCH_MAX_S 4102444800.0
+
+static int all_in(const double *t, size_t n, double lo, double hi)
+{
+    return n > 0 && t[0] >= lo && t[n - 1] <= hi && t[n - 1] >= lo;
+}
+
+/* Converts the time column to seconds (see the file comment) and sets the
+ * resolution fields of its time base *tbv. */
+static shimmy_status time_to_seconds(csv_job *job, size_t tc, double *t, size_t n,
+                                     ingest_timebase *tbv)
 {
     const char *name = job->lay.names[tc], *unit = job->lay.units[tc], *what;
-    int known;
+    int known, digits;
+    double quantum;
+    ingest_csv_time_resolution(t, n, &quantum, &digits);
     double factor = ingest_csv_time_factor(name, unit, &known, &what);
+    double origin_units = 0.0; /* subtracted before scaling (epoch) */
     if (!known)
         ingest_recording_note(job->rec,
                               "time column '%s' has the unit '%s', which is not a time "
@@ -225,13 +240,48 @@ static void time_to_seconds(csv_job *job, size_t tc, double *t, size_t n)
                               "time column '%s' has no unit and holds integers from %.0f: "
                               "taken as nanoseconds",
                               name, t[0]);
+        tbv->origin = INGEST_ORIGIN_UNIX;
+    } else if (what[0] == '\0') {
+        static const double f[] = {1.0, 1e-3, 1e-6};
+        static const char *const u[] = {"s", "ms", "us"};
+        for (int k = 0; k < 3; k++)
+            if (all_in(t, n, EPOCH_MIN_S / f[k], EPOCH_MAX_S / f[k])) {
+                factor = f[k];
+                what = k == 0 ? "" : u[k];
+                tbv->origin = INGEST_ORIGIN_UNIX;
+                ingest_recording_note(job->rec,
+                                      "time column '%s' has no unit and holds %.17g to %.17g: "
+                                      "taken as Unix time in %s (UTC)",
+                                      name, t[0], t[n - 1], u[k]);
+                break;
+            }
+        if (tbv->origin == INGEST_ORIGIN_RELATIVE)
+            tbv->unit_assumed = 1; /* judged by ingest_check_time_unit */
     }
-    if (factor == 1.0)
-        return;
+    if (tbv->origin == INGEST_ORIGIN_UNIX) {
+        /* whole seconds of the first time; exact in the column's numbers */
+        origin_units = factor < 1.0 ? floor(t[0] * factor) * nearbyint(1.0 / factor)
+                                    : floor(t[0]);
+        tbv->origin_s = origin_units * factor;
+        /* the digits limit applies to the absolute values: take the coarsest */
+        if (digits > 0) {
+            double e = floor(log10(fabs(t[n - 1])));
+            double r = pow(10.0, e - digits + 1);
+            quantum = r > quantum ? r : quantum;
+            digits = 0;
+        }
+    }
+    tbv->res_quantum_s = quantum * factor;
+    tbv->res_digits = digits;
+    tbv->res_unit_s = factor;
+    if (factor == 1.0 && origin_units == 0.0)
+        return SHIMMY_OK;
     for (size_t i = 0; i < n; i++)
-        t[i] *= factor;
-    ingest_recording_note(job->rec, "time column '%s' is in %s: converted to seconds", name,
-                          what);
+        t[i] = (t[i] - origin_units) * factor;
+    if (factor != 1.0)
+        ingest_recording_note(job->rec, "time column '%s' is in %s: converted to seconds",
+                              name, what);
+    return SHIMMY_OK;
 }
 
 static shimmy_status time_from_column(csv_job *job, size_t tc, size_t *tb)
@@ -246,7 +296,11 @@ static shimmy_status time_from_column(csv_job *job, size_t tc, size_t *tb)
                                job->path,
                                ingest_csv_line_of_row(job->fd, job->size, &job->lay, i),
                                tc + 1, job->lay.names[tc], i + 1);
-    time_to_seconds(job, tc, t, n);
+    ingest_timebase tbv;
+    memset(&tbv, 0, sizeof tbv);
+    shimmy_status st = time_to_seconds(job, tc, t, n, &tbv);
+    if (st != SHIMMY_OK)
+        return st;
     double dt = median_interval(t, n), rate = 0.0;
     if (dt > 0.0 && isfinite(1.0 / dt))
         rate = 1.0 / dt;
@@ -256,8 +310,18 @@ static shimmy_status time_from_column(csv_job *job, size_t tc, size_t *tb)
                               "rate unknown",
                               job->lay.names[tc], dt);
     job->data.values[tc] = NULL; /* the time base owns it now */
-    return ingest_recording_add_timebase(job->rec, n, rate, t[0], t, job->lay.names[tc], tb,
-                                         job->err, job->errlen);
+    st = ingest_recording_add_timebase(job->rec, n, rate, t[0], t, job->lay.names[tc], tb,
+                                       job->err, job->errlen);
+    if (st == SHIMMY_OK) {
+        ingest_timebase *b = &job->rec->timebases[*tb];
+        b->res_quantum_s = tbv.res_quantum_s;
+        b->res_digits = tbv.res_digits;
+        b->res_unit_s = tbv.res_unit_s;
+        b->origin = tbv.origin;
+        b->origin_s = tbv.origin_s;
+        b->unit_assumed = tbv.unit_assumed;
+    }
+    return st;
 }
 
 /* The time column under the rule of the file comment; -1 when none. */

@@ -2,6 +2,7 @@
  * (the rule is documented in csv_reader.c). */
 #include "ingest/csv_internal.h"
 
+#include <math.h>
 #include <string.h>
 #include <strings.h>
 
@@ -96,6 +97,8 @@ double ingest_csv_time_factor(const char *name, const char *unit, int *known,
         suffix = name + 9;
     else if (starts_with_nocase(name, "time"))
         suffix = name + 4;
+    else if ((name[0] == 't' || name[0] == 'T') && (name[1] == '_' || name[1] == ' '))
+        suffix = name + 1; /* t_us, t_ms */
     if (suffix == NULL)
         return 1.0;
     while (*suffix == '_' || *suffix == ' ' || *suffix == '-')
@@ -105,4 +108,51 @@ double ingest_csv_time_factor(const char *name, const char *unit, int *known,
         return 1.0;
     *what = u->text;
     return u->seconds;
+}
+
+/* Decimals of x as printed by the shortest decimal that reads back to it
+ * with at most 17 digits: the smallest d with round(x 10^d) / 10^d == x (the
+ * division is the correctly rounded one the number parser does for such
+ * text). *sig is the number of significant digits of that decimal. -1 when
+ * no d up to 17 fits (x did not come from short decimal text). */
+static int printed_decimals(double x, int *sig)
+{
+    static const double p10[18] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,
+                                   1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17};
+    double a = fabs(x);
+    *sig = 0;
+    if (a == 0.0)
+        return 0;
+    for (int d = 0; d < 18; d++) {
+        double m = nearbyint(a * p10[d]);
+        if (m > 9007199254740992.0)
+            return -1;
+        if (m / p10[d] == a) {
+            int s = 0;
+            while (m >= 1.0 && fmod(m, 10.0) == 0.0 && d == 0)
+                m /= 10.0; /* 1000: one significant digit */
+            for (; m >= 1.0; m = floor(m / 10.0))
+                s++;
+            *sig = s;
+            return d;
+        }
+    }
+    return -1;
+}
+
+void ingest_csv_time_resolution(const double *t, size_t n, double *quantum, int *digits)
+{
+    int dmax = 0, smax = 0;
+    for (size_t i = 0; i < n; i++) {
+        int s, d = printed_decimals(t[i], &s);
+        if (d < 0 || s > 16) { /* a binary double printed in full: exact */
+            *quantum = 0.0;
+            *digits = 0;
+            return;
+        }
+        dmax = d > dmax ? d : dmax;
+        smax = s > smax ? s : smax;
+    }
+    *quantum = pow(10.0, -dmax);
+    *digits = smax;
 }

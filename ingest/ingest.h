@@ -32,7 +32,49 @@ typedef struct ingest_timebase {
                         the base is uniform by construction: t_i = t0_s + i / rate_hz */
     char *source;    /* where the time came from: the time column's or variable's
                         name, "rate" (given rate), or "index" (none); owned */
+    /* --- how explicit times were judged (ingest_timebase_regularise; all 0
+       when the base was given uniform) --- */
+    int fitted;           /* 1: rate_hz and t0_s are the least-squares fit of
+                             the file's times against the sample index */
+    double res_quantum_s; /* printed resolution of the time column: the unit
+                             of its last printed decimal (s), 0 = exact binary
+                             values (MAT); set by the reader */
+    int res_digits;       /* significant digits printed (%.9g: 9), 0 = no
+                             limit; the resolution of a time t is then
+                             max(res_quantum_s, res_unit_s 10^(e - res_digits + 1))
+                             with e the decimal exponent of t / res_unit_s */
+    double res_unit_s;    /* seconds per unit of the column as printed (ms:
+                             1e-3); 0 taken as 1 */
+    double resolution_s;  /* the coarsest resolution over the samples (s) */
+    double residual_s;    /* largest |t_i - fitted grid time| (s) */
+    double residual_rms_s;/* RMS of those residuals (s) */
+    size_t n_gaps;        /* gaps (missing rows, clock jumps) found in the times */
+    size_t n_inserted;    /* missing rows inserted as NaN samples at the gaps */
+    double first_gap_s;   /* time of the last sample before the first gap (NAN: none) */
+    double largest_gap_s; /* longest interval at a gap (s) (0: none) */
+    int jittered;         /* 1: residuals above the resolution and above
+                             INGEST_JITTER_TOL of an interval: t_s kept, not
+                             uniform (the analysis refuses it) */
+    int unit_assumed;     /* 1: the time column had no unit and seconds were
+                             assumed (ingest_check_time_unit judges that) */
+    int origin;           /* INGEST_ORIGIN_*: what t = 0 is */
+    double origin_s;      /* with INGEST_ORIGIN_UNIX: Unix time (s) of t = 0;
+                             INGEST_ORIGIN_DAY_OF_YEAR: seconds from 1 January
+                             00:00 of t = 0; else 0 */
 } ingest_timebase;
+
+/* Time origins (ingest_timebase.origin). */
+enum {
+    INGEST_ORIGIN_RELATIVE = 0, /* seconds from an arbitrary start */
+    INGEST_ORIGIN_UNIX,         /* t + origin_s is Unix time (UTC) */
+    INGEST_ORIGIN_TIME_OF_DAY,  /* t is seconds after midnight (no date) */
+    INGEST_ORIGIN_DAY_OF_YEAR   /* IRIG: t + origin_s is seconds after 1 January
+                                   00:00 of an unnamed year */
+};
+
+/* Residuals of explicit times beyond their printed resolution up to this
+ * fraction of a sample interval are accepted as uniform (with a note). */
+#define INGEST_JITTER_TOL 0.01
 
 /* Per-sample flags (ingest_channel.flags). */
 enum {
@@ -115,6 +157,50 @@ double ingest_channel_time(const ingest_recording *rec, const ingest_channel *ch
 
 /* Number of samples of a channel (its time base's n). */
 size_t ingest_channel_length(const ingest_recording *rec, const ingest_channel *ch);
+
+/*
+ * Makes the explicit times of base b uniform where they are (timebase.c
+ * documents the method): rate and start by least squares of t against the
+ * sample index, segments at gaps placed on one grid with the missing rows
+ * inserted as NaN in every channel on the base, residuals judged against the
+ * printed resolution (res_quantum_s, res_digits). Sets the judging fields of
+ * the base; a uniform result frees t_s. Jitter beyond the tolerance leaves
+ * t_s and sets jittered (noted). Bases without t_s, with fewer than 3 samples
+ * or with decreasing or non-finite times are left (ingest_check_timebase
+ * reports those). Errors: out of memory, a gap that would need more than 4x
+ * the rows read (+ 4 Mi).
+ */
+shimmy_status ingest_timebase_regularise(ingest_recording *rec, size_t b, char *err,
+                                         size_t errlen);
+/* ingest_timebase_regularise on every base. */
+shimmy_status ingest_recording_regularise(ingest_recording *rec, char *err, size_t errlen);
+
+/*
+ * A [recording] rate for a recording read without it: indexed bases become
+ * uniform at rate_hz from start_s; a base with (fitted) times must agree
+ * with the rate within half a sample over its length, else an error naming
+ * both rates (never silent); when it agrees the times are kept (noted).
+ */
+shimmy_status ingest_apply_rate(ingest_recording *rec, double rate_hz, double start_s,
+                                char *err, size_t errlen);
+
+/*
+ * Time columns read as seconds for lack of a unit (unit_assumed): a rate
+ * below 2 Hz or above 1 MHz is an error naming the likely unit (the first of
+ * ms, us, ns giving 10 Hz to 1 MHz); 2 to 10 Hz is noted. path names the
+ * file in the message.
+ */
+shimmy_status ingest_check_time_unit(ingest_recording *rec, const char *path, char *err,
+                                     size_t errlen);
+
+/* Wall-clock text of time t (s) of base tb: "2026-03-14T10:22:31.123Z"
+ * (Unix origin, UTC), "075:10:22:33.516" (day of year), "10:22:31.123"
+ * (time of day); "" for relative times. */
+void ingest_timebase_clock(const ingest_timebase *tb, double t, char *buf, size_t len);
+
+/* One sentence on a time base for reports and summaries: source, rate,
+ * start, and for fitted times the resolution, residual and gaps. */
+void ingest_timebase_describe(const ingest_timebase *tb, char *buf, size_t len);
 
 /* ------------------------------------------------------------- readers -- */
 

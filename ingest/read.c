@@ -34,7 +34,31 @@ shimmy_status ingest_read(const char *path, const ingest_read_options *opt,
     unsigned char head[128];
     size_t n = fread(head, 1, sizeof head, fp);
     fclose(fp);
-    if (looks_like_mat(head, n) || has_extension(path, ".mat"))
-        return ingest_read_mat(path, opt, rec, err, errlen);
-    return ingest_read_csv(path, opt, rec, err, errlen);
+    ingest_read_options o;
+    if (opt != NULL)
+        o = *opt;
+    else
+        ingest_read_options_init(&o);
+    int mat = looks_like_mat(head, n) || has_extension(path, ".mat");
+    /* A CSV file with a given rate is still read with its time column, if it
+     * has one, so that the two are compared (ingest_apply_rate). */
+    double rate = 0.0;
+    if (!mat && o.rate_hz > 0.0 && o.time_name == NULL) {
+        rate = o.rate_hz;
+        o.rate_hz = 0.0;
+    }
+    shimmy_status st = mat ? ingest_read_mat(path, &o, rec, err, errlen)
+                           : ingest_read_csv(path, &o, rec, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    st = ingest_recording_regularise(rec, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ingest_check_time_unit(rec, path, err, errlen);
+    if (st == SHIMMY_OK && rate > 0.0)
+        st = ingest_apply_rate(rec, rate, o.start_s, err, errlen);
+    if (st != SHIMMY_OK) {
+        shimmy_err_prefix(err, errlen, "%s", path);
+        ingest_recording_release(rec);
+    }
+    return st;
 }

@@ -41,6 +41,12 @@ shimmy_status ingest_check_timebase(const ingest_timebase *tb,
         r.uniform = 1;
         if (tb->rate_hz > 0.0 && tb->n >= 2)
             r.median_dt_s = 1.0 / tb->rate_hz;
+        /* gaps found in the file's times (filled with NaN rows) */
+        r.n_gaps = tb->n_gaps;
+        if (tb->n_gaps > 0) {
+            r.first_gap_s = tb->first_gap_s;
+            r.largest_gap_s = tb->largest_gap_s;
+        }
         *res = r;
         return SHIMMY_OK;
     }

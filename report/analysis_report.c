@@ -374,6 +374,8 @@ static shimmy_status settings(report_doc *doc, ra_arena *a, const report_analysi
     kv(&k, "segments", ra_printf(a, "lateral %zu, yaw %zu, roll %zu", ms->n_segments[0],
                                  ms->n_segments[1], ms->n_segments[2]));
     kv(&k, "resampling", ms->resampling);
+    if (ms->time_base[0] != '\0')
+        kv(&k, "time base", ms->time_base);
     kv(&k, "ground speed", ms->speed);
     kv(&k, "strut deflection", ms->strut);
     kv(&k, "wheel speeds", ms->wheels);

@@ -50,11 +50,12 @@ role = wheel_speed
 role = ground_speed
 GEAR
 
-expect_stdout "info lists every channel" "^WHL_OUT +g +4000 " info "$R"
+# the 10 ms gap: 10 missing rows inserted as NaN (4000 read, 4010 on the grid)
+expect_stdout "info lists every channel" "^WHL_OUT +g +4010 " info "$R"
 expect_stdout "info flags the clipped channel" "^DOME_Y .*CLIPPED [0-9]+/[0-9]+@" info "$R"
-expect_stdout "info counts the empty cell" "^OMEGA +rpm +4000 .* 1  " info "$R"
+expect_stdout "info counts the empty cell and the inserted rows" "^OMEGA +rpm +4010 .* 11  " info "$R"
 expect_stdout "info flags the time gap" "^DOME_X .*GAPS 1@2\.999" info "$R"
-expect_stdout "info describes the time base" "^time base 1: source time, 4000 samples" info "$R"
+expect_stdout "info describes the time base" "^time base 1: source time, 4010 samples, t0 0 s, rate 1000 Hz, uniform; first gap at 2.999 s, largest 0.011 s; rate and start fitted to the times: resolution 0.001 s" info "$R"
 expect_stdout "--gear shows conversion to SI" "^DOME_Y +acceleration +g -> m/s\^2 " \
     info "$R" --gear "$G"
 expect_stdout "--gear shows the layout" \
@@ -70,14 +71,15 @@ assert ch["DOME_Y"]["clipping"]["suspected"] and ch["DOME_Y"]["clipping"]["runs"
 assert abs(ch["DOME_Y"]["max"] - 1.5 * 9.80665) < 1e-9, ch["DOME_Y"]["max"]
 assert ch["DOME_Y"]["unit"] == "m/s^2" and ch["DOME_Y"]["unit_file"] == "g"
 assert not ch["DOME_X"]["clipping"]["suspected"]
-assert ch["OMEGA"]["nan_count"] == 1 and ch["OMEGA"]["unit"] == "rad/s"
+assert ch["OMEGA"]["nan_count"] == 11 and ch["OMEGA"]["unit"] == "rad/s"
 assert abs(ch["OMEGA"]["mean"] - 1200 * 2 * math.pi / 60) < 1.0
 assert abs(ch["VGND"]["min"] - 120 * 1852 / 3600) < 1e-9
 assert ch["AUX"]["converted"] is False and ch["AUX"]["role"] is None
-assert ch["WHL_IN"]["samples"] == 4000 and abs(ch["WHL_IN"]["rate_hz"] - 1000) < 1e-6
+assert ch["WHL_IN"]["samples"] == 4010 and abs(ch["WHL_IN"]["rate_hz"] - 1000) < 1e-6
 assert ch["WHL_IN"]["time_gaps"] is True
 tb = d["timebases"][0]
 assert tb["gaps"] == 1 and abs(tb["largest_gap_s"] - 0.011) < 1e-9
+assert tb["inserted_rows"] == 10 and tb["fitted"] and tb["uniform"]
 lay = d["gear"]["layouts"][0]
 assert lay["solved"] == ["a_x", "a_y", "pitch", "yaw"], lay["solved"]
 assert lay["assumed_zero"] == ["a_z", "roll"]

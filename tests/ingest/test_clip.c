@@ -185,7 +185,7 @@ static void constant_channel_and_bad_parameters(void **state)
 
 static ingest_timebase explicit_base(double *t, size_t n)
 {
-    ingest_timebase tb = {n, 0.0, t[0], t, "TIME"};
+    ingest_timebase tb = {.n = n, .rate_hz = 0.0, .t0_s = t[0], .t_s = t, .source = "TIME"};
     return tb;
 }
 
@@ -245,7 +245,7 @@ static void non_monotonic_time_is_an_error(void **state)
 static void uniform_base_has_no_gaps(void **state)
 {
     (void)state;
-    ingest_timebase tb = {1000, 2048.0, 0.0, NULL, "rate"};
+    ingest_timebase tb = {.n = 1000, .rate_hz = 2048.0, .t0_s = 0.0, .t_s = NULL, .source = "rate"};
     ingest_time_result r;
     char err[SHIMMY_ERRLEN];
     assert_int_equal(ingest_check_timebase(&tb, NULL, &r, err, sizeof err), SHIMMY_OK);

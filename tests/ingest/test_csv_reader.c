@@ -428,7 +428,10 @@ static void time_units(void **state)
     ingest_recording_release(&rec);
     read_ok(put("ns.csv", "timestamp,a\n1771692777698352608,1\n1771692777708352608,2\n", 0),
             NULL, &rec);
-    assert_true(rec.timebases[0].t0_s == 1771692777698352608.0 * 1e-9);
+    /* Unix time: the whole seconds of the first time are the origin */
+    assert_int_equal(rec.timebases[0].origin, INGEST_ORIGIN_UNIX);
+    assert_true(rec.timebases[0].origin_s == 1771692777.0);
+    assert_close(rec.timebases[0].t0_s, 0.698352608, 1e-6, 0);
     assert_true(has_note(&rec, "time column 'timestamp' has no unit and holds integers from "
                                "1771692777698352640: taken as nanoseconds"));
     ingest_recording_release(&rec);
