@@ -144,13 +144,21 @@ static int parse_args(int argc, char **argv, identify_args *a)
     return -1;
 }
 
-static void print_verdicts(const ident_char_result *r)
+static void print_verdicts(const ident_char_result *r, const ident_motion_settings *ms)
 {
+    ingest_timebase tb;
+    memset(&tb, 0, sizeof tb);
+    tb.origin = ms->time_origin;
+    tb.origin_s = ms->time_origin_s;
     for (size_t e = 0; e < r->n_events; e++) {
         const ident_char_event *ev = &r->events[e];
-        printf("event %zu: %.2f-%.2f s: %s (f %.2f Hz, lambda %.2f m = %.1fa, "
+        char clock[64], at[80] = "";
+        ingest_timebase_clock(&tb, ev->t_start_s, clock, sizeof clock);
+        if (clock[0] != '\0')
+            snprintf(at, sizeof at, " (from %s)", clock);
+        printf("event %zu: %.2f-%.2f s%s: %s (f %.2f Hz, lambda %.2f m = %.1fa, "
                "eta %.3f m, xi %.0f deg, growth %+.2f 1/s)\n",
-               e + 1, ev->t_start_s, ev->t_end_s, ident_verdict_name(ev->verdict),
+               e + 1, ev->t_start_s, ev->t_end_s, at, ident_verdict_name(ev->verdict),
                ev->f_hz.median, ev->lambda_m.median, ev->lambda_over_a.median,
                ev->eta_m.median, ev->xi_deg.median, ev->growth_per_s);
     }
@@ -205,7 +213,7 @@ int cli_cmd_identify(int argc, char **argv)
         st = write_json(&an, &a, err, sizeof err);
     if (st == SHIMMY_OK && strcmp(a.out, "-") != 0 &&
         (a.json == NULL || strcmp(a.json, "-") != 0))
-        print_verdicts(&an.result);
+        print_verdicts(&an.result, &an.motion.settings);
     if (st != SHIMMY_OK)
         cli_error("%s", err);
     ident_analysis_release(&an);

@@ -296,6 +296,22 @@ json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_p
     json_t *settings = json_object_get(root, "settings");
     if (settings != NULL)
         json_object_set_new(settings, "motion", ident_motion_settings_json(&a->motion));
+    /* absolute times keep their origin: each event's wall-clock times */
+    json_t *events = json_object_get(root, "events");
+    const ident_motion_settings *ms = &a->motion.settings;
+    for (size_t e = 0; ms->time_origin != INGEST_ORIGIN_RELATIVE && e < a->result.n_events &&
+                       e < json_array_size(events);
+         e++) {
+        ingest_timebase tb;
+        memset(&tb, 0, sizeof tb);
+        tb.origin = ms->time_origin;
+        tb.origin_s = ms->time_origin_s;
+        char c0[64], c1[64];
+        ingest_timebase_clock(&tb, a->result.events[e].t_start_s, c0, sizeof c0);
+        ingest_timebase_clock(&tb, a->result.events[e].t_end_s, c1, sizeof c1);
+        json_object_set_new(json_array_get(events, e), "t_start_clock", json_string(c0));
+        json_object_set_new(json_array_get(events, e), "t_end_clock", json_string(c1));
+    }
     /* tyre load: where a came from */
     json_t *tyre = json_object_get(json_object_get(settings, "characteristics"), "tyre");
     if (tyre != NULL)

@@ -627,6 +627,10 @@ typedef struct ident_motion_settings {
     char wheels[IDENT_MOTION_TEXT];     /* channels of wheel_hz[], in order, "none" */
     char time_base[IDENT_MOTION_TEXT];  /* the layout's time base as read
                                            (ingest_timebase_describe) */
+    int time_origin;                    /* INGEST_ORIGIN_* of the recording's times */
+    double time_origin_s;               /* its origin_s: with time_origin, t_s
+                                           gives wall-clock times
+                                           (ingest_timebase_clock) */
 } ident_motion_settings;
 
 /* Caller-owned result (ident_motion_init / ident_motion_release). */

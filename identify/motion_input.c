@@ -343,9 +343,12 @@ shimmy_status mo_input_build(const ingest_recording *rec, const ingest_gear *gea
         st = channel_grid(rec, ch, &c[s].fs, &c[s].t0, err, errlen);
         if (st != SHIMMY_OK)
             break;
-        if (s == 0)
-            ingest_timebase_describe(&rec->timebases[ch->timebase], m->settings.time_base,
-                                     sizeof m->settings.time_base);
+        if (s == 0) {
+            const ingest_timebase *tb = &rec->timebases[ch->timebase];
+            ingest_timebase_describe(tb, m->settings.time_base, sizeof m->settings.time_base);
+            m->settings.time_origin = tb->origin;
+            m->settings.time_origin_s = tb->origin_s;
+        }
         c[s].n = ingest_channel_length(rec, ch);
         c[s].x = malloc((c[s].n ? c[s].n : 1) * sizeof *c[s].x);
         c[s].bad = malloc(c[s].n ? c[s].n : 1);

@@ -58,6 +58,8 @@ static const setting_key keys[] = {
     S_TEXT("strut", strut),
     S_TEXT("wheels", wheels),
     S_TEXT("time_base", time_base),
+    S_NUM("time_origin", time_origin, K_INT),
+    S_NUM("time_origin_s", time_origin_s, K_DOUBLE),
 };
 #define N_KEYS (sizeof keys / sizeof keys[0])
 

@@ -202,6 +202,35 @@ shimmy_status ingest_csv_parse_data(const char *path, int fd, off_t file_size,
                                     const ingest_csv_tuning *tune, ingest_csv_data *data,
                                     char *err, size_t errlen);
 
+/* Called with the cell of one column in every data row (row 0-based, text
+ * NUL-terminated, line where it starts); non-zero stops the reading. */
+typedef int (*ingest_csv_cell_fn)(void *ctx, size_t row, const char *text, size_t len,
+                                  size_t line);
+
+/* Reads the cells of column col of every data row again (for a column that
+ * holds text, such as ISO-8601 times), in order, single-threaded. Fails
+ * with SHIMMY_ERR_IO or SHIMMY_ERR_NOMEM (no message). */
+shimmy_status ingest_csv_read_column_text(int fd, off_t file_size, const ingest_csv_layout *lay,
+                                          size_t col, ingest_csv_cell_fn fn, void *ctx);
+
+/* A time written as text (csv_time.c): the kind found in a cell. */
+typedef enum ingest_csv_clock {
+    INGEST_CSV_CLOCK_NONE = 0,
+    INGEST_CSV_CLOCK_ISO,          /* 2026-03-14T10:22:31.123456Z (zone optional:
+                                      UTC assumed; +hh:mm offsets applied) */
+    INGEST_CSV_CLOCK_TIME_OF_DAY,  /* 10:22:31.123456 */
+    INGEST_CSV_CLOCK_DAY_OF_YEAR,  /* IRIG 075:10:22:33.516 */
+    INGEST_CSV_CLOCK_DATE          /* 2026-03-14, 14.03.2026, 2026/03/14 (a date column) */
+} ingest_csv_clock;
+
+/* Parses a time written as text. *whole gets the whole seconds (ISO: Unix
+ * seconds; time of day: seconds after midnight; day of year: seconds after
+ * 1 January 00:00; date: Unix seconds of its midnight), *frac the fraction
+ * [0, 1), *frac_digits the decimals written. Returns the kind, or
+ * INGEST_CSV_CLOCK_NONE when the text is none of these. */
+ingest_csv_clock ingest_csv_parse_clock(const char *s, size_t n, long long *whole, double *frac,
+                                        int *frac_digits);
+
 /* ------------------------------------------ csv_chunk.c, csv_parse.c -- */
 
 /* One worker's byte range [begin, end) of the data and its results. */

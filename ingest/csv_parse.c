@@ -510,3 +510,62 @@ size_t ingest_csv_line_of_row(int fd, off_t file_size, const ingest_csv_layout *
     free(buf);
     return f.line;
 }
+
+/* ------------------------------------------------ one text column -- */
+
+typedef struct column_reader {
+    size_t col, row;
+    ingest_csv_cell_fn fn;
+    void *ctx;
+    int stop;
+    ingest_csv_lexer *lx;
+} column_reader;
+
+static void column_field(void *ctx, const char *text, size_t len, size_t col, size_t line)
+{
+    column_reader *r = ctx;
+    if (col == r->col && !r->stop && r->fn(r->ctx, r->row, text, len, line) != 0) {
+        r->stop = 1;
+        r->lx->stop = 1;
+    }
+}
+
+static void column_row(void *ctx, size_t n_fields, size_t line)
+{
+    (void)n_fields;
+    (void)line;
+    ((column_reader *)ctx)->row++;
+}
+
+shimmy_status ingest_csv_read_column_text(int fd, off_t file_size, const ingest_csv_layout *lay,
+                                          size_t col, ingest_csv_cell_fn fn, void *ctx)
+{
+    column_reader r = {.col = col, .fn = fn, .ctx = ctx};
+    ingest_csv_lexer lx;
+    r.lx = &lx;
+    char *buf = malloc(INGEST_CSV_BLOCK_BYTES);
+    if (buf == NULL || ingest_csv_lexer_init(&lx, lay->delim, lay->term, lay->data_line,
+                                             column_field, column_row, &r) != SHIMMY_OK) {
+        free(buf);
+        return SHIMMY_ERR_NOMEM;
+    }
+    shimmy_status st = SHIMMY_OK;
+    for (off_t off = lay->data_offset; off < file_size && !r.stop;) {
+        size_t want = ingest_csv_block_want(off, file_size, INGEST_CSV_BLOCK_BYTES);
+        ssize_t got = ingest_csv_read_at(fd, buf, want, off);
+        if (got <= 0) {
+            st = SHIMMY_ERR_IO;
+            break;
+        }
+        if (ingest_csv_lexer_feed(&lx, buf, (size_t)got, NULL) != SHIMMY_OK) {
+            st = SHIMMY_ERR_NOMEM;
+            break;
+        }
+        off += got;
+    }
+    if (st == SHIMMY_OK && !r.stop && ingest_csv_lexer_finish(&lx) != SHIMMY_OK)
+        st = SHIMMY_ERR_NOMEM;
+    ingest_csv_lexer_release(&lx);
+    free(buf);
+    return st;
+}

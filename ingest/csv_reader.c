@@ -87,6 +87,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -103,6 +104,8 @@ typedef struct csv_job {
     ingest_recording *rec;
     char *err;
     size_t errlen;
+    int time_text;   /* the time column holds times written as text */
+    long date_col;   /* a date column that goes with a time-of-day column, -1 */
 } csv_job;
 
 /* 1 when want names column c: its name, or its header text with the unit. */
@@ -324,6 +327,178 @@ static shimmy_status time_from_column(csv_job *job, size_t tc, size_t *tb)
     return st;
 }
 
+/* ------------------------------------------------ times as text -- */
+
+typedef struct clock_cells {
+    size_t n;
+    long long *whole;
+    double *frac;
+    int max_digits;
+    ingest_csv_clock kind; /* of the first cell */
+    size_t bad_line;       /* a cell of another kind (0: none) */
+    char bad[64];
+} clock_cells;
+
+static int clock_cell(void *ctx, size_t row, const char *text, size_t len, size_t line)
+{
+    clock_cells *cc = ctx;
+    if (row >= cc->n)
+        return 1;
+    int digits;
+    ingest_csv_clock k = ingest_csv_parse_clock(text, len, &cc->whole[row], &cc->frac[row],
+                                                &digits);
+    if (row == 0)
+        cc->kind = k;
+    if (k == INGEST_CSV_CLOCK_NONE || k != cc->kind) {
+        cc->bad_line = line;
+        snprintf(cc->bad, sizeof cc->bad, "%.*s", (int)(len < 60 ? len : 60), text);
+        return 1;
+    }
+    cc->max_digits = digits > cc->max_digits ? digits : cc->max_digits;
+    return 0;
+}
+
+static void clock_cells_release(clock_cells *cc)
+{
+    free(cc->whole);
+    free(cc->frac);
+}
+
+/* Reads column c as times written as text; SHIMMY_ERR_NOT_FOUND (no
+ * message) when its first cell is not one, an error naming the line when a
+ * later cell is not of the same kind. */
+static shimmy_status read_clock_column(csv_job *job, size_t c, clock_cells *cc)
+{
+    memset(cc, 0, sizeof *cc);
+    cc->n = job->data.n_rows;
+    cc->whole = calloc(cc->n ? cc->n : 1, sizeof *cc->whole);
+    cc->frac = calloc(cc->n ? cc->n : 1, sizeof *cc->frac);
+    if (cc->whole == NULL || cc->frac == NULL)
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    shimmy_status st =
+        ingest_csv_read_column_text(job->fd, job->size, &job->lay, c, clock_cell, cc);
+    if (st != SHIMMY_OK)
+        return shimmy_errf(job->err, job->errlen, st, "%s: %s while reading column %zu again",
+                           job->path, st == SHIMMY_ERR_IO ? "read error" : "out of memory",
+                           c + 1);
+    if (cc->kind == INGEST_CSV_CLOCK_NONE)
+        return SHIMMY_ERR_NOT_FOUND;
+    if (cc->bad_line != 0)
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                           "%s:%zu: time column %zu ('%s'): '%s' is not a time of the form "
+                           "of the first cell (ISO 8601 2026-03-14T10:22:31.5Z, time of day "
+                           "10:22:31.5, IRIG day of year 075:10:22:31.5, or a date)",
+                           job->path, cc->bad_line, c + 1, job->lay.names[c], cc->bad);
+    return SHIMMY_OK;
+}
+
+/* A column named date (or starting with "date") holding dates, for a
+ * time-of-day column; -1 when none. */
+static long find_date_column(const csv_job *job, size_t tc)
+{
+    for (size_t c = 0; c < job->lay.n_cols; c++)
+        if (c != tc && job->data.is_text[c] &&
+            strncasecmp(job->lay.names[c], "date", 4) == 0)
+            return (long)c;
+    return -1;
+}
+
+static const char *clock_name(ingest_csv_clock k)
+{
+    switch (k) {
+    case INGEST_CSV_CLOCK_ISO: return "ISO 8601 date and time";
+    case INGEST_CSV_CLOCK_TIME_OF_DAY: return "time of day";
+    case INGEST_CSV_CLOCK_DAY_OF_YEAR: return "IRIG day-of-year time";
+    case INGEST_CSV_CLOCK_DATE: return "date";
+    case INGEST_CSV_CLOCK_NONE: break;
+    }
+    return "text";
+}
+
+/* The time base of a time column written as text (and a date column). */
+static shimmy_status time_from_text(csv_job *job, size_t tc, size_t *tb)
+{
+    clock_cells cc, dc;
+    memset(&dc, 0, sizeof dc);
+    shimmy_status st = read_clock_column(job, tc, &cc);
+    if (st == SHIMMY_ERR_NOT_FOUND)
+        st = shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                         "%s:%zu: the time column %zu ('%s') holds text ('%s') that is not a "
+                         "time (ISO 8601 2026-03-14T10:22:31.5Z, time of day 10:22:31.5, IRIG "
+                         "075:10:22:31.5, or numbers)",
+                         job->path, job->data.text_line[tc], tc + 1, job->lay.names[tc],
+                         job->data.text_example[tc]);
+    int origin = cc.kind == INGEST_CSV_CLOCK_ISO           ? INGEST_ORIGIN_UNIX
+                 : cc.kind == INGEST_CSV_CLOCK_DAY_OF_YEAR ? INGEST_ORIGIN_DAY_OF_YEAR
+                                                           : INGEST_ORIGIN_TIME_OF_DAY;
+    if (st == SHIMMY_OK && cc.kind == INGEST_CSV_CLOCK_DATE)
+        st = shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                         "%s:%zu: the time column %zu ('%s') holds dates only ('%s'): the "
+                         "time of day is needed",
+                         job->path, job->data.text_line[tc], tc + 1, job->lay.names[tc],
+                         job->data.text_example[tc]);
+    long date_col = -1;
+    if (st == SHIMMY_OK && cc.kind == INGEST_CSV_CLOCK_TIME_OF_DAY &&
+        (date_col = find_date_column(job, tc)) >= 0) {
+        st = read_clock_column(job, (size_t)date_col, &dc);
+        if (st == SHIMMY_OK && dc.kind == INGEST_CSV_CLOCK_DATE) {
+            for (size_t i = 0; i < cc.n; i++)
+                cc.whole[i] += dc.whole[i];
+            origin = INGEST_ORIGIN_UNIX;
+            job->date_col = date_col;
+        } else if (st == SHIMMY_ERR_NOT_FOUND || st == SHIMMY_OK)
+            st = SHIMMY_OK, date_col = -1;
+    }
+    size_t n = job->data.n_rows;
+    double *t = st == SHIMMY_OK ? malloc((n ? n : 1) * sizeof *t) : NULL;
+    if (st == SHIMMY_OK && t == NULL)
+        st = shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    if (st != SHIMMY_OK) {
+        clock_cells_release(&cc);
+        clock_cells_release(&dc);
+        return st;
+    }
+    /* times of day past midnight: + 1 day each time the clock goes back
+     * by more than 12 h */
+    long long day_add = 0, origin_whole = cc.whole[0];
+    size_t rollovers = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (origin == INGEST_ORIGIN_TIME_OF_DAY && i > 0 &&
+            cc.whole[i] < cc.whole[i - 1] - 43200) {
+            day_add += 86400;
+            rollovers++;
+        }
+        long long w = cc.whole[i] + (origin == INGEST_ORIGIN_TIME_OF_DAY ? day_add : 0);
+        t[i] = (double)(w - origin_whole) + cc.frac[i];
+    }
+    ingest_recording_note(job->rec,
+                          "time column '%s' holds %s text (%s ...)%s%s%s: read as seconds from its "
+                          "first whole second%s",
+                          job->lay.names[tc], clock_name(cc.kind), job->data.text_example[tc],
+                          date_col >= 0 ? ", with the dates of column '" : "",
+                          date_col >= 0 ? job->lay.names[date_col] : "",
+                          date_col >= 0 ? "'" : "",
+                          origin == INGEST_ORIGIN_UNIX ? " (UTC unless a zone is given)" : "");
+    if (rollovers > 0)
+        ingest_recording_note(job->rec, "time column '%s' passes midnight %zu time%s: a day "
+                                        "added each time",
+                              job->lay.names[tc], rollovers, rollovers == 1 ? "" : "s");
+    double dt = median_interval(t, n);
+    st = ingest_recording_add_timebase(job->rec, n, dt > 0.0 ? 1.0 / dt : 0.0, t[0], t,
+                                       job->lay.names[tc], tb, job->err, job->errlen);
+    if (st == SHIMMY_OK) {
+        ingest_timebase *b = &job->rec->timebases[*tb];
+        b->res_quantum_s = pow(10.0, -cc.max_digits);
+        b->res_digits = 0;
+        b->res_unit_s = 1.0;
+        b->origin = origin;
+        b->origin_s = (double)origin_whole;
+    }
+    clock_cells_release(&cc);
+    clock_cells_release(&dc);
+    return st;
+}
+
 /* The time column under the rule of the file comment; -1 when none. */
 static shimmy_status choose_time_column(csv_job *job, long *tc)
 {
@@ -340,11 +515,20 @@ static shimmy_status choose_time_column(csv_job *job, long *tc)
             return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOT_FOUND,
                                "%s: no column '%s' for the time; the columns are: %s",
                                job->path, opt->time_name, cols);
-        if (job->data.is_text[*tc])
-            return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
-                               "%s:%zu: the time column %ld ('%s') holds text ('%s')",
-                               job->path, job->data.text_line[*tc], *tc + 1,
-                               lay->names[*tc], job->data.text_example[*tc]);
+        if (job->data.is_text[*tc]) {
+            /* times written as text, or an error naming the cell */
+            clock_cells cc;
+            shimmy_status st = read_clock_column(job, (size_t)*tc, &cc);
+            clock_cells_release(&cc);
+            if (st == SHIMMY_ERR_NOT_FOUND)
+                return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                                   "%s:%zu: the time column %ld ('%s') holds text ('%s')",
+                                   job->path, job->data.text_line[*tc], *tc + 1,
+                                   lay->names[*tc], job->data.text_example[*tc]);
+            if (st != SHIMMY_OK)
+                return st;
+            job->time_text = 1;
+        }
         return SHIMMY_OK;
     }
     if (opt->rate_hz > 0.0)
@@ -359,6 +543,19 @@ static shimmy_status choose_time_column(csv_job *job, long *tc)
         usable[c] = !job->data.is_text[c];
     *tc = ingest_csv_find_time_column(lay->names, usable, lay->n_cols);
     free(usable);
+    if (any >= 0 && *tc < 0 && job->data.is_text[any]) {
+        /* no numeric time column: times written as text? */
+        clock_cells cc;
+        shimmy_status st = read_clock_column(job, (size_t)any, &cc);
+        clock_cells_release(&cc);
+        if (st == SHIMMY_OK && cc.kind != INGEST_CSV_CLOCK_DATE) {
+            *tc = any; /* times written as text */
+            job->time_text = 1;
+            return SHIMMY_OK;
+        }
+        if (st != SHIMMY_OK && st != SHIMMY_ERR_NOT_FOUND)
+            return st;
+    }
     if (any >= 0 && any != *tc && job->data.is_text[any])
         ingest_recording_note(job->rec,
                               "column '%s' looks like the time but holds text ('%s', line "
@@ -372,6 +569,8 @@ static shimmy_status add_time_base(csv_job *job, long tc, size_t *tb)
 {
     const ingest_read_options *opt = job->opt;
     size_t n = job->data.n_rows;
+    if (tc >= 0 && job->time_text)
+        return time_from_text(job, (size_t)tc, tb);
     if (tc >= 0)
         return time_from_column(job, (size_t)tc, tb);
     if (opt->time_name == NULL && opt->rate_hz > 0.0)
@@ -391,7 +590,7 @@ static shimmy_status add_channels(csv_job *job, long tc, size_t tb)
 {
     const ingest_csv_layout *lay = &job->lay;
     for (size_t c = 0; c < lay->n_cols; c++) {
-        if ((long)c == tc)
+        if ((long)c == tc || (long)c == job->date_col)
             continue;
         if (job->data.is_text[c]) {
             if (is_used(job->opt, lay, c))
@@ -541,7 +740,7 @@ shimmy_status ingest_csv_read_tuned(const char *path, const ingest_read_options 
     }
     ingest_recording_release(rec);
     csv_job job = {.path = path, .opt = opt, .fd = -1, .rec = rec, .err = err,
-                   .errlen = errlen};
+                   .errlen = errlen, .date_col = -1};
     unsigned char *head = NULL;
     size_t n = 0;
     shimmy_status st = open_input(&job, &head, &n);

@@ -11,6 +11,8 @@ static int is_lower(char c)
     return c >= 'a' && c <= 'z';
 }
 
+static int tier_t_unit(const char *name);
+
 static int starts_with_nocase(const char *s, const char *prefix)
 {
     return strncasecmp(s, prefix, strlen(prefix)) == 0;
@@ -30,9 +32,19 @@ static int tier_exact(const char *name)
  * letter ("time_ms", "TimeUS", "Time_GPS"; not "timer", "timeout"). */
 static int tier_prefix(const char *name)
 {
-    if (starts_with_nocase(name, "timestamp"))
+    if (starts_with_nocase(name, "timestamp") || tier_t_unit(name))
         return 1;
     return starts_with_nocase(name, "time") && !is_lower(name[4]);
+}
+
+typedef struct time_unit time_unit;
+static const time_unit *lookup_unit(const char *text);
+
+/* Tier 2 too: "t_" or "t " and a time unit ("t_us", "T ms"). */
+static int tier_t_unit(const char *name)
+{
+    return (name[0] == 't' || name[0] == 'T') && (name[1] == '_' || name[1] == ' ') &&
+           lookup_unit(name + 2) != NULL;
 }
 
 /* Tier 3: ends with " time" or "_time" ("GPS Time", "elapsed_time"). */
@@ -53,10 +65,10 @@ long ingest_csv_find_time_column(char *const *names, const int *usable, size_t n
     return -1;
 }
 
-typedef struct time_unit {
+struct time_unit {
     const char *text;
     double seconds;
-} time_unit;
+};
 
 static const time_unit time_units[] = {
     {"s", 1.0},        {"sec", 1.0},           {"secs", 1.0},     {"second", 1.0},
@@ -155,4 +167,161 @@ void ingest_csv_time_resolution(const double *t, size_t n, double *quantum, int 
     }
     *quantum = pow(10.0, -dmax);
     *digits = smax;
+}
+
+/* ------------------------------------------------ times written as text */
+
+typedef struct cursor {
+    const char *s;
+    size_t n, i;
+} cursor;
+
+/* Exactly `digits` decimal digits (or 1..digits when !exact). */
+static int take_int(cursor *c, int digits, int exact, long long *v)
+{
+    long long x = 0;
+    int k = 0;
+    while (k < digits && c->i < c->n && c->s[c->i] >= '0' && c->s[c->i] <= '9') {
+        x = x * 10 + (c->s[c->i++] - '0');
+        k++;
+    }
+    *v = x;
+    return k > 0 && (!exact || k == digits);
+}
+
+static int take_char(cursor *c, char ch)
+{
+    if (c->i < c->n && c->s[c->i] == ch) {
+        c->i++;
+        return 1;
+    }
+    return 0;
+}
+
+/* Optional fraction after '.' or ',' (at most 12 digits kept). */
+static void take_fraction(cursor *c, double *frac, int *digits)
+{
+    *frac = 0.0;
+    *digits = 0;
+    if (c->i + 1 >= c->n || (c->s[c->i] != '.' && c->s[c->i] != ',') ||
+        !(c->s[c->i + 1] >= '0' && c->s[c->i + 1] <= '9'))
+        return;
+    c->i++;
+    double scale = 0.1;
+    while (c->i < c->n && c->s[c->i] >= '0' && c->s[c->i] <= '9') {
+        if (*digits < 12) {
+            *frac += (c->s[c->i] - '0') * scale;
+            scale *= 0.1;
+            (*digits)++;
+        }
+        c->i++;
+    }
+    /* the same double as the decimal text: round(frac 10^d) / 10^d */
+    double p = pow(10.0, *digits);
+    *frac = nearbyint(*frac * p) / p;
+}
+
+/* hh:mm[:ss] into seconds; 0 when malformed. */
+static int take_hms(cursor *c, long long *sec)
+{
+    long long h, m, s = 0;
+    if (!take_int(c, 2, 0, &h) || !take_char(c, ':') || !take_int(c, 2, 1, &m))
+        return 0;
+    if (take_char(c, ':') && !take_int(c, 2, 1, &s))
+        return 0;
+    if (h > 24 || m > 59 || s > 60)
+        return 0;
+    *sec = h * 3600 + m * 60 + s;
+    return 1;
+}
+
+/* Days from 1970-01-01 of a civil date (H. Hinnant's days_from_civil). */
+static long long days_from_civil(long long y, long long m, long long d)
+{
+    y -= m <= 2;
+    long long era = (y >= 0 ? y : y - 399) / 400;
+    long long yoe = y - era * 400;
+    long long doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+    long long doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    return era * 146097 + doe - 719468;
+}
+
+static int valid_date(long long y, long long m, long long d)
+{
+    return y >= 1900 && y <= 2200 && m >= 1 && m <= 12 && d >= 1 && d <= 31;
+}
+
+ingest_csv_clock ingest_csv_parse_clock(const char *s, size_t n, long long *whole, double *frac,
+                                        int *frac_digits)
+{
+    *whole = 0;
+    *frac = 0.0;
+    *frac_digits = 0;
+    while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t'))
+        n--;
+    cursor c = {s, n, 0};
+    long long a, b, d, sec;
+    /* YYYY-MM-DD or YYYY/MM/DD, then nothing (date) or [T ]time [zone] */
+    if (take_int(&c, 4, 1, &a) && (take_char(&c, '-') || take_char(&c, '/'))) {
+        char sep = s[c.i - 1];
+        if (!take_int(&c, 2, 1, &b) || !take_char(&c, sep) || !take_int(&c, 2, 1, &d) ||
+            !valid_date(a, b, d))
+            return INGEST_CSV_CLOCK_NONE;
+        long long day = days_from_civil(a, b, d);
+        if (c.i == n) {
+            *whole = day * 86400;
+            return INGEST_CSV_CLOCK_DATE;
+        }
+        if (!take_char(&c, 'T') && !take_char(&c, ' ') && !take_char(&c, 't'))
+            return INGEST_CSV_CLOCK_NONE;
+        if (!take_hms(&c, &sec))
+            return INGEST_CSV_CLOCK_NONE;
+        take_fraction(&c, frac, frac_digits);
+        long long offset = 0;
+        if (take_char(&c, 'Z') || take_char(&c, 'z'))
+            ;
+        else if (c.i < n && (s[c.i] == '+' || s[c.i] == '-')) {
+            int sign = s[c.i++] == '-' ? -1 : 1;
+            long long oh, om = 0;
+            if (!take_int(&c, 2, 1, &oh))
+                return INGEST_CSV_CLOCK_NONE;
+            take_char(&c, ':');
+            if (c.i < n && !take_int(&c, 2, 1, &om))
+                return INGEST_CSV_CLOCK_NONE;
+            offset = sign * (oh * 3600 + om * 60);
+        }
+        if (c.i != n)
+            return INGEST_CSV_CLOCK_NONE;
+        *whole = day * 86400 + sec - offset;
+        return INGEST_CSV_CLOCK_ISO;
+    }
+    /* DD.MM.YYYY (a date column) */
+    c.i = 0;
+    if (take_int(&c, 2, 0, &d) && take_char(&c, '.') && take_int(&c, 2, 0, &b) &&
+        take_char(&c, '.') && take_int(&c, 4, 1, &a) && c.i == n) {
+        if (!valid_date(a, b, d))
+            return INGEST_CSV_CLOCK_NONE;
+        *whole = days_from_civil(a, b, d) * 86400;
+        return INGEST_CSV_CLOCK_DATE;
+    }
+    /* DDD:hh:mm:ss (IRIG) or hh:mm:ss */
+    c.i = 0;
+    if (take_int(&c, 3, 1, &a) && take_char(&c, ':')) {
+        if (a < 1 || a > 366 || !take_hms(&c, &sec))
+            return INGEST_CSV_CLOCK_NONE;
+        take_fraction(&c, frac, frac_digits);
+        if (c.i != n)
+            return INGEST_CSV_CLOCK_NONE;
+        *whole = (a - 1) * 86400 + sec;
+        return INGEST_CSV_CLOCK_DAY_OF_YEAR;
+    }
+    c.i = 0;
+    if (take_hms(&c, &sec)) {
+        take_fraction(&c, frac, frac_digits);
+        if (c.i != n)
+            return INGEST_CSV_CLOCK_NONE;
+        *whole = sec;
+        return INGEST_CSV_CLOCK_TIME_OF_DAY;
+    }
+    return INGEST_CSV_CLOCK_NONE;
 }

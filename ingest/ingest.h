@@ -58,16 +58,16 @@ typedef struct ingest_timebase {
     int unit_assumed;     /* 1: the time column had no unit and seconds were
                              assumed (ingest_check_time_unit judges that) */
     int origin;           /* INGEST_ORIGIN_*: what t = 0 is */
-    double origin_s;      /* with INGEST_ORIGIN_UNIX: Unix time (s) of t = 0;
-                             INGEST_ORIGIN_DAY_OF_YEAR: seconds from 1 January
-                             00:00 of t = 0; else 0 */
+    double origin_s;      /* the absolute time of t = 0 on the origin's
+                             scale: Unix time (s), seconds after midnight, or
+                             seconds after 1 January 00:00; 0 for relative */
 } ingest_timebase;
 
 /* Time origins (ingest_timebase.origin). */
 enum {
     INGEST_ORIGIN_RELATIVE = 0, /* seconds from an arbitrary start */
     INGEST_ORIGIN_UNIX,         /* t + origin_s is Unix time (UTC) */
-    INGEST_ORIGIN_TIME_OF_DAY,  /* t is seconds after midnight (no date) */
+    INGEST_ORIGIN_TIME_OF_DAY,  /* t + origin_s is seconds after midnight (no date) */
     INGEST_ORIGIN_DAY_OF_YEAR   /* IRIG: t + origin_s is seconds after 1 January
                                    00:00 of an unnamed year */
 };

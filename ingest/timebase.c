@@ -259,13 +259,14 @@ shimmy_status ingest_timebase_regularise(ingest_recording *rec, size_t b, char *
         }
     /* Tidy values where they make no difference: an integer rate when it
      * drifts less than SNAP_SAMPLES over the record, the first time as the
-     * start when it is within the tolerance of the fitted one. */
+     * start when it is within 1 % of its resolution of the fitted one. */
     double span = (double)(seg[n_seg - 1].k0 + (long long)seg[n_seg - 1].len - 1);
     double rate = 1.0 / dt, whole = nearbyint(rate);
     if (whole > 0.0 && fabs(span * (1.0 / whole - dt)) * rate <= SNAP_SAMPLES)
         dt = 1.0 / whole;
     double start = seg[0].start;
-    if (fabs(t[0] - start) <= tolerance_at(tb, t[0], dt, seg[0].len))
+    if (fabs(t[0] - start) <= 0.01 * resolution_at(tb, t[0]) + 1e-9 * dt +
+                                   16.0 * DBL_EPSILON * fabs(t[0]))
         start = t[0];
     tb->fitted = 1;
     tb->resolution_s = res_max;
