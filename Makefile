@@ -7,6 +7,7 @@
 #   make check-browser  headless Chromium opens the report (deps-browser installs it)
 #   make demo       deps, build, `shimmy analyse` of the bundled recording into out/demo
 #   make bench      the benchmarks, side by side with the reference tools
+#   make fuzz       libFuzzer targets of tests/fuzz/ (clang, ASan + UBSan), FUZZ_SECONDS each
 #   make clean
 #
 # Libraries are found with pkg-config; libcsv and UDUNITS-2 ship no .pc file,
@@ -20,7 +21,7 @@ SAN      ?=
 # Debian's interpreter with NumPy/SciPy/pandas (the first python3 on PATH may lack them).
 PYTHON   ?= /usr/bin/python3
 
-PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo
+PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo gsl
 CSV_CFLAGS    ?=
 CSV_LIBS      ?= -lcsv
 UDUNITS_CFLAGS ?=
@@ -36,7 +37,7 @@ ALL_LDFLAGS  = $(SAN) -pthread $(LDFLAGS)
 ALL_LDLIBS   = $(PKG_LIBS) $(CSV_LIBS) $(UDUNITS_LIBS) -lm $(LDLIBS)
 
 # Every library folder is compiled into one archive; cli/ is the command layer.
-LIB_DIRS  = common ingest dsp identify report testdata
+LIB_DIRS  = common ingest dsp model identify report testdata
 LIB_SRCS  = $(foreach d,$(LIB_DIRS),$(wildcard $(d)/*.c))
 CLI_SRCS  = $(wildcard cli/*.c)
 LIB_OBJS  = $(LIB_SRCS:%.c=$(BUILD)/obj/%.o)
@@ -46,7 +47,7 @@ SHIMMY    = $(BUILD)/shimmy
 
 # One cmocka test program per folder: tests/<folder>/*.c -> build/tests/test_<folder>
 # (support/ holds helpers linked into every program).
-TEST_DIRS  = $(filter-out support e2e bench golden data,$(patsubst tests/%/,%,$(sort $(dir $(wildcard tests/*/*.c)))))
+TEST_DIRS  = $(filter-out support e2e bench golden data fuzz,$(patsubst tests/%/,%,$(sort $(dir $(wildcard tests/*/*.c)))))
 TEST_BINS  = $(TEST_DIRS:%=$(BUILD)/tests/test_%)
 TEST_SUPPORT_SRCS = $(wildcard tests/support/*.c)
 TEST_SUPPORT_OBJS = $(TEST_SUPPORT_SRCS:%.c=$(BUILD)/obj/%.o)
@@ -57,31 +58,41 @@ DEMO_GEAR      ?= testdata/flight228.gear
 
 DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-dev \
                   libinih-dev libudunits2-dev libplplot-dev plplot-driver-cairo \
-                  liblapacke-dev libcmocka-dev libjansson-dev \
+                  liblapacke-dev libcmocka-dev libjansson-dev libgsl-dev \
                   libcairo2-dev libpango1.0-dev zlib1g-dev \
                   python3-numpy python3-scipy python3-pandas python3-h5py python3-jsonschema \
                   poppler-utils
 BROWSER_PACKAGES = chromium
 
-.PHONY: all deps deps-browser check check-asan check-browser demo bench clean tests FORCE
+.PHONY: all deps deps-browser check check-asan check-browser demo bench fuzz fuzz-bins clean tests FORCE
 all: $(SHIMMY)
 
-# Rebuild everything when the flags change (e.g. `make check` adds -Werror).
+# Rebuild everything when the flags that change the objects change. -Werror
+# changes no object, so it is left out of the stamp: `make check` (-Werror)
+# and `make demo` / `make` share the objects. Instead every compile keeps its
+# warnings in OBJ.warn, and `make check` fails while any .warn file is
+# non-empty (an object compiled earlier without -Werror is not let through).
+STAMP_FLAGS = $(CC) $(ALL_CPPFLAGS) $(filter-out $(WERROR),$(ALL_CFLAGS)) $(ALL_LDFLAGS)
 FLAGS_STAMP = $(BUILD)/.flags
 $(FLAGS_STAMP): FORCE
 	@mkdir -p $(BUILD)
-	@echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(ALL_LDFLAGS)' | cmp -s - $@ || \
-	  echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(ALL_LDFLAGS)' > $@
+	@echo '$(STAMP_FLAGS)' | cmp -s - $@ || echo '$(STAMP_FLAGS)' > $@
+
+# compile FLAGS: $< -> $@ with dependency file, warnings also kept in $@.warn.
+define compile
+	@mkdir -p $(dir $@)
+	@echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(1) -MMD -MP -c $< -o $@'
+	@$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(1) -MMD -MP -c $< -o $@ 2>$@.warn; \
+	  st=$$?; cat $@.warn >&2; exit $$st
+endef
 
 # Test files define their groups without separate prototypes (the generated
 # main declares them), so -Wmissing-prototypes is relaxed for tests/ only.
 $(BUILD)/obj/tests/%.o: tests/%.c $(FLAGS_STAMP)
-	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -Wno-missing-prototypes -MMD -MP -c $< -o $@
+	$(call compile,-Wno-missing-prototypes)
 
 $(BUILD)/obj/%.o: %.c $(FLAGS_STAMP)
-	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+	$(call compile,)
 
 $(LIBSHIMMY): $(LIB_OBJS)
 	@rm -f $@
@@ -142,6 +153,10 @@ deps-browser:
 
 check: deps
 	$(MAKE) WERROR=-Werror tests
+	@warned=$$(find $(BUILD)/obj -name '*.warn' -size +0 2>/dev/null); \
+	  if [ -n "$$warned" ]; then \
+	    echo "make check: compiler warnings (see these files; touch the sources to rebuild):"; \
+	    echo "$$warned"; exit 1; fi
 	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/run.sh $(TEST_BINS)
 
 check-asan: deps
@@ -165,8 +180,29 @@ bench: deps
 	$(MAKE) all $(BENCH_BINS)
 	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/bench/run.sh
 
+# libFuzzer targets (tests/fuzz/fuzz_<name>.c): the library is built with
+# clang into build-fuzz/ with coverage instrumentation, each target linked with
+# -fsanitize=fuzzer; tests/fuzz/run.sh runs each for FUZZ_SECONDS with seed
+# corpora from tests/data and testdata/. Failing inputs land in
+# build-fuzz/artifacts/<target>/ (copy them into tests/data/fuzz/ as tests).
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS  = csv mat gear roundtrip
+FUZZ_SAN      = -fsanitize=address,undefined -fno-sanitize-recover=all
+FUZZ_BINS     = $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
+fuzz: deps
+	$(MAKE) BUILD=build-fuzz CC=clang OPT="-O1 -g -fno-omit-frame-pointer" \
+	  SAN="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" fuzz-bins
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) BUILD=build-fuzz sh tests/fuzz/run.sh $(FUZZ_TARGETS)
+fuzz-bins: $(FUZZ_BINS)
+.PRECIOUS: $(BUILD)/obj/tests/fuzz/%.o
+$(BUILD)/fuzz/fuzz_%: $(BUILD)/obj/tests/fuzz/fuzz_%.o $(BUILD)/obj/tests/fuzz/fuzz_common.o \
+                      $(LIBSHIMMY)
+	@mkdir -p $(dir $@)
+	$(CC) $(SAN) -fsanitize=fuzzer -pthread $(LDFLAGS) -o $@ $(filter %.o,$^) $(LIBSHIMMY) \
+	  $(ALL_LDLIBS)
+
 clean:
-	rm -rf build build-asan out
+	rm -rf build build-asan build-fuzz out
 
 -include $(LIB_OBJS:.o=.d) $(CLI_OBJS:.o=.d) $(TEST_SUPPORT_OBJS:.o=.d) \
          $(wildcard $(BUILD)/obj/tests/*/*.d)

@@ -7,6 +7,8 @@
 #ifndef SHIMMY_CLI_H
 #define SHIMMY_CLI_H
 
+#include <stdio.h>
+
 #include "common/common.h"
 #include "ingest/ingest.h"
 
@@ -70,6 +72,12 @@ struct ident_analysis_params;
 int cli_option_reference(const char *cmd, const char *text, struct ident_analysis_params *p);
 int cli_option_highpass(const char *cmd, const char *text, struct ident_analysis_params *p);
 
+/* The plausibility findings of an analysis on fp (issue 13): every warning
+ * and error as "warning: TEXT", then the axis-sensitivity sentences of
+ * changed verdicts and the roll bound as "check: TEXT". */
+struct ident_plaus;
+void cli_print_plausibility(FILE *fp, const struct ident_plaus *pl);
+
 /* The subcommands (each in its own cmd_*.c). */
 int cli_cmd_info(int argc, char **argv);
 int cli_cmd_identify(int argc, char **argv);
@@ -77,5 +85,6 @@ int cli_cmd_circles(int argc, char **argv);
 int cli_cmd_simulate(int argc, char **argv);
 int cli_cmd_motion(int argc, char **argv);
 int cli_cmd_analyse(int argc, char **argv);
+int cli_cmd_compare(int argc, char **argv);
 
 #endif /* SHIMMY_CLI_H */

@@ -1,6 +1,6 @@
 /* cmd_identify.c - `shimmy identify RECORDING|MOTION --gear GEAR -o
  * CHARACTERISTICS.csv [--json SUMMARY.json]`: shimmy characteristics per
- * window, events, energy judgement and verdict (identify.h, "analysis"). */
+ * window, events, energy judgement and verdict (identify/analysis.h). */
 #include <getopt.h>
 #include <jansson.h>
 #include <math.h>
@@ -212,8 +212,10 @@ int cli_cmd_identify(int argc, char **argv)
     if (st == SHIMMY_OK && a.json != NULL)
         st = write_json(&an, &a, err, sizeof err);
     if (st == SHIMMY_OK && strcmp(a.out, "-") != 0 &&
-        (a.json == NULL || strcmp(a.json, "-") != 0))
+        (a.json == NULL || strcmp(a.json, "-") != 0)) {
         print_verdicts(&an.result, &an.motion.settings);
+        cli_print_plausibility(stdout, &an.plaus);
+    }
     if (st != SHIMMY_OK)
         cli_error("%s", err);
     ident_analysis_release(&an);

@@ -1,6 +1,6 @@
 /* analysis.c - the whole identification: recording -> motion ->
  * characteristics and verdict, with the tyre parameters from the gear file
- * (identify.h, section "analysis"). */
+ * (identify/analysis.h). */
 #include <jansson.h>
 #include <math.h>
 #include <stdarg.h>
@@ -14,11 +14,14 @@ void ident_analysis_params_init(ident_analysis_params *p)
 {
     ident_motion_params_init(&p->motion);
     ident_char_params_init(&p->chr);
+    ident_plaus_params_init(&p->plaus);
+    p->checks = 1;
 }
 
 void ident_analysis_init(ident_analysis *a)
 {
     memset(a, 0, sizeof *a);
+    ident_plaus_init(&a->plaus);
     ident_motion_init(&a->motion);
     ident_char_result_init(&a->result);
 }
@@ -34,6 +37,7 @@ void ident_analysis_release(ident_analysis *a)
     free(a->a_m); /* tyre load */
     a->a_m = NULL;
     a->a_source[0] = '\0';
+    ident_plaus_init(&a->plaus);
 }
 
 static void add_note(ident_analysis *a, const char *fmt, ...) SHIMMY_PRINTF(2, 3);
@@ -82,7 +86,7 @@ static const char *channel_of(const ingest_gear *gear, ingest_role role)
 }
 
 /*
- * a per sample from the strut load (identify.h, section "tyre load": gauge
+ * a per sample from the strut load (model/tyre_load.h: gauge
  * pressure x A0 or eq. 5.1 -> F_z per tyre -> delta = F_z / c_z -> eq. 4.85)
  * into a_m (caller's, motion.n values); the pressure when the motion has it,
  * else the deflection. *src describes it. SHIMMY_ERR_NOT_FOUND when the gear
@@ -92,14 +96,14 @@ static shimmy_status a_from_load(const ingest_gear *gear, const ident_motion *m,
                                  double *a_m, char *src, size_t srclen, char *err,
                                  size_t errlen)
 {
-    ident_tyre_load L;
-    unsigned bits = ident_tyre_load_from_gear(gear, &L);
-    int use_p = (bits & IDENT_TYRE_LOAD_PRESSURE) && m->strut_pa != NULL;
-    int use_d = !use_p && (bits & IDENT_TYRE_LOAD_DEFLECTION) && m->strut_m != NULL;
+    model_tyre_load L;
+    unsigned bits = model_tyre_load_from_gear(gear, &L);
+    int use_p = (bits & MODEL_TYRE_LOAD_PRESSURE) && m->strut_pa != NULL;
+    int use_d = !use_p && (bits & MODEL_TYRE_LOAD_DEFLECTION) && m->strut_m != NULL;
     if (!use_p && !use_d) {
         snprintf(src, srclen, "%s",
                  bits == 0 ? "" :
-                 bits == IDENT_TYRE_LOAD_PRESSURE
+                 bits == MODEL_TYRE_LOAD_PRESSURE
                      ? " (the gear file's tyre data need the strut pressure, which a "
                        "motion file does not carry: give the recording, or the eq. 5.1 "
                        "constants for the strut deflection)"
@@ -107,7 +111,7 @@ static shimmy_status a_from_load(const ingest_gear *gear, const ident_motion *m,
         return SHIMMY_ERR_NOT_FOUND;
     }
     size_t n_bad = 0;
-    shimmy_status st = ident_tyre_load_series(&L, use_p ? m->strut_pa : NULL, m->strut_m,
+    shimmy_status st = model_tyre_load_series(&L, use_p ? m->strut_pa : NULL, m->strut_m,
                                               m->n, a_m, &n_bad, err, errlen);
     if (st != SHIMMY_OK)
         return st;
@@ -132,7 +136,7 @@ static shimmy_status a_from_load(const ingest_gear *gear, const ident_motion *m,
 static shimmy_status tyre_from_gear(const ingest_gear *gear, ident_analysis *out,
                                     char *err, size_t errlen)
 {
-    ident_tyre_params *t = &out->params.tyre;
+    model_tyre_params *t = &out->params.tyre;
     const ident_motion *m = &out->motion;
     const char *gname = gear->path ? gear->path : "gear file";
     snprintf(out->a_source, sizeof out->a_source, "parameters");
@@ -229,6 +233,22 @@ static shimmy_status characterise(const ingest_gear *gear, const ident_analysis_
     return st;
 }
 
+/* The gear file's own checks (positions); an error among them stops the
+ * analysis with its sentence. */
+static shimmy_status gear_checks(const ingest_gear *gear, const ident_analysis_params *p,
+                                 ident_analysis *out, char *err, size_t errlen)
+{
+    ident_plaus_init(&out->plaus);
+    if (!p->checks)
+        return SHIMMY_OK;
+    ident_plaus_gear(gear, &p->plaus, &out->plaus);
+    for (size_t i = 0; i < out->plaus.n; i++)
+        if (out->plaus.items[i].level == IDENT_PLAUS_ERROR)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "%s",
+                               out->plaus.items[i].text);
+    return SHIMMY_OK;
+}
+
 shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear *gear,
                                  const ident_analysis_params *p, ident_analysis *out,
                                  char *err, size_t errlen)
@@ -253,9 +273,21 @@ shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear 
                            "judgement (give a channel with role = ground_speed, or "
                            "wheel_speed channels and [gear] rolling_radius)",
                            gear->path ? gear->path : "gear file");
-    shimmy_status st = ident_motion_compute(rec, gear, &p->motion, &out->motion, err, errlen);
+    shimmy_status st = gear_checks(gear, p, out, err, errlen);
+    if (st != SHIMMY_OK) {
+        ident_analysis_release(out);
+        return st;
+    }
+    if (p->checks)
+        ident_plaus_recording(rec, gear, &p->plaus, &out->plaus);
+    st = ident_motion_compute(rec, gear, &p->motion, &out->motion, err, errlen);
     if (st == SHIMMY_OK)
         st = characterise(gear, p, out, err, errlen);
+    if (st == SHIMMY_OK && p->checks) {
+        ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus);
+        if (p->plaus.axis_sensitivity)
+            st = ident_plaus_axis_run(rec, gear, p, out, err, errlen);
+    }
     if (st != SHIMMY_OK)
         ident_analysis_release(out);
     return st;
@@ -276,7 +308,12 @@ shimmy_status ident_analysis_run_motion(const ingest_gear *gear,
     out->a_m = NULL;
     out->params = p->chr;
     out->from_motion_file = 1;
-    return characterise(gear, p, out, err, errlen);
+    shimmy_status st = gear_checks(gear, p, out, err, errlen);
+    if (st == SHIMMY_OK)
+        st = characterise(gear, p, out, err, errlen);
+    if (st == SHIMMY_OK && p->checks)
+        ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus);
+    return st;
 }
 
 json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_path,
@@ -293,6 +330,7 @@ json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_p
     for (size_t i = 0; i < a->n_notes; i++)
         json_array_append_new(notes, json_string(a->notes[i]));
     json_object_set_new(root, "notes", notes);
+    json_object_set_new(root, "plausibility", ident_plaus_json(&a->plaus));
     json_t *settings = json_object_get(root, "settings");
     if (settings != NULL)
         json_object_set_new(settings, "motion", ident_motion_settings_json(&a->motion));

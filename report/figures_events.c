@@ -243,7 +243,24 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
             ncv++;
         }
         if (q == Q_APSI) {
-            /* growth fits: A = A0 exp(g t) over the span the event's fit used */
+            /* growth fits: A = A0 exp(g t) over the span the event's fit used.
+             * Up to GROWTH_CURVES events get a curve (and legend entry) each;
+             * with more, all fits share one curve, separated by NaN (a break
+             * in the line), so a panel never exceeds its curve limit. */
+            enum { NG = 60, GROWTH_CURVES = 3 };
+            size_t nfit = 0;
+            for (size_t e = 0; e < r->n_events; e++)
+                nfit += isfinite(r->events[e].growth_per_s) &&
+                        r->events[e].growth_t1_s > r->events[e].growth_t0_s;
+            int shared = nfit > GROWTH_CURVES;
+            double *sx = NULL, *sy = NULL;
+            size_t sn = 0;
+            if (shared) {
+                sx = ra_doubles(a, nfit * (NG + 1));
+                sy = ra_doubles(a, nfit * (NG + 1));
+                if (!sx || !sy)
+                    return NOMEM(err, errlen);
+            }
             for (size_t e = 0; e < r->n_events; e++) {
                 const ident_char_event *ev = &r->events[e];
                 if (!isfinite(ev->growth_per_s) || !(ev->growth_t1_s > ev->growth_t0_s))
@@ -261,8 +278,8 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
                 }
                 if (cnt == 0)
                     continue;
-                enum { NG = 60 };
-                double *gx = ra_doubles(a, NG), *gy = ra_doubles(a, NG);
+                double *gx = shared ? sx + sn : ra_doubles(a, NG);
+                double *gy = shared ? sy + sn : ra_doubles(a, NG);
                 if (!gx || !gy)
                     return NOMEM(err, errlen);
                 for (int i = 0; i < NG; i++) {
@@ -270,10 +287,21 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
                             (ev->growth_t1_s - ev->growth_t0_s) * (double)i / (NG - 1);
                     gy[i] = exp(sum / (double)cnt + ev->growth_per_s * gx[i]);
                 }
+                if (shared) {
+                    sn += NG;
+                    sx[sn] = NAN; /* break the line between events */
+                    sy[sn] = NAN;
+                    sn++;
+                    continue;
+                }
                 cv[ncv++] = ra_curve(ra_printf(a, "event %zu growth fit: %+.2f 1/s", e + 1,
                                                ev->growth_per_s),
                                      gx, gy, NG, REPORT_DRAW_LINE, 3 + (int)(e % 3));
             }
+            if (shared && sn > 1)
+                cv[ncv++] = ra_curve(ra_printf(a, "growth fits of %zu events (rates in the "
+                                               "events table)", nfit),
+                                     sx, sy, sn - 1, REPORT_DRAW_LINE, 3);
         }
         pn[q] = ra_panel(ylab[q], cv + first, ncv - first);
         pn[q].shades = q == Q_F || q == Q_APSI ? sh : sh0;
@@ -317,9 +345,9 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
 }
 
 /* "straight_tangent" -> "straight tangent" */
-static const char *model_words(ra_arena *a, ident_tyre_model id)
+static const char *model_words(ra_arena *a, model_tyre_model id)
 {
-    char *s = ra_printf(a, "%s", ident_tyre_model_name(id));
+    char *s = ra_printf(a, "%s", model_tyre_model_name(id));
     for (char *q = s; q != NULL && *q; q++)
         if (*q == '_')
             *q = ' ';
@@ -334,8 +362,8 @@ static shimmy_status polar_for_event(const report_analysis *in, size_t e, ra_fig
     const ident_char_params *cp = &in->an->params;
     const ident_char_event *ev = &r->events[e];
     double av = cp->tyre.a;
-    ident_tyre tyre;
-    shimmy_status st = ident_tyre_bind(&tyre, cp->reference, &cp->tyre, err, errlen);
+    model_tyre tyre;
+    shimmy_status st = model_tyre_bind(&tyre, cp->reference, &cp->tyre, err, errlen);
     if (st != SHIMMY_OK)
         return st;
     /* circles at the event's shortest and longest wavelength (and the median
@@ -362,9 +390,9 @@ static shimmy_status polar_for_event(const report_analysis *in, size_t e, ra_fig
         return NOMEM(err, errlen);
     size_t nc = 0;
     for (size_t k = 0; k < nl; k++) {
-        ident_tyre_circle c;
-        ident_tyre_circle_at(&tyre, lam[k], &c);
-        if (c.kind != IDENT_TYRE_CIRCLE || !(c.r > 0.0) || !isfinite(c.r))
+        model_tyre_circle c;
+        model_tyre_circle_at(&tyre, lam[k], &c);
+        if (c.kind != MODEL_TYRE_CIRCLE || !(c.r > 0.0) || !isfinite(c.r))
             continue;
         circ[nc].xc = c.xc / av;
         circ[nc].yc = c.yc / av;
@@ -384,7 +412,7 @@ static shimmy_status polar_for_event(const report_analysis *in, size_t e, ra_fig
     }
     if (nc + np == 0)
         return SHIMMY_OK;
-    const ident_tyre_assessment *as = &ev->assess[cp->reference];
+    const model_tyre_assessment *as = &ev->assess[cp->reference];
     memset(pl, 0, sizeof *pl);
     pl->title = ra_printf(a, "Event %zu, %.2f-%.2f s: %s model, σ = %.3ga, t_p = %.3ga", e + 1,
                           ev->t_start_s, ev->t_end_s, model_words(a, cp->reference),
@@ -412,7 +440,7 @@ static shimmy_status polar_for_event(const report_analysis *in, size_t e, ra_fig
         "%.3ga, t_p = %.3ga) at the event's wavelengths; the shaded side has W > 0, where the "
         "tyre feeds energy into the gear motion. Points: the event's usable windows coloured "
         "by time. The judgement uses the event's median point.",
-        e + 1, ident_tyre_model_title(cp->reference), av, tyre.sigma / av, tyre.t_p / av);
+        e + 1, model_tyre_model_title(cp->reference), av, tyre.sigma / av, tyre.t_p / av);
     char stem[32];
     snprintf(stem, sizeof stem, "stability_event%zu", e + 1);
     if (ra_add_event(fs, stem, (long)e, f, cap))
@@ -445,15 +473,15 @@ shimmy_status ra_fig_stability(const report_analysis *in, const report_analysis_
     if (me < 0)
         return SHIMMY_OK;
     const ident_char_event *ev = &r->events[me];
-    const char **labels = ra_alloc(a, IDENT_TYRE_N_MODELS * sizeof *labels);
-    double *val = ra_doubles(a, IDENT_TYRE_N_MODELS);
+    const char **labels = ra_alloc(a, MODEL_TYRE_N_MODELS * sizeof *labels);
+    double *val = ra_doubles(a, MODEL_TYRE_N_MODELS);
     report_bars *b = ra_alloc(a, sizeof *b);
     if (!labels || !val || !b)
         return NOMEM(err, errlen);
-    for (int k = 0; k < IDENT_TYRE_N_MODELS; k++) {
+    for (int k = 0; k < MODEL_TYRE_N_MODELS; k++) {
         labels[k] = k == (int)cp->reference
-                        ? ra_printf(a, "%s (reference)", ident_tyre_model_name(k))
-                        : ident_tyre_model_name(k);
+                        ? ra_printf(a, "%s (reference)", model_tyre_model_name(k))
+                        : model_tyre_model_name(k);
         val[k] = ev->assess[k].robustness;
     }
     memset(b, 0, sizeof *b);
@@ -461,7 +489,7 @@ shimmy_status ra_fig_stability(const report_analysis *in, const report_analysis_
     b->xlabel = "fraction of the tyre-parameter box with W > 0";
     b->labels = labels;
     b->values = val;
-    b->n = IDENT_TYRE_N_MODELS;
+    b->n = MODEL_TYRE_N_MODELS;
     b->vmin = b->vmax = NAN;
     b->decimals = 2;
     report_figure f = report_figure_bars(b);
