@@ -8,6 +8,7 @@
  * it is required, its default and its valid range.
  */
 #include "model/gear.h"
+#include "model/nonlinear.h"
 
 #include <errno.h>
 #include <ini.h>
@@ -153,6 +154,8 @@ typedef struct entry {
     const char *set; /* the --set text (borrowed) when line == 0 */
 } entry;
 
+#define SEC_ELEMENT (-3)
+
 typedef struct reader {
     const char *name;
     FILE *fp;          /* file source, or */
@@ -161,7 +164,8 @@ typedef struct reader {
     char *buf;
     size_t cap;
     unsigned line;
-    int section;       /* -1 before any section, -2 unknown */
+    int section;       /* -1 before any section, -2 unknown, SEC_ELEMENT a
+                          non-linear element's section (model/nonlinear.h) */
     entry ent[N_KEYS];
     unsigned seen[N_KEYS];
     shimmy_status status;
@@ -255,7 +259,9 @@ static char *read_line(char *str, int num, void *stream)
         *e = '\0';
         char *nm = trim(s + 1);
         r->section = find_section(nm);
-        if (r->section < 0) {
+        if (r->section < 0 && model_nonlinear_is_section(nm))
+            r->section = SEC_ELEMENT; /* read by model_nonlinear_read */
+        else if (r->section < 0) {
             fail(r, SHIMMY_ERR_FORMAT,
                  "%s:%u: unknown section [%s] (expected [model], [structure] or [tyre])",
                  r->name, r->line, nm);
@@ -282,6 +288,8 @@ static int handler(void *user, const char *section, const char *name, const char
     reader *r = user;
     if (r->status)
         return 0;
+    if (r->section == SEC_ELEMENT)
+        return 1;
     if (r->section < 0)
         return fail(r, SHIMMY_ERR_FORMAT, "%s:%u: key '%s' before any [section]", r->name,
                     r->line, name);

@@ -192,4 +192,22 @@ shimmy_status model_sim_limit_cycle(const model_sim_plant *plant, const model_no
 shimmy_status model_sim_eigenvalues(const model_sim_plant *plant, double v_mps, double *re,
                                     double *im, char *err, size_t errlen);
 
+/* ------------------------------------------------------ gear models -- */
+
+struct model_gear;
+/*
+ * The plant of a gear model (model/gear.h): model_gear_ports with the yaw
+ * element opened at every speed the run needs (pl->ctx borrows g, which
+ * must outlive the plant); c_psi and, for the trailing wheel, k_psi close
+ * it; twin-wheel gear: two tyres and wheels at y = +w (wheel 1) and -w,
+ * R and R_e of eq. 3.10-3.13; trailing wheel: one wheel, R = R_e =
+ * rolling_radius. v_mps: a speed the ports can be built at (checks them).
+ */
+shimmy_status model_sim_plant_from_gear(const struct model_gear *g, double v_mps,
+                                        model_sim_plant *pl, char *err, size_t errlen);
+/* The gear's linear shimmy damper (section 3.6, opened with the yaw element)
+ * as the series element of nl; an error when nl has a [nonlinear_damper] too. */
+shimmy_status model_sim_elements_for_gear(const struct model_gear *g, model_nonlinear *nl,
+                                          char *err, size_t errlen);
+
 #endif /* SHIMMY_MODEL_SIMULATE_H */
