@@ -75,6 +75,8 @@ int cli_cmd_info(int argc, char **argv);
 int cli_cmd_identify(int argc, char **argv);
 int cli_cmd_circles(int argc, char **argv);
 int cli_cmd_simulate(int argc, char **argv);
+/* `shimmy simulate --model ...` (cmd_simulate_model.c); cli_cmd_simulate hands over. */
+int cli_cmd_simulate_model(int argc, char **argv);
 int cli_cmd_motion(int argc, char **argv);
 int cli_cmd_analyse(int argc, char **argv);
 

@@ -15,6 +15,8 @@ static void print_help(void)
 {
     printf("Usage: shimmy simulate SCENARIO -o RECORDING.csv|.mat [--seed N] "
            "[--format v5|v73]\n"
+           "       shimmy simulate --model MODEL.ini --speed V --duration T -o RECORDING "
+           "(see shimmy simulate --model x --help)\n"
            "Writes a synthetic landing recording with exactly known motion, its gear\n"
            "file (RECORDING with extension .gear) and its truth file (.truth.json).\n\n"
            "Scenarios:\n");
@@ -46,6 +48,9 @@ static int parse_seed(const char *text, uint64_t *out)
 
 int cli_cmd_simulate(int argc, char **argv)
 {
+    for (int i = 1; i < argc; i++) /* a gear model instead of a scenario */
+        if (strcmp(argv[i], "--model") == 0 || strncmp(argv[i], "--model=", 8) == 0)
+            return cli_cmd_simulate_model(argc, argv);
     const char *scenario = NULL, *out = NULL, *seed_text = NULL, *format_text = NULL;
     enum { O_SEED = 256, O_FORMAT };
     static const struct option longopts[] = {{"output", required_argument, NULL, 'o'},

@@ -175,11 +175,17 @@ shimmy_status model_nonlinear_finish(model_nonlinear *nl, const char *path,
 
 /*
  * Reads only the element sections (and the eq. 1.1 references of [model])
- * of a model file, ignoring every other section: what a caller that already
- * read the gear through the gear-model reader uses for the elements.
+ * of a model file, ignoring every other section (model_gear_read reads
+ * those and skips these): what a caller that reads the gear through the
+ * gear-model reader uses for the elements. overrides[0..n) are `--set`
+ * texts "section.key=value"; those for element sections replace or add
+ * that key (in the file's units), the others are ignored here.
  */
-shimmy_status model_nonlinear_read(const char *path, model_nonlinear *nl, char *err,
+shimmy_status model_nonlinear_read(const char *path, const char *const *overrides,
+                                   size_t n_overrides, model_nonlinear *nl, char *err,
                                    size_t errlen);
+/* 1 when a --set text "section.key=value" names an element section. */
+int model_nonlinear_is_override(const char *text);
 
 /* Writes the present element sections as INI text (SI; for --set round
  * trips and documentation). */

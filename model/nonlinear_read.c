@@ -284,7 +284,48 @@ static int on_key(void *user, const char *section, const char *name, const char 
     return c->st == SHIMMY_OK;
 }
 
-shimmy_status model_nonlinear_read(const char *path, model_nonlinear *nl, char *err,
+int model_nonlinear_is_override(const char *text)
+{
+    const char *dot = strchr(text, '.');
+    char sec[64];
+    if (dot == NULL || (size_t)(dot - text) >= sizeof sec)
+        return 0;
+    memcpy(sec, text, (size_t)(dot - text));
+    sec[dot - text] = '\0';
+    return model_nonlinear_is_section(sec);
+}
+
+/* "section.key=value" replacing (or adding) that key, before the conversion. */
+static shimmy_status apply_override(model_nonlinear *nl, const char *text, char *err,
+                                    size_t errlen)
+{
+    const char *dot = strchr(text, '.'), *eq = strchr(text, '=');
+    char sec[64], key[64];
+    if (dot == NULL || eq == NULL || eq < dot || (size_t)(dot - text) >= sizeof sec ||
+        (size_t)(eq - dot - 1) >= sizeof key)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "--set %s: expected section.key=value",
+                           text);
+    memcpy(sec, text, (size_t)(dot - text));
+    sec[dot - text] = '\0';
+    memcpy(key, dot + 1, (size_t)(eq - dot - 1));
+    key[eq - dot - 1] = '\0';
+    for (size_t i = 0; i < N_KEYS; i++)
+        if (strcmp(KEYS[i].section, sec) == 0 && strcmp(KEYS[i].key, key) == 0)
+            *slot(nl, &KEYS[i]) = NAN;
+    char label[160];
+    snprintf(label, sizeof label, "--set %s.%s", sec, key);
+    shimmy_status st = model_nonlinear_key(nl, label, 0, 0, sec, key, eq + 1, err, errlen);
+    if (st != SHIMMY_OK) {
+        /* "--set s.k:0: [s] k: ..." reads better without the line */
+        char *colon = strstr(err, ":0: ");
+        if (colon != NULL)
+            memmove(colon + 1, colon + 3, strlen(colon + 3) + 1);
+    }
+    return st;
+}
+
+shimmy_status model_nonlinear_read(const char *path, const char *const *overrides,
+                                   size_t n_overrides, model_nonlinear *nl, char *err,
                                    size_t errlen)
 {
     model_nonlinear_init(nl);
@@ -299,8 +340,14 @@ shimmy_status model_nonlinear_read(const char *path, model_nonlinear *nl, char *
     if (c.st != SHIMMY_OK)
         return c.st;
     if (rc != 0)
-        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s:%u: syntax error", path,
-                           rc > 0 ? c.line : c.line);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s:%u: syntax error", path, c.line);
+    for (size_t i = 0; i < n_overrides; i++) {
+        if (!model_nonlinear_is_override(overrides[i]))
+            continue;
+        shimmy_status st = apply_override(nl, overrides[i], err, errlen);
+        if (st != SHIMMY_OK)
+            return st;
+    }
     double f = 1.0, l = 1.0;
     if (!isnan(c.ref_force) && !isnan(c.ref_length)) {
         f = c.ref_force;

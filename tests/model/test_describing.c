@@ -129,7 +129,7 @@ static void sections_read(void **state)
                         "[tyre_saturation]\nfriction_coefficient = 0.8\nvertical_load = 5000\n");
     model_nonlinear nl;
     char err[SHIMMY_ERRLEN];
-    assert_int_equal(model_nonlinear_read(p, &nl, err, sizeof err), SHIMMY_OK);
+    assert_int_equal(model_nonlinear_read(p, NULL, 0, &nl, err, sizeof err), SHIMMY_OK);
     assert_true(nl.freeplay.present && nl.friction.present && nl.damper.present &&
                 nl.saturation.present);
     assert_close(nl.freeplay.half_gap_rad, 0.5 * M_PI / 180.0, 1e-15, 0.0);
@@ -144,9 +144,20 @@ static void sections_read(void **state)
                   "[model]\nreference_mass = 25\nreference_length = 0.3\n"
                   "reference_force = 3750\n[friction]\nmoment = 0.1\n"
                   "[tyre_saturation]\nfriction_coefficient = 0.8\nvertical_load = 1\n");
-    assert_int_equal(model_nonlinear_read(p, &nl, err, sizeof err), SHIMMY_OK);
+    assert_int_equal(model_nonlinear_read(p, NULL, 0, &nl, err, sizeof err), SHIMMY_OK);
     assert_close(nl.friction.moment_nm, 0.1 * 3750 * 0.3, 1e-15, 0.0);
     assert_close(nl.saturation.vertical_load_n, 3750, 1e-15, 0.0);
+    /* --set replaces a key (file units) or adds one; errors name the option */
+    const char *set[] = {"friction.moment=0.2", "structure.mass=3",
+                         "freeplay.half_gap=0.1"};
+    assert_int_equal(model_nonlinear_read(p, set, 3, &nl, err, sizeof err), SHIMMY_OK);
+    assert_close(nl.friction.moment_nm, 0.2 * 3750 * 0.3, 1e-15, 0.0);
+    assert_true(nl.freeplay.present);
+    assert_close(nl.freeplay.half_gap_rad, 0.1 * M_PI / 180, 1e-15, 0.0);
+    const char *bad[] = {"freeplay.half_gap=-1"};
+    assert_int_equal(model_nonlinear_read(p, bad, 1, &nl, err, sizeof err), SHIMMY_ERR_INVALID);
+    assert_string_equal(err, "--set freeplay.half_gap: [freeplay] half_gap: half_gap must be "
+                             "> 0 (got -1 deg)");
     free(p);
     test_support_rmtree(dir);
 }
@@ -157,7 +168,7 @@ static void expect_error(const char *dir, const char *text, shimmy_status want,
     char *p = write_tmp(dir, "bad.ini", text);
     model_nonlinear nl;
     char err[SHIMMY_ERRLEN] = "";
-    shimmy_status st = model_nonlinear_read(p, &nl, err, sizeof err);
+    shimmy_status st = model_nonlinear_read(p, NULL, 0, &nl, err, sizeof err);
     if (st != want || strstr(err, needle) == NULL)
         fprintf(stderr, "got %d '%s', want %d '%s'\n", (int)st, err, (int)want, needle);
     assert_int_equal(st, want);
