@@ -77,6 +77,11 @@ int cli_cmd_circles(int argc, char **argv);
 int cli_cmd_simulate(int argc, char **argv);
 /* `shimmy simulate --model ...` (cmd_simulate_model.c); cli_cmd_simulate hands over. */
 int cli_cmd_simulate_model(int argc, char **argv);
+/* `shimmy stability MODEL --speed V --amplitude A0:A1:N -o OUT.csv|-`
+ * (cmd_stability_amplitude.c); v_mps in m/s. */
+struct model_gear;
+int cli_stability_amplitude(const struct model_gear *g, const char *const *set, size_t nset,
+                            double v_mps, const char *range, const char *out);
 int cli_cmd_motion(int argc, char **argv);
 int cli_cmd_analyse(int argc, char **argv);
 int cli_cmd_stability(int argc, char **argv);

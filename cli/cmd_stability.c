@@ -11,6 +11,7 @@
 
 #include "cli/cli.h"
 #include "model/gear.h"
+#include "model/nonlinear.h"
 #include "report/report_stability.h"
 
 #define CMD "stability"
@@ -41,6 +42,10 @@ static void print_help(void)
         "                      default of --speed), nyquist (open loop at --speed, fig.\n"
         "                      2.29/3.5), map (default of --map)\n"
         "  --fmax HZ           highest frequency of the open loop (default 40)\n"
+        "  --amplitude A0:A1:N with --speed: least damping against the amplitude (deg)\n"
+        "                      of the non-linear elements' describing functions (fig.\n"
+        "                      5.27) and the predicted limit cycle; table amplitude_deg,\n"
+        "                      damping_ratio,freq_hz\n"
         "  -o OUT.csv|-        the table; OUT.svg|.png|.pdf the figure\n"
         "  -h, --help          this text\n"
         "\n"
@@ -122,7 +127,7 @@ static shimmy_status write_modes_csv(const model_gear_sweep *s, const char *path
 }
 
 typedef struct stab_args {
-    const char *model, *speed, *sweep, *plot, *out, *fmax, *map1, *map2;
+    const char *model, *speed, *sweep, *plot, *out, *fmax, *map1, *map2, *amplitude;
     const char *set[MAX_SET];
     size_t nset;
 } stab_args;
@@ -156,6 +161,8 @@ static int parse_args(int argc, char **argv, stab_args *a)
             rc = cli_set_once(&a->out, v, CMD, arg);
         else if (!strcmp(arg, "--fmax"))
             rc = cli_set_once(&a->fmax, v, CMD, arg);
+        else if (!strcmp(arg, "--amplitude"))
+            rc = cli_set_once(&a->amplitude, v, CMD, arg);
         else if (!strcmp(arg, "--set")) {
             if (a->nset >= MAX_SET)
                 return cli_usage_error(CMD, "at most %d --set options", MAX_SET);
@@ -355,12 +362,25 @@ int cli_cmd_stability(int argc, char **argv)
     model_gear g;
     char err[SHIMMY_ERRLEN];
     model_gear_init(&g);
-    shimmy_status st = model_gear_read(a.model, a.set, a.nset, &g, err, sizeof err);
+    /* --set of the non-linear element sections go to model/nonlinear.h */
+    const char *gset[MAX_SET];
+    size_t ngset = 0;
+    for (size_t i = 0; i < a.nset; i++)
+        if (!model_nonlinear_is_override(a.set[i]))
+            gset[ngset++] = a.set[i];
+    shimmy_status st = model_gear_read(a.model, gset, ngset, &g, err, sizeof err);
     if (st) {
         cli_error("%s", err);
         return cli_exit_for(st);
     }
     const double vref = model_gear_speed_ref(&g);
+    if (a.amplitude) {
+        rc = a.speed == NULL ? cli_usage_error(CMD, "--amplitude needs --speed")
+                             : cli_stability_amplitude(&g, a.set, a.nset, v1 * vref,
+                                                       a.amplitude, a.out);
+        model_gear_release(&g);
+        return rc;
+    }
     const int quiet = !strcmp(a.out, "-");
     if (a.map1) {
         rc = run_map(&g, v1 * vref, a.map1, a.map2, a.plot, a.out, quiet);
