@@ -52,7 +52,8 @@ int cli_stability_amplitude(const model_gear *g, const char *const *set, size_t 
                          g->path);
     if (st == SHIMMY_OK)
         st = model_sim_plant_from_gear(g, v_mps, &pl, err, sizeof err);
-    double *zeta = NULL, *freq = NULL, a_lc = NAN, f_lc = NAN;
+    double *zeta = NULL, *freq = NULL;
+    model_sim_cycles lc;
     if (st == SHIMMY_OK) {
         zeta = malloc(n * sizeof *zeta);
         freq = malloc(n * sizeof *freq);
@@ -61,8 +62,8 @@ int cli_stability_amplitude(const model_gear *g, const char *const *set, size_t 
     }
     const double deg = M_PI / 180.0;
     if (st == SHIMMY_OK)
-        st = model_sim_limit_cycle(&pl, &nl, v_mps, a0 * deg, a1 * deg, n, zeta, freq, &a_lc,
-                                   &f_lc, err, sizeof err);
+        st = model_sim_limit_cycle(&pl, &nl, v_mps, a0 * deg, a1 * deg, n, zeta, freq, &lc, err,
+                                   sizeof err);
     shimmy_afile af;
     if (st == SHIMMY_OK)
         st = shimmy_afile_open(&af, out, err, sizeof err);
@@ -79,13 +80,17 @@ int cli_stability_amplitude(const model_gear *g, const char *const *set, size_t 
     }
     if (st == SHIMMY_OK && strcmp(out, "-") != 0) {
         const char *of = nl.damper.present ? "the damper's rotation x_d" : "the yaw element";
-        if (isnan(a_lc))
+        if (isnan(lc.a_stable) && isnan(lc.a_unstable))
             printf("no limit cycle between %g and %g deg (least damping %+.4f %% to %+.4f %%)\n",
                    a0, a1, 100 * zeta[0], 100 * zeta[n - 1]);
-        else
+        if (!isnan(lc.a_stable))
             printf("limit cycle: amplitude %.6g deg of %s, %.4f Hz (least damping crosses zero "
                    "from below)\n",
-                   a_lc / deg, of, f_lc);
+                   lc.a_stable / deg, of, lc.f_stable);
+        if (!isnan(lc.a_unstable))
+            printf("unstable limit cycle (threshold): amplitude %.6g deg of %s, %.4f Hz "
+                   "(smaller disturbances decay, larger ones grow)\n",
+                   lc.a_unstable / deg, of, lc.f_unstable);
     }
     free(zeta);
     free(freq);

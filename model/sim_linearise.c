@@ -184,37 +184,51 @@ shimmy_status model_sim_linearised(const model_sim_plant *plant, const model_non
     return st;
 }
 
+/* Bisection of the zero of the least damping between amplitudes lo and hi
+ * (damping z_lo at lo); the frequency there into *f. */
+static shimmy_status crossing(const model_sim_plant *plant, const model_nonlinear *nl,
+                              double v_mps, double lo, double hi, double z_lo, double *a,
+                              double *f, char *err, size_t errlen)
+{
+    shimmy_status st = SHIMMY_OK;
+    double z;
+    for (int it = 0; it < 60 && st == SHIMMY_OK && hi - lo > 1e-12 * hi; it++) {
+        double mid = 0.5 * (lo + hi);
+        st = model_sim_linearised(plant, nl, v_mps, mid, &z, f, err, errlen);
+        if ((z < 0.0) == (z_lo < 0.0))
+            lo = mid;
+        else
+            hi = mid;
+    }
+    *a = 0.5 * (lo + hi);
+    return st;
+}
+
 shimmy_status model_sim_limit_cycle(const model_sim_plant *plant, const model_nonlinear *nl,
                                     double v_mps, double a0, double a1, size_t n_points,
-                                    double *damping, double *freq_hz, double *a_cycle,
-                                    double *f_cycle, char *err, size_t errlen)
+                                    double *damping, double *freq_hz, model_sim_cycles *out,
+                                    char *err, size_t errlen)
 {
     if (!(a0 > 0.0) || !(a1 > a0) || n_points < 2 || !isfinite(a1))
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "amplitude range %g:%g:%zu: needs 0 < A0 < A1 and N >= 2", a0, a1,
                            n_points);
-    *a_cycle = NAN;
-    *f_cycle = NAN;
+    out->a_stable = out->f_stable = out->a_unstable = out->f_unstable = NAN;
     shimmy_status st = SHIMMY_OK;
+    double step = (a1 - a0) / (double)(n_points - 1);
     for (size_t i = 0; i < n_points && st == SHIMMY_OK; i++) {
-        double a = a0 + (a1 - a0) * (double)i / (double)(n_points - 1);
+        double a = a0 + step * (double)i;
         st = model_sim_linearised(plant, nl, v_mps, a, &damping[i], &freq_hz[i], err, errlen);
-        /* the first crossing from unstable (< 0) to stable: a stable limit cycle */
-        if (st == SHIMMY_OK && i > 0 && isnan(*a_cycle) && damping[i - 1] < 0.0 &&
-            damping[i] >= 0.0) {
-            double lo = a - (a1 - a0) / (double)(n_points - 1), hi = a, zl = damping[i - 1];
-            double z, f = freq_hz[i];
-            for (int it = 0; it < 60 && st == SHIMMY_OK && hi - lo > 1e-12 * hi; it++) {
-                double mid = 0.5 * (lo + hi);
-                st = model_sim_linearised(plant, nl, v_mps, mid, &z, &f, err, errlen);
-                if ((z < 0.0) == (zl < 0.0))
-                    lo = mid;
-                else
-                    hi = mid;
-            }
-            *a_cycle = 0.5 * (lo + hi);
-            *f_cycle = f;
-        }
+        if (st != SHIMMY_OK || i == 0)
+            continue;
+        int up = damping[i - 1] < 0.0 && damping[i] >= 0.0;   /* unstable -> stable */
+        int down = damping[i - 1] >= 0.0 && damping[i] < 0.0; /* stable -> unstable */
+        if (up && isnan(out->a_stable))
+            st = crossing(plant, nl, v_mps, a - step, a, damping[i - 1], &out->a_stable,
+                          &out->f_stable, err, errlen);
+        else if (down && isnan(out->a_unstable))
+            st = crossing(plant, nl, v_mps, a - step, a, damping[i - 1], &out->a_unstable,
+                          &out->f_unstable, err, errlen);
     }
     return st;
 }

@@ -174,15 +174,21 @@ shimmy_status model_sim_linearised(const model_sim_plant *plant, const model_non
  * The least damping against amplitude (figure 5.27): model_sim_linearised at
  * n_points amplitudes evenly spaced over [a0, a1] (rad; 0 < a0 < a1,
  * n_points >= 2) into damping[] and freq_hz[] (caller's, n_points each), and
- * the predicted limit-cycle amplitude: the first amplitude where the least
- * damping crosses zero from below (unstable to stable: a stable limit
- * cycle), refined by bisection, with its frequency; NAN in both when there
- * is no such crossing in the range.
+ * the predicted limit cycles where the least damping crosses zero, refined
+ * by bisection: the first crossing from below (unstable to stable with
+ * growing amplitude: a stable limit cycle, as free-play and the damper give)
+ * and the first from above (stable to unstable: an unstable one, the
+ * threshold amplitude friction gives: smaller disturbances decay, larger
+ * grow); NAN when there is none in the range.
  */
+typedef struct model_sim_cycles {
+    double a_stable, f_stable;     /* rad, Hz */
+    double a_unstable, f_unstable; /* rad, Hz */
+} model_sim_cycles;
 shimmy_status model_sim_limit_cycle(const model_sim_plant *plant, const model_nonlinear *nl,
                                     double v_mps, double a0, double a1, size_t n_points,
-                                    double *damping, double *freq_hz, double *a_cycle,
-                                    double *f_cycle, char *err, size_t errlen);
+                                    double *damping, double *freq_hz, model_sim_cycles *out,
+                                    char *err, size_t errlen);
 
 /*
  * The linear closed loop's eigenvalues at v (the yaw element closed with

@@ -199,11 +199,13 @@ static void damper_limit_cycle_matches_harmonic_balance(void **state)
     tw_plant(&p, &pl);
     model_nonlinear nl;
     damper_elements(&nl);
-    double zeta[300], freq[300], a_lc, f_lc;
+    double zeta[300], freq[300];
+    model_sim_cycles lc;
     char err[SHIMMY_ERRLEN];
-    assert_int_equal(model_sim_limit_cycle(&pl, &nl, 30.0, 1e-4, 0.03, 300, zeta, freq, &a_lc,
-                                           &f_lc, err, sizeof err),
+    assert_int_equal(model_sim_limit_cycle(&pl, &nl, 30.0, 1e-4, 0.03, 300, zeta, freq, &lc,
+                                           err, sizeof err),
                      SHIMMY_OK);
+    double a_lc = lc.a_stable;
     assert_true(zeta[0] < 0.0 && isfinite(a_lc));
     /* from below and from above the cycle: both settle on it */
     const double start[] = {0.2, 3.0};
@@ -236,11 +238,13 @@ static void freeplay_limit_cycle_matches_harmonic_balance(void **state)
     model_nonlinear_init(&nl);
     nl.freeplay.present = 1;
     nl.freeplay.half_gap_rad = 0.005;
-    double zeta[200], freq[200], a_lc, f_lc;
+    double zeta[200], freq[200];
+    model_sim_cycles lc;
     char err[SHIMMY_ERRLEN];
-    assert_int_equal(model_sim_limit_cycle(&pl, &nl, 40.0, 1e-4, 0.1, 200, zeta, freq, &a_lc,
-                                           &f_lc, err, sizeof err),
+    assert_int_equal(model_sim_limit_cycle(&pl, &nl, 40.0, 1e-4, 0.1, 200, zeta, freq, &lc,
+                                           err, sizeof err),
                      SHIMMY_OK);
+    double a_lc = lc.a_stable;
     assert_true(isfinite(a_lc));
     model_sim_params sp;
     model_sim_params_init(&sp);
@@ -261,6 +265,50 @@ static void freeplay_limit_cycle_matches_harmonic_balance(void **state)
     assert_true(tail_amplitude(&lin, "psi", 2.0) < 1e-3 * 0.01);
     ingest_recording_release(&lin);
     ingest_recording_release(&rec);
+}
+
+/* Coulomb friction (section 5.4) on the unstable trailing wheel: eq. 5.7's
+ * damping falls with amplitude, so the harmonic balance gives a threshold
+ * (an unstable limit cycle): smaller disturbances decay, larger ones grow. */
+static void friction_threshold(void **state)
+{
+    (void)state;
+    tw_params p = tw_default();
+    model_sim_plant pl;
+    tw_plant(&p, &pl);
+    model_nonlinear nl;
+    model_nonlinear_init(&nl);
+    nl.friction.present = 1;
+    nl.friction.moment_nm = 2.0;
+    nl.friction.regularisation_rps = MODEL_FRICTION_REG_DEFAULT;
+    double zeta[200], freq[200];
+    model_sim_cycles lc;
+    char err[SHIMMY_ERRLEN];
+    assert_int_equal(model_sim_limit_cycle(&pl, &nl, 40.0, 1e-3, 0.1, 200, zeta, freq, &lc, err,
+                                           sizeof err),
+                     SHIMMY_OK);
+    assert_true(zeta[0] > 0.0 && zeta[199] < 0.0 && isfinite(lc.a_unstable));
+    assert_true(isnan(lc.a_stable));
+    const double factor[] = {0.8, 1.25};
+    for (int k = 0; k < 2; k++) {
+        model_sim_params sp;
+        model_sim_params_init(&sp);
+        sp.v0_mps = 40.0;
+        sp.duration_s = 3.0;
+        sp.disturbance = MODEL_SIM_DIST_YAW;
+        sp.disturbance_value = factor[k] * lc.a_unstable;
+        ingest_recording rec;
+        run(&p, &nl, &sp, &rec);
+        const ingest_channel *psi = chan(&rec, "psi");
+        double first = max_abs(psi->samples, 0, 256), last = tail_amplitude(&rec, "psi", 0.2);
+        printf("    friction threshold %.5g rad: from %.2f of it, %.4g -> %.4g rad\n",
+               lc.a_unstable, factor[k], first, last);
+        if (k == 0)
+            assert_true(last < 0.5 * first);
+        else
+            assert_true(last > 2.0 * first);
+        ingest_recording_release(&rec);
+    }
 }
 
 /* Halving the tolerance changes the limit-cycle amplitude by < 0.1 %. */
@@ -498,6 +546,7 @@ int test_model_simulate(void)
         cmocka_unit_test(linear_matches_eigenvalue),
         cmocka_unit_test(damper_limit_cycle_matches_harmonic_balance),
         cmocka_unit_test(freeplay_limit_cycle_matches_harmonic_balance),
+        cmocka_unit_test(friction_threshold),
         cmocka_unit_test(limit_cycle_converges),
         cmocka_unit_test(below_threshold_decays),
         cmocka_unit_test(inputs),
