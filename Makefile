@@ -20,7 +20,7 @@ SAN      ?=
 # Debian's interpreter with NumPy/SciPy/pandas (the first python3 on PATH may lack them).
 PYTHON   ?= /usr/bin/python3
 
-PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo
+PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo nettle
 CSV_CFLAGS    ?=
 CSV_LIBS      ?= -lcsv
 UDUNITS_CFLAGS ?=
@@ -36,7 +36,7 @@ ALL_LDFLAGS  = $(SAN) -pthread $(LDFLAGS)
 ALL_LDLIBS   = $(PKG_LIBS) $(CSV_LIBS) $(UDUNITS_LIBS) -lm $(LDLIBS)
 
 # Every library folder is compiled into one archive; cli/ is the command layer.
-LIB_DIRS  = common ingest dsp identify report testdata
+LIB_DIRS  = common ingest dsp identify report campaign testdata
 LIB_SRCS  = $(foreach d,$(LIB_DIRS),$(wildcard $(d)/*.c))
 CLI_SRCS  = $(wildcard cli/*.c)
 LIB_OBJS  = $(LIB_SRCS:%.c=$(BUILD)/obj/%.o)
@@ -58,7 +58,7 @@ DEMO_GEAR      ?= testdata/flight228.gear
 DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-dev \
                   libinih-dev libudunits2-dev libplplot-dev plplot-driver-cairo \
                   liblapacke-dev libcmocka-dev libjansson-dev \
-                  libcairo2-dev libpango1.0-dev zlib1g-dev \
+                  libcairo2-dev libpango1.0-dev zlib1g-dev nettle-dev parallel \
                   python3-numpy python3-scipy python3-pandas python3-h5py python3-jsonschema \
                   poppler-utils
 BROWSER_PACKAGES = chromium

@@ -77,5 +77,6 @@ int cli_cmd_circles(int argc, char **argv);
 int cli_cmd_simulate(int argc, char **argv);
 int cli_cmd_motion(int argc, char **argv);
 int cli_cmd_analyse(int argc, char **argv);
+int cli_cmd_screen(int argc, char **argv);
 
 #endif /* SHIMMY_CLI_H */

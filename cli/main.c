@@ -11,6 +11,7 @@ static const cli_command commands[] = {
     {"motion", cli_cmd_motion, "axle motion (y_axle, y_c, yaw, roll, speed) from a recording"},
     {"identify", cli_cmd_identify, "shimmy characteristics, events, energy judgement, verdict"},
     {"analyse", cli_cmd_analyse, "the whole investigation: report (HTML, PDF), figures, data"},
+    {"screen", cli_cmd_screen, "a whole campaign: every landing, isolated, resumable, shards"},
 };
 
 static void print_help(FILE *out)

@@ -64,6 +64,17 @@ shimmy_status rp_check_polar(const report_polar *p, char *err, size_t errlen)
                                "polar plot: no finite point (all %zu are NaN) and no circle",
                                p->npoints);
     }
+    if (p->group != NULL) {
+        if (p->ngroups < 1 || p->ngroups > 12 || p->group_labels == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                               "polar plot: %zu groups (1..12, with labels)", p->ngroups);
+        for (size_t g = 0; g < p->ngroups; g++) {
+            char what[48];
+            snprintf(what, sizeof what, "polar plot: group %zu: label", g + 1);
+            if (rp_check_text(what, p->group_labels[g], 1, err, errlen))
+                return SHIMMY_ERR_INVALID;
+        }
+    }
     if (p->text != NULL) {
         size_t len = strlen(p->text);
         if (len > MAX_TEXT)
@@ -162,7 +173,7 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
         xhi = fmax(xhi, e * cos(xi));
         ylo = fmin(ylo, e * sin(xi));
         yhi = fmax(yhi, e * sin(xi));
-        if (p->t != NULL && isfinite(p->t[i])) {
+        if (p->group == NULL && p->t != NULL && isfinite(p->t[i])) {
             if (nt == 0 || p->t[i] < tmin)
                 tmin = p->t[i];
             if (nt == 0 || p->t[i] > tmax)
@@ -314,14 +325,24 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
             px[i] = e * cos(xi);
             py[i] = e * sin(xi);
         }
-        plcol0(RP_GREY);
-        rp_width(c, 0.5);
-        rp_polyline(px, py, p->npoints);
+        if (p->group == NULL) {
+            plcol0(RP_GREY);
+            rp_width(c, 0.5);
+            rp_polyline(px, py, p->npoints);
+        }
         rp_colormap(REPORT_CMAP_VIRIDIS);
         rp_charsize(c, 0.9);
         for (size_t i = 0; i < p->npoints; i++) {
             if (!(isfinite(px[i]) && isfinite(py[i])))
                 continue;
+            if (p->group != NULL) {
+                int g = p->group[i];
+                if (g < 0 || (size_t)g >= p->ngroups)
+                    continue;
+                plcol0(rp_style_colour(g));
+                plstring(1, &px[i], &py[i], rp_style_marker(g));
+                continue;
+            }
             if (nt > 0 && p->t != NULL && isfinite(p->t[i]))
                 plcol1(tmax > tmin ? (p->t[i] - tmin) / (tmax - tmin) : 0.5);
             else
@@ -345,7 +366,10 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
     for (size_t i = 0; i < p->ncircles; i++)
         rp_legend_line(&lg, p->circles[i].label,
                        p->circles[i].style >= 0 ? p->circles[i].style : (int)i, 1, 0);
-    if (p->npoints > 0)
+    if (p->npoints > 0 && p->group != NULL)
+        for (size_t g = 0; g < p->ngroups; g++)
+            rp_legend_line(&lg, p->group_labels[g], (int)g, 0, 1);
+    else if (p->npoints > 0)
         rp_legend_line(&lg, p->points_label != NULL && p->points_label[0] ? p->points_label
                                                                           : "measured windows",
                        100 + RP_GREY, 0, 1);

@@ -182,6 +182,13 @@ typedef struct report_polar {
     size_t npoints;            /* ncircles + npoints >= 1; non-finite points
                                   are skipped */
     const char *points_label;  /* legend text, NULL = "measured windows" */
+    /* Groups (e.g. the verdicts of a campaign's events): when group is not
+     * NULL, point i is drawn in the colour and marker of style group[i]
+     * (0..ngroups-1, others skipped), with one legend entry per group
+     * (group_labels[ngroups]); no path joins the points and t is ignored. */
+    const int *group;
+    size_t ngroups;            /* 1..12 when group is given */
+    const char *const *group_labels;
     const char *text;          /* box text (the verdict), NULL = none; '\n'
                                   starts a line, long lines are wrapped */
 } report_polar;
