@@ -50,9 +50,10 @@ static void fault_hook(const char *id)
                 for (;;)
                     pause();
             if (klen == 3 && strncmp(kind, "oom", 3) == 0) {
-                /* touch memory until the limit refuses it */
+                /* touch memory until the limit refuses it (at most 4 GiB when
+                 * no limit is set, so the hook cannot take the machine down) */
                 for (size_t total = 0;; total += (size_t)64 << 20) {
-                    char *b = malloc((size_t)64 << 20);
+                    char *b = total < ((size_t)4 << 30) ? malloc((size_t)64 << 20) : NULL;
                     if (b == NULL) {
                         fprintf(stderr, "shimmy: out of memory after %zu MiB\n", total >> 20);
                         fflush(stderr);
