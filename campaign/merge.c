@@ -273,8 +273,8 @@ static char *events_plot(const row *rows, size_t n, const char *dir, char *capti
     char labels[3][64];
     size_t nc = 0;
     int model = -1;
-    for (int k = 0; ref != NULL && k < IDENT_TYRE_N_MODELS; k++)
-        if (strcmp(ident_tyre_model_name((ident_tyre_model)k), ref) == 0)
+    for (int k = 0; ref != NULL && k < MODEL_TYRE_N_MODELS; k++)
+        if (strcmp(model_tyre_model_name((model_tyre_model)k), ref) == 0)
             model = k;
     if (model >= 0 && nl > 0 && isfinite(sigma_a) && isfinite(tp_a)) {
         for (size_t a = 1; a < nl; a++) /* insertion sort: nl is the event count */
@@ -285,17 +285,17 @@ static char *events_plot(const row *rows, size_t n, const char *dir, char *capti
             }
         double pick[3] = {lam[0], lam[nl / 2], lam[nl - 1]};
         const char *tag[3] = {"shortest", "median", "longest"};
-        ident_tyre_params tp;
-        ident_tyre_params_init(&tp, 1.0, sigma_a, tp_a);
-        ident_tyre tyre;
+        model_tyre_params tp;
+        model_tyre_params_init(&tp, 1.0, sigma_a, tp_a);
+        model_tyre tyre;
         char e2[SHIMMY_ERRLEN];
-        if (ident_tyre_bind(&tyre, (ident_tyre_model)model, &tp, e2, sizeof e2) == SHIMMY_OK)
+        if (model_tyre_bind(&tyre, (model_tyre_model)model, &tp, e2, sizeof e2) == SHIMMY_OK)
             for (int k = 0; k < 3; k++) {
                 if (k > 0 && pick[k] < 1.01 * pick[k - 1] && !(k == 2 && nc == 0))
                     continue;
-                ident_tyre_circle c;
-                ident_tyre_circle_at(&tyre, pick[k], &c);
-                if (c.kind != IDENT_TYRE_CIRCLE || !(c.r > 0) || !isfinite(c.r))
+                model_tyre_circle c;
+                model_tyre_circle_at(&tyre, pick[k], &c);
+                if (c.kind != MODEL_TYRE_CIRCLE || !(c.r > 0) || !isfinite(c.r))
                     continue;
                 snprintf(labels[nc], sizeof labels[nc], "λ = %.1fa (%s)", pick[k], tag[k]);
                 circ[nc] = (report_circle){.xc = c.xc, .yc = c.yc, .r = c.r,

@@ -53,6 +53,6 @@ void campaign_settings_text(const campaign_params *p, char *buf, size_t n)
 {
     const ident_analysis_params *a = &p->analysis;
     snprintf(buf, n, "shimmy %s; reference %s; highpass %.17g Hz; report %s", SHIMMY_VERSION,
-             ident_tyre_model_name(a->chr.reference), a->motion.highpass_hz,
+             model_tyre_model_name(a->chr.reference), a->motion.highpass_hz,
              p->report ? "yes" : "no");
 }

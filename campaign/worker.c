@@ -74,7 +74,7 @@ static void exec_analyse(const campaign_entry *e, const char *tmp, const campaig
     char hp[64];
     snprintf(hp, sizeof hp, "%.17g", p->analysis.motion.highpass_hz);
     execl(p->self_exe, "shimmy", "analyse", e->recording_path, "--gear", e->gear_path, "-o",
-          tmp, "--force", "--reference", ident_tyre_model_name(p->analysis.chr.reference),
+          tmp, "--force", "--reference", model_tyre_model_name(p->analysis.chr.reference),
           "--highpass", hp, (char *)NULL);
     char msg[SHIMMY_ERRLEN];
     snprintf(msg, sizeof msg, "%s: cannot run the analysis: %s", p->self_exe, strerror(errno));
