@@ -5,6 +5,8 @@
 #   make check      deps, build with -Werror, run every test; ends with a summary
 #   make check-asan the suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make check-browser  headless Chromium opens the report (deps-browser installs it)
+#   make check-cluster  `shimmy screen` as a Slurm job array on a single-node cluster
+#                   that the test starts and stops (deps-cluster installs Slurm, munge)
 #   make demo       deps, build, `shimmy analyse` of the bundled recording into out/demo
 #   make bench      the benchmarks, side by side with the reference tools
 #   make clean
@@ -62,8 +64,10 @@ DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-de
                   python3-numpy python3-scipy python3-pandas python3-h5py python3-jsonschema \
                   poppler-utils
 BROWSER_PACKAGES = chromium
+CLUSTER_PACKAGES = slurm-wlm munge
 
-.PHONY: all deps deps-browser check check-asan check-browser demo bench clean tests FORCE
+.PHONY: all deps deps-browser deps-cluster check check-asan check-browser check-cluster demo \
+        bench clean tests FORCE
 all: $(SHIMMY)
 
 # Rebuild everything when the flags change (e.g. `make check` adds -Werror).
@@ -140,6 +144,10 @@ deps:
 deps-browser:
 	$(call install_missing,$(BROWSER_PACKAGES))
 
+# Slurm and munge for `make check-cluster` only.
+deps-cluster:
+	$(call install_missing,$(CLUSTER_PACKAGES))
+
 check: deps
 	$(MAKE) WERROR=-Werror tests
 	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/run.sh $(TEST_BINS)
@@ -156,6 +164,12 @@ check-asan: deps
 check-browser: deps-browser
 	$(MAKE) all
 	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/browser/run.sh
+
+# A single-node Slurm cluster (started and stopped by the test) runs the
+# campaign as a job array; skipped, saying why, where the daemons cannot run.
+check-cluster: deps-cluster
+	$(MAKE) WERROR=-Werror all
+	@SHIMMY=$(SHIMMY) PYTHON=$(PYTHON) timeout 600 sh tests/cluster/run.sh
 
 demo: deps
 	$(MAKE) all
