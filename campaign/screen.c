@@ -62,9 +62,12 @@ static void child(const campaign_entry *e, const char *tmp, const campaign_param
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent)
         _exit(1);
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
-    signal(SIGCHLD, SIG_DFL);
+    /* default dispositions: a crash must end the worker (a host program, a
+     * test runner say, may have handlers of its own) */
+    static const int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGCHLD, SIGSEGV,
+                               SIGBUS, SIGFPE,  SIGILL, SIGABRT, SIGPIPE};
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        signal(sigs[i], SIG_DFL);
     sigprocmask(SIG_SETMASK, old_mask, NULL);
     char *log = campaign_join(tmp, "log.txt");
     int fd = log ? open(log, O_WRONLY | O_CREAT | O_TRUNC, 0666) : -1;
