@@ -101,6 +101,9 @@ static void load_row(row *r, const campaign_entry *e, const char *dir, const cha
         return;
     }
     r->ok = 1;
+    /* the per-window table is the bulk of a summary and not needed here:
+     * the merge's memory grows by the events of the campaign only */
+    json_object_del(r->summary, "windows");
     r->verdict = json_string_value(json_object_get(r->summary, "verdict"));
     r->reference = json_string_value(json_object_get(
         json_object_get(json_object_get(r->summary, "settings"), "characteristics"),

@@ -299,6 +299,18 @@ static void bad_inputs_are_reported(void **state)
     p.xi_deg = xi;
     p.npoints = 2;
     expect_bad(&f, "p3.svg", SHIMMY_ERR_INVALID, "no finite point (all 2 are NaN)");
+    double eta_ok[2] = {1.0, 2.0};
+    int grp[2] = {0, 1};
+    p.eta_over_a = eta_ok;
+    p.group = grp;
+    p.ngroups = 2; /* groups need their labels */
+    expect_bad(&f, "p4.svg", SHIMMY_ERR_INVALID, "polar plot: 2 groups (1..12, with labels)");
+    const char *glab[2] = {"shimmy", ""};
+    p.group_labels = glab;
+    expect_bad(&f, "p5.svg", SHIMMY_ERR_INVALID, "group 2: label");
+    p.group = NULL;
+    p.ngroups = 0;
+    p.group_labels = NULL;
 
     const char *labels[1] = {"segel"};
     double v[1] = {0.5};
