@@ -111,8 +111,15 @@ void campaign_worker_run(const campaign_entry *e, const char *tmp, const campaig
     }
     if (st == SHIMMY_OK)
         st = ingest_gear_apply(&gear, &rec, err, sizeof err);
+    /* the screen's parallelism is across entries: each worker's filter
+     * threads share the cores with the other workers (results do not
+     * depend on the thread count) */
+    ident_analysis_params ap = p->analysis;
+    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+    size_t share = ncpu > 0 && p->jobs > 0 ? (size_t)ncpu / p->jobs : 1;
+    ap.motion.threads = share >= 1 ? share : 1;
     if (st == SHIMMY_OK)
-        st = ident_analysis_run(&rec, &gear, &p->analysis, &an, err, sizeof err);
+        st = ident_analysis_run(&rec, &gear, &ap, &an, err, sizeof err);
     char *csv = campaign_join(tmp, "characteristics.csv");
     char *sum = campaign_join(tmp, "summary.json");
     if (st == SHIMMY_OK && (csv == NULL || sum == NULL))
