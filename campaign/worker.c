@@ -73,9 +73,14 @@ static void exec_analyse(const campaign_entry *e, const char *tmp, const campaig
 {
     char hp[64];
     snprintf(hp, sizeof hp, "%.17g", p->analysis.motion.highpass_hz);
-    execl(p->self_exe, "shimmy", "analyse", e->recording_path, "--gear", e->gear_path, "-o",
-          tmp, "--force", "--reference", model_tyre_model_name(p->analysis.chr.reference),
-          "--highpass", hp, (char *)NULL);
+    const char *ref = model_tyre_model_name(p->analysis.chr.reference);
+    if (e->model_path != NULL) /* the gear model's modes join the report */
+        execl(p->self_exe, "shimmy", "analyse", e->recording_path, "--gear", e->gear_path,
+              "--model", e->model_path, "-o", tmp, "--force", "--reference", ref,
+              "--highpass", hp, (char *)NULL);
+    else
+        execl(p->self_exe, "shimmy", "analyse", e->recording_path, "--gear", e->gear_path,
+              "-o", tmp, "--force", "--reference", ref, "--highpass", hp, (char *)NULL);
     char msg[SHIMMY_ERRLEN];
     snprintf(msg, sizeof msg, "%s: cannot run the analysis: %s", p->self_exe, strerror(errno));
     finish(tmp, SHIMMY_ERR_IO, msg);

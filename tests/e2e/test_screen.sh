@@ -214,12 +214,14 @@ fi
 
 # ----------------------------------------------------------- --report --
 R=$T/report.csv
-printf 'id,recording,gear\nshimmy,data/shimmy.csv,data/shimmy.gear\n' > "$R"
+MODEL=$(cd "$(dirname "$0")/../.." && pwd)/models/table_3_1.ini
+printf 'id,recording,gear,model\nshimmy,data/shimmy.csv,data/shimmy.gear,%s\n' "$MODEL" > "$R"
 run_shimmy screen "$R" -o "$T/CR" --report -j 1
 [ "$rc" -eq 0 ] && [ -s "$T/CR/entries/shimmy/report.html" ] && [ -s "$T/CR/entries/shimmy/summary.json" ] \
     && grep -q 'href="entries/shimmy/report.html"' "$T/CR/index.html" \
     && grep -q '^shimmy,data/shimmy.csv,ok,,shimmy,' "$T/CR/campaign.csv" \
-    && ok "--report: the investigation report per entry, linked from index.html" \
+    && grep -qi 'predicted against measured' "$T/CR/entries/shimmy/report.html" \
+    && ok "--report: the investigation report per entry (with the model column's gear model), linked from index.html" \
     || { fail "--report (status $rc)"; tail -3 "$T/err"; }
 
 # ------------------------------------------------- out of memory hook --
