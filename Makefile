@@ -5,6 +5,8 @@
 #   make check      deps, build with -Werror, run every test; ends with a summary
 #   make check-asan the suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make check-browser  headless Chromium opens the report (deps-browser installs it)
+#   make check-cluster  `shimmy screen` as a Slurm job array on a single-node cluster
+#                   that the test starts and stops (deps-cluster installs Slurm, munge)
 #   make demo       deps, build, `shimmy analyse` of the bundled recording into out/demo
 #   make bench      the benchmarks, side by side with the reference tools
 #   make fuzz       libFuzzer targets of tests/fuzz/ (clang, ASan + UBSan), FUZZ_SECONDS each
@@ -21,7 +23,7 @@ SAN      ?=
 # Debian's interpreter with NumPy/SciPy/pandas (the first python3 on PATH may lack them).
 PYTHON   ?= /usr/bin/python3
 
-PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo gsl
+PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo gsl nettle
 CSV_CFLAGS    ?=
 CSV_LIBS      ?= -lcsv
 UDUNITS_CFLAGS ?=
@@ -37,7 +39,7 @@ ALL_LDFLAGS  = $(SAN) -pthread $(LDFLAGS)
 ALL_LDLIBS   = $(PKG_LIBS) $(CSV_LIBS) $(UDUNITS_LIBS) -lm $(LDLIBS)
 
 # Every library folder is compiled into one archive; cli/ is the command layer.
-LIB_DIRS  = common ingest dsp model identify report testdata
+LIB_DIRS  = common ingest dsp model identify report campaign testdata
 LIB_SRCS  = $(foreach d,$(LIB_DIRS),$(wildcard $(d)/*.c))
 CLI_SRCS  = $(wildcard cli/*.c)
 LIB_OBJS  = $(LIB_SRCS:%.c=$(BUILD)/obj/%.o)
@@ -59,12 +61,14 @@ DEMO_GEAR      ?= testdata/flight228.gear
 DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-dev \
                   libinih-dev libudunits2-dev libplplot-dev plplot-driver-cairo \
                   liblapacke-dev libcmocka-dev libjansson-dev libgsl-dev \
-                  libcairo2-dev libpango1.0-dev zlib1g-dev \
+                  libcairo2-dev libpango1.0-dev zlib1g-dev nettle-dev parallel \
                   python3-numpy python3-scipy python3-pandas python3-h5py python3-jsonschema \
                   poppler-utils
 BROWSER_PACKAGES = chromium
+CLUSTER_PACKAGES = slurm-wlm munge
 
-.PHONY: all deps deps-browser check check-asan check-browser demo bench fuzz fuzz-bins clean tests FORCE
+.PHONY: all deps deps-browser deps-cluster check check-asan check-browser check-cluster demo \
+        bench fuzz fuzz-bins clean tests FORCE
 all: $(SHIMMY)
 
 # Rebuild everything when the flags that change the objects change. -Werror
@@ -151,6 +155,10 @@ deps:
 deps-browser:
 	$(call install_missing,$(BROWSER_PACKAGES))
 
+# Slurm and munge for `make check-cluster` only.
+deps-cluster:
+	$(call install_missing,$(CLUSTER_PACKAGES))
+
 check: deps
 	$(MAKE) WERROR=-Werror tests
 	@warned=$$(find $(BUILD)/obj -name '*.warn' -size +0 2>/dev/null); \
@@ -171,6 +179,12 @@ check-asan: deps
 check-browser: deps-browser
 	$(MAKE) all
 	@SHIMMY=$(SHIMMY) BUILD=$(BUILD) PYTHON=$(PYTHON) sh tests/browser/run.sh
+
+# A single-node Slurm cluster (started and stopped by the test) runs the
+# campaign as a job array; skipped, saying why, where the daemons cannot run.
+check-cluster: deps-cluster
+	$(MAKE) WERROR=-Werror all
+	@SHIMMY=$(SHIMMY) PYTHON=$(PYTHON) timeout 600 sh tests/cluster/run.sh
 
 demo: deps
 	$(MAKE) all
