@@ -20,7 +20,7 @@ SAN      ?=
 # Debian's interpreter with NumPy/SciPy/pandas (the first python3 on PATH may lack them).
 PYTHON   ?= /usr/bin/python3
 
-PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo
+PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo nettle
 CSV_CFLAGS    ?=
 CSV_LIBS      ?= -lcsv
 UDUNITS_CFLAGS ?=
@@ -58,7 +58,7 @@ DEMO_GEAR      ?= testdata/flight228.gear
 DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-dev \
                   libinih-dev libudunits2-dev libplplot-dev plplot-driver-cairo \
                   liblapacke-dev libcmocka-dev libjansson-dev \
-                  libcairo2-dev libpango1.0-dev zlib1g-dev \
+                  libcairo2-dev libpango1.0-dev zlib1g-dev nettle-dev \
                   python3-numpy python3-scipy python3-pandas python3-h5py python3-jsonschema \
                   poppler-utils
 BROWSER_PACKAGES = chromium
@@ -77,11 +77,22 @@ $(FLAGS_STAMP): FORCE
 	@mkdir -p $(BUILD)
 	@echo '$(STAMP_FLAGS)' | cmp -s - $@ || echo '$(STAMP_FLAGS)' > $@
 
+# The build's commit for common/provenance.c only: its object depends on a
+# stamp that changes when `git describe` does (so a new commit recompiles one
+# file, not the tree); "unknown" outside a git checkout.
+BUILD_COMMIT := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
+COMMIT_STAMP = $(BUILD)/.commit
+$(COMMIT_STAMP): FORCE
+	@mkdir -p $(BUILD)
+	@echo '$(BUILD_COMMIT)' | cmp -s - $@ || echo '$(BUILD_COMMIT)' > $@
+$(BUILD)/obj/common/provenance.o: $(COMMIT_STAMP)
+$(BUILD)/obj/common/provenance.o: EXTRA_CPPFLAGS = -DSHIMMY_BUILD_COMMIT='"$(BUILD_COMMIT)"'
+
 # compile FLAGS: $< -> $@ with dependency file, warnings also kept in $@.warn.
 define compile
 	@mkdir -p $(dir $@)
 	@echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(1) -MMD -MP -c $< -o $@'
-	@$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(1) -MMD -MP -c $< -o $@ 2>$@.warn; \
+	@$(CC) $(ALL_CPPFLAGS) $(EXTRA_CPPFLAGS) $(ALL_CFLAGS) $(1) -MMD -MP -c $< -o $@ 2>$@.warn; \
 	  st=$$?; cat $@.warn >&2; exit $$st
 endef
 

@@ -78,6 +78,26 @@ int cli_option_highpass(const char *cmd, const char *text, struct ident_analysis
 struct ident_plaus;
 void cli_print_plausibility(FILE *fp, const struct ident_plaus *pl);
 
+/* Provenance of a result (issue 13): the command line as typed (arguments
+ * with blanks or quotes single-quoted), the SHA-256 of the recording and of
+ * the gear file ("" when not a regular file, e.g. "-"). */
+typedef struct cli_provenance {
+    char command_line[2048];
+    char recording_sha256[SHIMMY_SHA256_HEX];
+    char gear_sha256[SHIMMY_SHA256_HEX];
+} cli_provenance;
+/* The command line from argv of the subcommand (argv[0] its name), before
+ * the option parser reorders argv; clears the hashes. */
+void cli_provenance_command(int argc, char **argv, cli_provenance *out);
+/* The hashes. Errors: a file that cannot be read (SHIMMY_ERR_IO, path). */
+shimmy_status cli_provenance_hash(cli_provenance *pv, const char *recording,
+                                  const char *gear, char *err, size_t errlen);
+/* Adds "provenance" (command_line, version, build_commit, recording_sha256,
+ * gear_sha256) and "case" (the gear file's [case] keys given, {} when none)
+ * to a summary object. */
+void cli_provenance_json(struct json_t *root, const cli_provenance *pv,
+                         const ingest_gear *gear);
+
 /* The subcommands (each in its own cmd_*.c). */
 int cli_cmd_info(int argc, char **argv);
 int cli_cmd_identify(int argc, char **argv);

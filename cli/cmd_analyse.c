@@ -61,6 +61,7 @@ static void print_help(void)
 typedef struct analyse_args {
     const char *input, *gear, *out;
     int force;
+    cli_provenance pv; /* command line, input hashes */
     ident_analysis_params p;
 } analyse_args;
 
@@ -503,12 +504,17 @@ static shimmy_status write_outputs(const analyse_args *a, run *r, const char *tm
         .files = files,
         .nfiles = 3,
         .progress = progress,
+        .command_line = a->pv.command_line,
+        .recording_sha256 = a->pv.recording_sha256,
+        .gear_sha256 = a->pv.gear_sha256,
     };
     st = report_analysis_write(&in, NULL, tmp, err, errlen);
     if (st != SHIMMY_OK)
         return st;
 
     json_t *root = ident_analysis_summary_json(&r->an, a->input, a->gear);
+    if (root != NULL)
+        cli_provenance_json(root, &a->pv, &r->gear);
     json_t *land = landing_json(&r->landing, &r->lp, &r->an.motion);
     json_t *rep = files_json(tmp);
     if (root == NULL || land == NULL || rep == NULL) {
@@ -537,6 +543,13 @@ static void print_result(const ident_char_result *r, const char *out)
                e + 1, ev->t_start_s, ev->t_end_s, ident_verdict_name(ev->verdict),
                ev->f_hz.median, ev->lambda_m.median, ev->lambda_over_a.median,
                ev->eta_m.median, ev->xi_deg.median, ev->growth_per_s);
+        if (isfinite(ev->peak_psi_rad))
+            printf("  peak yaw %.2f deg at %.2f s; peak y_c %.1f mm at %.2f s%s\n",
+                   ev->peak_psi_rad * 180.0 / M_PI, ev->t_peak_psi_s, 1e3 * ev->peak_y_c_m,
+                   ev->t_peak_y_c_s,
+                   ev->yaw_only_windows ? "; yaw only (lateral invalid) in part" : "");
+        if (ev->decay_of >= 0)
+            printf("  the decay of event %ld, not a new occurrence\n", ev->decay_of + 1);
     }
     printf("verdict: %s\n", ident_verdict_name(r->verdict));
     size_t n = strlen(out);
@@ -549,10 +562,18 @@ static void print_result(const ident_char_result *r, const char *out)
 int cli_cmd_analyse(int argc, char **argv)
 {
     analyse_args a;
+    cli_provenance pv;
+    cli_provenance_command(argc, argv, &pv); /* before getopt reorders argv */
     int rc = parse_args(argc, argv, &a);
     if (rc >= 0)
         return rc;
+    a.pv = pv;
     char err[SHIMMY_ERRLEN];
+    if (cli_provenance_hash(&a.pv, a.input, a.gear, err, sizeof err) !=
+        SHIMMY_OK) {
+        cli_error("%s", err);
+        return CLI_EXIT_ERROR;
+    }
     int exists = 0;
     int state = dir_state(a.out, &exists, err, sizeof err);
     if (state < 0) {

@@ -153,6 +153,13 @@ static void print_verdicts(const ident_char_result *r)
                e + 1, ev->t_start_s, ev->t_end_s, ident_verdict_name(ev->verdict),
                ev->f_hz.median, ev->lambda_m.median, ev->lambda_over_a.median,
                ev->eta_m.median, ev->xi_deg.median, ev->growth_per_s);
+        if (isfinite(ev->peak_psi_rad))
+            printf("  peak yaw %.2f deg at %.2f s; peak y_c %.1f mm at %.2f s%s\n",
+                   ev->peak_psi_rad * 180.0 / M_PI, ev->t_peak_psi_s, 1e3 * ev->peak_y_c_m,
+                   ev->t_peak_y_c_s,
+                   ev->yaw_only_windows ? "; yaw only (lateral invalid) in part" : "");
+        if (ev->decay_of >= 0)
+            printf("  the decay of event %ld, not a new occurrence\n", ev->decay_of + 1);
     }
     printf("verdict: %s\n", ident_verdict_name(r->verdict));
     if (r->n_events == 0)
@@ -161,11 +168,13 @@ static void print_verdicts(const ident_char_result *r)
 }
 
 static shimmy_status write_json(const ident_analysis *an, const identify_args *a,
+                                const cli_provenance *pv, const ingest_gear *gear,
                                 char *err, size_t errlen)
 {
     json_t *root = ident_analysis_summary_json(an, a->input, a->gear);
     if (root == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    cli_provenance_json(root, pv, gear);
     shimmy_status st = cli_write_json(root, a->json, err, errlen);
     json_decref(root);
     return st;
@@ -173,6 +182,8 @@ static shimmy_status write_json(const ident_analysis *an, const identify_args *a
 
 int cli_cmd_identify(int argc, char **argv)
 {
+    cli_provenance pv;
+    cli_provenance_command(argc, argv, &pv); /* before getopt reorders argv */
     identify_args a;
     int rc = parse_args(argc, argv, &a);
     if (rc >= 0)
@@ -202,7 +213,9 @@ int cli_cmd_identify(int argc, char **argv)
     if (st == SHIMMY_OK)
         st = ident_char_write_csv(&an.result, a.out, err, sizeof err);
     if (st == SHIMMY_OK && a.json != NULL)
-        st = write_json(&an, &a, err, sizeof err);
+        st = cli_provenance_hash(&pv, a.input, a.gear, err, sizeof err);
+    if (st == SHIMMY_OK && a.json != NULL)
+        st = write_json(&an, &a, &pv, &gear, err, sizeof err);
     if (st == SHIMMY_OK && strcmp(a.out, "-") != 0 &&
         (a.json == NULL || strcmp(a.json, "-") != 0)) {
         print_verdicts(&an.result);

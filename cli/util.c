@@ -140,3 +140,60 @@ void cli_print_plausibility(FILE *fp, const ident_plaus *pl)
             fprintf(fp, "check: %s\n", it->text);
     }
 }
+
+/* Appends one argument, single-quoted when it holds anything a shell would
+ * split or expand. */
+static void append_arg(char *buf, size_t cap, size_t *len, const char *arg)
+{
+    int quote = arg[0] == '\0' || strpbrk(arg, " \t\n'\"\\$`*?[]{}();&|<>~#!") != NULL;
+    const char *sep = *len > 0 ? " " : "";
+    if (*len < cap)
+        *len += (size_t)snprintf(buf + *len, cap - *len, "%s%s", sep, quote ? "'" : "");
+    for (const char *c = arg; *c && *len < cap; c++) {
+        if (*c == '\'' && quote)
+            *len += (size_t)snprintf(buf + *len, cap - *len, "'\\''");
+        else
+            *len += (size_t)snprintf(buf + *len, cap - *len, "%c", *c);
+    }
+    if (quote && *len < cap)
+        *len += (size_t)snprintf(buf + *len, cap - *len, "'");
+}
+
+void cli_provenance_command(int argc, char **argv, cli_provenance *out)
+{
+    memset(out, 0, sizeof *out);
+    size_t len = 0;
+    append_arg(out->command_line, sizeof out->command_line, &len, "shimmy");
+    for (int i = 0; i < argc; i++)
+        append_arg(out->command_line, sizeof out->command_line, &len, argv[i]);
+}
+
+shimmy_status cli_provenance_hash(cli_provenance *pv, const char *recording,
+                                  const char *gear, char *err, size_t errlen)
+{
+    shimmy_status st = SHIMMY_OK;
+    if (recording != NULL && strcmp(recording, "-") != 0)
+        st = shimmy_sha256_file(recording, pv->recording_sha256, err, errlen);
+    if (st == SHIMMY_OK && gear != NULL && strcmp(gear, "-") != 0)
+        st = shimmy_sha256_file(gear, pv->gear_sha256, err, errlen);
+    return st;
+}
+
+void cli_provenance_json(json_t *root, const cli_provenance *pv, const ingest_gear *gear)
+{
+    json_t *o = json_object();
+    json_object_set_new(o, "command_line", json_string(pv->command_line));
+    json_object_set_new(o, "version", json_string(SHIMMY_VERSION));
+    json_object_set_new(o, "build_commit", json_string(shimmy_build_commit()));
+    json_object_set_new(o, "recording_sha256", pv->recording_sha256[0]
+                                                   ? json_string(pv->recording_sha256)
+                                                   : json_null());
+    json_object_set_new(o, "gear_sha256",
+                        pv->gear_sha256[0] ? json_string(pv->gear_sha256) : json_null());
+    json_object_set_new(root, "provenance", o);
+    json_t *c = json_object();
+    for (int k = 0; gear != NULL && k < INGEST_CASE_N_KEYS; k++)
+        if (gear->case_info[k] != NULL)
+            json_object_set_new(c, ingest_case_key_name(k), json_string(gear->case_info[k]));
+    json_object_set_new(root, "case", c);
+}

@@ -101,6 +101,15 @@ char *shimmy_format_double(char *buf, size_t n, double v);
 /* Owned copy of s (NULL for NULL). */
 char *shimmy_strdup(const char *s);
 
+/* Provenance (common/provenance.c). The build's commit (`git describe
+ * --always --dirty` at build time), "unknown" when not built from git. */
+const char *shimmy_build_commit(void);
+/* SHA-256 of a file's bytes as 64 lowercase hex digits (what `sha256sum`
+ * prints), by Nettle. Errors: SHIMMY_ERR_IO with the path. */
+#define SHIMMY_SHA256_HEX 65
+shimmy_status shimmy_sha256_file(const char *path, char hex[SHIMMY_SHA256_HEX], char *err,
+                                 size_t errlen);
+
 /*
  * Progress on stderr, only when stderr is a terminal (long work shows
  * progress; pipes and CI logs stay clean). `what` names the stage; fraction

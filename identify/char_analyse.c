@@ -178,6 +178,51 @@ static double finite_mean(const double *x, size_t i0, size_t n, size_t *count)
     return c ? s / (double)c : NAN;
 }
 
+/* A window the yaw alone can measure: its only reasons come from the
+ * lateral motion (invalid, or the unreliable ends of its segments), and psi
+ * is valid throughout. Such windows count for an event only between usable
+ * ones (char_events.c), so the unreliable ends of a yaw segment never
+ * extend an event. */
+static int yaw_only_candidate(const ident_char_window *w, const ident_char_input *in)
+{
+    const unsigned lateral = IDENT_CHAR_LATERAL_INVALID | IDENT_CHAR_UNRELIABLE |
+                             IDENT_CHAR_NONFINITE;
+    if (w->reasons == 0 || (w->reasons & ~lateral) != 0)
+        return 0;
+    for (size_t i = w->i0; i < w->i0 + w->n; i++)
+        if (!isfinite(in->psi[i]) ||
+            (in->reason != NULL && (in->reason[i] & IDENT_CHAR_YAW_INVALID)))
+            return 0;
+    return 1;
+}
+
+/* The fit of psi alone (psi as both signals of the joint fit: the same f
+ * and g as a single-signal fit): f, growth, yaw amplitude, lambda. */
+static void fit_yaw_only(ident_char_window *w, const ident_char_input *in,
+                         const ident_char_params *p, ident_dsfit *fit)
+{
+    ident_dsfit_result fr;
+    ident_dsfit_execute(fit, in->psi + w->i0, in->psi + w->i0, &fr);
+    w->f0_hz = fr.f0_hz;
+    w->fit_ok = fr.ok;
+    if (!fr.ok)
+        return;
+    w->yaw_only = 1;
+    w->f_hz = fr.f_hz;
+    w->growth_per_s = fr.g_per_s;
+    w->damping_ratio = -fr.g_per_s / (2 * M_PI * fr.f_hz);
+    w->amp_psi_rad = fr.amp[1];
+    w->amp_psi_se_rad = fr.amp_se[1];
+    w->f_se_hz = fr.f_se_hz;
+    w->growth_se_per_s = fr.g_se_per_s;
+    w->r2_psi = fr.r2[1];
+    w->r2 = fr.r2[1];
+    const double a = in->a_m != NULL ? w->a_m : p->tyre.a;
+    w->lambda_m = w->v_mps / w->f_hz;
+    w->lambda_over_a = w->lambda_m / a;
+    w->present = w->amp_psi_rad >= p->min_amp_psi_rad && w->r2 >= p->min_r2;
+}
+
 static void fill_window(ident_char_window *w, const ident_char_input *in,
                         const ident_char_params *p, ident_dsfit *fit,
                         const model_tyre tyres[MODEL_TYRE_N_MODELS])
@@ -210,8 +255,11 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
         w->wheel_hz[k] = finite_mean(in->wheel_hz[k], i0, n, NULL);
     w->reasons = reasons & ((1u << IDENT_CHAR_N_REASONS) - 1);
     w->usable = w->reasons == 0;
-    if (!finite)
+    if (!finite || (!w->usable && yaw_only_candidate(w, in))) {
+        if (yaw_only_candidate(w, in))
+            fit_yaw_only(w, in, p, fit);
         return;
+    }
     ident_dsfit_result fr;
     ident_dsfit_execute(fit, in->y_c + i0, in->psi + i0, &fr);
     w->fit_ok = fr.ok;
@@ -277,6 +325,50 @@ static shimmy_status window_tyres(const ident_char_input *in, const ident_char_p
         }
     }
     return SHIMMY_OK;
+}
+
+/* Peak yaw and peak y_c of each event from the motion itself (the window
+ * fits give amplitudes only where they are usable; a loads engineer asks
+ * for the largest excursion and when it happened). */
+static void event_peaks(ident_char_result *r, const ident_char_input *in,
+                        const ident_char_params *p)
+{
+    for (size_t e = 0; e < r->n_events; e++) {
+        ident_char_event *ev = &r->events[e];
+        ev->peak_psi_rad = ev->t_peak_psi_s = ev->peak_y_c_m = ev->t_peak_y_c_s = NAN;
+        double t0 = ev->t_start_s, t1 = ev->t_end_s;
+        size_t i0 = t0 > in->t0_s ? (size_t)floor((t0 - in->t0_s) * in->rate_hz) : 0;
+        size_t i1 = (size_t)ceil((t1 - in->t0_s) * in->rate_hz);
+        for (size_t i = i0; i <= i1 && i < in->n; i++) {
+            int yaw_ok = in->reason == NULL || !(in->reason[i] & IDENT_CHAR_YAW_INVALID);
+            int lat_ok = in->reason == NULL ||
+                         !(in->reason[i] & (IDENT_CHAR_LATERAL_INVALID | IDENT_CHAR_UNRELIABLE));
+            double t = in->t0_s + (double)i / in->rate_hz;
+            if (yaw_ok && isfinite(in->psi[i]) &&
+                !(fabs(in->psi[i]) <= ev->peak_psi_rad)) {
+                ev->peak_psi_rad = fabs(in->psi[i]);
+                ev->t_peak_psi_s = t;
+            }
+            if (lat_ok && isfinite(in->y_c[i]) && !(fabs(in->y_c[i]) <= ev->peak_y_c_m)) {
+                ev->peak_y_c_m = fabs(in->y_c[i]);
+                ev->t_peak_y_c_s = t;
+            }
+        }
+        /* the decay of the previous event rather than a new occurrence */
+        if (e > 0) {
+            const ident_char_event *pv = &r->events[e - 1];
+            double gap = ev->t_start_s - pv->t_end_s;
+            if (gap <= r->window_s && fabs(ev->f_hz.median / pv->f_hz.median - 1.0) <= 0.1 &&
+                ev->growth_per_s <= p->growth_threshold_per_s) {
+                ev->decay_of = (long)e - 1;
+                if (ev->n_reasons < IDENT_CHAR_MAX_REASONS)
+                    snprintf(ev->reasons[ev->n_reasons++], IDENT_CHAR_REASON_LEN,
+                             "the decay of event %zu, not a new occurrence: it starts %.2f s "
+                             "after event %zu ends, at %.2f Hz against %.2f Hz",
+                             e, gap, e, ev->f_hz.median, pv->f_hz.median);
+            }
+        }
+    }
 }
 
 shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_params *p,
@@ -379,5 +471,6 @@ shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_pa
         ident_char_result_release(out);
         return st;
     }
+    event_peaks(out, in, p);
     return SHIMMY_OK;
 }

@@ -12,7 +12,7 @@
 
 static int qualifies(const ident_char_window *w)
 {
-    return w->usable && w->present;
+    return (w->usable || w->yaw_only) && w->present;
 }
 
 /*
@@ -234,11 +234,25 @@ shimmy_status char_find_events(ident_char_result *r, const ident_char_params *p,
         size_t j = k;
         while (j + 1 < nw && qualifies(&r->windows[j + 1]))
             j++;
-        if (j - k + 1 >= p->min_event_windows && r->n_events < cap) {
+        /* yaw-only windows at the ends are not part of the event (the event
+         * is measured where both motions are; it only runs through them) */
+        while (k < j && r->windows[k].yaw_only)
+            k++;
+        size_t jj = j;
+        while (jj > k && r->windows[jj].yaw_only)
+            jj--;
+        size_t n_usable = 0;
+        for (size_t q = k; q <= jj; q++)
+            n_usable += r->windows[q].usable;
+        if (n_usable >= p->min_event_windows && r->n_events < cap) {
+            j = jj;
             ident_char_event *e = &r->events[r->n_events];
             memset(e, 0, sizeof *e);
             e->first = k;
             e->last = j;
+            e->decay_of = -1;
+            for (size_t q = k; q <= j; q++)
+                e->yaw_only_windows += r->windows[q].yaw_only;
             e->t_start_s = r->windows[k].t_start_s;
             e->t_end_s = r->windows[j].t_end_s;
             /* tyre load: the median and range of the windows' a (all equal

@@ -54,6 +54,14 @@ static json_t *event_json(const ident_char_result *r, const ident_char_event *e,
     put_stat(o, "xi_deg", e->xi_deg, 1);
     put_stat(o, "amp_psi_deg", e->amp_psi_rad, CHAR_DEG);
     put_stat(o, "amp_y_m", e->amp_y_m, 1);
+    json_object_set_new(o, "peak_psi_deg", num(e->peak_psi_rad * CHAR_DEG));
+    json_object_set_new(o, "t_peak_psi_s", num(e->t_peak_psi_s));
+    json_object_set_new(o, "peak_y_c_m", num(e->peak_y_c_m));
+    json_object_set_new(o, "t_peak_y_c_s", num(e->t_peak_y_c_s));
+    json_object_set_new(o, "yaw_only_windows", json_integer((json_int_t)e->yaw_only_windows));
+    json_object_set_new(o, "decay_of",
+                        e->decay_of >= 0 ? json_integer((json_int_t)e->decay_of + 1)
+                                         : json_null());
     /* growth: the envelope fit; its _min/_max are the range of the windows'
      * own growth rates (and damping ratios) */
     double gmin = NAN, gmax = NAN, dmin = NAN, dmax = NAN;

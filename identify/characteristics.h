@@ -61,11 +61,24 @@
  *    model at the window's lambda, eta, xi (model_tyre_energy).
  *    A window containing any sample whose reason code is not 0, or whose
  *    mean speed is missing or below v_min_mps, is NOT usable: it is kept in
- *    the table with its reasons and excluded from events and verdict.
- * 4. Events: maximal runs of consecutive usable windows with the oscillation
+ *    the table with its reasons and excluded from the eta, xi and energy of
+ *    events and verdict.
+ *    Yaw only: a window whose only reasons are lateral_invalid (and
+ *    unreliable, nonfinite from the lateral gap) while psi is valid
+ *    throughout (flight228 after the lateral clip at 18 s) is fitted on psi
+ *    alone (the same fit with psi as both signals): f, growth, yaw
+ *    amplitude, lambda, r2_psi; eta, xi, amp_y and W stay empty. It stays
+ *    not usable, is marked yaw_only, and lets an event run through it.
+ * 4. Events: maximal runs of consecutive windows with the oscillation
  *    present (fit converged with f in the band, yaw amplitude >=
- *    min_amp_psi_rad, joint R^2 >= min_r2), at least min_event_windows
- *    long. Per event: medians and ranges of the window values; the growth
+ *    min_amp_psi_rad, joint R^2 >= min_r2), each usable or yaw only, with
+ *    at least min_event_windows usable ones (so one oscillation over a
+ *    clipped lateral stretch is one event; eta, xi and the energy come from
+ *    its usable windows only). Peak yaw and peak y_c of an event: the
+ *    largest |psi| and |y_c| of the motion over its span, with their
+ *    times. An event that starts within one window length of the previous
+ *    one's end at a frequency within 10 % and decays (growth <=
+ *    growth_threshold_per_s) is marked as the decay of that one (decay_of). Per event: medians and ranges of the window values; the growth
  *    rate of the envelope by a least-squares line through ln A_psi(t_mid)
  *    over the longest run of at least growth_min_windows of the event's
  *    windows whose residual RMS is <= growth_rms_tol (the exponential part
@@ -254,6 +267,8 @@ typedef struct ident_char_window {
     int usable;               /* reasons == 0 */
     unsigned reasons;         /* IDENT_CHAR_* bits found in the window */
     long event;               /* index into events, -1 none */
+    int yaw_only;             /* fitted on psi alone (lateral invalid here):
+                                 f, growth, yaw amplitude; no eta, xi, W */
 } ident_char_window;
 
 /* Median, range and standard error of a quantity over an event. */
@@ -271,6 +286,12 @@ typedef struct ident_char_event {
     double growth_per_s, growth_se_per_s;  /* envelope log-linear fit */
     double growth_t0_s, growth_t1_s;       /* span used for it (t_mid) */
     size_t growth_windows;
+    size_t yaw_only_windows;  /* windows of the event fitted on psi alone */
+    double peak_psi_rad, t_peak_psi_s; /* largest |psi| over the span (rad, s) */
+    double peak_y_c_m, t_peak_y_c_s;   /* largest |y_c| over the span (m, s),
+                                          NAN where y_c is invalid throughout */
+    long decay_of;            /* index of the event this one is the decay of,
+                                 -1 when a new occurrence */
     double damping_ratio, damping_ratio_se; /* -g / (2 pi f_median) */
     int wheel_data;           /* windows with wheel data */
     double lock_fraction;     /* of those, the fraction locked (NAN: none) */

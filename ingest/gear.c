@@ -34,6 +34,8 @@ void ingest_gear_release(ingest_gear *gear)
     free(gear->used_names);
     free(gear->path);
     free(gear->time_channel);
+    for (int k = 0; k < INGEST_CASE_N_KEYS; k++)
+        free(gear->case_info[k]);
     ingest_gear_init(gear);
 }
 
@@ -136,4 +138,21 @@ void ingest_gear_read_options(const ingest_gear *gear, ingest_read_options *opt)
     opt->start_s = gear->rate_hz > 0.0 ? gear->start_s : 0.0;
     opt->used_names = gear->used_names;
     opt->n_used_names = gear->used_names != NULL ? gear->n_channels : 0;
+}
+
+static const char *const case_keys[INGEST_CASE_N_KEYS] = {
+    "aircraft", "flight", "test_point", "gear_position",
+    "case_number", "analyst", "reviewer", "revision"};
+static const char *const case_labels[INGEST_CASE_N_KEYS] = {
+    "Aircraft", "Flight", "Test point", "Gear position",
+    "Case number", "Analyst", "Reviewer", "Revision"};
+
+const char *ingest_case_key_name(int k)
+{
+    return k >= 0 && k < INGEST_CASE_N_KEYS ? case_keys[k] : NULL;
+}
+
+const char *ingest_case_key_label(int k)
+{
+    return k >= 0 && k < INGEST_CASE_N_KEYS ? case_labels[k] : NULL;
 }

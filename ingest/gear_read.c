@@ -41,7 +41,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum section { SEC_NONE, SEC_RECORDING, SEC_GEAR, SEC_TYRE, SEC_CHANNEL };
+enum section { SEC_NONE, SEC_RECORDING, SEC_GEAR, SEC_TYRE, SEC_CHANNEL, SEC_CASE };
 
 /* Keys of the fixed sections, by section; index = bit in `seen`. */
 static const char *const recording_keys[] = {"time", "rate", "start", NULL};
@@ -87,6 +87,8 @@ typedef struct parser {
     size_t chan;              /* current channel (SEC_CHANNEL) */
     chan_extra *extra;        /* one per gear channel */
     unsigned sec_line[4];     /* header line of [recording], [gear], [tyre] */
+    unsigned case_line;       /* header line of [case], 0 none */
+    unsigned case_key_line[INGEST_CASE_N_KEYS];
     unsigned seen[4];         /* keys given, per fixed section */
     unsigned key_line[4][N_GEAR_KEYS]; /* line of each fixed-section key */
     char *len_text[N_LENGTHS];
@@ -206,6 +208,7 @@ static const char *section_label(const parser *p, char *buf, size_t len)
     case SEC_CHANNEL:
         snprintf(buf, len, "[channel %s]", p->gear->channels[p->chan].name);
         return buf;
+    case SEC_CASE: return "[case]";
     case SEC_NONE: break;
     }
     return "(no section)";
@@ -230,6 +233,14 @@ static int open_section(parser *p, char *s)
             p->section = (enum section)k;
             return 1;
         }
+    if (strcmp(name, "case") == 0) {
+        if (p->case_line != 0)
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "section [case] appears twice (first at line %u)", p->case_line);
+        p->case_line = p->line;
+        p->section = SEC_CASE;
+        return 1;
+    }
     if (strncmp(name, "channel", 7) == 0 && (name[7] == '\0' || is_blank(name[7]))) {
         char *cname = trim(name + 7);
         if (*cname == '\0')
@@ -256,7 +267,7 @@ static int open_section(parser *p, char *s)
         return 1;
     }
     return fail(p, p->line, SHIMMY_ERR_FORMAT,
-                "unknown section [%s] (expected [recording], [gear], [tyre] or "
+                "unknown section [%s] (expected [recording], [gear], [tyre], [case] or "
                 "[channel NAME])",
                 name);
 }
@@ -563,6 +574,26 @@ static int channel_key(parser *p, const char *name, const char *value)
     }
 }
 
+/* [case]: free text per key, each once. */
+static int case_key(parser *p, const char *name, const char *value)
+{
+    int k = 0;
+    while (k < INGEST_CASE_N_KEYS && strcmp(ingest_case_key_name(k), name) != 0)
+        k++;
+    if (k == INGEST_CASE_N_KEYS)
+        return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                    "unknown key '%s' in [case] (expected aircraft, flight, test_point, "
+                    "gear_position, case_number, analyst, reviewer or revision)", name);
+    if (p->case_key_line[k] != 0)
+        return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                    "[case] %s given twice (first at line %u)", name, p->case_key_line[k]);
+    p->case_key_line[k] = p->line;
+    p->gear->case_info[k] = shimmy_strdup(value);
+    if (p->gear->case_info[k] == NULL)
+        return fail(p, p->line, SHIMMY_ERR_NOMEM, "out of memory");
+    return 1;
+}
+
 static int handler(void *user, const char *section, const char *name, const char *value)
 {
     (void)section; /* sections are tracked by read_line */
@@ -578,6 +609,8 @@ static int handler(void *user, const char *section, const char *name, const char
                     section_label(p, buf, sizeof buf), name);
     if (p->section == SEC_CHANNEL)
         return channel_key(p, name, value);
+    if (p->section == SEC_CASE)
+        return case_key(p, name, value);
     return fixed_key(p, (int)p->section, name, value);
 }
 

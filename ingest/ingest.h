@@ -234,6 +234,20 @@ typedef struct ingest_gear_channel {
                               (0 when built in memory) */
 } ingest_gear_channel;
 
+/* Keys of the optional [case] section, in this order: aircraft, flight,
+ * test_point, gear_position, case_number, analyst, reviewer, revision (free
+ * text each). */
+enum {
+    INGEST_CASE_AIRCRAFT = 0, INGEST_CASE_FLIGHT, INGEST_CASE_TEST_POINT,
+    INGEST_CASE_GEAR_POSITION, INGEST_CASE_CASE_NUMBER, INGEST_CASE_ANALYST,
+    INGEST_CASE_REVIEWER, INGEST_CASE_REVISION, INGEST_CASE_N_KEYS
+};
+/* "aircraft", ... for key k (0..INGEST_CASE_N_KEYS-1); NULL out of range. */
+const char *ingest_case_key_name(int k);
+/* Its label for people: "Aircraft", "Flight", "Test point", "Gear position",
+ * "Case number", "Analyst", "Reviewer", "Revision". */
+const char *ingest_case_key_label(int k);
+
 typedef struct ingest_gear {
     char *path;                 /* gear file path (owned), NULL when built in memory */
     char *time_channel;         /* [recording] time, NULL when rate is given or
@@ -265,6 +279,9 @@ typedef struct ingest_gear {
     double vertical_stiffness_npm;/* [tyre] c_z (N/m) > 0: deflection = F_z / c_z
                                      (linear), NAN absent */
     /* --- end tyre load --- */
+    /* [case]: who and what the investigation is about (issue 13), shown in
+     * the report's title block and the summary; NULL when not given (owned) */
+    char *case_info[INGEST_CASE_N_KEYS]; /* by INGEST_CASE_* */
     size_t n_channels;
     ingest_gear_channel *channels; /* owned array, in file order */
     const char **used_names;    /* n_channels names (array owned, the strings

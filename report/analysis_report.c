@@ -146,10 +146,22 @@ static void verdict_text(sbuf *b, const report_analysis *in)
     sb_add(b,
            "A lateral-yaw oscillation at %.2f Hz (%.2f-%.2f Hz) from %.2f to %.2f s, at "
            "%.1f m/s: wavelength λ = %.2f m = %.1fa, amplitude ratio η = %.3f m = %.2fa, y_c "
-           "leading ψ by ξ = %.0f°, yaw amplitude up to %.2f°.",
+           "leading ψ by ξ = %.0f°.",
            ev->f_hz.median, ev->f_hz.min, ev->f_hz.max, ev->t_start_s, ev->t_end_s,
            ev->v_mps.median, ev->lambda_m.median, ev->lambda_over_a.median, ev->eta_m.median,
-           ev->eta_over_a.median, ev->xi_deg.median, RAD2DEG * ev->amp_psi_rad.max);
+           ev->eta_over_a.median, ev->xi_deg.median);
+    if (isfinite(ev->peak_psi_rad))
+        sb_add(b, " Peak yaw %.1f° at %.2f s", RAD2DEG * ev->peak_psi_rad, ev->t_peak_psi_s);
+    if (isfinite(ev->peak_psi_rad) && isfinite(ev->peak_y_c_m))
+        sb_add(b, ", peak lateral displacement of the contact centre %.0f mm at %.2f s",
+               1e3 * ev->peak_y_c_m, ev->t_peak_y_c_s);
+    if (isfinite(ev->peak_psi_rad))
+        sb_add(b, " (from the motion).");
+    if (ev->yaw_only_windows > 0)
+        sb_add(b, " Over %zu of its %zu windows only the yaw was valid (the lateral motion "
+                  "was not): there f, growth and the yaw amplitude come from the yaw alone, "
+                  "η and ξ from the other windows.",
+               ev->yaw_only_windows, ev->last - ev->first + 1);
     if (ev->verdict == IDENT_VERDICT_FORCED) {
         sb_add(b,
                " Its frequency is locked to the wheel rotation (within %.3g %% of harmonic %d "
@@ -185,10 +197,34 @@ static void verdict_text(sbuf *b, const report_analysis *in)
     if (ev->verdict == IDENT_VERDICT_OTHER)
         sb_add(b, " The growing oscillation does not draw its energy from the tyres.");
     for (size_t e = 0; e < r->n_events; e++)
-        if ((long)e != me)
-            sb_add(b, " Event %zu (%.2f-%.2f s, %.2f Hz): %s.", e + 1, r->events[e].t_start_s,
+        if ((long)e != me) {
+            sb_add(b, " Event %zu (%.2f-%.2f s, %.2f Hz): %s", e + 1, r->events[e].t_start_s,
                    r->events[e].t_end_s, r->events[e].f_hz.median,
                    ident_verdict_name(r->events[e].verdict));
+            if (r->events[e].decay_of >= 0)
+                sb_add(b, ", the decay of event %ld rather than a new occurrence",
+                       r->events[e].decay_of + 1);
+            sb_add(b, ".");
+        }
+}
+
+/* The plausibility findings the verdict depends on (issue 13): warnings,
+ * the axis-sensitivity sentences of changed verdicts, the roll bound. */
+static void plausibility_text(sbuf *b, const report_analysis *in)
+{
+    const ident_plaus *pl = &in->an->plaus;
+    for (size_t i = 0; i < pl->n; i++)
+        if (pl->items[i].level != IDENT_PLAUS_NOTE)
+            sb_add(b, " Warning: %s.", pl->items[i].text);
+    for (size_t i = 0; i < pl->n; i++) {
+        const ident_plaus_item *it = &pl->items[i];
+        if (it->level == IDENT_PLAUS_NOTE &&
+            ((strcmp(it->check, "axis") == 0 && it->channel[0] != '\0') ||
+             strcmp(it->check, "roll") == 0))
+            sb_add(b, " %c%s.", it->text[0] >= 'a' && it->text[0] <= 'z'
+                                    ? it->text[0] - 'a' + 'A' : it->text[0],
+                   it->text + 1);
+    }
 }
 
 static shimmy_status verdict_box(report_doc *doc, const report_analysis *in, char *err,
@@ -196,6 +232,7 @@ static shimmy_status verdict_box(report_doc *doc, const report_analysis *in, cha
 {
     sbuf b = {0};
     verdict_text(&b, in);
+    plausibility_text(&b, in);
     if (b.oom) {
         free(b.s);
         return NOMEM(err, errlen);
@@ -307,7 +344,7 @@ static const char *trend_text(int trend)
     return trend >= 0 && trend <= 3 ? t[trend] : "?";
 }
 
-#define MAX_KV 40
+#define MAX_KV 32
 typedef struct kvs {
     report_kv kv[MAX_KV];
     size_t n;
@@ -569,10 +606,20 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
     const ident_motion *m = &an->motion;
     const ident_landing *L = in->landing;
     kvs k = {.n = 0};
+    for (int c = 0; in->gear != NULL && c < INGEST_CASE_N_KEYS; c++)
+        if (in->gear->case_info[c] != NULL)
+            kv(&k, ingest_case_key_label(c), in->gear->case_info[c]);
     kv(&k, "Recording", in->recording_path);
+    if (in->recording_sha256 != NULL && in->recording_sha256[0] != '\0')
+        kv(&k, "Recording SHA-256", in->recording_sha256);
     kv(&k, "Gear file", in->gear_path);
+    if (in->gear_sha256 != NULL && in->gear_sha256[0] != '\0')
+        kv(&k, "Gear file SHA-256", in->gear_sha256);
     kv(&k, "Analysis date", in->date);
-    kv(&k, "Software", "shimmy " SHIMMY_VERSION);
+    kv(&k, "Software", ra_printf(a, "shimmy %s (build %s)", SHIMMY_VERSION,
+                                 shimmy_build_commit()));
+    if (in->command_line != NULL && in->command_line[0] != '\0')
+        kv(&k, "Command", in->command_line);
     kv(&k, "Analysed span", ra_printf(a, "%.3f-%.3f s, %zu samples at %.6g Hz", m->t_s[0],
                                       m->t_s[m->n - 1], m->n, m->rate_hz));
     if (L != NULL) {
@@ -649,6 +696,24 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
         if (j->fs->f[j->order[q]].section == RA_SEC_MEASURED)
             TRY(add_figure(doc, j, q, done, err, errlen));
 
+    TRY(report_doc_heading(doc, 1, "Plausibility of the gear file", err, errlen));
+    TRY(report_doc_paragraph(
+        doc,
+        "Every analysis checks that the gear file fits the recording: sensor positions "
+        "(metres from the axle centre), each longitudinal accelerometer against the "
+        "deceleration from the ground speed, the wheel speeds times the rolling radius "
+        "against the ground speed, the residual of a redundant sensor layout, how far "
+        "eta and xi could move when roll is not observable, and the verdict re-computed "
+        "with each sensor's axis reversed in turn.",
+        err, errlen));
+    for (size_t i = 0; i < an->plaus.n; i++) {
+        const ident_plaus_item *it = &an->plaus.items[i];
+        TRY(report_doc_paragraph(doc,
+                                 ra_printf(a, "%s (%s): %s.",
+                                           ident_plaus_level_name(it->level), it->check,
+                                           it->text),
+                                 err, errlen));
+    }
     TRY(settings(doc, a, in, j->p, err, errlen));
     TRY(channel_table(doc, a, in, err, errlen));
 
@@ -661,7 +726,7 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
     for (size_t i = 0; i < j->nfiles; i++) {
         const char *name = j->files[i], *what = "";
         if (strcmp(name, "characteristics.csv") == 0)
-            what = "one row per analysis window (DESIGN.md section 7 columns)";
+            what = "one row per analysis window (its columns are documented in docs/outputs.md)";
         else if (strcmp(name, "motion.mat") == 0)
             what = "axle motion, MAT v5 (time_s, y_axle_m, y_c_m, psi_deg, v_mps, ...)";
         else if (strcmp(name, "summary.json") == 0)

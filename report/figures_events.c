@@ -233,7 +233,13 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
     for (int q = 0; q < NQ; q++) {
         size_t first = ncv;
         for (int k = 0; k < WC_N; k++) {
-            if (count[k] == 0)
+            /* yaw-only windows (lateral invalid) have f and the yaw
+             * amplitude but no xi, eta, y_c amplitude: a class may have no
+             * number of a quantity */
+            int any = 0;
+            for (size_t i = 0; i < nw && !any; i++)
+                any = isfinite(v[q][k][i]);
+            if (count[k] == 0 || !any)
                 continue;
             int label = q == Q_F || q == Q_APSI;
             cv[ncv] = ra_curve(label ? class_label[k] : NULL, t, v[q][k], nw,

@@ -29,8 +29,15 @@
 
 struct rp_pdf {
     shimmy_afile af;
-    cairo_surface_t *surface;
-    cairo_t *cr;
+    cairo_surface_t *surface; /* the PDF */
+    cairo_t *cr;              /* draws the current page's recording */
+    /* Each page is drawn into a cairo recording surface and replayed into
+     * the PDF at the end, when the number of pages is known ("page N of
+     * M"); the replay keeps text and vectors as they are. */
+    cairo_surface_t *rec;     /* the current page's recording */
+    cairo_surface_t **done;   /* finished pages' recordings (owned) */
+    size_t n_done, cap_done;
+    int oom;
     double y;         /* cursor, points from the top */
     size_t page;      /* current page (1-based); 0 before the first */
     int page_empty;   /* nothing drawn on the current page yet */
@@ -60,7 +67,9 @@ rp_pdf *rp_pdf_open(const char *path, char *err, size_t errlen)
         return NULL;
     }
     d->surface = cairo_pdf_surface_create_for_stream(write_cb, d, PAGE_W, PAGE_H);
-    d->cr = cairo_create(d->surface);
+    cairo_rectangle_t ext = {0, 0, PAGE_W, PAGE_H};
+    d->rec = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &ext);
+    d->cr = cairo_create(d->rec);
     if (cairo_status(d->cr) != CAIRO_STATUS_SUCCESS) {
         shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cairo: %s", path,
                     cairo_status_to_string(cairo_status(d->cr)));
@@ -119,10 +128,10 @@ static void set_text(PangoLayout *l, const char *text)
 
 /* ---- pages ---- */
 
-static void footer(rp_pdf *d)
+static void footer(rp_pdf *d, size_t page, size_t pages)
 {
-    char num[32];
-    snprintf(num, sizeof num, "page %zu", d->page);
+    char num[48];
+    snprintf(num, sizeof num, "page %zu of %zu", page, pages);
     cairo_set_source_rgb(d->cr, 0.35, 0.35, 0.35);
     PangoLayout *l = layout_new(d, 8.0, 0, 0, TEXT_W, PANGO_ALIGN_LEFT);
     set_text(l, d->footer != NULL ? d->footer : "shimmy report");
@@ -136,12 +145,31 @@ static void footer(rp_pdf *d)
     cairo_set_source_rgb(d->cr, 0, 0, 0);
 }
 
+/* Keeps the current page's recording and starts a new one. */
+static void store_page(rp_pdf *d)
+{
+    if (d->n_done == d->cap_done) {
+        size_t cap = d->cap_done ? 2 * d->cap_done : 16;
+        cairo_surface_t **p = realloc(d->done, cap * sizeof *p);
+        if (p == NULL) {
+            d->oom = 1;
+            return;
+        }
+        d->done = p;
+        d->cap_done = cap;
+    }
+    d->done[d->n_done++] = cairo_surface_reference(d->rec);
+    cairo_destroy(d->cr);
+    cairo_surface_destroy(d->rec);
+    cairo_rectangle_t ext = {0, 0, PAGE_W, PAGE_H};
+    d->rec = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &ext);
+    d->cr = cairo_create(d->rec);
+}
+
 static void new_page(rp_pdf *d)
 {
-    if (d->page > 0) {
-        footer(d);
-        cairo_show_page(d->cr);
-    }
+    if (d->page > 0)
+        store_page(d);
     d->page++;
     d->y = MARGIN;
     d->page_empty = 1;
@@ -512,6 +540,13 @@ static void release(rp_pdf *d)
 {
     if (d->cr != NULL)
         cairo_destroy(d->cr);
+    if (d->rec != NULL)
+        cairo_surface_destroy(d->rec);
+    for (size_t i = 0; i < d->n_done; i++)
+        cairo_surface_destroy(d->done[i]);
+    free(d->done);
+    d->done = NULL;
+    d->n_done = 0;
     if (d->surface != NULL)
         cairo_surface_destroy(d->surface);
     free(d->footer);
@@ -521,12 +556,26 @@ shimmy_status rp_pdf_finish(rp_pdf *d, char *err, size_t errlen)
 {
     if (d->page == 0)
         new_page(d);
-    footer(d);
-    cairo_show_page(d->cr);
+    store_page(d);
+    /* replay every page into the PDF with its footer, now that the number
+     * of pages is known */
+    cairo_t *pdf = cairo_create(d->surface);
+    cairo_t *rec_cr = d->cr;
+    d->cr = pdf;
+    for (size_t i = 0; i < d->n_done; i++) {
+        cairo_set_source_surface(pdf, d->done[i], 0, 0);
+        cairo_paint(pdf);
+        footer(d, i + 1, d->n_done);
+        cairo_show_page(pdf);
+    }
+    d->cr = rec_cr;
+    cairo_destroy(pdf);
     cairo_surface_finish(d->surface);
     cairo_status_t cs = cairo_surface_status(d->surface);
     release(d);
     shimmy_status st;
+    if (cs == CAIRO_STATUS_SUCCESS && d->oom)
+        cs = CAIRO_STATUS_NO_MEMORY;
     if (cs != CAIRO_STATUS_SUCCESS || d->write_failed) {
         st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: writing the PDF failed: %s",
                          d->af.path, cairo_status_to_string(cs));

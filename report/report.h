@@ -402,6 +402,9 @@ typedef struct report_analysis {
     size_t nfiles;
     /* Progress of the figures and documents, or NULL (e.g. shimmy_progress). */
     void (*progress)(const char *what, double fraction);
+    /* Provenance for the title block (NULL or "": not shown): the command
+     * line, the SHA-256 of the recording and of the gear file (hex). */
+    const char *command_line, *recording_sha256, *gear_sha256;
 } report_analysis;
 
 /*

@@ -23,7 +23,9 @@ Targets (issue 6), per case:
 - the summary validates against SCHEMA;
 - a clipped channel: every window holding a clipped sample (found in the
   recording, CSV or MAT v5) is marked (usable 0, reason lateral_invalid)
-  and in no event.
+  and gives no eta or xi; since issue 13 such a window is fitted on the yaw
+  alone and may lie inside an event that spans the clipped stretch (it was
+  "in no event" before).
 Prints one line per case in the format of lib.sh ("[       OK ] ...",
 "[  FAILED  ] ...") and writes the worst errors per scenario to REPORT.
 Exit status 0 when every case passed.
@@ -103,9 +105,10 @@ def check_case(validator, label, char_path, summary_path, truth_path, recording,
         hit = np.array([np.any((tc >= a) & (tc <= b)) for a, b in zip(t0, t1)])
         need(hit.sum() > 0, "no window overlaps the clip")
         marked = np.array(["lateral_invalid" in r for r in reason])
-        bad = hit & ((usable != 0) | ~marked | np.isfinite(evcol))
+        eta_col = ch["eta_m"].to_numpy(float)
+        bad = hit & ((usable != 0) | ~marked | np.isfinite(eta_col))
         need(not bad.any(), "%d of %d windows over clipped samples are not marked "
-             "lateral_invalid and kept out of events (first at %.3f s)"
+             "lateral_invalid or give an eta (first at %.3f s)"
              % (bad.sum(), hit.sum(), tm[bad][0] if bad.any() else 0))
         w["marked"] = max(w["marked"], int(hit.sum()))
 
@@ -171,7 +174,16 @@ def check_fig611(sm, ch, tr):
     need(sm["verdict"] == "shimmy", "verdict %s" % sm["verdict"])
     e = sm["events"][0]
     need(15.3 < e["t_start_s"] < 16.2, "event starts at %.2f s, not near 16 s" % e["t_start_s"])
-    need(e["t_end_s"] <= tr["faults"]["clip"]["t_s"], "first event runs past the clip")
+    # issue 13: one event over the clipped lateral stretch (the yaw stays valid
+    # there), with the motion's peak yaw, 13.4-13.5 deg near 18.5 s
+    need(len(sm["events"]) == 1, "%d events, expected one over the clipped stretch"
+         % len(sm["events"]))
+    need(e["t_end_s"] > tr["faults"]["clip"]["t_s"] + 1.0, "the event ends at %.2f s, before "
+         "the clipped stretch ends" % e["t_end_s"])
+    need(13.4 <= e["peak_psi_deg"] <= 13.5 and 18.3 < e["t_peak_psi_s"] < 18.8,
+         "peak yaw %.3f deg at %.2f s (expected 13.4-13.5 deg near 18.5 s)"
+         % (e["peak_psi_deg"], e["t_peak_psi_s"]))
+    need(e["yaw_only_windows"] > 0, "no yaw-only window in the event")
     rng = (("f_hz", 12.2, 13.5), ("lambda_m", 4.2, 4.7), ("lambda_over_a", 50, 60),
            ("eta_over_a", 5, 6), ("xi_deg", 215, 235))
     for k, lo, hi in rng:
@@ -183,8 +195,10 @@ def check_fig611(sm, ch, tr):
              "event %s range %.4g-%.4g outside %g-%g (+-%g %%)"
              % (k, e[k + "_min"], e[k + "_max"], lo, hi, 100 * tol))
         sel = (ch["event"].to_numpy(float) == e["index"]) & \
-              (ch["t_mid_s"].to_numpy(float) >= tr["event"]["interior_start_s"])
+              (ch["t_mid_s"].to_numpy(float) >= tr["event"]["interior_start_s"]) & \
+              (ch["usable"].to_numpy(int) == 1)  # section 6.1 measured both motions
         v = ch[k].to_numpy(float)[sel]
+        v = v[np.isfinite(v)]  # yaw-only windows have no eta, xi
         need(np.all((v > lo) & (v < hi)), "%s of interior event windows %.4g-%.4g outside "
              "%g-%g" % (k, v.min(), v.max(), lo, hi))
     out = [m for m, inside in e["inside"].items() if not inside]
