@@ -110,7 +110,7 @@ static json_t *gear_json(const info_data *d)
         json_object_del(plaus, "axis_sensitivity"); /* analyses only */
         json_object_del(plaus, "roll_bound");
     }
-    return json_pack("{s:s, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:b}",
+    return json_pack("{s:o, s:s, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:b}",
                      "plausibility", plaus ? plaus : json_null(), "path",
                      g->path, "time_channel", str_or_null(g->time_channel), "rate_hz",
                      num(g->rate_hz > 0 ? g->rate_hz : NAN), "loaded_radius_m",

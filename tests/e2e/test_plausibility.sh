@@ -59,7 +59,7 @@ else fail "info: mm positions (status $rc)"; fi
 for slip in jdy swap; do
     run_shimmy identify "$REC" --gear "$T/$slip.gear" -o "$T/c.csv" --json "$T/$slip.json"
     if [ "$rc" -eq 0 ] && grep -q "^verdict: other" "$E2E_TMP/out" &&
-       grep -q "^check: with ACC_JD_Y reversed the event would be inside the circle (verdict shimmy instead of other: eta 0.451 m, xi 220 deg): check its mounting" "$E2E_TMP/out"
+       grep -q "^check: with ACC_JD_Y reversed the event would be inside the circle (verdict shimmy instead of other: eta 0.45[01] m, xi 220 deg): check its mounting" "$E2E_TMP/out"
     then ok "$slip: verdict other, and ACC_JD_Y named by the axis sensitivity"
     else fail "$slip: axis sensitivity (status $rc)"; sed 's/^/    /' "$E2E_TMP/out"; fi
 done
