@@ -10,6 +10,7 @@
 
 #include "cli/cli.h"
 #include "cli/cmd_info.h"
+#include "report/report.h"
 
 static void usage(FILE *out)
 {
@@ -18,7 +19,7 @@ static void usage(FILE *out)
     ingest_clip_params_init(&cp);
     ingest_time_params_init(&tp);
     fprintf(out,
-            "Usage: shimmy info RECORDING [--gear GEAR] [--json]\n"
+            "Usage: shimmy info RECORDING [--gear GEAR [-o LAYOUT.svg|.png|.pdf]] [--json]\n"
             "Lists the channels of a recording (CSV or MAT): unit, samples, rate,\n"
             "duration, min, max, mean, RMS, NaN count, suspected clipping (runs of at\n"
             "least %zu samples stuck at the channel's extreme) and time gaps (intervals\n"
@@ -27,6 +28,8 @@ static void usage(FILE *out)
             "  --gear GEAR  read the recording as the gear file describes it, convert\n"
             "               its channels to SI and check the sensor layout (lateral\n"
             "               translation and yaw of the axle must be observable)\n"
+            "  -o LAYOUT    with --gear: the sensor layout figure (plan and side view\n"
+            "               of the gear frame, every sensor's position and axis)\n"
             "  --json       the same as JSON on stdout\n"
             "  -h, --help   this help\n"
             "\nExit status: 0 success, 1 input or processing error, 2 usage error.\n",
@@ -281,7 +284,7 @@ static void print_text(const info_data *d)
 
 int cli_cmd_info(int argc, char **argv)
 {
-    const char *path = NULL, *gear_path = NULL;
+    const char *path = NULL, *gear_path = NULL, *layout_path = NULL;
     int json = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -296,6 +299,12 @@ int cli_cmd_info(int argc, char **argv)
             if (gear_path != NULL)
                 return cli_usage_error("info", "--gear given twice");
             gear_path = argv[++i];
+        } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
+            if (i + 1 >= argc || argv[i + 1][0] == '\0')
+                return cli_usage_error("info", "%s needs a LAYOUT.svg|.png|.pdf file", a);
+            if (layout_path != NULL)
+                return cli_usage_error("info", "-o given twice");
+            layout_path = argv[++i];
         } else if (strncmp(a, "--gear=", 7) == 0) {
             if (gear_path != NULL)
                 return cli_usage_error("info", "--gear given twice");
@@ -312,6 +321,9 @@ int cli_cmd_info(int argc, char **argv)
         return cli_usage_error("info", "expected one RECORDING");
     if (gear_path != NULL && gear_path[0] == '\0')
         return cli_usage_error("info", "--gear needs a GEAR file");
+    if (layout_path != NULL && gear_path == NULL)
+        return cli_usage_error("info", "-o LAYOUT needs --gear GEAR (the layout figure shows "
+                                       "the gear file's sensors)");
 
     info_data d;
     memset(&d, 0, sizeof d);
@@ -332,6 +344,19 @@ int cli_cmd_info(int argc, char **argv)
             print_text(&d);
         if (rc == 0 && ident_plaus_worst(&d.plaus) == IDENT_PLAUS_ERROR)
             rc = CLI_EXIT_ERROR;
+        if (layout_path != NULL) {
+            static report_layout_sensor sensors[64];
+            report_layout lay;
+            report_layout_from_gear(&d.gear, sensors, &lay);
+            lay.title = "Sensor layout in the gear frame (x forward, y left, z up)";
+            report_figure fig = report_figure_layout(&lay);
+            char err[SHIMMY_ERRLEN];
+            shimmy_status st = report_figure_render(&fig, layout_path, err, sizeof err);
+            if (st != SHIMMY_OK) {
+                cli_error("%s", err);
+                rc = cli_exit_for(st);
+            }
+        }
         if (fflush(stdout) != 0 || ferror(stdout)) {
             cli_error("cannot write to stdout");
             rc = CLI_EXIT_ERROR;

@@ -23,7 +23,7 @@ char *ra_printf(ra_arena *a, const char *fmt, ...) SHIMMY_PRINTF(2, 3);
 void ra_free(ra_arena *a);
 
 /* Where a figure goes in the report. */
-enum { RA_SEC_EVENTS = 0, RA_SEC_MEASURED = 1 };
+enum { RA_SEC_EVENTS = 0, RA_SEC_MEASURED = 1, RA_SEC_GEAR = 2 };
 
 #define RA_MAX_FIGS 40
 

@@ -597,6 +597,32 @@ static shimmy_status add_figure(report_doc *doc, const doc_job *j, size_t k, siz
     return st;
 }
 
+/* The sensor layout of the gear file (plan and side view). */
+static shimmy_status fig_layout(const report_analysis *in, ra_figs *fs, char *err,
+                                size_t errlen)
+{
+    if (in->gear == NULL)
+        return SHIMMY_OK;
+    report_layout_sensor *sensors = ra_alloc(&fs->mem, 64 * sizeof *sensors);
+    report_layout *lay = ra_alloc(&fs->mem, sizeof *lay);
+    if (sensors == NULL || lay == NULL)
+        return NOMEM(err, errlen);
+    report_layout_from_gear(in->gear, sensors, lay);
+    if (lay->nsensors == 0)
+        return SHIMMY_OK;
+    const char *cap = ra_printf(
+        &fs->mem,
+        "Sensor layout of the gear file in the gear frame (origin at the wheel-axle centre, "
+        "x forward, y left, z up: not the aircraft body axes), plan view from above and side "
+        "view from the left: each sensor at its position with its axis as an arrow (out of "
+        "the view plane: a dot in a circle towards the viewer, a cross away from it); wheels "
+        "of the loaded radius %.3g m, the strut above the axle.",
+        lay->wheel_radius_m);
+    if (ra_add(fs, "layout", RA_SEC_GEAR, report_figure_layout(lay), cap))
+        return NOMEM(err, errlen);
+    return SHIMMY_OK;
+}
+
 static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_t *done,
                            char *err, size_t errlen)
 {
@@ -706,6 +732,9 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
         "eta and xi could move when roll is not observable, and the verdict re-computed "
         "with each sensor's axis reversed in turn.",
         err, errlen));
+    for (size_t q = 0; q < j->nfig; q++)
+        if (j->fs->f[j->order[q]].section == RA_SEC_GEAR)
+            TRY(add_figure(doc, j, q, done, err, errlen));
     for (size_t i = 0; i < an->plaus.n; i++) {
         const ident_plaus_item *it = &an->plaus.items[i];
         TRY(report_doc_paragraph(doc,
@@ -788,6 +817,8 @@ shimmy_status report_analysis_write(const report_analysis *in,
         st = ra_fig_axle(in, p, fs, err, errlen);
     if (st == SHIMMY_OK)
         st = ra_fig_characteristics(in, p, fs, err, errlen);
+    if (st == SHIMMY_OK)
+        st = fig_layout(in, fs, err, errlen);
     if (st != SHIMMY_OK)
         goto done;
     order = malloc((fs->n + 1) * sizeof *order);
@@ -805,6 +836,9 @@ shimmy_status report_analysis_write(const report_analysis *in,
                 order[no++] = i;
     for (size_t i = 0; i < fs->n; i++)
         if (fs->f[i].section == RA_SEC_MEASURED)
+            order[no++] = i;
+    for (size_t i = 0; i < fs->n; i++)
+        if (fs->f[i].section == RA_SEC_GEAR)
             order[no++] = i;
 
     snprintf(path, plen, "%s/figures", dir);

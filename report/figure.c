@@ -52,6 +52,13 @@ report_figure report_figure_bars(const report_bars *bars)
     return f;
 }
 
+report_figure report_figure_layout(const report_layout *layout)
+{
+    report_figure f = make(REPORT_FIG_LAYOUT);
+    f.u.layout = layout;
+    return f;
+}
+
 double rp_default_height_mm(const report_figure *fig)
 {
     switch (fig->kind) {
@@ -63,6 +70,7 @@ double rp_default_height_mm(const report_figure *fig)
     }
     case REPORT_FIG_SPECTROGRAM: return 100.0;
     case REPORT_FIG_POLAR: return 130.0;
+    case REPORT_FIG_LAYOUT: return 95.0;
     case REPORT_FIG_BARS: {
         size_t n = fig->u.bars != NULL ? fig->u.bars->n : 1;
         double h = 30.0 + 8.0 * (double)n;
@@ -103,6 +111,7 @@ shimmy_status report_figure_check(const report_figure *fig, char *err, size_t er
     case REPORT_FIG_SPECTROGRAM: return rp_check_spectrogram(fig->u.spectrogram, err, errlen);
     case REPORT_FIG_POLAR: return rp_check_polar(fig->u.polar, err, errlen);
     case REPORT_FIG_BARS: return rp_check_bars(fig->u.bars, err, errlen);
+    case REPORT_FIG_LAYOUT: return rp_check_layout(fig->u.layout, err, errlen);
     }
     return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "unknown figure kind %d",
                        (int)fig->kind);

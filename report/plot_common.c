@@ -60,12 +60,17 @@ static void on_plabort(PLCHAR_VECTOR msg)
 }
 
 /* Style sequence: Okabe-Ito colours (distinguishable by colour-blind
- * readers) with distinct dash patterns and markers for black-and-white. */
+ * readers) with dash patterns and markers for black-and-white, then four
+ * more (sky blue, purple, brown, grey) with PLplot's remaining dashes
+ * (it has eight) and open markers: the ten (colour, dash, marker) triples
+ * differ pairwise, so `circles` tells all ten tyre models apart. */
 static const int style_rgb[RP_NSTYLES][3] = {
-    {0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167}, {230, 159, 0}, {0, 0, 0},
+    {0, 114, 178}, {213, 94, 0},  {0, 158, 115},  {204, 121, 167}, {230, 159, 0},
+    {0, 0, 0},     {86, 180, 233}, {117, 64, 160}, {140, 86, 45},   {120, 120, 120},
 };
-static const int style_dash[RP_NSTYLES] = {1, 2, 3, 4, 5, 6};
-static const char *const style_marker[RP_NSTYLES] = {"●", "■", "▲", "◆", "▼", "✚"};
+static const int style_dash[RP_NSTYLES] = {1, 2, 3, 4, 5, 6, 7, 8, 2, 3};
+static const char *const style_marker[RP_NSTYLES] = {"●", "■", "▲", "◆", "▼",
+                                                     "✚", "○", "□", "△", "◇"};
 
 static void set_palette(void)
 {
@@ -89,6 +94,7 @@ static shimmy_status draw_kind(const report_figure *fig, rp_ctx *c)
     case REPORT_FIG_SPECTROGRAM: return rp_draw_spectrogram(fig->u.spectrogram, c);
     case REPORT_FIG_POLAR: return rp_draw_polar(fig->u.polar, c);
     case REPORT_FIG_BARS: return rp_draw_bars(fig->u.bars, c);
+    case REPORT_FIG_LAYOUT: return rp_draw_layout(fig->u.layout, c);
     }
     return SHIMMY_ERR_INVALID;
 }

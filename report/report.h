@@ -201,11 +201,36 @@ typedef struct report_bars {
                                   -1 = 2 */
 } report_bars;
 
+/*
+ * The sensor layout of a gear file (issue 13): a plan view (from above: x
+ * forward to the right, y left upwards) and a side view (from the left: x
+ * forward to the right, z up) of the gear frame, origin at the wheel-axle
+ * centre, with the wheels, the axle and the strut, every sensor at its
+ * position with its axis as an arrow (an axis out of the view plane as a
+ * dot in a circle, into it as a cross in a circle) and its name.
+ */
+typedef struct report_layout_sensor {
+    const char *name;          /* required */
+    double position_m[3];      /* gear frame (m), finite */
+    double axis[3];            /* unit vector (gear frame) */
+    int rotational;            /* 1: an angle sensor (drawn at the origin) */
+} report_layout_sensor;
+
+typedef struct report_layout {
+    const char *title;         /* NULL = none */
+    const report_layout_sensor *sensors;
+    size_t nsensors;           /* 0..64 */
+    double wheel_radius_m;     /* > 0 (drawn wheel radius: the loaded radius) */
+    double half_track_m;       /* lateral offset of each of two wheels (m), or
+                                  NaN for one wheel on the axle centre */
+} report_layout;
+
 typedef enum report_figure_kind {
     REPORT_FIG_TIMESERIES = 0,
     REPORT_FIG_SPECTROGRAM,
     REPORT_FIG_POLAR,
-    REPORT_FIG_BARS
+    REPORT_FIG_BARS,
+    REPORT_FIG_LAYOUT
 } report_figure_kind;
 
 /* A figure: one of the descriptions above plus its printed size. */
@@ -216,6 +241,7 @@ typedef struct report_figure {
         const report_spectrogram *spectrogram;
         const report_polar *polar;
         const report_bars *bars;
+        const report_layout *layout;
     } u;
     double width_mm;           /* 0 = default (170 mm); else 100..400
                                   (polar plot: 120..400) */
@@ -230,6 +256,13 @@ report_figure report_figure_timeseries(const report_timeseries *ts);
 report_figure report_figure_spectrogram(const report_spectrogram *sp);
 report_figure report_figure_polar(const report_polar *polar);
 report_figure report_figure_bars(const report_bars *bars);
+report_figure report_figure_layout(const report_layout *layout);
+/* The layout of a gear file's acceleration (else displacement and angle)
+ * channels into *out, with the gear's loaded radius (0.5 m when absent) and
+ * the half track from the wheel-centre sensors (|y| of the sensors on the
+ * axle line, z = 0); sensors[] is the caller's, room for 64. */
+void report_layout_from_gear(const ingest_gear *gear, report_layout_sensor *sensors,
+                             report_layout *out);
 
 /* Checks a description without drawing: SHIMMY_ERR_INVALID with the
  * offending element named (e.g. "panel 2: curve 'inboard': no finite data"). */

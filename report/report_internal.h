@@ -15,7 +15,7 @@
 #include "report/report.h"
 
 /* Number of entries of the curve style sequence (colour, dash, marker). */
-#define RP_NSTYLES 6
+#define RP_NSTYLES 10 /* one per tyre model: `circles` draws all ten apart */
 
 /* Colour map 0 indices used by the figures. */
 enum {
@@ -25,10 +25,10 @@ enum {
     RP_GRID = 3,        /* grid lines */
     RP_SHADE = 4,       /* shaded intervals */
     RP_STYLE0 = 5,      /* RP_NSTYLES style colours follow */
-    RP_UNSTABLE = 11,   /* translucent fill of the unstable side */
-    RP_BOXBG = 12,      /* text box background */
-    RP_HATCH = 13,      /* hatch lines */
-    RP_NCOL0 = 14
+    RP_UNSTABLE = 15,   /* translucent fill of the unstable side */
+    RP_BOXBG = 16,      /* text box background */
+    RP_HATCH = 17,      /* hatch lines */
+    RP_NCOL0 = 18
 };
 
 #define RP_MAX_SCRATCH 16
@@ -63,6 +63,8 @@ shimmy_status rp_draw_timeseries(const report_timeseries *ts, rp_ctx *c);
 shimmy_status rp_draw_spectrogram(const report_spectrogram *sp, rp_ctx *c);
 shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c);
 shimmy_status rp_draw_bars(const report_bars *b, rp_ctx *c);
+shimmy_status rp_check_layout(const report_layout *l, char *err, size_t errlen);
+shimmy_status rp_draw_layout(const report_layout *l, rp_ctx *c);
 double rp_default_height_mm(const report_figure *fig);
 
 /* ---- helpers (plot_common.c) ---- */

@@ -153,4 +153,22 @@ PY
 then ok "roll left out: the roll bound holds the truth"
 else fail "roll left out: roll bound (status $rc)"; sed 's/^/    /' "$E2E_TMP/out"; fi
 
+# ---- the layout figure
+run_shimmy info "$REC" --gear "$G" -o "$T/layout.svg"
+if [ "$rc" -eq 0 ] && [ -s "$T/layout.svg" ] && grep -q "<svg" "$T/layout.svg" &&
+   "$PYTHON" - "$T/layout.svg" <<'PY'
+import sys, re
+s = open(sys.argv[1], encoding="utf-8").read()
+# cairo draws the text as glyphs: the names are not in the file as text, but
+# every sensor adds a marker and an arrow head: more filled paths than without
+assert s.count("<path") > 40, s.count("<path")
+PY
+then ok "info -o layout.svg writes the layout figure"
+else fail "info -o layout.svg (status $rc)"; sed 's/^/    /' "$E2E_TMP/err"; fi
+expect_status "info -o layout.png" 0 info "$REC" --gear "$G" -o "$T/layout.png"
+[ "$(head -c 4 "$T/layout.png" | od -An -c | tr -d ' ')" = "211PNG" ] && ok "layout.png is a PNG" || fail "layout.png is not a PNG"
+expect_error "info -o without --gear" 2 "-o LAYOUT needs --gear GEAR" info "$REC" -o "$T/l.svg"
+expect_error "info -o twice" 2 "-o given twice" info "$REC" --gear "$G" -o "$T/a.svg" -o "$T/b.svg"
+expect_error "info -o with an unknown extension" 1 "l.txt" info "$REC" --gear "$G" -o "$T/l.txt"
+
 e2e_finish

@@ -8,7 +8,7 @@ T=$E2E_TMP
 REC=testdata/flight228.csv
 {
     printf '[case]\naircraft = Fokker 100 (PH-ABC)\nflight = 228\ntest_point = rec. 23\n'
-    printf 'gear_position = left main gear\ncase_number = SH-2000-06\n'
+    printf 'gear_position = right main gear\ncase_number = SH-2000-06\n'
     printf 'analyst = A. Analyst\nreviewer = R. Reviewer\nrevision = B\n\n'
     cat testdata/flight228.gear
 } >"$T/case.gear"
@@ -33,7 +33,7 @@ except Exception:
 assert pv['build_commit'] != '' and (want is None or pv['build_commit'].split('-dirty')[0] == want.split('-dirty')[0] or pv['build_commit'] == 'unknown'), (pv['build_commit'], want)
 c = d['case']
 assert c == {'aircraft': 'Fokker 100 (PH-ABC)', 'flight': '228', 'test_point': 'rec. 23',
-             'gear_position': 'left main gear', 'case_number': 'SH-2000-06',
+             'gear_position': 'right main gear', 'case_number': 'SH-2000-06',
              'analyst': 'A. Analyst', 'reviewer': 'R. Reviewer', 'revision': 'B'}, c
 PY
 then ok "summary: hashes match sha256sum, command line, build, [case]"
@@ -54,6 +54,10 @@ fi
 grep -q "$gear_sha" "$T/rep/report.html" && grep -q "SH-2000-06" "$T/rep/report.html" &&
     ! grep -q "DESIGN.md" "$T/rep/report.html" && ok "HTML: gear SHA-256, [case], no DESIGN.md" ||
     fail "HTML provenance / DESIGN.md cited"
+
+ls "$T/rep/figures/"*_layout.svg "$T/rep/figures/"*_layout.png >/dev/null 2>&1 &&
+    grep -q "Sensor layout of the gear file in the gear frame" "$T/rep/report.html" &&
+    ok "report: the sensor layout figure" || fail "report: no layout figure"
 
 # identify --json carries the same
 run_shimmy identify "$REC" --gear "$T/case.gear" -o "$T/c.csv" --json "$T/s.json"

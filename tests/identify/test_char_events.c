@@ -215,8 +215,9 @@ static void forced_second_harmonic(void **state)
     sig_free(&s);
 }
 
-/* Unusable samples: the windows that hold them are marked with the reason,
- * split the event, and are never part of one. */
+/* Unusable samples: the windows that hold them are marked with the reason
+ * and never give eta or xi; a yaw-only stretch inside an oscillation is
+ * spanned by its event, a yaw gap splits it. */
 static void unusable_windows_are_marked(void **state)
 {
     (void)state;
@@ -255,14 +256,36 @@ static void unusable_windows_are_marked(void **state)
     assert_string_equal(txt, "lateral_invalid+unreliable");
     ident_char_reason_text(0, txt, sizeof txt);
     assert_string_equal(txt, "ok");
-    /* a NaN sample: nonfinite, not fitted */
+    /* a NaN sample of y_c (issue 13, a deliberate change): the windows over
+     * it are fitted on the yaw alone (f, yaw amplitude; no eta, xi) and the
+     * one oscillation stays one event across them (it was split in two) */
     s.y[(size_t)(1.0 * FS)] = NAN;
     assert_int_equal(ident_char_analyse(&s.in, &p, &r, err, sizeof err), SHIMMY_OK);
     size_t nonfinite = 0;
     for (size_t k = 0; k < r.n_windows; k++)
         if (r.windows[k].reasons & IDENT_CHAR_NONFINITE) {
             nonfinite++;
+            assert_true(r.windows[k].yaw_only);
+            assert_false(r.windows[k].usable);
+            assert_true(isfinite(r.windows[k].f_hz) && isfinite(r.windows[k].amp_psi_rad));
+            assert_true(fabs(r.windows[k].f_hz - 12.0) < 0.05);
+            assert_true(isnan(r.windows[k].eta_m) && isnan(r.windows[k].xi_deg));
+            assert_int_equal(r.windows[k].event, 0);
+        }
+    assert_true(nonfinite >= 3);
+    assert_int_equal(r.n_events, 1);
+    assert_true(r.events[0].yaw_only_windows >= 3);
+    assert_true(fabs(r.events[0].eta_m.median - 0.45) < 0.01);
+    /* a NaN sample of psi: nonfinite, not fitted, and the event splits */
+    s.y[(size_t)(1.0 * FS)] = s.y[(size_t)(1.0 * FS) + 1];
+    s.psi[(size_t)(1.0 * FS)] = NAN;
+    assert_int_equal(ident_char_analyse(&s.in, &p, &r, err, sizeof err), SHIMMY_OK);
+    nonfinite = 0;
+    for (size_t k = 0; k < r.n_windows; k++)
+        if (r.windows[k].reasons & IDENT_CHAR_NONFINITE) {
+            nonfinite++;
             assert_true(isnan(r.windows[k].f_hz));
+            assert_false(r.windows[k].yaw_only);
         }
     assert_true(nonfinite >= 3);
     assert_int_equal(r.n_events, 2);

@@ -43,7 +43,7 @@ static void windows_and_events_use_their_own_a(void **state)
         ident_char_result r;
         ident_char_result_init(&r);
         assert_int_equal(ident_char_analyse(&c.in, &p, &r, err, sizeof err), SHIMMY_OK);
-        size_t checked = 0, no_a = 0;
+        size_t checked = 0, no_a = 0, yaw_only = 0;
         for (size_t k = 0; k < r.n_windows; k++) {
             const ident_char_window *w = &r.windows[k];
             double s = 0;
@@ -63,6 +63,11 @@ static void windows_and_events_use_their_own_a(void **state)
             if (!w->fit_ok)
                 continue;
             assert_true(w->lambda_over_a == w->lambda_m / w->a_m);
+            if (w->yaw_only) { /* lateral invalid: lambda from the yaw, no eta, no W */
+                assert_true(isnan(w->eta_m) && isnan(w->w_over_a[MODEL_TYRE_STRAIGHT_TANGENT]));
+                yaw_only++;
+                continue;
+            }
             assert_true(w->eta_over_a == w->eta_m / w->a_m);
             /* W of the straight tangent model at the window's a, sigma and
              * t_p as multiples of it (follows) or fixed in m */
@@ -78,7 +83,7 @@ static void windows_and_events_use_their_own_a(void **state)
             assert_close(w->w_over_a[MODEL_TYRE_STRAIGHT_TANGENT], want, 1e-9, 1e-12);
             checked++;
         }
-        assert_true(checked > 50 && no_a > 0);
+        assert_true(checked + yaw_only > 50 && checked > 30 && no_a > 0);
         assert_true(r.n_events >= 1);
         assert_string_equal(ident_verdict_name(r.verdict), "shimmy");
         for (size_t e = 0; e < r.n_events; e++) {
