@@ -71,6 +71,9 @@ shimmy_status cli_write_json(const struct json_t *root, const char *path, char *
 struct ident_analysis_params;
 int cli_option_reference(const char *cmd, const char *text, struct ident_analysis_params *p);
 int cli_option_highpass(const char *cmd, const char *text, struct ident_analysis_params *p);
+/* After all options: a high-pass corner at or above the band's lower edge
+ * is a usage error with the reason. Returns -1 when fine, else the code. */
+int cli_check_highpass_band(const char *cmd, const struct ident_analysis_params *p);
 
 /* The plausibility findings of an analysis on fp (issue 13): every warning
  * and error as "warning: TEXT", then the axis-sensitivity sentences of

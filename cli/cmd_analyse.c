@@ -114,7 +114,7 @@ static int parse_args(int argc, char **argv, analyse_args *a)
         return cli_usage_error(CMD, "--gear GEAR is required (channels and tyre parameters)");
     if (a->out == NULL || a->out[0] == '\0')
         return cli_usage_error(CMD, "expected -o OUTDIR");
-    return -1;
+    return cli_check_highpass_band(CMD, &a->p);
 }
 
 /* ------------------------------------------------------- directories -- */

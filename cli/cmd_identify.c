@@ -141,7 +141,7 @@ static int parse_args(int argc, char **argv, identify_args *a)
                                     "parameters)");
     if (a->out == NULL)
         return cli_usage_error(CMD, "expected -o CHARACTERISTICS.csv");
-    return -1;
+    return cli_check_highpass_band(CMD, &a->p);
 }
 
 static void print_verdicts(const ident_char_result *r)

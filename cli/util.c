@@ -113,8 +113,16 @@ int cli_set_once(const char **slot, const char *value, const char *cmd, const ch
 int cli_option_reference(const char *cmd, const char *text, ident_analysis_params *p)
 {
     int m = model_tyre_model_find(text);
-    if (m < 0)
-        return cli_usage_error(cmd, "--reference: unknown tyre model '%s'", text);
+    if (m < 0) {
+        char names[256];
+        size_t len = 0;
+        names[0] = '\0';
+        for (int k = 0; k < MODEL_TYRE_N_MODELS && len < sizeof names; k++)
+            len += (size_t)snprintf(names + len, sizeof names - len, "%s%s", k ? ", " : "",
+                                    model_tyre_model_name((model_tyre_model)k));
+        return cli_usage_error(cmd, "--reference: unknown tyre model '%s' (the models: %s)",
+                               text, names);
+    }
     p->chr.reference = (model_tyre_model)m;
     return -1;
 }
@@ -123,6 +131,19 @@ int cli_option_highpass(const char *cmd, const char *text, ident_analysis_params
 {
     if (cli_parse_double(text, &p->motion.highpass_hz) != 0 || !(p->motion.highpass_hz > 0.0))
         return cli_usage_error(cmd, "--highpass: '%s' is not a frequency > 0 (Hz)", text);
+    return -1;
+}
+
+int cli_check_highpass_band(const char *cmd, const ident_analysis_params *p)
+{
+    double hp = p->motion.highpass_hz, lo = p->chr.fit.band_lo_hz;
+    if (hp >= lo)
+        return cli_usage_error(cmd,
+                               "--highpass %g Hz is at or above the lower edge of the shimmy "
+                               "band (%g Hz): the double integration's high-pass would remove "
+                               "the oscillation the characteristics measure there (give a "
+                               "corner below %g Hz, or raise --band)",
+                               hp, lo, lo);
     return -1;
 }
 

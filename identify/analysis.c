@@ -85,6 +85,14 @@ static const char *channel_of(const ingest_gear *gear, ingest_role role)
     return "";
 }
 
+/* A value for people: four significant digits (the gear file keeps the
+ * exact one: 0.017671458676442587 m² reads 0.01767 m²). */
+static char *fmt4(char *buf, size_t n, double v)
+{
+    snprintf(buf, n, "%.4g", v);
+    return buf;
+}
+
 /*
  * a per sample from the strut load (model/tyre_load.h: gauge
  * pressure x A0 or eq. 5.1 -> F_z per tyre -> delta = F_z / c_z -> eq. 4.85)
@@ -117,14 +125,14 @@ static shimmy_status a_from_load(const ingest_gear *gear, const ident_motion *m,
         return st;
     char b[3][32];
     snprintf(src, srclen,
-             "strut load: %s channel %s%s, piston area %s m^2, %u wheel(s) per strut, "
+             "strut load: %s channel %s%s, piston area %s m², %u wheel(s) per strut, "
              "linear tyre c_z = %s N/m, R0 = %s m, eq. 4.85 (r_a1 = %g, r_a2 = %g)%s",
              use_p ? "strut_pressure" : "strut_deflection",
              channel_of(gear, use_p ? INGEST_ROLE_STRUT_PRESSURE : INGEST_ROLE_STRUT_DEFLECTION),
              use_p ? " (gauge) x piston area" : " and eq. 5.1",
-             shimmy_format_double(b[0], sizeof b[0], L.piston_area_m2), L.wheels,
-             shimmy_format_double(b[1], sizeof b[1], L.cz_npm),
-             shimmy_format_double(b[2], sizeof b[2], L.r0_m), L.r_a1, L.r_a2,
+             fmt4(b[0], sizeof b[0], L.piston_area_m2), L.wheels,
+             fmt4(b[1], sizeof b[1], L.cz_npm), fmt4(b[2], sizeof b[2], L.r0_m), L.r_a1,
+             L.r_a2,
              n_bad ? "; some samples gave no a (no load or out of range)" : "");
     return SHIMMY_OK;
 }

@@ -585,11 +585,13 @@ void ident_plaus_roll_bound(const ident_analysis *a, const ingest_gear *gear,
     if (isfinite(rb->inside_fraction)) {
         int inside = ev->assess[a->params.reference].inside;
         double keep = inside ? rb->inside_fraction : 1.0 - rb->inside_fraction;
+        const char *title = model_tyre_model_title(a->params.reference);
+        const char *cut = title ? strstr(title, " (") : NULL;
         snprintf(more, sizeof more,
-                 "; the point stays %s the %s circle for %.0f %% of the roll phases at that "
+                 "; the point stays %s the %.*s circle for %.0f %% of the roll phases at that "
                  "amplitude, and a roll of %.2f x the yaw amplitude at the worst phase "
                  "would reach it", inside ? "inside" : "outside",
-                 model_tyre_model_title(a->params.reference), 100.0 * keep,
+                 cut ? (int)(cut - title) : (int)strlen(title), title, 100.0 * keep,
                  rb->ratio_to_cross);
     }
     char xis[96], psis[64] = "";

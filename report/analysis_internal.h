@@ -61,6 +61,8 @@ int ra_reduce_mean(ra_arena *a, const double *x, const double *y, size_t n, doub
 
 /* Adds a figure (copies nothing: descriptions live in fs->mem). Returns 0,
  * or -1 when full. */
+/* A unit for people: "m/s^2" -> "m/s²", "m^3" -> "m³" (arena copy). */
+const char *ra_unit_text(ra_arena *a, const char *unit);
 int ra_add(ra_figs *fs, const char *stem, int section, report_figure fig,
            const char *caption);
 /* The same for a figure of event e (0-based). */

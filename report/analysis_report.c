@@ -125,6 +125,16 @@ static const char *basename_of(const char *path)
             return st_;                        \
     } while (0)
 
+/* A tyre model's name for prose: its title without the equation numbers
+ * ("straight tangent", "Von Schlippe"), not the identifier. */
+static const char *human_model(char *buf, size_t n, int id)
+{
+    const char *t = model_tyre_model_title((model_tyre_model)id);
+    const char *cut = t ? strstr(t, " (") : NULL;
+    snprintf(buf, n, "%.*s", cut ? (int)(cut - t) : (int)strlen(t ? t : "?"), t ? t : "?");
+    return buf;
+}
+
 /* The verdict's reasons in one paragraph, from the numbers of the main
  * event (the per-event reasons of the analysis follow in the event
  * sections). */
@@ -132,6 +142,7 @@ static void verdict_text(sbuf *b, const report_analysis *in)
 {
     const ident_char_result *r = &in->an->result;
     const ident_char_params *cp = &in->an->params;
+    char hm[64];
     long me = report_analysis_main_event(r);
     if (me < 0) {
         for (size_t k = 0; k < r->n_reasons; k++)
@@ -189,7 +200,7 @@ static void verdict_text(sbuf *b, const report_analysis *in)
            " The measured point lies %s the W = 0 circle of the %s model (W = %+.2fa): %s. "
            "W > 0 in %.0f %% of the plausible tyre-parameter box, and for %d of the %d tyre "
            "models at the nominal parameters.",
-           as->inside ? "inside" : "outside", model_tyre_model_name(cp->reference),
+           as->inside ? "inside" : "outside", human_model(hm, sizeof hm, (int)cp->reference),
            as->w_over_a,
            as->inside ? "the tyres feed energy into the gear motion"
                       : "the tyres take energy out of the motion",
@@ -537,8 +548,9 @@ static shimmy_status channel_table(report_doc *doc, ra_arena *a, const report_an
         row[0] = ch->name;
         row[1] = g ? ingest_role_name(g->role) : "-";
         row[2] = ch->converted && strcmp(from, ch->unit) != 0
-                     ? ra_printf(a, "%s → %s", from[0] ? from : "?", ch->unit)
-                     : (ch->unit[0] ? ch->unit : "-");
+                     ? ra_printf(a, "%s → %s", from[0] ? ra_unit_text(a, from) : "?",
+                                 ra_unit_text(a, ch->unit))
+                     : (ch->unit[0] ? ra_unit_text(a, ch->unit) : "-");
         row[3] = ra_printf(a, "%zu", s->n);
         row[4] = num(a, s->rate_hz > 0 ? s->rate_hz : NAN, "%.6g");
         row[5] = num(a, s->duration_s, "%.6g");
@@ -553,7 +565,8 @@ static shimmy_status channel_table(report_doc *doc, ra_arena *a, const report_an
                  : tr->jitter_flag ? "JITTER"
                                    : "ok";
         row = cb + c * NB;
-        row[0] = ra_printf(a, "%s (%s)", ch->name, ch->unit[0] ? ch->unit : "-");
+        row[0] = ra_printf(a, "%s (%s)", ch->name,
+                           ch->unit[0] ? ra_unit_text(a, ch->unit) : "-");
         row[1] = num(a, s->clip.min, "%.5g");
         row[2] = num(a, s->clip.max, "%.5g");
         row[3] = num(a, s->mean, "%.5g");

@@ -238,3 +238,22 @@ const char *ra_wheel_name(ra_arena *a, const ident_motion *m, size_t k)
     size_t len = strcspn(s, ",");
     return ra_printf(a, "%.*s", (int)len, s);
 }
+
+const char *ra_unit_text(ra_arena *a, const char *unit)
+{
+    if (unit == NULL)
+        return NULL;
+    char buf[128];
+    size_t o = 0;
+    for (const char *p = unit; *p && o + 4 < sizeof buf; p++) {
+        if (p[0] == '^' && (p[1] == '2' || p[1] == '3') && !(p[2] >= '0' && p[2] <= '9')) {
+            const char *sup = p[1] == '2' ? "\u00b2" : "\u00b3";
+            memcpy(buf + o, sup, 2);
+            o += 2;
+            p++;
+        } else
+            buf[o++] = *p;
+    }
+    buf[o] = '\0';
+    return ra_printf(a, "%s", buf);
+}

@@ -281,7 +281,8 @@ shimmy_status ra_fig_accelerations(const report_analysis *in,
             nmiss += nm;
             size_t ng = gap_shades(in, ch, sh + ns + nm, MAX_SHADES / 3);
             ngap += ng;
-            pn[k] = ra_panel(ra_printf(a, "%s (%s)", ch->name, ch->unit), &cv[k], 1);
+            pn[k] = ra_panel(ra_printf(a, "%s (%s)", ch->name, ra_unit_text(a, ch->unit)),
+                             &cv[k], 1);
             pn[k].shades = sh;
             pn[k].nshades = ns + nm + ng;
             len += (size_t)snprintf(names + len, len < sizeof names ? sizeof names - len : 0,

@@ -182,11 +182,36 @@ static void need(rp_pdf *d, double h)
         new_page(d);
 }
 
-/* Draws a layout at x, flowing its lines over page breaks. */
+/* Draws a layout at x, flowing its lines over page breaks, never a line
+ * split, and never one line of a paragraph alone on a page (no widow or
+ * orphan: a break moves one more line along, a block of up to four lines
+ * moves whole). */
 static void flow(rp_pdf *d, PangoLayout *l, double x)
 {
+    int n = pango_layout_get_line_count(l);
+    double *ltop = malloc((size_t)(n > 0 ? n : 1) * 2 * sizeof *ltop);
+    double *lbot = ltop != NULL ? ltop + (n > 0 ? n : 1) : NULL;
+    if (ltop != NULL) {
+        PangoLayoutIter *pre = pango_layout_get_iter(l);
+        int k = 0;
+        do {
+            PangoRectangle lg;
+            pango_layout_iter_get_line_extents(pre, NULL, &lg);
+            if (k < n) {
+                ltop[k] = (double)lg.y / PANGO_SCALE;
+                lbot[k] = (double)(lg.y + lg.height) / PANGO_SCALE;
+            }
+            k++;
+        } while (pango_layout_iter_next_line(pre));
+        pango_layout_iter_free(pre);
+    }
+    if (d->page == 0)
+        new_page(d);
+    if (n <= 4 && d->y + layout_height(l) > BOTTOM && !d->page_empty)
+        new_page(d);
     PangoLayoutIter *it = pango_layout_get_iter(l);
     double shift = 0.0; /* layout y (points) at the top of the current page part */
+    int line = 0;
     do {
         PangoRectangle logical;
         pango_layout_iter_get_line_extents(it, NULL, &logical);
@@ -194,10 +219,17 @@ static void flow(rp_pdf *d, PangoLayout *l, double x)
         double bottom = (double)(logical.y + logical.height) / PANGO_SCALE;
         if (d->page == 0)
             new_page(d);
-        if (d->y + bottom - shift > BOTTOM && !d->page_empty) {
+        int brk = d->y + bottom - shift > BOTTOM && !d->page_empty;
+        /* the first line alone at the bottom of a page, or the next line
+         * (the last) alone at the top of the next: break here instead */
+        if (!brk && ltop != NULL && line + 1 < n && d->y + lbot[line + 1] - shift > BOTTOM &&
+            (line == 0 || line + 2 == n) && n >= 2 && !d->page_empty)
+            brk = 1;
+        if (brk) {
             new_page(d);
             shift = top;
         }
+        line++;
         int baseline = pango_layout_iter_get_baseline(it);
         cairo_move_to(d->cr, x + (double)logical.x / PANGO_SCALE,
                       d->y + (double)baseline / PANGO_SCALE - shift);
@@ -206,6 +238,7 @@ static void flow(rp_pdf *d, PangoLayout *l, double x)
     } while (pango_layout_iter_next_line(it));
     d->y += layout_height(l) - shift;
     pango_layout_iter_free(it);
+    free(ltop);
 }
 
 /* ---- blocks ---- */
@@ -381,21 +414,70 @@ static void free_row(PangoLayout **ls, size_t n)
 }
 
 /* Column widths: natural widths, scaled down to the text width if needed. */
+/* Width of the widest word of text (a cell never breaks inside a word:
+ * "strut_deflection" stays whole). */
+static double widest_word(PangoLayout *l, const char *text)
+{
+    double w = 0.0;
+    char word[256];
+    const char *p = text ? text : "";
+    while (*p) {
+        while (*p == ' ')
+            p++;
+        size_t k = 0;
+        while (p[k] && p[k] != ' ')
+            k++;
+        if (k > 0) {
+            size_t m = k < sizeof word - 1 ? k : sizeof word - 1;
+            memcpy(word, p, m);
+            word[m] = '\0';
+            set_text(l, word);
+            w = fmax(w, layout_width(l));
+        }
+        p += k;
+    }
+    return w;
+}
+
 static void column_widths(rp_pdf *d, const report_table *t, double size, double *cw)
 {
     PangoLayout *l = layout_new(d, size, 1, 0, 0.0, PANGO_ALIGN_LEFT);
-    double sum = 0.0;
+    double sum = 0.0, minw[MAX_COLS];
     for (size_t j = 0; j < t->ncols; j++) {
         set_text(l, t->header[j]);
         cw[j] = layout_width(l);
+        minw[j] = widest_word(l, t->header[j]);
         for (size_t i = 0; i < t->nrows; i++) {
-            set_text(l, t->cells[i * t->ncols + j]);
+            const char *cell = t->cells[i * t->ncols + j];
+            set_text(l, cell);
             cw[j] = fmax(cw[j], layout_width(l));
+            minw[j] = fmax(minw[j], widest_word(l, cell));
         }
         cw[j] += 8.0 + 2.0;
+        minw[j] += 8.0 + 2.0;
         sum += cw[j];
     }
     g_object_unref(l);
+    double summin = 0.0;
+    for (size_t j = 0; j < t->ncols; j++)
+        summin += minw[j];
+    if (sum > TEXT_W && summin <= TEXT_W) {
+        /* Water-filling above each column's widest word: cap the widest
+         * columns at c with sum(max(min(w_j, c), minw_j)) = TEXT_W. */
+        double lo = 0.0, hi = TEXT_W;
+        for (int it = 0; it < 60; it++) {
+            double c = 0.5 * (lo + hi), tot = 0.0;
+            for (size_t j = 0; j < t->ncols; j++)
+                tot += fmax(fmin(cw[j], c), minw[j]);
+            if (tot > TEXT_W)
+                hi = c;
+            else
+                lo = c;
+        }
+        for (size_t j = 0; j < t->ncols; j++)
+            cw[j] = fmax(fmin(cw[j], lo), minw[j]);
+        return;
+    }
     if (sum > TEXT_W) {
         /* Water-filling: cap the widest columns at the one width c with
          * sum(min(w_j, c)) = TEXT_W, so that only they wrap and narrow

@@ -145,6 +145,98 @@ static int wrap(const char *text, int width, char lines[][160], int maxlines)
     return n;
 }
 
+/*
+ * An inset zoom on the measured points when they crowd into a small part of
+ * the plane (issue 13: 27 windows in a 0.2a blob on a 10a plot): a box of
+ * 40 % of the plot in the corner farthest from the points, with the circles
+ * (lines only) and the points at a scale where they spread, and the zoomed
+ * region outlined in the main plot.
+ */
+static void draw_inset(const report_polar *p, rp_ctx *c, double *cx, double *cy,
+                       double left, double bottom, double aw, double ah, double xlo,
+                       double xhi, double ylo, double yhi, double tmin, double tmax,
+                       size_t nt)
+{
+    double plo = INFINITY, phi = -INFINITY, qlo = INFINITY, qhi = -INFINITY;
+    size_t n = 0;
+    for (size_t i = 0; i < p->npoints; i++) {
+        double e = p->eta_over_a[i], xi = p->xi_deg[i] * pi / 180.0;
+        if (!(isfinite(e) && isfinite(xi)))
+            continue;
+        double x = e * cos(xi), y = e * sin(xi);
+        plo = fmin(plo, x);
+        phi = fmax(phi, x);
+        qlo = fmin(qlo, y);
+        qhi = fmax(qhi, y);
+        n++;
+    }
+    double span = fmax(phi - plo, qhi - qlo), full = fmin(xhi - xlo, yhi - ylo);
+    if (n < 2 || !(span < 0.08 * full))
+        return;
+    double zs = fmax(span * 1.5, 0.01 * full); /* zoom window side (a) */
+    double zx = 0.5 * (plo + phi), zy = 0.5 * (qlo + qhi);
+    double zx0 = zx - 0.5 * zs, zx1 = zx + 0.5 * zs, zy0 = zy - 0.5 * zs, zy1 = zy + 0.5 * zs;
+    /* the zoomed region in the main plot */
+    plcol0(RP_BLACK);
+    rp_width(c, 0.6);
+    PLFLT bx[5] = {zx0, zx1, zx1, zx0, zx0}, by[5] = {zy0, zy0, zy1, zy1, zy0};
+    plline(5, bx, by);
+    /* the corner farthest from the points */
+    /* room inside the plot for the inset's tick labels (left, below) and its
+     * title (above) */
+    double side = 0.38 * fmin(aw, ah), lpad = 10.0, bpad = 6.0, tpad = 5.0, rpad = 2.0;
+    double fx = (zx - xlo) / (xhi - xlo), fy = (zy - ylo) / (yhi - ylo);
+    double vx0 = fx > 0.5 ? left + lpad : left + aw - side - rpad;
+    double vy0 = fy > 0.5 ? bottom + bpad : bottom + ah - side - tpad;
+    /* a white ground under the inset and its labels */
+    rp_viewport(c, vx0 - lpad + 1.0, vx0 + side + 1.0, vy0 - bpad + 1.0, vy0 + side + tpad - 1.0);
+    plwind(0.0, 1.0, 0.0, 1.0);
+    plcol0(RP_WHITE);
+    plpsty(0);
+    PLFLT gx[4] = {0, 1, 1, 0}, gy[4] = {0, 0, 1, 1};
+    plfill(4, gx, gy);
+    rp_viewport(c, vx0, vx0 + side, vy0, vy0 + side);
+    plwind(zx0, zx1, zy0, zy1);
+    plcol0(RP_WHITE);
+    plpsty(0);
+    PLFLT wx[4] = {zx0, zx1, zx1, zx0}, wy[4] = {zy0, zy0, zy1, zy1};
+    plfill(4, wx, wy);
+    for (size_t i = 0; i < p->ncircles; i++) {
+        const report_circle *cc = &p->circles[i];
+        rp_style(c, cc->style >= 0 ? cc->style : (int)i);
+        rp_width(c, 1.2);
+        circle_points(cc->xc, cc->yc, cc->r, 0, cx, cy);
+        plline(NSEG + 1, cx, cy);
+        pllsty(1);
+    }
+    rp_colormap(REPORT_CMAP_VIRIDIS);
+    rp_charsize(c, 0.8);
+    for (size_t i = 0; i < p->npoints; i++) {
+        double e = p->eta_over_a[i], xi = p->xi_deg[i] * pi / 180.0;
+        if (!(isfinite(e) && isfinite(xi)))
+            continue;
+        PLFLT x = e * cos(xi), y = e * sin(xi);
+        if (nt > 0 && p->t != NULL && isfinite(p->t[i]))
+            plcol1(tmax > tmin ? (p->t[i] - tmin) / (tmax - tmin) : 0.5);
+        else
+            plcol0(rp_style_colour(0));
+        plstring(1, &x, &y, "●");
+        plcol0(RP_BLACK);
+        plstring(1, &x, &y, "○");
+    }
+    plcol0(RP_BLACK);
+    rp_width(c, 0.6);
+    rp_charsize(c, 0.65);
+    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+    char lab[48];
+    snprintf(lab, sizeof lab, "zoom (%.2ga wide)", zs);
+    rp_mtex("t", 0.6, 0.5, 0.5, lab);
+    rp_charsize(c, 1.0);
+    /* back to the main plot's coordinates */
+    rp_viewport(c, left, left + aw, bottom, bottom + ah);
+    plwind(xlo, xhi, ylo, yhi);
+}
+
 shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
 {
     const double W = c->w_mm, H = c->h_mm, ch = c->ch_mm;
@@ -380,6 +472,7 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
     plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
     rp_mtex("b", 3.4, 0.5, 0.5, "x_p / a = η/a · cos ξ");
     rp_mtex("l", 4.2, 0.5, 0.5, "y_p / a = η/a · sin ξ");
+    draw_inset(p, c, cx, cy, left, bottom, aw, ah, xlo, xhi, ylo, yhi, tmin, tmax, nt);
 
     /* right column: legend, text box, colour bar */
     rp_legend lg;
