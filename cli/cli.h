@@ -71,6 +71,37 @@ shimmy_status cli_write_json(const struct json_t *root, const char *path, char *
 struct ident_analysis_params;
 int cli_option_reference(const char *cmd, const char *text, struct ident_analysis_params *p);
 int cli_option_highpass(const char *cmd, const char *text, struct ident_analysis_params *p);
+/* The analysis options shared by identify and analyse (and --from/--to by
+ * motion): --reference, --highpass, --window-cycles, --hop-cycles, --band,
+ * --from, --to. CLI_ANALYSIS_LONGOPTS goes into a getopt_long table; the
+ * option codes are CLI_OPT_*. cli_option_analysis parses one of them into p
+ * (range[0], range[1]: --from, --to in s, NAN when not given); a repeated
+ * option is a usage error (seen: the caller's bits, start 0). Returns -1
+ * when stored, else the exit code. */
+enum {
+    CLI_OPT_REFERENCE = 512, CLI_OPT_HIGHPASS, CLI_OPT_WINDOW_CYCLES, CLI_OPT_HOP_CYCLES,
+    CLI_OPT_BAND, CLI_OPT_FROM, CLI_OPT_TO
+};
+#define CLI_ANALYSIS_LONGOPTS                                                               \
+    {"reference", required_argument, NULL, CLI_OPT_REFERENCE},                             \
+        {"highpass", required_argument, NULL, CLI_OPT_HIGHPASS},                           \
+        {"window-cycles", required_argument, NULL, CLI_OPT_WINDOW_CYCLES},                 \
+        {"hop-cycles", required_argument, NULL, CLI_OPT_HOP_CYCLES},                       \
+        {"band", required_argument, NULL, CLI_OPT_BAND},                                   \
+        {"from", required_argument, NULL, CLI_OPT_FROM},                                   \
+        {"to", required_argument, NULL, CLI_OPT_TO}
+int cli_option_analysis(const char *cmd, int code, const char *text,
+                        struct ident_analysis_params *p, double range[2], unsigned *seen);
+
+/* --from T / --to T (s, finite): stores the time in *slot, which must be NAN
+ * before (a repeated option is a usage error). Returns -1 or the code. */
+int cli_option_time(const char *cmd, const char *opt, const char *text, double *slot);
+/* Reads and converts like cli_load_recording, then crops to [from, to]
+ * (NAN: open) when either is given. */
+shimmy_status cli_load_recording_range(const char *rec_path, const char *gear_path,
+                                       double from_s, double to_s, ingest_gear *gear,
+                                       ingest_recording *rec, char *err, size_t errlen);
+
 /* After all options: a high-pass corner at or above the band's lower edge
  * is a usage error with the reason. Returns -1 when fine, else the code. */
 int cli_check_highpass_band(const char *cmd, const struct ident_analysis_params *p);

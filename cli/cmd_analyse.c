@@ -49,34 +49,43 @@ static void print_help(void)
         "  --force              write into an existing non-empty OUTDIR (its report\n"
         "                       files are replaced, other files are left alone)\n"
         "  --reference MODEL    tyre model of the verdict (default straight_tangent)\n"
-        "  --highpass HZ        motion high-pass corner (default %g Hz)\n"
+        "  --highpass HZ        motion high-pass corner (default %g Hz; below the band's\n"
+        "                       lower edge)\n"
+        "  --window-cycles N    window length in cycles of the dominant frequency (%g)\n"
+        "  --hop-cycles N       hop between windows in cycles (%g)\n"
+        "  --band LO,HI         shimmy band in Hz (%g,%g)\n"
+        "  --from T, --to T     analyse only the recording's samples from T to T (s)\n"
+        "Every option may be given once.\n"
         "  -h, --help           this text\n\n"
         "stdout: one line per event, the verdict, and the paths of report.html and\n"
         "report.pdf. Progress goes to stderr when it is a terminal.\n"
         "Exit status: 0 success (whatever the verdict), 1 input or processing error,\n"
         "2 usage error.\n",
-        p.motion.highpass_hz);
+        p.motion.highpass_hz, p.chr.window_cycles, p.chr.hop_cycles, p.chr.fit.band_lo_hz,
+        p.chr.fit.band_hi_hz);
 }
 
 typedef struct analyse_args {
     const char *input, *gear, *out;
     int force;
+    double range[2]; /* --from, --to (s), NAN: open */
     cli_provenance pv; /* command line, input hashes */
     ident_analysis_params p;
 } analyse_args;
 
 static int parse_args(int argc, char **argv, analyse_args *a)
 {
-    enum { O_GEAR = 256, O_FORCE, O_REF, O_HP };
+    enum { O_GEAR = 256, O_FORCE };
     static const struct option longopts[] = {{"gear", required_argument, NULL, O_GEAR},
                                              {"output", required_argument, NULL, 'o'},
                                              {"force", no_argument, NULL, O_FORCE},
-                                             {"reference", required_argument, NULL, O_REF},
-                                             {"highpass", required_argument, NULL, O_HP},
+                                             CLI_ANALYSIS_LONGOPTS,
                                              {"help", no_argument, NULL, 'h'},
                                              {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     ident_analysis_params_init(&a->p);
+    a->range[0] = a->range[1] = NAN;
+    unsigned seen = 0;
     opterr = 0;
     optind = 1;
     int c, rc;
@@ -91,13 +100,19 @@ static int parse_args(int argc, char **argv, analyse_args *a)
             if ((rc = cli_set_once(&a->out, optarg, CMD, "-o")) >= 0)
                 return rc;
             break;
-        case O_FORCE: a->force = 1; break;
-        case O_REF:
-            if ((rc = cli_option_reference(CMD, optarg, &a->p)) >= 0)
-                return rc;
+        case O_FORCE:
+            if (a->force)
+                return cli_usage_error(CMD, "--force given twice");
+            a->force = 1;
             break;
-        case O_HP:
-            if ((rc = cli_option_highpass(CMD, optarg, &a->p)) >= 0)
+        case CLI_OPT_REFERENCE:
+        case CLI_OPT_HIGHPASS:
+        case CLI_OPT_WINDOW_CYCLES:
+        case CLI_OPT_HOP_CYCLES:
+        case CLI_OPT_BAND:
+        case CLI_OPT_FROM:
+        case CLI_OPT_TO:
+            if ((rc = cli_option_analysis(CMD, c, optarg, &a->p, a->range, &seen)) >= 0)
                 return rc;
             break;
         case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
@@ -439,7 +454,8 @@ typedef struct run {
 static shimmy_status analyse(const analyse_args *a, run *r, char *err, size_t errlen)
 {
     shimmy_progress("analyse", 0.0);
-    shimmy_status st = cli_load_recording(a->input, a->gear, &r->gear, &r->rec, err, errlen);
+    shimmy_status st = cli_load_recording_range(a->input, a->gear, a->range[0], a->range[1],
+                                                &r->gear, &r->rec, err, errlen);
     if (st != SHIMMY_OK)
         return st;
     shimmy_progress("analyse", 0.1);

@@ -40,7 +40,10 @@ static void print_help(void)
         "                        (default %g)\n"
         "  --hop-cycles N        hop between windows in cycles (default %g)\n"
         "  --band LO,HI          shimmy band in Hz (default %g,%g)\n"
-        "  --highpass HZ         motion high-pass corner (default %g Hz; recordings only)\n"
+        "  --highpass HZ         motion high-pass corner (default %g Hz; recordings only;\n"
+        "                        below the band's lower edge)\n"
+        "  --from T, --to T      analyse only the recording's samples from T to T (s)\n"
+        "Every option may be given once.\n"
         "  -h, --help            this text\n\n"
         "stdout: one line per event with its verdict, then the recording's verdict.\n"
         "Exit status: 0 success (whatever the verdict), 1 input or processing error,\n"
@@ -49,41 +52,27 @@ static void print_help(void)
         p.motion.highpass_hz);
 }
 
-static int parse_band(const char *text, double *lo, double *hi)
-{
-    char buf[64];
-    const char *comma = strchr(text, ',');
-    if (comma == NULL || (size_t)(comma - text) >= sizeof buf)
-        return -1;
-    memcpy(buf, text, (size_t)(comma - text));
-    buf[comma - text] = '\0';
-    if (cli_parse_double(buf, lo) != 0 || cli_parse_double(comma + 1, hi) != 0)
-        return -1;
-    return *lo > 0 && *hi > *lo ? 0 : -1;
-}
-
 typedef struct identify_args {
     const char *input, *gear, *out, *json;
     ident_analysis_params p;
+    double range[2]; /* --from, --to (s), NAN: open */
 } identify_args;
 
 /* Returns -1 to go on, else the exit code (help or usage error). */
 static int parse_args(int argc, char **argv, identify_args *a)
 {
-    enum { O_GEAR = 256, O_JSON, O_REF, O_WIN, O_HOP, O_BAND, O_HP };
+    enum { O_GEAR = 256, O_JSON };
     static const struct option longopts[] = {
         {"gear", required_argument, NULL, O_GEAR},
         {"output", required_argument, NULL, 'o'},
         {"json", required_argument, NULL, O_JSON},
-        {"reference", required_argument, NULL, O_REF},
-        {"window-cycles", required_argument, NULL, O_WIN},
-        {"hop-cycles", required_argument, NULL, O_HOP},
-        {"band", required_argument, NULL, O_BAND},
-        {"highpass", required_argument, NULL, O_HP},
+        CLI_ANALYSIS_LONGOPTS,
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     ident_analysis_params_init(&a->p);
+    a->range[0] = a->range[1] = NAN;
+    unsigned seen = 0;
     opterr = 0;
     optind = 1;
     int c, rc;
@@ -102,28 +91,14 @@ static int parse_args(int argc, char **argv, identify_args *a)
             if ((rc = cli_set_once(&a->json, optarg, CMD, "--json")) >= 0)
                 return rc;
             break;
-        case O_REF:
-            if ((rc = cli_option_reference(CMD, optarg, &a->p)) >= 0)
-                return rc;
-            break;
-        case O_WIN:
-            if (cli_parse_double(optarg, &a->p.chr.window_cycles) != 0 ||
-                !(a->p.chr.window_cycles >= 1.0))
-                return cli_usage_error(CMD, "--window-cycles: '%s' is not a number >= 1",
-                                       optarg);
-            break;
-        case O_HOP:
-            if (cli_parse_double(optarg, &a->p.chr.hop_cycles) != 0 ||
-                !(a->p.chr.hop_cycles > 0.0))
-                return cli_usage_error(CMD, "--hop-cycles: '%s' is not a number > 0", optarg);
-            break;
-        case O_BAND:
-            if (parse_band(optarg, &a->p.chr.fit.band_lo_hz, &a->p.chr.fit.band_hi_hz) != 0)
-                return cli_usage_error(CMD, "--band: '%s' is not LO,HI in Hz with "
-                                            "0 < LO < HI", optarg);
-            break;
-        case O_HP:
-            if ((rc = cli_option_highpass(CMD, optarg, &a->p)) >= 0)
+        case CLI_OPT_REFERENCE:
+        case CLI_OPT_HIGHPASS:
+        case CLI_OPT_WINDOW_CYCLES:
+        case CLI_OPT_HOP_CYCLES:
+        case CLI_OPT_BAND:
+        case CLI_OPT_FROM:
+        case CLI_OPT_TO:
+            if ((rc = cli_option_analysis(CMD, c, optarg, &a->p, a->range, &seen)) >= 0)
                 return rc;
             break;
         case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
@@ -197,7 +172,12 @@ int cli_cmd_identify(int argc, char **argv)
     ingest_recording_init(&rec);
     ident_analysis_init(&an);
     shimmy_status st;
-    if (ident_motion_file_detect(a.input)) {
+    if (ident_motion_file_detect(a.input) && (!isnan(a.range[0]) || !isnan(a.range[1]))) {
+        st = shimmy_errf(err, sizeof err, SHIMMY_ERR_INVALID,
+                         "%s: --from/--to apply to recordings, not to a motion file (write "
+                         "the motion of the range with `shimmy motion --from T --to T`)",
+                         a.input);
+    } else if (ident_motion_file_detect(a.input)) {
         st = ingest_gear_read(a.gear, &gear, err, sizeof err);
         if (st == SHIMMY_OK)
             st = ident_motion_read(a.input, &an.motion, err, sizeof err);
@@ -206,7 +186,8 @@ int cli_cmd_identify(int argc, char **argv)
             strncmp(err, a.gear, strlen(a.gear)) != 0)
             shimmy_err_prefix(err, sizeof err, "%s", a.input); /* context: the motion file */
     } else {
-        st = cli_load_recording(a.input, a.gear, &gear, &rec, err, sizeof err);
+        st = cli_load_recording_range(a.input, a.gear, a.range[0], a.range[1], &gear, &rec,
+                                      err, sizeof err);
         if (st == SHIMMY_OK)
             st = ident_analysis_run(&rec, &gear, &a.p, &an, err, sizeof err);
     }

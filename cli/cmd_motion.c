@@ -3,6 +3,7 @@
  * written as a motion file that `shimmy identify` and MATLAB, Octave or
  * Python read. */
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
@@ -15,6 +16,7 @@ static void print_help(void)
     ident_motion_params p;
     ident_motion_params_init(&p);
     printf("Usage: shimmy motion RECORDING --gear GEAR -o MOTION.csv|.mat [--highpass HZ]\n"
+           "                     [--from T] [--to T]\n"
            "Computes the motion of the wheel axle from the recording's sensors: lateral\n"
            "displacement of the axle centre and of the tyre contact centre, yaw and roll\n"
            "(NaN when the sensors cannot observe it), ground speed and strut deflection.\n"
@@ -30,6 +32,7 @@ static void print_help(void)
            "                     (MAT v5), or - (CSV on stdout)\n"
            "  --highpass HZ      high-pass corner (default %g Hz: below the 5-40 Hz shimmy\n"
            "                     band, above the aircraft's own motion below 2 Hz)\n"
+           "  --from T, --to T   only the recording's samples from T to T (s)\n"
            "  -h, --help         this text\n\n"
            "valid (bits): 1 lateral, 2 yaw, 4 roll, 8 y_c, 16 reliable (y_c and psi\n"
            "valid and %g s or more from every segment end: the samples to analyse),\n"
@@ -41,10 +44,14 @@ static void print_help(void)
 int cli_cmd_motion(int argc, char **argv)
 {
     const char *rec_path = NULL, *gear_path = NULL, *out = NULL, *hp_text = NULL;
-    enum { O_GEAR = 256, O_HP };
+    enum { O_GEAR = 256, O_HP, O_FROM, O_TO };
+    double range[2] = {NAN, NAN};
+    int seen_from = 0, seen_to = 0;
     static const struct option longopts[] = {{"gear", required_argument, NULL, O_GEAR},
                                              {"output", required_argument, NULL, 'o'},
                                              {"highpass", required_argument, NULL, O_HP},
+                                             {"from", required_argument, NULL, O_FROM},
+                                             {"to", required_argument, NULL, O_TO},
                                              {"help", no_argument, NULL, 'h'},
                                              {NULL, 0, NULL, 0}};
     opterr = 0;
@@ -63,6 +70,18 @@ int cli_cmd_motion(int argc, char **argv)
             break;
         case O_HP:
             if ((rc = cli_set_once(&hp_text, optarg, "motion", "--highpass")) >= 0)
+                return rc;
+            break;
+        case O_FROM:
+            if (seen_from++)
+                return cli_usage_error("motion", "--from given twice");
+            if ((rc = cli_option_time("motion", "--from", optarg, &range[0])) >= 0)
+                return rc;
+            break;
+        case O_TO:
+            if (seen_to++)
+                return cli_usage_error("motion", "--to given twice");
+            if ((rc = cli_option_time("motion", "--to", optarg, &range[1])) >= 0)
                 return rc;
             break;
         case ':':
@@ -100,7 +119,8 @@ int cli_cmd_motion(int argc, char **argv)
     ingest_gear_init(&gear);
     ingest_recording_init(&rec);
     ident_motion_init(&m);
-    shimmy_status st = cli_load_recording(rec_path, gear_path, &gear, &rec, err, sizeof err);
+    shimmy_status st = cli_load_recording_range(rec_path, gear_path, range[0], range[1],
+                                                &gear, &rec, err, sizeof err);
     if (st == SHIMMY_OK) {
         st = ident_motion_compute(&rec, &gear, &p, &m, err, sizeof err);
         if (st != SHIMMY_OK && strncmp(err, rec_path, strlen(rec_path)) != 0 &&

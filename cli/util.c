@@ -134,6 +134,61 @@ int cli_option_highpass(const char *cmd, const char *text, ident_analysis_params
     return -1;
 }
 
+static int parse_band(const char *text, double *lo, double *hi)
+{
+    char buf[64];
+    const char *comma = strchr(text, ',');
+    if (comma == NULL || (size_t)(comma - text) >= sizeof buf)
+        return -1;
+    memcpy(buf, text, (size_t)(comma - text));
+    buf[comma - text] = '\0';
+    if (cli_parse_double(buf, lo) != 0 || cli_parse_double(comma + 1, hi) != 0)
+        return -1;
+    return *lo > 0 && *hi > *lo ? 0 : -1;
+}
+
+int cli_option_analysis(const char *cmd, int code, const char *text, ident_analysis_params *p,
+                        double range[2], unsigned *seen)
+{
+    static const char *const names[] = {"--reference", "--highpass", "--window-cycles",
+                                        "--hop-cycles", "--band", "--from", "--to"};
+    int k = code - CLI_OPT_REFERENCE;
+    if (k < 0 || k > 6)
+        return cli_usage_error(cmd, "unknown option");
+    if (*seen & (1u << k))
+        return cli_usage_error(cmd, "%s given twice", names[k]);
+    *seen |= 1u << k;
+    switch (code) {
+    case CLI_OPT_REFERENCE: return cli_option_reference(cmd, text, p);
+    case CLI_OPT_HIGHPASS: return cli_option_highpass(cmd, text, p);
+    case CLI_OPT_WINDOW_CYCLES:
+        if (cli_parse_double(text, &p->chr.window_cycles) != 0 || !(p->chr.window_cycles >= 1.0))
+            return cli_usage_error(cmd, "--window-cycles: '%s' is not a number >= 1", text);
+        return -1;
+    case CLI_OPT_HOP_CYCLES:
+        if (cli_parse_double(text, &p->chr.hop_cycles) != 0 || !(p->chr.hop_cycles > 0.0))
+            return cli_usage_error(cmd, "--hop-cycles: '%s' is not a number > 0", text);
+        return -1;
+    case CLI_OPT_BAND:
+        if (parse_band(text, &p->chr.fit.band_lo_hz, &p->chr.fit.band_hi_hz) != 0)
+            return cli_usage_error(cmd, "--band: '%s' is not LO,HI in Hz with 0 < LO < HI",
+                                   text);
+        return -1;
+    case CLI_OPT_FROM: return cli_option_time(cmd, "--from", text, &range[0]);
+    case CLI_OPT_TO: return cli_option_time(cmd, "--to", text, &range[1]);
+    }
+    return -1;
+}
+
+int cli_option_time(const char *cmd, const char *opt, const char *text, double *slot)
+{
+    double v;
+    if (cli_parse_double(text, &v) != 0)
+        return cli_usage_error(cmd, "%s: '%s' is not a time in s", opt, text);
+    *slot = v;
+    return -1;
+}
+
 int cli_check_highpass_band(const char *cmd, const ident_analysis_params *p)
 {
     double hp = p->motion.highpass_hz, lo = p->chr.fit.band_lo_hz;

@@ -109,6 +109,13 @@ void ingest_recording_note(ingest_recording *rec, const char *fmt, ...)
 /* The channel with exactly this name, or NULL. */
 ingest_channel *ingest_find_channel(const ingest_recording *rec, const char *name);
 
+/* Restricts rec to from_s <= t <= to_s (s; NAN: open end), in place: every
+ * time base and its channels' samples and flags (ingest/crop.c). Errors
+ * (SHIMMY_ERR_INVALID, naming the range): from >= to, a time base left with
+ * fewer than 2 samples (its span given), an indexed time base. */
+shimmy_status ingest_recording_crop(ingest_recording *rec, double from_s, double to_s,
+                                    char *err, size_t errlen);
+
 /* Time of sample i of channel ch (s). */
 double ingest_channel_time(const ingest_recording *rec, const ingest_channel *ch,
                            size_t i);

@@ -25,12 +25,14 @@ assert pv['recording_sha256'] == sys.argv[2], pv
 assert pv['gear_sha256'] == sys.argv[3], pv
 assert pv['command_line'] == 'shimmy analyse testdata/flight228.csv --gear %s/case.gear -o %s/rep' % (sys.argv[4], sys.argv[4]), pv['command_line']
 assert pv['version'] == d['version']
-try:
-    want = subprocess.run(['git', 'describe', '--always', '--dirty'], capture_output=True,
-                          text=True, check=True).stdout.strip()
-except Exception:
-    want = None
-assert pv['build_commit'] != '' and (want is None or pv['build_commit'].split('-dirty')[0] == want.split('-dirty')[0] or pv['build_commit'] == 'unknown'), (pv['build_commit'], want)
+# the build commit is a commit of this repository (git describe of the build;
+# HEAD may have moved since), or "unknown" outside git
+bc = pv['build_commit']
+assert bc != ''
+if bc != 'unknown':
+    h = bc.split('-dirty')[0].split('-g')[-1]
+    r = subprocess.run(['git', 'cat-file', '-e', h + '^{commit}'], capture_output=True)
+    assert r.returncode == 0, bc
 c = d['case']
 assert c == {'aircraft': 'Fokker 100 (PH-ABC)', 'flight': '228', 'test_point': 'rec. 23',
              'gear_position': 'right main gear', 'case_number': 'SH-2000-06',

@@ -64,14 +64,15 @@ grep -q "variable 'c' (MATLAB object (string, table, datetime or other class)): 
 
 # Many events: 14 (7 copies of flight228's two events) gave "panel 1: 16
 # curves (at most 12)"; about 100 overflowed a heap buffer. The growth fits
-# of more than 3 events now share one curve.
+# of more than 3 events now share one curve. Since issue 13 each copy is one
+# event (it spans the clipped lateral stretch): 7 events, still more than 3.
 "$PYTHON" tests/e2e/make_many_events.py 7 14.5 21 "$E2E_TMP/many.csv"
 bounded analyse "$E2E_TMP/many.csv" --gear testdata/flight228.gear -o "$E2E_TMP/many"
-if [ "$rc" -eq 0 ] && [ "$(grep -c '^event' "$E2E_TMP/out")" -eq 14 ] &&
-    [ -s "$E2E_TMP/many/figures/15_amplitudes.svg" ]; then
-    ok "analyse: 14 events, the amplitude figure drawn (one shared growth-fit curve)"
+if [ "$rc" -eq 0 ] && [ "$(grep -c '^event' "$E2E_TMP/out")" -eq 7 ] &&
+    [ -s "$(ls "$E2E_TMP"/many/figures/*_amplitudes.svg 2>/dev/null | head -1)" ]; then
+    ok "analyse: 7 events, the amplitude figure drawn (one shared growth-fit curve)"
 else
-    fail "analyse: 14 events (status $rc)"; sed 's/^/    /' "$E2E_TMP/err" | head -5
+    fail "analyse: 7 events (status $rc)"; sed 's/^/    /' "$E2E_TMP/err" | head -5
 fi
 
 # Every input a fuzz target ever failed on: never a crash, hang or sanitizer

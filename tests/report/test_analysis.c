@@ -171,7 +171,8 @@ static void report_of_the_damped_scenario(void **state)
                                        "03_operating.png",        "04_wheel_speeds.png",
                                        "05_accelerations.png",    "06_accelerations.png",
                                        "07_spectrogram.png",      "08_axle_motion.png",
-                                       "09_characteristics.png",  "10_amplitudes.png"};
+                                       "09_characteristics.png",  "10_amplitudes.png",
+                                       "11_layout.png"}; /* the gear file's sensors */
     assert_int_equal(n, sizeof want / sizeof want[0]);
     for (size_t i = 0; i < n; i++) {
         assert_string_equal(names[i], want[i]);
