@@ -293,6 +293,69 @@ static void unusable_windows_are_marked(void **state)
     sig_free(&s);
 }
 
+/* The event told whole (issue 13): an oscillation that grows to 3 s and
+ * then decays, with a short yaw gap at its peak, gives two events, the
+ * second marked as the decay of the first; peak yaw and y_c are the
+ * motion's largest values over each span, with their times. */
+static void decay_of_the_previous_event(void **state)
+{
+    (void)state;
+    const double a0 = 0.2 * CT_DEG, g1 = 1.0, g2 = -1.5, tp = 3.0;
+    const double ap = a0 * exp(g1 * (tp - 0.5));
+    const burst b[] = {{0.5, tp, a0, g1, 12.0, 0.45, 220.0},
+                       {tp + 1e-9, 5.5, ap, g2, 12.0, 0.45, 220.0}};
+    sig s;
+    sig_make(&s, 6.0, b, 2, 55.0, NAN);
+    /* the burst helper restarts the second at its own t0: same phase (sin of
+     * 2 pi f t), continuous amplitude at tp */
+    for (size_t i = (size_t)(2.98 * FS); i < (size_t)(3.03 * FS); i++) {
+        s.psi[i] = NAN;
+        s.reason[i] |= IDENT_CHAR_YAW_INVALID;
+    }
+    ident_char_params p;
+    params(&p);
+    ident_char_result r;
+    ident_char_result_init(&r);
+    char err[SHIMMY_ERRLEN];
+    assert_int_equal(ident_char_analyse(&s.in, &p, &r, err, sizeof err), SHIMMY_OK);
+    assert_int_equal(r.n_events, 2);
+    assert_int_equal(r.events[0].decay_of, -1);
+    assert_int_equal(r.events[1].decay_of, 0);
+    assert_true(r.events[1].growth_per_s < p.growth_threshold_per_s);
+    assert_true(has_reason(&r.events[1], "the decay of event 1, not a new occurrence"));
+    for (size_t e = 0; e < 2; e++) {
+        const ident_char_event *ev = &r.events[e];
+        double want = 0.0, tw = NAN, wy = 0.0;
+        for (size_t i = 0; i < s.n; i++) {
+            double t = (double)i / FS;
+            if (t < ev->t_start_s - 1e-9 || t > ev->t_end_s + 1.0 / FS || !isfinite(s.psi[i]))
+                continue;
+            if (fabs(s.psi[i]) > want) {
+                want = fabs(s.psi[i]);
+                tw = t;
+            }
+            wy = fmax(wy, fabs(s.y[i]));
+        }
+        assert_true(fabs(ev->peak_psi_rad - want) <= 1e-12);
+        assert_true(fabs(ev->t_peak_psi_s - tw) < 1.5 / FS);
+        assert_true(fabs(ev->peak_y_c_m - wy) <= 1e-12);
+        /* near the ends next to the peak: within a period of tp */
+        assert_true(fabs(ev->t_peak_psi_s - tp) < 0.12);
+    }
+    /* no gap: one event through the peak, no decay; the peak within the
+     * envelope's fall over a quarter period (|sin| = 1 at most 1/48 s from
+     * tp: e^(-1/48) = 0.979) */
+    sig_free(&s);
+    sig_make(&s, 6.0, b, 2, 55.0, NAN);
+    assert_int_equal(ident_char_analyse(&s.in, &p, &r, err, sizeof err), SHIMMY_OK);
+    assert_int_equal(r.n_events, 1);
+    assert_int_equal(r.events[0].decay_of, -1);
+    assert_true(r.events[0].peak_psi_rad <= ap * (1 + 1e-3) &&
+                r.events[0].peak_psi_rad >= 0.97 * ap);
+    ident_char_result_release(&r);
+    sig_free(&s);
+}
+
 /* xi near 0 deg: the median is taken on the circle. */
 static void xi_median_wraps(void **state)
 {
@@ -451,6 +514,7 @@ int test_identify_char_events(void)
         cmocka_unit_test(other_and_reference_model),
         cmocka_unit_test(forced_second_harmonic),
         cmocka_unit_test(unusable_windows_are_marked),
+        cmocka_unit_test(decay_of_the_previous_event),
         cmocka_unit_test(xi_median_wraps),
         cmocka_unit_test(no_event_and_no_usable_window),
         cmocka_unit_test(inputs_that_cannot_be_analysed),
