@@ -82,11 +82,22 @@ $(FLAGS_STAMP): FORCE
 	@mkdir -p $(BUILD)
 	@echo '$(STAMP_FLAGS)' | cmp -s - $@ || echo '$(STAMP_FLAGS)' > $@
 
+# The build's commit for common/provenance.c only: its object depends on a
+# stamp that changes when `git describe` does (so a new commit recompiles one
+# file, not the tree); "unknown" outside a git checkout.
+BUILD_COMMIT := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
+COMMIT_STAMP = $(BUILD)/.commit
+$(COMMIT_STAMP): FORCE
+	@mkdir -p $(BUILD)
+	@echo '$(BUILD_COMMIT)' | cmp -s - $@ || echo '$(BUILD_COMMIT)' > $@
+$(BUILD)/obj/common/provenance.o: $(COMMIT_STAMP)
+$(BUILD)/obj/common/provenance.o: EXTRA_CPPFLAGS = -DSHIMMY_BUILD_COMMIT='"$(BUILD_COMMIT)"'
+
 # compile FLAGS: $< -> $@ with dependency file, warnings also kept in $@.warn.
 define compile
 	@mkdir -p $(dir $@)
 	@echo '$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(1) -MMD -MP -c $< -o $@'
-	@$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(1) -MMD -MP -c $< -o $@ 2>$@.warn; \
+	@$(CC) $(ALL_CPPFLAGS) $(EXTRA_CPPFLAGS) $(ALL_CFLAGS) $(1) -MMD -MP -c $< -o $@ 2>$@.warn; \
 	  st=$$?; cat $@.warn >&2; exit $$st
 endef
 

@@ -50,37 +50,47 @@ static void print_help(void)
         "  --force              write into an existing non-empty OUTDIR (its report\n"
         "                       files are replaced, other files are left alone)\n"
         "  --reference MODEL    tyre model of the verdict (default straight_tangent)\n"
-        "  --highpass HZ        motion high-pass corner (default %g Hz)\n"
+        "  --highpass HZ        motion high-pass corner (default %g Hz; below the band's\n"
+        "                       lower edge)\n"
+        "  --window-cycles N    window length in cycles of the dominant frequency (%g)\n"
+        "  --hop-cycles N       hop between windows in cycles (%g)\n"
+        "  --band LO,HI         shimmy band in Hz (%g,%g)\n"
+        "  --from T, --to T     analyse only the recording's samples from T to T (s)\n"
         "  --model MODEL.ini    a gear model (see `shimmy stability`): its modes at the\n"
         "                       main event's speed join the event's stability-circle\n"
         "                       figure and a table \"predicted against measured\"\n"
+        "Every option may be given once.\n"
         "  -h, --help           this text\n\n"
         "stdout: one line per event, the verdict, and the paths of report.html and\n"
         "report.pdf. Progress goes to stderr when it is a terminal.\n"
         "Exit status: 0 success (whatever the verdict), 1 input or processing error,\n"
         "2 usage error.\n",
-        p.motion.highpass_hz);
+        p.motion.highpass_hz, p.chr.window_cycles, p.chr.hop_cycles, p.chr.fit.band_lo_hz,
+        p.chr.fit.band_hi_hz);
 }
 
 typedef struct analyse_args {
     const char *input, *gear, *out, *model;
     int force;
+    double range[2]; /* --from, --to (s), NAN: open */
+    cli_provenance pv; /* command line, input hashes */
     ident_analysis_params p;
 } analyse_args;
 
 static int parse_args(int argc, char **argv, analyse_args *a)
 {
-    enum { O_GEAR = 256, O_FORCE, O_REF, O_HP, O_MODEL };
+    enum { O_GEAR = 256, O_FORCE, O_MODEL };
     static const struct option longopts[] = {{"gear", required_argument, NULL, O_GEAR},
                                              {"output", required_argument, NULL, 'o'},
                                              {"force", no_argument, NULL, O_FORCE},
-                                             {"reference", required_argument, NULL, O_REF},
-                                             {"highpass", required_argument, NULL, O_HP},
+                                             CLI_ANALYSIS_LONGOPTS,
                                              {"model", required_argument, NULL, O_MODEL},
                                              {"help", no_argument, NULL, 'h'},
                                              {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     ident_analysis_params_init(&a->p);
+    a->range[0] = a->range[1] = NAN;
+    unsigned seen = 0;
     opterr = 0;
     optind = 1;
     int c, rc;
@@ -95,13 +105,19 @@ static int parse_args(int argc, char **argv, analyse_args *a)
             if ((rc = cli_set_once(&a->out, optarg, CMD, "-o")) >= 0)
                 return rc;
             break;
-        case O_FORCE: a->force = 1; break;
-        case O_REF:
-            if ((rc = cli_option_reference(CMD, optarg, &a->p)) >= 0)
-                return rc;
+        case O_FORCE:
+            if (a->force)
+                return cli_usage_error(CMD, "--force given twice");
+            a->force = 1;
             break;
-        case O_HP:
-            if ((rc = cli_option_highpass(CMD, optarg, &a->p)) >= 0)
+        case CLI_OPT_REFERENCE:
+        case CLI_OPT_HIGHPASS:
+        case CLI_OPT_WINDOW_CYCLES:
+        case CLI_OPT_HOP_CYCLES:
+        case CLI_OPT_BAND:
+        case CLI_OPT_FROM:
+        case CLI_OPT_TO:
+            if ((rc = cli_option_analysis(CMD, c, optarg, &a->p, a->range, &seen)) >= 0)
                 return rc;
             break;
         case O_MODEL:
@@ -122,7 +138,7 @@ static int parse_args(int argc, char **argv, analyse_args *a)
         return cli_usage_error(CMD, "--gear GEAR is required (channels and tyre parameters)");
     if (a->out == NULL || a->out[0] == '\0')
         return cli_usage_error(CMD, "expected -o OUTDIR");
-    return -1;
+    return cli_check_highpass_band(CMD, &a->p);
 }
 
 /* ------------------------------------------------------- directories -- */
@@ -455,7 +471,8 @@ static shimmy_status analyse(const analyse_args *a, run *r, char *err, size_t er
     shimmy_status st;
     if (a->model != NULL && (st = model_gear_read(a->model, NULL, 0, &r->model, err, errlen)))
         return st;
-    st = cli_load_recording(a->input, a->gear, &r->gear, &r->rec, err, errlen);
+    st = cli_load_recording_range(a->input, a->gear, a->range[0], a->range[1], &r->gear,
+                                  &r->rec, err, errlen);
     if (st != SHIMMY_OK)
         return st;
     shimmy_progress("analyse", 0.1);
@@ -530,6 +547,9 @@ static shimmy_status write_outputs(const analyse_args *a, run *r, const char *tm
         .files = files,
         .nfiles = 3,
         .progress = progress,
+        .command_line = a->pv.command_line,
+        .recording_sha256 = a->pv.recording_sha256,
+        .gear_sha256 = a->pv.gear_sha256,
     };
     report_prediction pred = {a->model, NAN, r->modes, 0};
     if (a->model != NULL && r->has_modes) {
@@ -542,6 +562,8 @@ static shimmy_status write_outputs(const analyse_args *a, run *r, const char *tm
         return st;
 
     json_t *root = ident_analysis_summary_json(&r->an, a->input, a->gear);
+    if (root != NULL)
+        cli_provenance_json(root, &a->pv, &r->gear);
     json_t *land = landing_json(&r->landing, &r->lp, &r->an.motion);
     json_t *rep = files_json(tmp);
     if (root == NULL || land == NULL || rep == NULL) {
@@ -570,6 +592,13 @@ static void print_result(const ident_char_result *r, const run *rn, const char *
                e + 1, ev->t_start_s, ev->t_end_s, ident_verdict_name(ev->verdict),
                ev->f_hz.median, ev->lambda_m.median, ev->lambda_over_a.median,
                ev->eta_m.median, ev->xi_deg.median, ev->growth_per_s);
+        if (isfinite(ev->peak_psi_rad))
+            printf("  peak yaw %.2f deg at %.2f s; peak y_c %.1f mm at %.2f s%s\n",
+                   ev->peak_psi_rad * 180.0 / M_PI, ev->t_peak_psi_s, 1e3 * ev->peak_y_c_m,
+                   ev->t_peak_y_c_s,
+                   ev->yaw_only_windows ? "; yaw only (lateral invalid) in part" : "");
+        if (ev->decay_of >= 0)
+            printf("  the decay of event %ld, not a new occurrence\n", ev->decay_of + 1);
     }
     printf("verdict: %s\n", ident_verdict_name(r->verdict));
     for (size_t k = 0, j = 0; rn->has_modes && k < rn->n_modes; k++)
@@ -588,10 +617,18 @@ static void print_result(const ident_char_result *r, const run *rn, const char *
 int cli_cmd_analyse(int argc, char **argv)
 {
     analyse_args a;
+    cli_provenance pv;
+    cli_provenance_command(argc, argv, &pv); /* before getopt reorders argv */
     int rc = parse_args(argc, argv, &a);
     if (rc >= 0)
         return rc;
+    a.pv = pv;
     char err[SHIMMY_ERRLEN];
+    if (cli_provenance_hash(&a.pv, a.input, a.gear, err, sizeof err) !=
+        SHIMMY_OK) {
+        cli_error("%s", err);
+        return CLI_EXIT_ERROR;
+    }
     int exists = 0;
     int state = dir_state(a.out, &exists, err, sizeof err);
     if (state < 0) {

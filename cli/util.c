@@ -113,8 +113,16 @@ int cli_set_once(const char **slot, const char *value, const char *cmd, const ch
 int cli_option_reference(const char *cmd, const char *text, ident_analysis_params *p)
 {
     int m = model_tyre_model_find(text);
-    if (m < 0)
-        return cli_usage_error(cmd, "--reference: unknown tyre model '%s'", text);
+    if (m < 0) {
+        char names[256];
+        size_t len = 0;
+        names[0] = '\0';
+        for (int k = 0; k < MODEL_TYRE_N_MODELS && len < sizeof names; k++)
+            len += (size_t)snprintf(names + len, sizeof names - len, "%s%s", k ? ", " : "",
+                                    model_tyre_model_name((model_tyre_model)k));
+        return cli_usage_error(cmd, "--reference: unknown tyre model '%s' (the models: %s)",
+                               text, names);
+    }
     p->chr.reference = (model_tyre_model)m;
     return -1;
 }
@@ -123,6 +131,74 @@ int cli_option_highpass(const char *cmd, const char *text, ident_analysis_params
 {
     if (cli_parse_double(text, &p->motion.highpass_hz) != 0 || !(p->motion.highpass_hz > 0.0))
         return cli_usage_error(cmd, "--highpass: '%s' is not a frequency > 0 (Hz)", text);
+    return -1;
+}
+
+static int parse_band(const char *text, double *lo, double *hi)
+{
+    char buf[64];
+    const char *comma = strchr(text, ',');
+    if (comma == NULL || (size_t)(comma - text) >= sizeof buf)
+        return -1;
+    memcpy(buf, text, (size_t)(comma - text));
+    buf[comma - text] = '\0';
+    if (cli_parse_double(buf, lo) != 0 || cli_parse_double(comma + 1, hi) != 0)
+        return -1;
+    return *lo > 0 && *hi > *lo ? 0 : -1;
+}
+
+int cli_option_analysis(const char *cmd, int code, const char *text, ident_analysis_params *p,
+                        double range[2], unsigned *seen)
+{
+    static const char *const names[] = {"--reference", "--highpass", "--window-cycles",
+                                        "--hop-cycles", "--band", "--from", "--to"};
+    int k = code - CLI_OPT_REFERENCE;
+    if (k < 0 || k > 6)
+        return cli_usage_error(cmd, "unknown option");
+    if (*seen & (1u << k))
+        return cli_usage_error(cmd, "%s given twice", names[k]);
+    *seen |= 1u << k;
+    switch (code) {
+    case CLI_OPT_REFERENCE: return cli_option_reference(cmd, text, p);
+    case CLI_OPT_HIGHPASS: return cli_option_highpass(cmd, text, p);
+    case CLI_OPT_WINDOW_CYCLES:
+        if (cli_parse_double(text, &p->chr.window_cycles) != 0 || !(p->chr.window_cycles >= 1.0))
+            return cli_usage_error(cmd, "--window-cycles: '%s' is not a number >= 1", text);
+        return -1;
+    case CLI_OPT_HOP_CYCLES:
+        if (cli_parse_double(text, &p->chr.hop_cycles) != 0 || !(p->chr.hop_cycles > 0.0))
+            return cli_usage_error(cmd, "--hop-cycles: '%s' is not a number > 0", text);
+        return -1;
+    case CLI_OPT_BAND:
+        if (parse_band(text, &p->chr.fit.band_lo_hz, &p->chr.fit.band_hi_hz) != 0)
+            return cli_usage_error(cmd, "--band: '%s' is not LO,HI in Hz with 0 < LO < HI",
+                                   text);
+        return -1;
+    case CLI_OPT_FROM: return cli_option_time(cmd, "--from", text, &range[0]);
+    case CLI_OPT_TO: return cli_option_time(cmd, "--to", text, &range[1]);
+    }
+    return -1;
+}
+
+int cli_option_time(const char *cmd, const char *opt, const char *text, double *slot)
+{
+    double v;
+    if (cli_parse_double(text, &v) != 0)
+        return cli_usage_error(cmd, "%s: '%s' is not a time in s", opt, text);
+    *slot = v;
+    return -1;
+}
+
+int cli_check_highpass_band(const char *cmd, const ident_analysis_params *p)
+{
+    double hp = p->motion.highpass_hz, lo = p->chr.fit.band_lo_hz;
+    if (hp >= lo)
+        return cli_usage_error(cmd,
+                               "--highpass %g Hz is at or above the lower edge of the shimmy "
+                               "band (%g Hz): the double integration's high-pass would remove "
+                               "the oscillation the characteristics measure there (give a "
+                               "corner below %g Hz, or raise --band)",
+                               hp, lo, lo);
     return -1;
 }
 
@@ -139,4 +215,61 @@ void cli_print_plausibility(FILE *fp, const ident_plaus *pl)
              strcmp(it->check, "roll") == 0))
             fprintf(fp, "check: %s\n", it->text);
     }
+}
+
+/* Appends one argument, single-quoted when it holds anything a shell would
+ * split or expand. */
+static void append_arg(char *buf, size_t cap, size_t *len, const char *arg)
+{
+    int quote = arg[0] == '\0' || strpbrk(arg, " \t\n'\"\\$`*?[]{}();&|<>~#!") != NULL;
+    const char *sep = *len > 0 ? " " : "";
+    if (*len < cap)
+        *len += (size_t)snprintf(buf + *len, cap - *len, "%s%s", sep, quote ? "'" : "");
+    for (const char *c = arg; *c && *len < cap; c++) {
+        if (*c == '\'' && quote)
+            *len += (size_t)snprintf(buf + *len, cap - *len, "'\\''");
+        else
+            *len += (size_t)snprintf(buf + *len, cap - *len, "%c", *c);
+    }
+    if (quote && *len < cap)
+        *len += (size_t)snprintf(buf + *len, cap - *len, "'");
+}
+
+void cli_provenance_command(int argc, char **argv, cli_provenance *out)
+{
+    memset(out, 0, sizeof *out);
+    size_t len = 0;
+    append_arg(out->command_line, sizeof out->command_line, &len, "shimmy");
+    for (int i = 0; i < argc; i++)
+        append_arg(out->command_line, sizeof out->command_line, &len, argv[i]);
+}
+
+shimmy_status cli_provenance_hash(cli_provenance *pv, const char *recording,
+                                  const char *gear, char *err, size_t errlen)
+{
+    shimmy_status st = SHIMMY_OK;
+    if (recording != NULL && strcmp(recording, "-") != 0)
+        st = shimmy_sha256_file(recording, pv->recording_sha256, err, errlen);
+    if (st == SHIMMY_OK && gear != NULL && strcmp(gear, "-") != 0)
+        st = shimmy_sha256_file(gear, pv->gear_sha256, err, errlen);
+    return st;
+}
+
+void cli_provenance_json(json_t *root, const cli_provenance *pv, const ingest_gear *gear)
+{
+    json_t *o = json_object();
+    json_object_set_new(o, "command_line", json_string(pv->command_line));
+    json_object_set_new(o, "version", json_string(SHIMMY_VERSION));
+    json_object_set_new(o, "build_commit", json_string(shimmy_build_commit()));
+    json_object_set_new(o, "recording_sha256", pv->recording_sha256[0]
+                                                   ? json_string(pv->recording_sha256)
+                                                   : json_null());
+    json_object_set_new(o, "gear_sha256",
+                        pv->gear_sha256[0] ? json_string(pv->gear_sha256) : json_null());
+    json_object_set_new(root, "provenance", o);
+    json_t *c = json_object();
+    for (int k = 0; gear != NULL && k < INGEST_CASE_N_KEYS; k++)
+        if (gear->case_info[k] != NULL)
+            json_object_set_new(c, ingest_case_key_name(k), json_string(gear->case_info[k]));
+    json_object_set_new(root, "case", c);
 }

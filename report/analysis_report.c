@@ -125,6 +125,16 @@ static const char *basename_of(const char *path)
             return st_;                        \
     } while (0)
 
+/* A tyre model's name for prose: its title without the equation numbers
+ * ("straight tangent", "Von Schlippe"), not the identifier. */
+static const char *human_model(char *buf, size_t n, int id)
+{
+    const char *t = model_tyre_model_title((model_tyre_model)id);
+    const char *cut = t ? strstr(t, " (") : NULL;
+    snprintf(buf, n, "%.*s", cut ? (int)(cut - t) : (int)strlen(t ? t : "?"), t ? t : "?");
+    return buf;
+}
+
 /* The verdict's reasons in one paragraph, from the numbers of the main
  * event (the per-event reasons of the analysis follow in the event
  * sections). */
@@ -132,6 +142,7 @@ static void verdict_text(sbuf *b, const report_analysis *in)
 {
     const ident_char_result *r = &in->an->result;
     const ident_char_params *cp = &in->an->params;
+    char hm[64];
     long me = report_analysis_main_event(r);
     if (me < 0) {
         for (size_t k = 0; k < r->n_reasons; k++)
@@ -146,10 +157,22 @@ static void verdict_text(sbuf *b, const report_analysis *in)
     sb_add(b,
            "A lateral-yaw oscillation at %.2f Hz (%.2f-%.2f Hz) from %.2f to %.2f s, at "
            "%.1f m/s: wavelength λ = %.2f m = %.1fa, amplitude ratio η = %.3f m = %.2fa, y_c "
-           "leading ψ by ξ = %.0f°, yaw amplitude up to %.2f°.",
+           "leading ψ by ξ = %.0f°.",
            ev->f_hz.median, ev->f_hz.min, ev->f_hz.max, ev->t_start_s, ev->t_end_s,
            ev->v_mps.median, ev->lambda_m.median, ev->lambda_over_a.median, ev->eta_m.median,
-           ev->eta_over_a.median, ev->xi_deg.median, RAD2DEG * ev->amp_psi_rad.max);
+           ev->eta_over_a.median, ev->xi_deg.median);
+    if (isfinite(ev->peak_psi_rad))
+        sb_add(b, " Peak yaw %.1f° at %.2f s", RAD2DEG * ev->peak_psi_rad, ev->t_peak_psi_s);
+    if (isfinite(ev->peak_psi_rad) && isfinite(ev->peak_y_c_m))
+        sb_add(b, ", peak lateral displacement of the contact centre %.0f mm at %.2f s",
+               1e3 * ev->peak_y_c_m, ev->t_peak_y_c_s);
+    if (isfinite(ev->peak_psi_rad))
+        sb_add(b, " (from the motion).");
+    if (ev->yaw_only_windows > 0)
+        sb_add(b, " Over %zu of its %zu windows only the yaw was valid (the lateral motion "
+                  "was not): there f, growth and the yaw amplitude come from the yaw alone, "
+                  "η and ξ from the other windows.",
+               ev->yaw_only_windows, ev->last - ev->first + 1);
     if (ev->verdict == IDENT_VERDICT_FORCED) {
         sb_add(b,
                " Its frequency is locked to the wheel rotation (within %.3g %% of harmonic %d "
@@ -177,7 +200,7 @@ static void verdict_text(sbuf *b, const report_analysis *in)
            " The measured point lies %s the W = 0 circle of the %s model (W = %+.2fa): %s. "
            "W > 0 in %.0f %% of the plausible tyre-parameter box, and for %d of the %d tyre "
            "models at the nominal parameters.",
-           as->inside ? "inside" : "outside", model_tyre_model_name(cp->reference),
+           as->inside ? "inside" : "outside", human_model(hm, sizeof hm, (int)cp->reference),
            as->w_over_a,
            as->inside ? "the tyres feed energy into the gear motion"
                       : "the tyres take energy out of the motion",
@@ -185,10 +208,34 @@ static void verdict_text(sbuf *b, const report_analysis *in)
     if (ev->verdict == IDENT_VERDICT_OTHER)
         sb_add(b, " The growing oscillation does not draw its energy from the tyres.");
     for (size_t e = 0; e < r->n_events; e++)
-        if ((long)e != me)
-            sb_add(b, " Event %zu (%.2f-%.2f s, %.2f Hz): %s.", e + 1, r->events[e].t_start_s,
+        if ((long)e != me) {
+            sb_add(b, " Event %zu (%.2f-%.2f s, %.2f Hz): %s", e + 1, r->events[e].t_start_s,
                    r->events[e].t_end_s, r->events[e].f_hz.median,
                    ident_verdict_name(r->events[e].verdict));
+            if (r->events[e].decay_of >= 0)
+                sb_add(b, ", the decay of event %ld rather than a new occurrence",
+                       r->events[e].decay_of + 1);
+            sb_add(b, ".");
+        }
+}
+
+/* The plausibility findings the verdict depends on (issue 13): warnings,
+ * the axis-sensitivity sentences of changed verdicts, the roll bound. */
+static void plausibility_text(sbuf *b, const report_analysis *in)
+{
+    const ident_plaus *pl = &in->an->plaus;
+    for (size_t i = 0; i < pl->n; i++)
+        if (pl->items[i].level != IDENT_PLAUS_NOTE)
+            sb_add(b, " Warning: %s.", pl->items[i].text);
+    for (size_t i = 0; i < pl->n; i++) {
+        const ident_plaus_item *it = &pl->items[i];
+        if (it->level == IDENT_PLAUS_NOTE &&
+            ((strcmp(it->check, "axis") == 0 && it->channel[0] != '\0') ||
+             strcmp(it->check, "roll") == 0))
+            sb_add(b, " %c%s.", it->text[0] >= 'a' && it->text[0] <= 'z'
+                                    ? it->text[0] - 'a' + 'A' : it->text[0],
+                   it->text + 1);
+    }
 }
 
 static shimmy_status verdict_box(report_doc *doc, const report_analysis *in, char *err,
@@ -196,6 +243,7 @@ static shimmy_status verdict_box(report_doc *doc, const report_analysis *in, cha
 {
     sbuf b = {0};
     verdict_text(&b, in);
+    plausibility_text(&b, in);
     if (b.oom) {
         free(b.s);
         return NOMEM(err, errlen);
@@ -307,7 +355,7 @@ static const char *trend_text(int trend)
     return trend >= 0 && trend <= 3 ? t[trend] : "?";
 }
 
-#define MAX_KV 40
+#define MAX_KV 32
 typedef struct kvs {
     report_kv kv[MAX_KV];
     size_t n;
@@ -551,8 +599,9 @@ static shimmy_status channel_table(report_doc *doc, ra_arena *a, const report_an
         row[0] = ch->name;
         row[1] = g ? ingest_role_name(g->role) : "-";
         row[2] = ch->converted && strcmp(from, ch->unit) != 0
-                     ? ra_printf(a, "%s → %s", from[0] ? from : "?", ch->unit)
-                     : (ch->unit[0] ? ch->unit : "-");
+                     ? ra_printf(a, "%s → %s", from[0] ? ra_unit_text(a, from) : "?",
+                                 ra_unit_text(a, ch->unit))
+                     : (ch->unit[0] ? ra_unit_text(a, ch->unit) : "-");
         row[3] = ra_printf(a, "%zu", s->n);
         row[4] = num(a, s->rate_hz > 0 ? s->rate_hz : NAN, "%.6g");
         row[5] = num(a, s->duration_s, "%.6g");
@@ -567,7 +616,8 @@ static shimmy_status channel_table(report_doc *doc, ra_arena *a, const report_an
                  : tr->jitter_flag ? "JITTER"
                                    : "ok";
         row = cb + c * NB;
-        row[0] = ra_printf(a, "%s (%s)", ch->name, ch->unit[0] ? ch->unit : "-");
+        row[0] = ra_printf(a, "%s (%s)", ch->name,
+                           ch->unit[0] ? ra_unit_text(a, ch->unit) : "-");
         row[1] = num(a, s->clip.min, "%.5g");
         row[2] = num(a, s->clip.max, "%.5g");
         row[3] = num(a, s->mean, "%.5g");
@@ -611,6 +661,32 @@ static shimmy_status add_figure(report_doc *doc, const doc_job *j, size_t k, siz
     return st;
 }
 
+/* The sensor layout of the gear file (plan and side view). */
+static shimmy_status fig_layout(const report_analysis *in, ra_figs *fs, char *err,
+                                size_t errlen)
+{
+    if (in->gear == NULL)
+        return SHIMMY_OK;
+    report_layout_sensor *sensors = ra_alloc(&fs->mem, 64 * sizeof *sensors);
+    report_layout *lay = ra_alloc(&fs->mem, sizeof *lay);
+    if (sensors == NULL || lay == NULL)
+        return NOMEM(err, errlen);
+    report_layout_from_gear(in->gear, sensors, lay);
+    if (lay->nsensors == 0)
+        return SHIMMY_OK;
+    const char *cap = ra_printf(
+        &fs->mem,
+        "Sensor layout of the gear file in the gear frame (origin at the wheel-axle centre, "
+        "x forward, y left, z up: not the aircraft body axes), plan view from above and side "
+        "view from the left: each sensor at its position with its axis as an arrow (out of "
+        "the view plane: a dot in a circle towards the viewer, a cross away from it); wheels "
+        "of the loaded radius %.3g m, the strut above the axle.",
+        lay->wheel_radius_m);
+    if (ra_add(fs, "layout", RA_SEC_GEAR, report_figure_layout(lay), cap))
+        return NOMEM(err, errlen);
+    return SHIMMY_OK;
+}
+
 static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_t *done,
                            char *err, size_t errlen)
 {
@@ -620,10 +696,20 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
     const ident_motion *m = &an->motion;
     const ident_landing *L = in->landing;
     kvs k = {.n = 0};
+    for (int c = 0; in->gear != NULL && c < INGEST_CASE_N_KEYS; c++)
+        if (in->gear->case_info[c] != NULL)
+            kv(&k, ingest_case_key_label(c), in->gear->case_info[c]);
     kv(&k, "Recording", in->recording_path);
+    if (in->recording_sha256 != NULL && in->recording_sha256[0] != '\0')
+        kv(&k, "Recording SHA-256", in->recording_sha256);
     kv(&k, "Gear file", in->gear_path);
+    if (in->gear_sha256 != NULL && in->gear_sha256[0] != '\0')
+        kv(&k, "Gear file SHA-256", in->gear_sha256);
     kv(&k, "Analysis date", in->date);
-    kv(&k, "Software", "shimmy " SHIMMY_VERSION);
+    kv(&k, "Software", ra_printf(a, "shimmy %s (build %s)", SHIMMY_VERSION,
+                                 shimmy_build_commit()));
+    if (in->command_line != NULL && in->command_line[0] != '\0')
+        kv(&k, "Command", in->command_line);
     kv(&k, "Analysed span", ra_printf(a, "%.3f-%.3f s, %zu samples at %.6g Hz", m->t_s[0],
                                       m->t_s[m->n - 1], m->n, m->rate_hz));
     if (L != NULL) {
@@ -702,6 +788,27 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
         if (j->fs->f[j->order[q]].section == RA_SEC_MEASURED)
             TRY(add_figure(doc, j, q, done, err, errlen));
 
+    TRY(report_doc_heading(doc, 1, "Plausibility of the gear file", err, errlen));
+    TRY(report_doc_paragraph(
+        doc,
+        "Every analysis checks that the gear file fits the recording: sensor positions "
+        "(metres from the axle centre), each longitudinal accelerometer against the "
+        "deceleration from the ground speed, the wheel speeds times the rolling radius "
+        "against the ground speed, the residual of a redundant sensor layout, how far "
+        "eta and xi could move when roll is not observable, and the verdict re-computed "
+        "with each sensor's axis reversed in turn.",
+        err, errlen));
+    for (size_t q = 0; q < j->nfig; q++)
+        if (j->fs->f[j->order[q]].section == RA_SEC_GEAR)
+            TRY(add_figure(doc, j, q, done, err, errlen));
+    for (size_t i = 0; i < an->plaus.n; i++) {
+        const ident_plaus_item *it = &an->plaus.items[i];
+        TRY(report_doc_paragraph(doc,
+                                 ra_printf(a, "%s (%s): %s.",
+                                           ident_plaus_level_name(it->level), it->check,
+                                           it->text),
+                                 err, errlen));
+    }
     TRY(settings(doc, a, in, j->p, err, errlen));
     TRY(channel_table(doc, a, in, err, errlen));
 
@@ -714,7 +821,7 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
     for (size_t i = 0; i < j->nfiles; i++) {
         const char *name = j->files[i], *what = "";
         if (strcmp(name, "characteristics.csv") == 0)
-            what = "one row per analysis window (DESIGN.md section 7 columns)";
+            what = "one row per analysis window (its columns are documented in docs/outputs.md)";
         else if (strcmp(name, "motion.mat") == 0)
             what = "axle motion, MAT v5 (time_s, y_axle_m, y_c_m, psi_deg, v_mps, ...)";
         else if (strcmp(name, "summary.json") == 0)
@@ -776,6 +883,8 @@ shimmy_status report_analysis_write(const report_analysis *in,
         st = ra_fig_axle(in, p, fs, err, errlen);
     if (st == SHIMMY_OK)
         st = ra_fig_characteristics(in, p, fs, err, errlen);
+    if (st == SHIMMY_OK)
+        st = fig_layout(in, fs, err, errlen);
     if (st != SHIMMY_OK)
         goto done;
     order = malloc((fs->n + 1) * sizeof *order);
@@ -793,6 +902,9 @@ shimmy_status report_analysis_write(const report_analysis *in,
                 order[no++] = i;
     for (size_t i = 0; i < fs->n; i++)
         if (fs->f[i].section == RA_SEC_MEASURED)
+            order[no++] = i;
+    for (size_t i = 0; i < fs->n; i++)
+        if (fs->f[i].section == RA_SEC_GEAR)
             order[no++] = i;
 
     snprintf(path, plen, "%s/figures", dir);
