@@ -60,9 +60,10 @@ void ident_compare_summary(const ident_comparison *c, const ident_analysis *meas
     else
         add(&t, "The simulation's clock was shifted by %+.3f s, as given.", c->shift_s);
     add(&t, " The measurement has %zu event%s (verdict %s), the simulation %zu (verdict %s); "
-            "%zu pair%s overlap after the shift.",
+            "%zu pair%s overlap%s after the shift.",
         rm->n_events, rm->n_events == 1 ? "" : "s", ident_verdict_name(rm->verdict),
-        rs->n_events, ident_verdict_name(rs->verdict), c->n_pairs, c->n_pairs == 1 ? "" : "s");
+        rs->n_events, ident_verdict_name(rs->verdict), c->n_pairs, c->n_pairs == 1 ? "" : "s",
+        c->n_pairs == 1 ? "s" : "");
     long k = ident_compare_main_pair(c);
     if (k < 0)
         return;
@@ -78,18 +79,18 @@ void ident_compare_summary(const ident_comparison *c, const ident_analysis *meas
         es->f_hz.median, em->f_hz.median, d->f_hz.value, d->f_hz.se);
     add(&t, " Its wavelength is ");
     pct_words(&t, d->lambda_pct.value, "longer", "shorter");
-    add(&t, " the measured (%.2f m against %.2f m, +- %.1f points).", es->lambda_m.median,
+    add(&t, " the measured (%.2f m against %.2f m, +- %.2f points).", es->lambda_m.median,
         em->lambda_m.median, d->lambda_pct.se);
     add(&t, " The amplitude ratio eta is ");
     pct_words(&t, d->eta_pct.value, "larger", "smaller");
-    add(&t, " the measured (%.3f m against %.3f m, +- %.1f points)", es->eta_m.median, em->eta_m.median,
+    add(&t, " the measured (%.3f m against %.3f m, +- %.2f points)", es->eta_m.median, em->eta_m.median,
         d->eta_pct.se);
     if (isfinite(d->eta_pct.value) && d->eta_pct.value < -0.05)
         add(&t, ": in the simulation the lateral motion is too small relative to the yaw");
     else if (isfinite(d->eta_pct.value) && d->eta_pct.value > 0.05)
         add(&t, ": in the simulation the lateral motion is too large relative to the yaw");
     add(&t, ".");
-    add(&t, " The phase xi differs by %+.1f +- %.1f deg (%.0f deg against %.0f deg).",
+    add(&t, " The phase xi differs by %+.1f +- %.2f deg (%.0f deg against %.0f deg).",
         d->xi_deg.value, d->xi_deg.se, es->xi_deg.median, em->xi_deg.median);
     add(&t, " The growth rate differs by %+.2f +- %.2f 1/s (%+.2f 1/s against %+.2f 1/s), the "
             "damping ratio by %+.4f.",
