@@ -1,11 +1,12 @@
 #!/usr/bin/python3
-"""check_browser.py SHOT.png DOM.html NETLOG.json VERDICT - checks what headless
-Chromium made of report.html (tests/browser/run.sh):
+"""check_browser.py SHOT.png DOM.html NETLOG.json VERDICT|text:TEXT - checks what
+headless Chromium made of report.html (tests/browser/run.sh):
 
   - the screenshot is a PNG that decodes and is not blank (at least 1 % of
     its filtered image bytes are neither 0 nor 255: a white page filters to
     0 and 255 only);
-  - the rendered DOM holds the verdict box with "Verdict: VERDICT" and
+  - the rendered DOM holds the verdict box with "Verdict: VERDICT" (or, given
+    text:TEXT, shows TEXT outside the figures: the comparison report) and
     references nothing external (no src/srcset, <link>, <script src>,
     <iframe>, <object>, <embed>, @import, url() or href other than a #fragment
     or inline data);
@@ -15,6 +16,7 @@ Chromium made of report.html (tests/browser/run.sh):
 Prints one line per check ("[       OK ] ..." / "[  FAILED  ] ...") and exits 1
 when any fails.
 """
+import html
 import html.parser
 import json
 import re
@@ -105,9 +107,17 @@ def main(argv):
     dom = open(dom_path, encoding="utf-8", errors="replace").read()
     p = Dom()
     p.feed(dom)
-    text = " ".join(p.verdict_text.split())
-    result(("Verdict: " + verdict) in text, "the DOM shows 'Verdict: %s'" % verdict,
-           "verdict box text %r" % text[:120])
+    if verdict.startswith("text:"):
+        # a page without a verdict box (the comparison report): the text
+        # must be in the rendered page
+        want = " ".join(verdict[5:].split())
+        body = re.sub(r"<style\b.*?</style>|<svg\b.*?</svg>", " ", dom, flags=re.S)
+        body = " ".join(html.unescape(re.sub(r"<[^>]*>", " ", body)).split())
+        result(want in body, "the DOM shows %r" % want[:80], "page text %r" % body[:120])
+    else:
+        text = " ".join(p.verdict_text.split())
+        result(("Verdict: " + verdict) in text, "the DOM shows 'Verdict: %s'" % verdict,
+               "verdict box text %r" % text[:120])
     styles = " ".join(re.findall(r"<style\b.*?</style>", dom, re.S))
     for u in re.findall(r"url\(\s*['\"]?([^)'\"]*)", styles):
         if not (u.startswith("#") or u.startswith("data:")):

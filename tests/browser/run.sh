@@ -1,6 +1,7 @@
 #!/bin/sh
 # run.sh - the browser test (make check-browser): headless Chromium (Debian's
-# chromium) opens report.html of `shimmy analyse` on flight228 from disk with
+# chromium) opens report.html of `shimmy analyse` on flight228, and that of
+# `shimmy compare` (flight228 against a simulated motion), from disk with
 # the network disabled (host resolver mapped to nothing and a proxy to a
 # closed port), saves a screenshot, dumps the rendered DOM and logs its
 # network activity; tests/browser/check_browser.py checks them. A control
@@ -88,6 +89,33 @@ sys.exit(1 if bad else 0)
 PY
 then echo "[       OK ] browser: no network request while taking the screenshot"; passed=$((passed + 1))
 else echo "[  FAILED  ] browser: network requests while taking the screenshot"; failed=$((failed + 1)); fi
+
+# The comparison report of `shimmy compare`: flight228 against a simulated
+# motion (tests/e2e/gen_motion.py); the page must show the summary's
+# frequency sentence.
+printf '[tyre]\nhalf_contact_length = 0.085\n' >"$dir/tyre.gear"
+"$PYTHON" tests/e2e/gen_motion.py "$dir/sim228.csv" --rate 400 --duration 6 --onset 0.7 \
+    --f 12.6 --eta 0.38 --xi 222 --amp 13 --grow 2.4 --decay 2.5 --v 57.1 --seed 3
+if "$SHIMMY" compare testdata/flight228.csv "$dir/sim228.csv" --gear testdata/flight228.gear \
+    --sim-gear "$dir/tyre.gear" -o "$dir/compare" >"$dir/compare.out" 2>"$dir/compare.err"; then
+    echo "[       OK ] browser: shimmy compare flight228 with a simulation"
+    passed=$((passed + 1))
+else
+    echo "[  FAILED  ] browser: shimmy compare flight228 with a simulation"
+    sed 's/^/    /' "$dir/compare.err" | head -5
+    failed=$((failed + 1))
+fi
+sentence=$("$PYTHON" -c '
+import json, re, sys
+s = json.load(open(sys.argv[1]))["summary"]
+m = re.search(r"frequency is [^(]*\([0-9.]+ Hz against [0-9.]+ Hz", s)
+print(m.group(0) if m else "no frequency sentence")' "$dir/compare/comparison.json" 2>/dev/null)
+browser "$dir/compare/report.html" "$dir/compare_report"
+"$PYTHON" tests/browser/check_browser.py "$dir/compare_report.png" \
+    "$dir/compare_report.dom.html" "$dir/compare_report.dom.netlog.json" \
+    "text:${sentence:-no sentence}" >"$dir/compare_check.log" 2>&1
+sed 's/browser: /browser: compare report: /' "$dir/compare_check.log"
+count "$dir/compare_check.log"
 
 # Control: an external image, a relative one, no verdict; every check but
 # the screenshot must fail.

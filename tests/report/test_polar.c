@@ -132,12 +132,58 @@ static void rendered_circles_are_round(void **state)
     test_support_rmtree(dir);
 }
 
+/* The second point set (the simulated windows of `shimmy compare`): drawn
+ * as open triangles in the second style colour (vermillion, 213 94 0),
+ * which nothing else in this plot uses; a negative eta/a is refused. */
+static void second_point_set(void **state)
+{
+    (void)state;
+    char *dir = test_support_tmpdir(), path[512], err[SHIMMY_ERRLEN];
+    assert_non_null(dir);
+    double eta1[1] = {5.0}, xi1[1] = {220.0};
+    double eta2[4] = {4.0, 4.2, 4.4, 4.6}, xi2[4] = {100.0, 105.0, 110.0, 115.0};
+    report_circle c = {.xc = -1.7, .yc = -3.8, .r = 4.4, .unstable_inside = 1, .style = 2};
+    report_polar p = {0};
+    p.circles = &c;
+    p.ncircles = 1;
+    p.eta_over_a = eta1;
+    p.xi_deg = xi1;
+    p.npoints = 1;
+    int count[2];
+    for (int k = 0; k < 2; k++) {
+        p.npoints2 = k ? 4 : 0;
+        p.eta2_over_a = k ? eta2 : NULL;
+        p.xi2_deg = k ? xi2 : NULL;
+        p.points2_label = k ? "simulated windows" : NULL;
+        report_figure f = report_figure_polar(&p);
+        snprintf(path, sizeof path, "%s/second%d.png", dir, k);
+        shimmy_status st = report_figure_render(&f, path, err, sizeof err);
+        if (st != SHIMMY_OK)
+            fprintf(stderr, "%s\n", err);
+        assert_int_equal(st, SHIMMY_OK);
+        cairo_surface_t *s = cairo_image_surface_create_from_png(path);
+        assert_int_equal(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+        int b[4];
+        count[k] = colour_bbox(s, 213, 94, 0, cairo_image_surface_get_width(s), b);
+        cairo_surface_destroy(s);
+    }
+    fprintf(stderr, "vermillion pixels without / with the second set: %d / %d\n", count[0],
+            count[1]);
+    assert_true(count[1] > count[0] + 50);
+    eta2[2] = -1.0;
+    report_figure f = report_figure_polar(&p);
+    assert_int_equal(report_figure_check(&f, err, sizeof err), SHIMMY_ERR_INVALID);
+    assert_non_null(strstr(err, "second point 3: eta/a = -1 is negative"));
+    test_support_rmtree(dir);
+}
+
 int test_report_polar(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(circles_are_the_w0_set),
         cmocka_unit_test(event_of_section_61_is_inside),
         cmocka_unit_test(rendered_circles_are_round),
+        cmocka_unit_test(second_point_set),
     };
     return cmocka_run_group_tests_name("report/polar", tests, NULL, NULL);
 }
