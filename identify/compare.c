@@ -691,6 +691,11 @@ shimmy_status ident_compare(const ident_analysis *measured, const ident_analysis
     double rel = 0.0;
     st = dsp_rational_approx(mm->rate_hz / ms->rate_hz, p->max_factor, p->rate_tol, &up, &down,
                              &rel, err, errlen);
+    /* else a coarser fraction (at most 1e-4 off); its rate is used exactly
+     * below, so the common base stays consistent */
+    for (double tol = 10.0 * p->rate_tol; st != SHIMMY_OK && tol <= 1.0001e-4; tol *= 10.0)
+        st = dsp_rational_approx(mm->rate_hz / ms->rate_hz, p->max_factor, tol, &up, &down,
+                                 &rel, err, errlen);
     if (st != SHIMMY_OK) {
         shimmy_err_prefix(err, errlen, "comparison: sample rates %g Hz (measured) and %g Hz "
                                        "(simulated)",
@@ -709,7 +714,8 @@ shimmy_status ident_compare(const ident_analysis *measured, const ident_analysis
         st = resample_masked(ms->psi_rad, ms->n, up, down, p->valid_tol, &spsi, &ns2, err,
                              errlen);
     side m = {mm, mm->t_s[0], mm->rate_hz, mm->n, mm->y_c_m, mm->psi_rad, NULL};
-    side s = {ms, ms->t_s[0], mm->rate_hz, ns, sy, spsi, NULL};
+    /* the resampled simulation's own rate (fs_m within rate_rel_err) */
+    side s = {ms, ms->t_s[0], ms->rate_hz * (double)up / (double)down, ns, sy, spsi, NULL};
     long me = ident_compare_main_event(rm), se = ident_compare_main_event(rs);
     const ident_char_event *evm = &rm->events[me], *evs = &rs->events[se];
     if (st == SHIMMY_OK) {

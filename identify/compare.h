@@ -12,16 +12,19 @@
  *
  * 1. Common time base. The simulation's y_c and psi are resampled to the
  *    measured sample rate by polyphase resampling (dsp_resample, identical
- *    to scipy.signal.resample_poly with a Kaiser(5) FIR; the ratio is the
- *    best rational approximation of fs_m / fs_s with factors up to
- *    max_factor, within rate_tol). A missing sample (NaN) is replaced by 0
- *    and a validity indicator is resampled with it: an output sample is
- *    valid where that indicator is within valid_tol of 1, so the FIR never
- *    mixes a gap into a value that is used. The remaining fraction of a
- *    sample of the shift is taken up by cubic (Catmull-Rom) interpolation
- *    between the resampled samples (error below 1e-4 of the amplitude at
- *    13 Hz and 1024 Hz). The common base is the measured grid over the
- *    overlap of the two records after the shift.
+ *    to scipy.signal.resample_poly with a Kaiser(5) FIR). The ratio up/down
+ *    is the first continued-fraction convergent of fs_m / fs_s with factors
+ *    up to max_factor within rate_tol, else within 10, 100, ... times
+ *    rate_tol up to 1e-4; the resampled rate fs_s up/down is then used as
+ *    the simulation's rate (rate_rel_err: how far it is from fs_m). A
+ *    missing sample (NaN) is replaced by 0 and a validity indicator is
+ *    resampled with it: an output sample is valid where that indicator is
+ *    within valid_tol of 1, so the FIR never mixes a gap into a value that
+ *    is used. The remaining fraction of a sample of the shift is taken up
+ *    by cubic (Catmull-Rom) interpolation between the resampled samples
+ *    (error below 1e-5 of the amplitude at 13 Hz and 1024 Hz). The common
+ *    base is the measured grid over the overlap of the two records after
+ *    the shift.
  * 2. Alignment. shift_s is the time added to the simulation's clock to put
  *    it on the measured clock (t_measured = t_simulated + shift_s). Given
  *    (shift_s finite), it is used as is. Otherwise, from the yaw envelopes:

@@ -6,7 +6,9 @@ Every mode:
   - the files exist: comparison.json, differences.csv, report.html,
     report.pdf, figures/NN_name.png and .svg in pairs numbered 01.. without
     gaps; every SVG parses, every PNG decodes and is not blank;
-  - comparison.json has the fields of DESIGN.md section 12 (shift_s,
+  - comparison.json validates against tests/schema/comparison.schema.json
+    (the event fields from summary.schema.json) and has the fields of
+    DESIGN.md section 12 (shift_s,
     pairs[] with measured, simulated, difference with f_pct, lambda_pct,
     eta_pct, xi_deg in (-180, 180], growth_per_s, damping_ratio, metrics y_c
     and psi with magnitude, phase, combined, correlation; summary);
@@ -74,9 +76,28 @@ def check_files(out):
     return stems
 
 
+def check_schema(c):
+    """comparison.json against tests/schema/comparison.schema.json, with the
+    $defs of summary.schema.json (the event fields) merged in."""
+    import jsonschema
+    sdir = os.path.join(HERE, "..", "schema")
+    with open(os.path.join(sdir, "comparison.schema.json"), encoding="utf-8") as f:
+        schema = json.load(f)
+    with open(os.path.join(sdir, "summary.schema.json"), encoding="utf-8") as f:
+        summary = json.load(f)
+    for k, v in summary["$defs"].items():
+        schema["$defs"].setdefault(k, v)
+    jsonschema.Draft202012Validator.check_schema(schema)
+    errors = list(jsonschema.Draft202012Validator(schema).iter_errors(c))
+    for e in errors[:3]:
+        fail("comparison.json: %s: %s" % ("/".join(str(p) for p in e.path) or "(top)",
+                                          e.message))
+
+
 def check_json(out):
     with open(os.path.join(out, "comparison.json"), encoding="utf-8") as f:
         c = json.load(f)
+    check_schema(c)
     for k in ("shift_s", "pairs", "summary", "measured", "simulated", "alignment"):
         if k not in c:
             fail("comparison.json: no %s" % k)
