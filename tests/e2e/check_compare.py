@@ -25,6 +25,10 @@ Modes:
                                        through degrees changes the last bits)
   imposed SHIFT F_PCT ETA_PCT XI_DEG   main pair within 0.03 s, 0.3 points,
                                        2 points, 1 deg
+  truth TRUTH_M.json TRUTH_S.json      synthetic recordings (shimmy simulate):
+                                       main pair's eta and xi differences
+                                       within 2 points and 1 deg of the two
+                                       truth files' difference
   render                               the common checks only
 Prints the problems on stderr; exit status 1 when any check fails.
 """
@@ -236,6 +240,17 @@ def main(argv):
                 fail("imposed: %s = %.4f, expected %.4f +- %g" % (n, g, w, t))
         print("check_compare: imposed: shift %.4f s, f %+.3f %%, eta %+.3f %%, xi %+.3f deg" %
               got, file=sys.stderr)
+    elif mode == "truth":
+        tm, ts = (json.load(open(x, encoding="utf-8"))["event"] for x in argv[3:5])
+        d = main_pair(c)["difference"]
+        want_eta = 100.0 * (ts["eta_m"] - tm["eta_m"]) / tm["eta_m"]
+        want_xi = (ts["xi_deg"] - tm["xi_deg"] + 180.0) % 360.0 - 180.0
+        if not abs(d["eta_pct"] - want_eta) <= 2.0:
+            fail("truth: eta_pct %.3f, truth %.3f +- 2" % (d["eta_pct"], want_eta))
+        if not abs(d["xi_deg"] - want_xi) <= 1.0:
+            fail("truth: xi_deg %.3f, truth %.3f +- 1" % (d["xi_deg"], want_xi))
+        print("check_compare: truth: eta %+.3f %% (%+.3f), xi %+.3f deg (%+.3f), shift %+.4f s"
+              % (d["eta_pct"], want_eta, d["xi_deg"], want_xi, c["shift_s"]), file=sys.stderr)
     elif mode != "render":
         fail("unknown mode %s" % mode)
     return 1 if check_outputs.failures else 0

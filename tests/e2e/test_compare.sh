@@ -13,6 +13,9 @@
 #    by gen_motion.py, at 400 Hz, started on its own clock as the thesis's
 #    MECANO run: frequency too low, eta too small): the reports render, and
 #    pdftotext finds the summary's numbers;
+#  - flight228 against simulated accelerometers (`shimmy simulate flight228
+#    --seed 5`, MAT, its own gear file): the eta and xi differences within 2
+#    points and 1 deg of the difference of the two truth files;
 #  - the refusals, each with its message and nothing left in OUTDIR: no
 #    event on either side, no overlap after the shift, incompatible gear
 #    files; a non-empty OUTDIR without --force; usage errors.
@@ -99,6 +102,15 @@ if grep -q "frequency is [0-9.]* % lower" "$T/f228sim/comparison.json" &&
     grep -q "the lateral motion is too small relative to the yaw" "$T/f228sim/comparison.json"
 then ok "flight228 against a simulation: summary says frequency lower, eta too small"
 else fail "flight228 against a simulation: summary sentences"; fi
+
+# ---- simulated accelerometers: flight228 against a variant of it from the
+# generator (another seed: eta 0.4289 m, xi 223.9 deg in its truth file), a
+# MAT recording with its own gear file
+"$SHIMMY" simulate flight228 -o "$T/variant.mat" --seed 5 2>"$T/err" || fail "simulate variant"
+expect_stdout "compare flight228 with simulated accelerometers (MAT)" "^pair 1: " \
+    compare "$R" "$T/variant.mat" --gear "$G" --sim-gear "$T/variant.gear" -o "$T/variant"
+check "simulated accelerometers: eta and xi differences as the truth files'" "$T/variant" \
+    truth testdata/flight228.truth.json "$T/variant.truth.json"
 
 # ---- refusals: message, nothing written
 $GEN "$T/quiet.csv" --rate 1000 --duration 10 --amp 0 --seed 4
