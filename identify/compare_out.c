@@ -102,7 +102,15 @@ void ident_compare_summary(const ident_comparison *c, const ident_analysis *meas
         pr->t0_s, pr->t1_s, pr->y_c.magnitude, pr->y_c.phase, pr->y_c.combined,
         pr->y_c.correlation, pr->psi.magnitude, pr->psi.phase, pr->psi.combined,
         pr->psi.correlation);
-    add(&t, " %zu window pair%s compared.", pr->n_windows, pr->n_windows == 1 ? " is" : "s are");
+    add(&t, " %zu window pair%s compared", pr->n_windows, pr->n_windows == 1 ? " is" : "s are");
+    if (pr->n_windows >= 2) {
+        const ident_compare_window *w0 = &c->windows[pr->first_window];
+        const ident_compare_window *w1 = &c->windows[pr->first_window + pr->n_windows - 1];
+        add(&t, "; per window the frequency difference goes from %+.1f %% (%.2f s) to %+.1f %% "
+                "(%.2f s)",
+            w0->d.f_pct.value, w0->t_mid_s, w1->d.f_pct.value, w1->t_mid_s);
+    }
+    add(&t, ".");
 }
 
 /* --------------------------------------------------------------- JSON -- */
