@@ -57,6 +57,9 @@ static const setting_key keys[] = {
     S_TEXT("speed", speed),
     S_TEXT("strut", strut),
     S_TEXT("wheels", wheels),
+    S_TEXT("time_base", time_base),
+    S_NUM("time_origin", time_origin, K_INT),
+    S_NUM("time_origin_s", time_origin_s, K_DOUBLE),
 };
 #define N_KEYS (sizeof keys / sizeof keys[0])
 

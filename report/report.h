@@ -11,6 +11,7 @@
 
 #include "common/common.h"
 #include "identify/identify.h"
+#include "model/gear.h"
 #include "ingest/ingest.h"
 
 /* ======================================================================
@@ -169,7 +170,8 @@ typedef struct report_circle {
  * distance from the origin is eta/a, the angle is xi, counter-clockwise from
  * the positive x axis, so a point sits at (eta/a cos xi, eta/a sin xi). The
  * plane is drawn with equal scales (circles are round), the axis ranges show
- * every circle, every point and the origin.
+ * every circle, every point and the origin. The points are joined by a thin
+ * path in their order; a non-finite point breaks it.
  */
 typedef struct report_polar {
     const char *title;         /* NULL = none */
@@ -184,6 +186,7 @@ typedef struct report_polar {
     const char *points_label;  /* legend text, NULL = "measured windows" */
     const char *text;          /* box text (the verdict), NULL = none; '\n'
                                   starts a line, long lines are wrapped */
+    const char *t_label;       /* colour-bar label of t, NULL = "time (s)" */
     /* A second set of points (a simulation against the measurement, say),
      * drawn as open triangles in the second style colour along a dashed
      * path, not coloured by time. npoints2 = 0: none. */
@@ -409,7 +412,19 @@ typedef struct report_analysis {
     size_t nfiles;
     /* Progress of the figures and documents, or NULL (e.g. shimmy_progress). */
     void (*progress)(const char *what, double fraction);
+    /* A gear model's modes at the main event's speed (`analyse --model`), or
+     * NULL: they join the event's stability-circle figure and a table
+     * "predicted against measured". */
+    const struct report_prediction *prediction;
 } report_analysis;
+
+/* The modes of a gear model at a speed (borrowed). */
+typedef struct report_prediction {
+    const char *model_path;         /* shown */
+    double v_mps;                   /* speed of the modes (the main event's) */
+    const model_gear_mode *modes;   /* [n_modes], Im >= 0 (model_gear_modes) */
+    size_t n_modes;
+} report_prediction;
 
 /*
  * Writes the figures and both documents into the existing directory dir
