@@ -29,6 +29,10 @@ Modes:
                                        main pair's eta and xi differences
                                        within 2 points and 1 deg of the two
                                        truth files' difference
+  close SHIFT F ETA XI SG              the same model simulated twice: the
+                                       main pair's |shift|, |f_pct|, |eta_pct|,
+                                       |xi_deg| and both S&G combined errors
+                                       below the given bounds
   render                               the common checks only
 Prints the problems on stderr; exit status 1 when any check fails.
 """
@@ -251,6 +255,17 @@ def main(argv):
             fail("truth: xi_deg %.3f, truth %.3f +- 1" % (d["xi_deg"], want_xi))
         print("check_compare: truth: eta %+.3f %% (%+.3f), xi %+.3f deg (%+.3f), shift %+.4f s"
               % (d["eta_pct"], want_eta, d["xi_deg"], want_xi, c["shift_s"]), file=sys.stderr)
+    elif mode == "close":
+        bounds = [float(x) for x in argv[3:8]]
+        p = main_pair(c)
+        d = p["difference"]
+        got = [abs(c["shift_s"]), abs(d["f_pct"]), abs(d["eta_pct"]), abs(d["xi_deg"]),
+               max(p["metrics"]["y_c"]["combined"], p["metrics"]["psi"]["combined"])]
+        for g, b, n in zip(got, bounds, ("shift_s", "f_pct", "eta_pct", "xi_deg", "S&G C")):
+            if not g <= b:
+                fail("close: |%s| = %.3g, expected <= %g" % (n, g, b))
+        print("check_compare: close: |shift| %.3g s, |f| %.3g %%, |eta| %.3g %%, |xi| %.3g deg, "
+              "S&G C %.3g" % tuple(got), file=sys.stderr)
     elif mode != "render":
         fail("unknown mode %s" % mode)
     return 1 if check_outputs.failures else 0

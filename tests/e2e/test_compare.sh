@@ -16,6 +16,9 @@
 #  - flight228 against simulated accelerometers (`shimmy simulate flight228
 #    --seed 5`, MAT, its own gear file): the eta and xi differences within 2
 #    points and 1 deg of the difference of the two truth files;
+#  - `shimmy simulate --model` (table 3.1 with free-play) at 2048 and 1000 Hz
+#    against each other: with --shift 0 only the resampling's differences,
+#    the automatic shift within 0.03 s; against flight228: refused (tyre);
 #  - the refusals, each with its message and nothing left in OUTDIR: no
 #    event on either side, no overlap after the shift, incompatible gear
 #    files; a non-empty OUTDIR without --force; usage errors.
@@ -111,6 +114,31 @@ expect_stdout "compare flight228 with simulated accelerometers (MAT)" "^pair 1: 
     compare "$R" "$T/variant.mat" --gear "$G" --sim-gear "$T/variant.gear" -o "$T/variant"
 check "simulated accelerometers: eta and xi differences as the truth files'" "$T/variant" \
     truth testdata/flight228.truth.json "$T/variant.truth.json"
+
+# ---- `shimmy simulate --model`: the table 3.1 gear with free-play (a limit
+# cycle near 16 Hz) simulated twice, at 2048 Hz (CSV) and 1000 Hz (MAT),
+# each with the gear file it writes: with --shift 0 the differences are
+# those of the resampling (f, eta, xi below 0.01 %, 0.05 %, 0.01 deg, S&G
+# combined below 0.002), the automatic shift within 0.03 s of 0; the model's
+# tyre (a = 0.4) against flight228's (a = 0.085) is refused
+M=models/table_3_1_freeplay.ini
+"$SHIMMY" simulate --model "$M" --speed 57 --duration 5 -o "$T/fp2048.csv" \
+    --gear-out "$T/fp2048.gear" 2>"$T/err" || fail "simulate --model at 2048 Hz"
+"$SHIMMY" simulate --model "$M" --speed 57 --duration 5 --rate 1000 -o "$T/fp1000.mat" \
+    --gear-out "$T/fp1000.gear" 2>"$T/err" || fail "simulate --model at 1000 Hz"
+expect_stdout "compare two simulate --model runs, --shift 0" "^pair 1: " \
+    compare "$T/fp2048.csv" "$T/fp1000.mat" --gear "$T/fp2048.gear" \
+    --sim-gear "$T/fp1000.gear" -o "$T/fp0" --shift 0
+check "simulate --model at two rates, --shift 0: differences of the resampling only" \
+    "$T/fp0" close 0 0.01 0.05 0.01 0.002
+expect_stdout "compare two simulate --model runs, automatic shift" "^pair 1: " \
+    compare "$T/fp2048.csv" "$T/fp1000.mat" --gear "$T/fp2048.gear" \
+    --sim-gear "$T/fp1000.gear" -o "$T/fpauto"
+check "simulate --model at two rates: automatic shift within 0.03 s" \
+    "$T/fpauto" close 0.03 0.01 0.05 0.5 0.1
+refused "refused: flight228 against a simulate --model gear of another tyre" \
+    "incompatible gear files: tyre half contact length a 0.085 m \(measured\) against 0.4 m" \
+    "$R" "$T/fp1000.mat" --gear "$G" --sim-gear "$T/fp1000.gear"
 
 # ---- refusals: message, nothing written
 $GEN "$T/quiet.csv" --rate 1000 --duration 10 --amp 0 --seed 4
