@@ -99,6 +99,32 @@ sys.exit(0 if abs(sim / pred - 1) < 0.15 else 1)
 EOF
 then ok "free-play limit cycle within 15 % of stability --amplitude"; else
     fail "free-play limit cycle (prediction '$pred')"; fi
+# the non-linear damper (section 5.6): the harmonic balance predicts the
+# fundamental, so the simulation's fundamental over its last 2 s is compared
+D=models/table_3_1_damper.ini
+run_shimmy stability "$D" --speed 200 --amplitude 0.01:5:200 -o "$T/ampd.csv"
+pred=$(sed -n 's/^limit cycle: amplitude \([0-9.e+-]*\) deg.*/\1/p' "$T/out")
+fpred=$(sed -n 's/^limit cycle: .* deg of .*, \([0-9.]*\) Hz.*/\1/p' "$T/out")
+run_shimmy simulate --model "$D" --speed 200 --duration 10 -o "$T/dm.csv"
+if [ -n "$pred" ] && "$PYTHON" - "$T/dm.csv" "$pred" "$fpred" <<'EOF'
+import sys, numpy as np, pandas as pd
+r = pd.read_csv(sys.argv[1]).iloc[-4096:]
+t, x = r["time [s]"].to_numpy(), r["damper_angle [rad]"].to_numpy()
+pred, fpred = float(sys.argv[2]), float(sys.argv[3])
+best = None
+for f in np.linspace(0.9 * fpred, 1.1 * fpred, 2001):
+    A = np.c_[np.cos(2 * np.pi * f * t), np.sin(2 * np.pi * f * t), np.ones_like(t)]
+    c = np.linalg.lstsq(A, x, rcond=None)[0]
+    res = np.sum((A @ c - x) ** 2)
+    if best is None or res < best[0]:
+        best = (res, f, np.degrees(np.hypot(c[0], c[1])))
+print("    damper limit cycle: fundamental %.4f deg at %.3f Hz (peak %.4f deg), harmonic "
+      "balance %.4f deg at %.3f Hz (%+.2f %%)" % (best[2], best[1],
+      np.degrees(np.abs(x).max()), pred, fpred, 100 * (best[2] / pred - 1)))
+sys.exit(0 if abs(best[2] / pred - 1) < 0.15 and abs(best[1] / fpred - 1) < 0.02 else 1)
+EOF
+then ok "non-linear damper limit cycle within 15 % of stability --amplitude"; else
+    fail "non-linear damper limit cycle (prediction '$pred')"; fi
 run_shimmy simulate --model "$F" --speed 100 --duration 3 --linear --disturbance yaw=1 -o "$T/lin.csv"
 if [ "$rc" -eq 0 ] && "$PYTHON" -c "
 import sys, numpy as np, pandas as pd
