@@ -84,6 +84,16 @@ run_shimmy identify "$T/acc.mat" --gear "$T/acc.gear" -o "$T/acc_char.csv" --jso
 [ "$rc" -eq 0 ] && compare_summary "identify on synthesised accelerometers recovers mode 1" \
     "$T/acc.json" "$T/modes.csv" || fail "identify on the accelerometers (status $rc)"
 
+# compare: the accelerometer simulation as "measured" against the same run's
+# road-level channels as "simulated" (each with its gear file): no difference
+run_shimmy simulate --model "$M" --speed 180 --duration 5 --disturbance pulse=0.5,500 \
+    -o "$T/roadp.csv" --gear-out "$T/roadp.gear"
+run_shimmy compare "$T/acc.mat" "$T/roadp.csv" --gear "$T/acc.gear" --sim-gear "$T/roadp.gear" \
+    -o "$T/cmp"
+if [ "$rc" -eq 0 ] && grep -Eq "df [+-]0\.0[0-9] %, dlambda [+-]0\.[0-9]+ %, deta [+-][0-4]\.[0-9]+ %, dxi [+-][0-2]\.[0-9] deg" "$T/out"; then
+    ok "compare reads the simulation (accelerometers against road level)"; else
+    fail "compare of two simulations (status $rc)"; sed 's/^/    /' "$T/out" "$T/err" | head -5; fi
+
 # --- limit cycle of the twin-wheel gear with free-play --------------------------------
 F=models/table_3_1_freeplay.ini
 run_shimmy stability "$F" --speed 100 --amplitude 0.05:20:100 -o "$T/amp.csv"
