@@ -140,8 +140,6 @@ void model_nl_damper_linear(model_nl_damper *d, double c_sd, double k_sd);
 
 /* No element present. */
 void model_nonlinear_init(model_nonlinear *nl);
-/* 1 when any element is present. */
-int model_nonlinear_any(const model_nonlinear *nl);
 
 /* 1 when `section` names one of the element sections above (a model-file
  * reader skips or forwards these). */
@@ -186,9 +184,5 @@ shimmy_status model_nonlinear_read(const char *path, const char *const *override
                                    size_t errlen);
 /* 1 when a --set text "section.key=value" names an element section. */
 int model_nonlinear_is_override(const char *text);
-
-/* Writes the present element sections as INI text (SI; for --set round
- * trips and documentation). */
-void model_nonlinear_print(const model_nonlinear *nl, FILE *fp);
 
 #endif /* SHIMMY_MODEL_NONLINEAR_H */

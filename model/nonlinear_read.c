@@ -24,12 +24,6 @@ void model_nonlinear_init(model_nonlinear *nl)
     nl->saturation.friction_coefficient = nl->saturation.vertical_load_n = NAN;
 }
 
-int model_nonlinear_any(const model_nonlinear *nl)
-{
-    return nl->freeplay.present || nl->friction.present || nl->damper.present ||
-           nl->saturation.present;
-}
-
 /* One key: where it is stored, its range, and whether it is required. */
 typedef enum { R_POSITIVE, R_NONNEGATIVE } range_kind;
 typedef struct key_spec {
@@ -365,27 +359,4 @@ void model_nl_damper_linear(model_nl_damper *d, double c_sd, double k_sd)
     d->quadratic_damping = 0.0;
     d->linear_damping = k_sd;
     d->regularisation_rps = MODEL_DAMPER_REG_DEFAULT;
-}
-
-void model_nonlinear_print(const model_nonlinear *nl, FILE *fp)
-{
-    if (nl->freeplay.present)
-        fprintf(fp, "[freeplay]\nhalf_gap = %.17g\n", nl->freeplay.half_gap_rad * 180.0 / M_PI);
-    if (nl->friction.present)
-        fprintf(fp, "[friction]\nmoment = %.17g\nregularisation_rate = %.17g\n",
-                nl->friction.moment_nm, nl->friction.regularisation_rps);
-    if (nl->damper.present)
-        fprintf(fp,
-                "[nonlinear_damper]\ncentre_stiffness = %.17g\noff_centre_stiffness = "
-                "%.17g\npreload = %.17g\nquadratic_damping = %.17g\nlinear_damping = %.17g\n"
-                "regularisation_rate = %.17g\n",
-                nl->damper.centre_stiffness, nl->damper.off_centre_stiffness,
-                nl->damper.preload_nm, nl->damper.quadratic_damping,
-                nl->damper.linear_damping, nl->damper.regularisation_rps);
-    if (nl->saturation.present) {
-        fprintf(fp, "[tyre_saturation]\nfriction_coefficient = %.17g\n",
-                nl->saturation.friction_coefficient);
-        if (!isnan(nl->saturation.vertical_load_n))
-            fprintf(fp, "vertical_load = %.17g\n", nl->saturation.vertical_load_n);
-    }
 }

@@ -111,10 +111,65 @@ static void linear_runs_match_the_eigenvalues(void **state)
     check_mode("models/table_3_1.ini", NULL, 100.0, 0);
 }
 
+/* The linear shimmy damper of section 3.6 (c_sd* = 3, k_sd* = 0.05: unstable
+ * at V* = 200) is opened with the yaw element and simulated as the series
+ * element of model/nonlinear.h: a small yaw disturbance grows with the
+ * eigenvalue of the gear model with its damper. */
+static void linear_damper_as_series_element(void **state)
+{
+    (void)state;
+    const char *set[] = {"structure.damper_stiffness=3", "structure.damper_damping=0.05"};
+    model_gear g;
+    char err[SHIMMY_ERRLEN];
+    model_gear_init(&g);
+    assert_int_equal(model_gear_read("models/table_3_1.ini", set, 2, &g, err, sizeof err),
+                     SHIMMY_OK);
+    model_gear_mode modes[MODEL_GEAR_MAX_N];
+    size_t nm;
+    assert_int_equal(model_gear_modes(&g, 200.0, modes, &nm, err, sizeof err), SHIMMY_OK);
+    int k = -1;
+    for (size_t i = 0; i < nm; i++)
+        if (modes[i].im > 0 && (k < 0 || modes[i].re > modes[k].re))
+            k = (int)i;
+    assert_true(k >= 0 && modes[k].re > 0);
+    model_nonlinear nl;
+    model_nonlinear_init(&nl);
+    assert_int_equal(model_sim_elements_for_gear(&g, &nl, err, sizeof err), SHIMMY_OK);
+    assert_true(nl.damper.present);
+    model_sim_plant pl;
+    assert_int_equal(model_sim_plant_from_gear(&g, 200.0, &pl, err, sizeof err), SHIMMY_OK);
+    model_sim_params sp;
+    model_sim_params_init(&sp);
+    sp.v0_mps = 200.0;
+    sp.duration_s = 6.0;
+    sp.disturbance = MODEL_SIM_DIST_YAW;
+    sp.disturbance_value = 1e-3;
+    ingest_recording rec;
+    ingest_recording_init(&rec);
+    assert_int_equal(model_sim_run(&pl, &nl, &sp, NULL, 0, &rec, NULL, err, sizeof err),
+                     SHIMMY_OK);
+    const ingest_channel *ch = ingest_find_channel(&rec, "psi");
+    size_t i0 = (size_t)(3.0 * sp.rate_hz);
+    double gr, f;
+    prony(ch->samples + i0, rec.timebases[0].n - i0, 1.0 / sp.rate_hz, &gr, &f);
+    printf("    table 3.1 with the linear damper at 200: eigenvalue %.6g (%.4f Hz), simulated "
+           "%.6g, %.4f Hz\n",
+           modes[k].re, modes[k].freq_hz, gr, f);
+    assert_close(gr, modes[k].re, 5e-3, 0.0);
+    assert_close(f, modes[k].freq_hz, 5e-3, 0.0);
+    /* and a [nonlinear_damper] too is refused */
+    nl.damper.present = 1;
+    assert_int_equal(model_sim_elements_for_gear(&g, &nl, err, sizeof err), SHIMMY_ERR_INVALID);
+    assert_non_null(strstr(err, "both given"));
+    ingest_recording_release(&rec);
+    model_gear_release(&g);
+}
+
 int test_model_sim_gear(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(linear_runs_match_the_eigenvalues),
+        cmocka_unit_test(linear_damper_as_series_element),
     };
     return cmocka_run_group_tests_name("model/sim_gear", tests, NULL, NULL);
 }
