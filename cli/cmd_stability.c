@@ -45,7 +45,7 @@ static void print_help(void)
         "  --amplitude A0:A1:N with --speed: least damping against the amplitude (deg)\n"
         "                      of the non-linear elements' describing functions (fig.\n"
         "                      5.27) and the predicted limit cycle; table amplitude_deg,\n"
-        "                      damping_ratio,freq_hz\n"
+        "                      damping_ratio,freq_hz, or the figure (.svg|.png|.pdf)\n"
         "  -o OUT.csv|-        the table; OUT.svg|.png|.pdf the figure\n"
         "  -h, --help          this text\n"
         "\n"

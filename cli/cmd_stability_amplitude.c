@@ -12,8 +12,45 @@
 #include "model/gear.h"
 #include "model/nonlinear.h"
 #include "model/simulate.h"
+#include "report/report.h"
 
 #define CMD "stability"
+
+/* Figure 5.27: least damping (%) and frequency against the amplitude, the
+ * limit cycles marked. */
+static shimmy_status draw(const double *zeta, const double *freq, size_t n, double a0,
+                          double a1, const model_sim_cycles *lc, const char *out, char *err,
+                          size_t errlen)
+{
+    double *x = malloc(3 * n * sizeof *x);
+    if (x == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    double *zp = x + n, *zero = zp + n;
+    for (size_t i = 0; i < n; i++) {
+        x[i] = a0 + (a1 - a0) * (double)i / (double)(n - 1);
+        zp[i] = 100.0 * zeta[i];
+        zero[i] = 0.0;
+    }
+    report_curve cz[2] = {{"least damped mode", x, zp, NULL, NULL, n, REPORT_DRAW_LINE, 0, 0},
+                          {NULL, x, zero, NULL, NULL, n, REPORT_DRAW_LINE, 2, 0}};
+    report_curve cf = {"its frequency", x, freq, NULL, NULL, n, REPORT_DRAW_LINE, 0, 0};
+    report_panel panels[2] = {
+        {"damping ratio (%)", NULL, cz, 2, NULL, 0, NAN, NAN, NAN, NAN},
+        {"frequency (Hz)", NULL, &cf, 1, NULL, 0, NAN, NAN, NAN, NAN}};
+    report_vmarker mk[2];
+    size_t nmk = 0;
+    const double deg = M_PI / 180.0;
+    if (!isnan(lc->a_stable))
+        mk[nmk++] = (report_vmarker){lc->a_stable / deg, "limit cycle"};
+    if (!isnan(lc->a_unstable))
+        mk[nmk++] = (report_vmarker){lc->a_unstable / deg, "unstable limit cycle"};
+    report_timeseries ts = {"Least damping against amplitude (harmonic balance)",
+                            "amplitude (deg)", panels, 2, mk, nmk, NAN, NAN};
+    report_figure fig = report_figure_timeseries(&ts);
+    shimmy_status st = report_figure_render(&fig, out, err, errlen);
+    free(x);
+    return st;
+}
 
 int cli_stability_amplitude(const model_gear *g, const char *const *set, size_t nset,
                             double v_mps, const char *range, const char *out)
@@ -36,8 +73,10 @@ int cli_stability_amplitude(const model_gear *g, const char *const *set, size_t 
                                "--amplitude '%s': expected A0:A1:N with 0 < A0 < A1 (degrees) "
                                "and 2 <= N <= 100000",
                                range);
-    if (!cli_has_extension(out, ".csv") && strcmp(out, "-") != 0)
-        return cli_usage_error(CMD, "-o %s: --amplitude writes a table (.csv or -)", out);
+    int figure = cli_has_extension(out, ".svg") || cli_has_extension(out, ".png") ||
+                 cli_has_extension(out, ".pdf");
+    if (!figure && !cli_has_extension(out, ".csv") && strcmp(out, "-") != 0)
+        return cli_usage_error(CMD, "-o %s: expected .csv, .svg, .png, .pdf or -", out);
     size_t n = (size_t)nd;
     char err[SHIMMY_ERRLEN];
     model_nonlinear nl;
@@ -65,9 +104,11 @@ int cli_stability_amplitude(const model_gear *g, const char *const *set, size_t 
         st = model_sim_limit_cycle(&pl, &nl, v_mps, a0 * deg, a1 * deg, n, zeta, freq, &lc, err,
                                    sizeof err);
     shimmy_afile af;
-    if (st == SHIMMY_OK)
+    if (st == SHIMMY_OK && figure)
+        st = draw(zeta, freq, n, a0, a1, &lc, out, err, sizeof err);
+    else if (st == SHIMMY_OK)
         st = shimmy_afile_open(&af, out, err, sizeof err);
-    if (st == SHIMMY_OK) {
+    if (st == SHIMMY_OK && !figure) {
         fprintf(af.fp, "amplitude_deg,damping_ratio,freq_hz\n");
         for (size_t i = 0; i < n; i++) {
             char b1[32], b2[32], b3[32];

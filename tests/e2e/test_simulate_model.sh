@@ -116,6 +116,10 @@ run_shimmy stability "$D" --speed 200 --amplitude 0.01:5:200 -o "$T/ampd.csv"
 pred=$(sed -n 's/^limit cycle: amplitude \([0-9.e+-]*\) deg.*/\1/p' "$T/out")
 fpred=$(sed -n 's/^limit cycle: .* deg of .*, \([0-9.]*\) Hz.*/\1/p' "$T/out")
 run_shimmy simulate --model "$D" --speed 200 --duration 10 -o "$T/dm.csv"
+run_shimmy stability "$D" --speed 200 --amplitude 0.01:5:50 -o "$T/fig527.svg"
+if [ "$rc" -eq 0 ] && grep -q "<svg" "$T/fig527.svg" && grep -q "unstable limit cycle (threshold)" "$T/out"; then
+    ok "stability --amplitude draws figure 5.27 and names both limit cycles"; else
+    fail "stability --amplitude figure (status $rc)"; fi
 if [ -n "$pred" ] && "$PYTHON" - "$T/dm.csv" "$pred" "$fpred" <<'EOF'
 import sys, numpy as np, pandas as pd
 r = pd.read_csv(sys.argv[1]).iloc[-4096:]
