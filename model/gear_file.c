@@ -154,6 +154,8 @@ typedef struct entry {
     const char *set; /* the --set text (borrowed) when line == 0 */
 } entry;
 
+#define SEC_ELEMENT (-3)
+
 typedef struct reader {
     const char *name;
     FILE *fp;          /* file source, or */
@@ -162,7 +164,8 @@ typedef struct reader {
     char *buf;
     size_t cap;
     unsigned line;
-    int section;       /* -1 before any section, -2 unknown */
+    int section;       /* -1 before any section, -2 unknown, SEC_ELEMENT a
+                          non-linear element's section (model/nonlinear.h) */
     entry ent[N_KEYS];
     unsigned seen[N_KEYS];
     shimmy_status status;
@@ -287,6 +290,8 @@ static int handler(void *user, const char *section, const char *name, const char
     reader *r = user;
     if (r->status)
         return 0;
+    if (r->section == SEC_ELEMENT)
+        return 1;
     if (r->section < 0)
         return fail(r, SHIMMY_ERR_FORMAT, "%s:%u: key '%s' before any [section]", r->name,
                     r->line, name);
