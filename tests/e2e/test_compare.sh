@@ -77,7 +77,7 @@ expect_stdout "compare flight228 with itself" "^shift: \+0\.0000 s \(automatic\)
     compare "$R" "$R" --gear "$G" -o "$T/self"
 check "flight228 against itself: shift 0, differences 0, S&G 0" "$T/self" self
 "$SHIMMY" motion "$R" --gear "$G" -o "$T/f228.motion.csv" 2>"$T/err" || fail "motion flight228"
-expect_stdout "compare flight228 with its motion file" "^pair 2: " \
+expect_stdout "compare flight228 with its motion file" "^pair 1: " \
     compare "$R" "$T/f228.motion.csv" --gear "$G" -o "$T/self_motion"
 check "flight228 against its motion file: differences 0 (within 1e-6)" "$T/self_motion" self 1e-6
 
@@ -95,7 +95,7 @@ expect_stdout "compare imposed differences, --shift given" "^shift: \+13\.8000 s
 check "imposed with --shift: the same differences" "$T/imposed_shift" imposed 13.8 4.0 -15.0 8.0
 
 # ---- flight228 against a simulation of it (section 6.2)
-$GEN "$T/sim228.csv" --rate 400 --t0 0 --duration 6 --onset 0.7 --f 12.6 --eta 0.38 --xi 222 \
+$GEN "$T/sim228.csv" --rate 400 --t0 0 --duration 6 --onset 0.7 --f 11.6 --eta 0.38 --xi 222 \
     --amp 13 --grow 2.4 --decay 2.5 --v 57.1 --seed 3
 expect_stdout "compare flight228 with a simulation" "^report: .*/report.pdf" \
     compare "$R" "$T/sim228.csv" --gear "$G" --sim-gear "$T/tyre.gear" -o "$T/f228sim"

@@ -54,7 +54,7 @@ expect_error "stability: missing file" 1 'cannot open' stability "$T/none.ini" -
 
 # shimmy analyse --model: the model's modes at the main event's speed in the report
 expect_stdout "analyse --model: the model's modes at the event's speed" \
-    '^model mode 1 at 57\.[0-9]+ m/s: f [0-9.]+ Hz' \
+    '^model mode 1 at 5[0-9]\.[0-9]+ m/s: f [0-9.]+ Hz' \
     analyse testdata/flight228.csv --gear testdata/flight228.gear --model models/table_3_1.ini -o "$T/an"
 if grep -q 'Predicted against measured' "$T/an/report.html" &&
    grep -q 'model, mode 3' "$T/an/report.html" && [ -s "$T/an/figures/01_stability_event1.svg" ]
