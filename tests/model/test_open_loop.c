@@ -59,6 +59,7 @@ static void gain_margin_sign_is_the_verdict(void **state)
     enum { NF = 4000 };
     static double f[NF];
     static double complex h[NF];
+    double gm[3] = {0, 0, 0};
     for (size_t i = 0; i < NF; i++)
         f[i] = 40.0 * (double)(i + 1) / NF;
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
@@ -75,8 +76,14 @@ static void gain_margin_sign_is_the_verdict(void **state)
                cases[c].file, cases[c].set, cases[c].v, mg.gain_margin_db, mg.gain_freq_hz, mx);
         assert_int_equal(mx > 0, cases[c].unstable);
         assert_int_equal(mg.gain_margin_db < 0, cases[c].unstable);
+        if (c < 3)
+            gm[c] = mg.gain_margin_db;
         model_gear_release(&g);
     }
+    /* the cornering stiffness is a pure gain of the loop (section 2.5): the
+     * margins of C_fa* = 22, 10, 4 differ by 20 log10 of the ratios */
+    assert_close(gm[1] - gm[0], 20 * log10(22.0 / 10.0), 1e-6, 0);
+    assert_close(gm[2] - gm[0], 20 * log10(22.0 / 4.0), 1e-6, 0);
 }
 
 int test_model_open_loop(void)
