@@ -50,18 +50,14 @@ int cli_has_extension(const char *path, const char *ext);
 /* Parses a finite double (whole string). Returns 0 on success. */
 int cli_parse_double(const char *text, double *out);
 
-/* Reads the gear file, then the recording with the gear file's read options
- * (time channel or rate), then applies the gear file (channels exist, units
- * to SI). gear and rec must be initialised; the caller releases them. */
-shimmy_status cli_load_recording(const char *rec_path, const char *gear_path,
-                                 ingest_gear *gear, ingest_recording *rec, char *err,
-                                 size_t errlen);
-
-/* Writes a JSON document (indented, keys in insertion order, reals with 15
- * significant digits) atomically to path ("-": stdout). */
-struct json_t;
-shimmy_status cli_write_json(const struct json_t *root, const char *path, char *err,
-                             size_t errlen);
+/* An option that is a row of a library parameter table (common/params.h):
+ * parses text into obj through the row with this key (e.g. "window_cycles"
+ * for --window-cycles). A bad value is a usage error (opt named first)
+ * whose message gives the library's range. Returns -1 when stored, else the
+ * exit code. */
+struct shimmy_param;
+int cli_option_param(const char *cmd, const char *opt, const struct shimmy_param *table,
+                     size_t n, const char *key, const char *text, void *obj);
 
 /* The analysis options shared by `identify` and `analyse`: --reference MODEL
  * (a tyre-model name) and --highpass HZ (> 0). Each stores its value in p

@@ -9,6 +9,8 @@
 
 #include "cli/cli.h"
 #include "identify/identify.h"
+#include "ingest/survey.h"
+#include "report/report.h"
 
 #define CMD "identify"
 
@@ -107,15 +109,13 @@ static int parse_args(int argc, char **argv, identify_args *a)
                 return rc;
             break;
         case O_WIN:
-            if (cli_parse_double(optarg, &a->p.chr.window_cycles) != 0 ||
-                !(a->p.chr.window_cycles >= 1.0))
-                return cli_usage_error(CMD, "--window-cycles: '%s' is not a number >= 1",
-                                       optarg);
-            break;
         case O_HOP:
-            if (cli_parse_double(optarg, &a->p.chr.hop_cycles) != 0 ||
-                !(a->p.chr.hop_cycles > 0.0))
-                return cli_usage_error(CMD, "--hop-cycles: '%s' is not a number > 0", optarg);
+            /* the library's rows: the range the analysis checks */
+            if ((rc = cli_option_param(CMD, c == O_WIN ? "--window-cycles" : "--hop-cycles",
+                                       ident_char_params_table, ident_char_params_table_n,
+                                       c == O_WIN ? "window_cycles" : "hop_cycles", optarg,
+                                       &a->p.chr)) >= 0)
+                return rc;
             break;
         case O_BAND:
             if (parse_band(optarg, &a->p.chr.fit.band_lo_hz, &a->p.chr.fit.band_hi_hz) != 0)
@@ -166,7 +166,7 @@ static shimmy_status write_json(const ident_analysis *an, const identify_args *a
     json_t *root = ident_analysis_summary_json(an, a->input, a->gear);
     if (root == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-    shimmy_status st = cli_write_json(root, a->json, err, errlen);
+    shimmy_status st = report_write_json(root, a->json, err, errlen);
     json_decref(root);
     return st;
 }
@@ -195,7 +195,7 @@ int cli_cmd_identify(int argc, char **argv)
             strncmp(err, a.gear, strlen(a.gear)) != 0)
             shimmy_err_prefix(err, sizeof err, "%s", a.input); /* context: the motion file */
     } else {
-        st = cli_load_recording(a.input, a.gear, &gear, &rec, err, sizeof err);
+        st = ingest_load(a.input, a.gear, &gear, &rec, err, sizeof err);
         if (st == SHIMMY_OK)
             st = ident_analysis_run(&rec, &gear, &a.p, &an, err, sizeof err);
     }

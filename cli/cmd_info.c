@@ -37,7 +37,7 @@ static void info_release(info_data *d)
 {
     ingest_recording_release(&d->rec);
     ingest_gear_release(&d->gear);
-    free(d->time);
+    ingest_survey_release(&d->survey);
     free(d->channels);
     ident_layout_release(&d->layout[0]);
     ident_layout_release(&d->layout[1]);
@@ -48,42 +48,22 @@ static void info_release(info_data *d)
 static int gather(info_data *d, const char *gear_path)
 {
     char err[SHIMMY_ERRLEN];
-    shimmy_status st;
-    ingest_read_options opt;
-    ingest_read_options_init(&opt);
-    if (gear_path != NULL) {
-        st = ingest_gear_read(gear_path, &d->gear, err, sizeof err);
-        if (st != SHIMMY_OK)
-            goto fail;
-        d->have_gear = 1;
-        ingest_gear_read_options(&d->gear, &opt);
-    }
-    st = ingest_read(d->path, &opt, &d->rec, err, sizeof err);
-    if (st == SHIMMY_OK && d->have_gear)
-        st = ingest_gear_apply(&d->gear, &d->rec, err, sizeof err);
+    shimmy_status st = ingest_load(d->path, gear_path, &d->gear, &d->rec, err, sizeof err);
     if (st != SHIMMY_OK)
         goto fail;
-    d->time = calloc(d->rec.n_timebases ? d->rec.n_timebases : 1, sizeof *d->time);
+    d->have_gear = gear_path != NULL;
+    st = ingest_survey(&d->rec, NULL, NULL, &d->survey, err, sizeof err);
+    if (st != SHIMMY_OK)
+        goto fail;
     d->channels = calloc(d->rec.n_channels ? d->rec.n_channels : 1, sizeof *d->channels);
-    if (d->time == NULL || d->channels == NULL) {
+    if (d->channels == NULL) {
         st = shimmy_errf(err, sizeof err, SHIMMY_ERR_NOMEM, "out of memory");
         goto fail;
     }
-    for (size_t i = 0; i < d->rec.n_timebases; i++) {
-        st = ingest_check_timebase(&d->rec.timebases[i], &d->time_params, &d->time[i], err,
-                                   sizeof err);
-        if (st != SHIMMY_OK) {
-            shimmy_err_prefix(err, sizeof err, "%s", d->path);
-            goto fail;
-        }
-    }
     for (size_t c = 0; c < d->rec.n_channels; c++) {
-        ingest_channel *ch = &d->rec.channels[c];
-        st = ingest_channel_stats_compute(&d->rec, ch, &d->clip_params, &d->time[ch->timebase],
-                                          &d->channels[c].st, err, sizeof err);
-        if (st != SHIMMY_OK)
-            goto fail;
-        d->channels[c].gear = d->have_gear ? ingest_gear_find(&d->gear, ch->name) : NULL;
+        d->channels[c].st = &d->survey.stats[c];
+        d->channels[c].gear =
+            d->have_gear ? ingest_gear_find(&d->gear, d->rec.channels[c].name) : NULL;
     }
     if (d->have_gear) {
         int any[2] = {0, 0};
@@ -141,7 +121,7 @@ static void print_text(const info_data *d)
            rec->format_detail ? ", " : "", rec->format_detail ? rec->format_detail : "");
     for (size_t i = 0; i < rec->n_timebases; i++) {
         const ingest_timebase *tb = &rec->timebases[i];
-        const ingest_time_result *tr = &d->time[i];
+        const ingest_time_result *tr = &d->survey.time[i];
         printf("time base %zu: source %s, %zu samples, t0 %.9g s, rate %.9g Hz, %s", i + 1,
                tb->source, tb->n, tb->t0_s, tb->rate_hz,
                tr->uniform ? "uniform" : "explicit times");
@@ -177,25 +157,25 @@ static void print_text(const info_data *d)
     for (size_t c = 0; c < rec->n_channels; c++) {
         const ingest_channel *ch = &rec->channels[c];
         const info_channel *s = &d->channels[c];
-        const ingest_time_result *tr = &d->time[ch->timebase];
+        const ingest_time_result *tr = &d->survey.time[ch->timebase];
         printf("%-*s", wname, ch->name);
         if (d->have_gear)
             printf("  %-*s", wrole, s->gear ? ingest_role_name(s->gear->role) : "-");
         unit_text(ch, s, ubuf, sizeof ubuf);
-        printf("  %-*s %9zu", wunit, ubuf, s->st.n);
-        put_num(s->st.rate_hz > 0 ? s->st.rate_hz : NAN, 9);
-        put_num(s->st.duration_s, 11);
-        put_num(s->st.clip.min, 11);
-        put_num(s->st.clip.max, 11);
-        put_num(s->st.mean, 11);
-        put_num(s->st.rms, 11);
-        printf(" %6zu  ", s->st.nan_count);
+        printf("  %-*s %9zu", wunit, ubuf, s->st->n);
+        put_num(s->st->rate_hz > 0 ? s->st->rate_hz : NAN, 9);
+        put_num(s->st->duration_s, 11);
+        put_num(s->st->clip.min, 11);
+        put_num(s->st->clip.max, 11);
+        put_num(s->st->mean, 11);
+        put_num(s->st->rms, 11);
+        printf(" %6zu  ", s->st->nan_count);
         char clip[64];
-        if (s->st.clip.n_runs > 0)
-            snprintf(clip, sizeof clip, "CLIPPED %zu/%zu@%.6g", s->st.clip.n_runs,
-                     s->st.clip.n_samples, s->st.clip_first_s);
+        if (s->st->clip.n_runs > 0)
+            snprintf(clip, sizeof clip, "CLIPPED %zu/%zu@%.6g", s->st->clip.n_runs,
+                     s->st->clip.n_samples, s->st->clip_first_s);
         else
-            snprintf(clip, sizeof clip, "%s", s->st.clip.constant ? "constant" : "-");
+            snprintf(clip, sizeof clip, "%s", s->st->clip.constant ? "constant" : "-");
         printf("%-26s ", clip);
         if (tr->n_gaps > 0)
             printf("GAPS %zu@%.6g%s\n", tr->n_gaps, tr->first_gap_s,
@@ -304,8 +284,7 @@ int cli_cmd_info(int argc, char **argv)
     ingest_gear_init(&d.gear);
     ident_layout_init(&d.layout[0]);
     ident_layout_init(&d.layout[1]);
-    ingest_clip_params_init(&d.clip_params);
-    ingest_time_params_init(&d.time_params);
+    ingest_survey_init(&d.survey);
     ident_layout_params_init(&d.layout_params);
     int rc = gather(&d, gear_path);
     if (rc == 0) {

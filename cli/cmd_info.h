@@ -5,9 +5,10 @@
 
 #include "identify/identify.h"
 #include "ingest/ingest.h"
+#include "ingest/survey.h"
 
 typedef struct info_channel {
-    ingest_channel_stats st;         /* samples, rate, mean, RMS, clipping */
+    const ingest_channel_stats *st;  /* samples, rate, mean, RMS, clipping (in survey) */
     const ingest_gear_channel *gear; /* its gear entry, or NULL */
 } info_channel;
 
@@ -16,10 +17,8 @@ typedef struct info_data {
     ingest_recording rec;
     int have_gear;
     ingest_gear gear;
-    ingest_clip_params clip_params;
-    ingest_time_params time_params;
     ident_layout_params layout_params;
-    ingest_time_result *time;  /* one per time base */
+    ingest_survey_result survey; /* time bases, channel statistics */
     info_channel *channels;    /* one per channel */
     int have_layout[2];        /* by ident_layout_kind */
     ident_layout layout[2];

@@ -36,21 +36,21 @@ static json_t *channel_json(const info_data *d, size_t c)
 {
     const ingest_channel *ch = &d->rec.channels[c];
     const info_channel *s = &d->channels[c];
-    const ingest_time_result *tr = &d->time[ch->timebase];
-    json_t *clip = json_pack("{s:b, s:I, s:I, s:o, s:b}", "suspected", s->st.clip.n_runs > 0,
-                             "runs", (json_int_t)s->st.clip.n_runs, "samples",
-                             (json_int_t)s->st.clip.n_samples, "first_time_s",
-                             num(s->st.clip_first_s), "constant", s->st.clip.constant);
+    const ingest_time_result *tr = &d->survey.time[ch->timebase];
+    json_t *clip = json_pack("{s:b, s:I, s:I, s:o, s:b}", "suspected", s->st->clip.n_runs > 0,
+                             "runs", (json_int_t)s->st->clip.n_runs, "samples",
+                             (json_int_t)s->st->clip.n_samples, "first_time_s",
+                             num(s->st->clip_first_s), "constant", s->st->clip.constant);
     json_t *o = json_pack(
         "{s:s, s:s, s:s, s:b, s:o, s:I, s:I, s:o, s:o, s:o, s:o, s:o, s:o, s:I, s:o, s:b, "
         "s:b}",
         "name", ch->name, "unit_file", ch->unit_file, "unit", ch->unit, "converted",
         ch->converted, "role",
         s->gear ? json_string(ingest_role_name(s->gear->role)) : json_null(), "timebase",
-        (json_int_t)ch->timebase + 1, "samples", (json_int_t)s->st.n, "rate_hz",
-        num(s->st.rate_hz > 0 ? s->st.rate_hz : NAN), "duration_s", num(s->st.duration_s),
-        "min", num(s->st.clip.min), "max", num(s->st.clip.max), "mean", num(s->st.mean),
-        "rms", num(s->st.rms), "nan_count", (json_int_t)s->st.nan_count, "clipping", clip, "time_gaps",
+        (json_int_t)ch->timebase + 1, "samples", (json_int_t)s->st->n, "rate_hz",
+        num(s->st->rate_hz > 0 ? s->st->rate_hz : NAN), "duration_s", num(s->st->duration_s),
+        "min", num(s->st->clip.min), "max", num(s->st->clip.max), "mean", num(s->st->mean),
+        "rms", num(s->st->rms), "nan_count", (json_int_t)s->st->nan_count, "clipping", clip, "time_gaps",
         tr->n_gaps > 0, "time_jitter", tr->jitter_flag);
     if (o != NULL && s->gear != NULL && s->gear->unit != NULL)
         json_object_set_new(o, "unit_gear", json_string(s->gear->unit));
@@ -122,16 +122,17 @@ int cli_info_print_json(const info_data *d)
     const ingest_recording *rec = &d->rec;
     json_t *tbs = json_array(), *chans = json_array(), *notes = json_array();
     for (size_t i = 0; i < rec->n_timebases; i++)
-        json_array_append_new(tbs, timebase_json(&rec->timebases[i], &d->time[i], i));
+        json_array_append_new(tbs, timebase_json(&rec->timebases[i], &d->survey.time[i], i));
     int bad = 0;
     for (size_t c = 0; c < rec->n_channels; c++)
         bad |= json_array_append_new(chans, channel_json(d, c)) != 0;
     for (size_t i = 0; i < rec->n_notes; i++)
         json_array_append_new(notes, json_string(rec->notes[i]));
     json_t *settings = json_pack(
-        "{s:I, s:f, s:f, s:f}", "clip_min_run", (json_int_t)d->clip_params.min_run,
-        "clip_rel_tol", d->clip_params.rel_tol, "gap_factor", d->time_params.gap_factor,
-        "jitter_tol", d->time_params.jitter_tol);
+        "{s:I, s:f, s:f, s:f}", "clip_min_run",
+        (json_int_t)d->survey.clip_params.min_run, "clip_rel_tol",
+        d->survey.clip_params.rel_tol, "gap_factor", d->survey.time_params.gap_factor,
+        "jitter_tol", d->survey.time_params.jitter_tol);
     json_t *root = json_pack("{s:s, s:s, s:o, s:s, s:o, s:o, s:o, s:o}", "recording", d->path,
                              "format", ingest_format_name(rec->format), "format_detail",
                              str_or_null(rec->format_detail), "version", SHIMMY_VERSION,

@@ -9,6 +9,7 @@
 
 #include "cli/cli.h"
 #include "identify/identify.h"
+#include "ingest/survey.h"
 
 static void print_help(void)
 {
@@ -88,10 +89,10 @@ int cli_cmd_motion(int argc, char **argv)
                                out);
     ident_motion_params p;
     ident_motion_params_init(&p);
-    if (hp_text != NULL && (cli_parse_double(hp_text, &p.highpass_hz) != 0 ||
-                            !(p.highpass_hz > 0)))
-        return cli_usage_error("motion", "--highpass: '%s' is not a frequency > 0 (Hz)",
-                               hp_text);
+    if (hp_text != NULL &&
+        (rc = cli_option_param("motion", "--highpass", ident_motion_params_table,
+                               ident_motion_params_table_n, "highpass_hz", hp_text, &p)) >= 0)
+        return rc;
 
     char err[SHIMMY_ERRLEN];
     ingest_gear gear;
@@ -100,7 +101,7 @@ int cli_cmd_motion(int argc, char **argv)
     ingest_gear_init(&gear);
     ingest_recording_init(&rec);
     ident_motion_init(&m);
-    shimmy_status st = cli_load_recording(rec_path, gear_path, &gear, &rec, err, sizeof err);
+    shimmy_status st = ingest_load(rec_path, gear_path, &gear, &rec, err, sizeof err);
     if (st == SHIMMY_OK) {
         st = ident_motion_compute(&rec, &gear, &p, &m, err, sizeof err);
         if (st != SHIMMY_OK && strncmp(err, rec_path, strlen(rec_path)) != 0 &&

@@ -7,9 +7,8 @@
 #include <string.h>
 #include <strings.h>
 
-#include <jansson.h>
-
 #include "cli/cli.h"
+#include "common/params.h"
 #include "identify/identify.h"
 
 void cli_error(const char *fmt, ...)
@@ -76,24 +75,6 @@ int cli_parse_length(const char *text, double a_m, double *out_m)
     return 0;
 }
 
-shimmy_status cli_write_json(const struct json_t *root, const char *path, char *err,
-                             size_t errlen)
-{
-    shimmy_afile af;
-    shimmy_status st = shimmy_afile_open(&af, path, err, errlen);
-    if (st != SHIMMY_OK)
-        return st;
-    /* 15 significant digits: every measured quantity is far less precise,
-     * and 0.05 stays 0.05 for the reader. */
-    if (json_dumpf(root, af.fp, JSON_INDENT(2) | JSON_PRESERVE_ORDER |
-                                    JSON_REAL_PRECISION(15)) != 0 ||
-        fputc('\n', af.fp) == EOF) {
-        shimmy_afile_abort(&af);
-        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed", path);
-    }
-    return shimmy_afile_commit(&af, err, errlen);
-}
-
 int cli_has_extension(const char *path, const char *ext)
 {
     size_t n = strlen(path), e = strlen(ext);
@@ -119,9 +100,21 @@ int cli_option_reference(const char *cmd, const char *text, ident_analysis_param
     return -1;
 }
 
+int cli_option_param(const char *cmd, const char *opt, const shimmy_param *table, size_t n,
+                     const char *key, const char *text, void *obj)
+{
+    const shimmy_param *row = shimmy_param_find(table, n, key);
+    char err[SHIMMY_ERRLEN];
+    if (row == NULL)
+        return cli_usage_error(cmd, "%s: no parameter '%s'", opt, key);
+    if (shimmy_param_parse(row, obj, text, err, sizeof err) != SHIMMY_OK)
+        return cli_usage_error(cmd, "%s: %s", opt, err);
+    return -1;
+}
+
 int cli_option_highpass(const char *cmd, const char *text, ident_analysis_params *p)
 {
-    if (cli_parse_double(text, &p->motion.highpass_hz) != 0 || !(p->motion.highpass_hz > 0.0))
-        return cli_usage_error(cmd, "--highpass: '%s' is not a frequency > 0 (Hz)", text);
-    return -1;
+    /* the library's own row: the same range as ident_motion_compute checks */
+    return cli_option_param(cmd, "--highpass", ident_motion_params_table,
+                            ident_motion_params_table_n, "highpass_hz", text, &p->motion);
 }

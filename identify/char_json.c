@@ -92,6 +92,7 @@ static json_t *event_json(const ident_char_result *r, const ident_char_event *e,
     json_object_set_new(o, "inside", in);
     json_object_set_new(o, "robustness", rob);
     json_object_set_new(o, "verdict", json_string(ident_verdict_name(e->verdict)));
+    json_object_set_new(o, "verdict_rule", json_string(ident_verdict_rule_name(e->rule)));
     json_object_set_new(o, "reasons", reasons_json(e->reasons, e->n_reasons));
     return o;
 }
@@ -110,24 +111,13 @@ static json_t *settings_json(const ident_char_params *p)
                             "weighting", "each signal divided by its RMS in the window");
     json_t *o = json_object();
     json_object_set_new(o, "fit", fit);
-    json_object_set_new(o, "window_cycles", num(p->window_cycles));
-    json_object_set_new(o, "hop_cycles", num(p->hop_cycles));
-    json_object_set_new(o, "window_s_given", num(p->window_s));
-    json_object_set_new(o, "hop_s_given", num(p->hop_s));
-    json_object_set_new(o, "dominant_frequency_given_hz", num(p->f_dom_hz));
-    json_object_set_new(o, "welch_segment_s", num(p->welch_segment_s));
-    json_object_set_new(o, "v_min_mps", num(p->v_min_mps));
-    json_object_set_new(o, "min_amp_psi_deg", num(p->min_amp_psi_rad * CHAR_DEG));
-    json_object_set_new(o, "min_r2", num(p->min_r2));
-    json_object_set_new(o, "min_event_windows", json_integer((json_int_t)p->min_event_windows));
-    json_object_set_new(o, "growth_min_windows",
-                        json_integer((json_int_t)p->growth_min_windows));
-    json_object_set_new(o, "growth_rms_tol", num(p->growth_rms_tol));
-    json_object_set_new(o, "growth_threshold_per_s", num(p->growth_threshold_per_s));
-    json_object_set_new(o, "lock_tol", num(p->lock_tol));
-    json_object_set_new(o, "lock_harmonics", json_integer(p->lock_harmonics));
-    json_object_set_new(o, "lock_fraction", num(p->lock_fraction));
-    json_object_set_new(o, "wheel_min_hz", num(p->wheel_min_hz));
+    for (size_t i = 0; i < ident_char_params_table_n; i++) {
+        const shimmy_param *row = &ident_char_params_table[i];
+        double v = shimmy_param_get(row, p);
+        json_object_set_new(o, row->key, row->type == SHIMMY_P_DOUBLE
+                                             ? num(v)
+                                             : json_integer((json_int_t)v));
+    }
     json_object_set_new(o, "reference_model",
                         json_string(model_tyre_model_name(p->reference)));
     json_object_set_new(o, "tyre",
@@ -151,6 +141,7 @@ json_t *ident_char_summary_json(const ident_char_result *r, const ident_char_par
         return NULL;
     json_object_set_new(root, "version", json_string(SHIMMY_VERSION));
     json_object_set_new(root, "verdict", json_string(ident_verdict_name(r->verdict)));
+    json_object_set_new(root, "verdict_rule", json_string(ident_verdict_rule_name(r->rule)));
     json_object_set_new(root, "reasons", reasons_json(r->reasons, r->n_reasons));
     json_t *settings = json_object();
     json_object_set_new(settings, "characteristics", settings_json(p));

@@ -4,10 +4,59 @@
  * reason codes and verdicts.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "identify/char_internal.h"
+
+#define ROW(key, unit, type, field, lo, hi, flags, scale, help)                       \
+    {key, unit, SHIMMY_P_##type, offsetof(ident_char_params, field), lo, hi, flags, scale, \
+     help}
+#define OPEN_LO SHIMMY_P_LO_OPEN
+#define NAN_OK SHIMMY_P_NAN_OK
+#define OPTION SHIMMY_P_OPTION
+
+/* The scalar settings, in the order of the JSON summary's settings. The
+ * defaults are those of ident_char_params_init. */
+const shimmy_param ident_char_params_table[] = {
+    ROW("window_cycles", "", DOUBLE, window_cycles, 1, 100, OPTION, 0,
+        "window length in periods of the dominant frequency"),
+    ROW("hop_cycles", "", DOUBLE, hop_cycles, 0, 100, OPEN_LO | OPTION, 0,
+        "hop between windows in periods of the dominant frequency"),
+    ROW("window_s_given", "s", DOUBLE, window_s, 0, INFINITY, OPEN_LO | NAN_OK, 0,
+        "window length in seconds instead of periods"),
+    ROW("hop_s_given", "s", DOUBLE, hop_s, 0, INFINITY, OPEN_LO | NAN_OK, 0,
+        "hop in seconds instead of periods"),
+    ROW("dominant_frequency_given_hz", "Hz", DOUBLE, f_dom_hz, 0, INFINITY, OPEN_LO | NAN_OK,
+        0, "dominant frequency given instead of the Welch peak"),
+    ROW("welch_segment_s", "s", DOUBLE, welch_segment_s, 0, INFINITY, OPEN_LO, 0,
+        "Welch segment length for the dominant frequency"),
+    ROW("v_min_mps", "m/s", DOUBLE, v_min_mps, 0, INFINITY, OPEN_LO, 0,
+        "lowest usable mean ground speed of a window"),
+    ROW("min_amp_psi_deg", "deg", DOUBLE, min_amp_psi_rad, 0, INFINITY, 0, M_PI / 180.0,
+        "oscillation present: yaw amplitude at least this"),
+    ROW("min_r2", "", DOUBLE, min_r2, 0, 1, 0, 0,
+        "oscillation present: joint fit quality R^2 at least this"),
+    ROW("min_event_windows", "", SIZE, min_event_windows, 1, INFINITY, 0, 0,
+        "shortest event in windows"),
+    ROW("growth_min_windows", "", SIZE, growth_min_windows, 2, INFINITY, 0, 0,
+        "shortest run of windows for the envelope growth fit"),
+    ROW("growth_rms_tol", "", DOUBLE, growth_rms_tol, 0, INFINITY, OPEN_LO, 0,
+        "ln-amplitude residual RMS of that run at most this"),
+    ROW("growth_threshold_per_s", "1/s", DOUBLE, growth_threshold_per_s, -INFINITY, INFINITY,
+        0, 0, "damped when the growth rate is at most this"),
+    ROW("lock_tol", "", DOUBLE, lock_tol, 0, 0.5, OPEN_LO | SHIMMY_P_HI_OPEN, 0,
+        "forced: relative match of f to a wheel harmonic"),
+    ROW("lock_harmonics", "", INT, lock_harmonics, 1, 8, 0, 0,
+        "forced: harmonics 1..n of the wheel rotation checked"),
+    ROW("lock_fraction", "", DOUBLE, lock_fraction, 0, 1, OPEN_LO, 0,
+        "forced: fraction of the windows with wheel speed that are locked"),
+    ROW("wheel_min_hz", "Hz", DOUBLE, wheel_min_hz, 0, INFINITY, 0, 0,
+        "a wheel turning slower is not used for the forced check"),
+};
+const size_t ident_char_params_table_n =
+    sizeof ident_char_params_table / sizeof ident_char_params_table[0];
 
 void ident_char_params_init(ident_char_params *p)
 {
@@ -64,42 +113,17 @@ shimmy_status ident_char_params_check(const ident_char_params *p, double rate_hz
         return BAD("shimmy band %g-%g Hz: need 0 < low < high < half the sample rate "
                    "(%g Hz)",
                    f->band_lo_hz, f->band_hi_hz, 0.5 * rate_hz);
-    if (!(p->window_cycles >= 1 && p->window_cycles <= 100))
-        return BAD("window of %g cycles: must be in [1, 100]", p->window_cycles);
-    if (!(p->hop_cycles > 0 && p->hop_cycles <= p->window_cycles))
+    /* every scalar against its row; then what depends on several fields */
+    shimmy_status st = shimmy_param_check(ident_char_params_table, ident_char_params_table_n,
+                                          p, "characteristics", err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    if (!(p->hop_cycles <= p->window_cycles))
         return BAD("hop of %g cycles: must be > 0 and at most the window (%g cycles)",
                    p->hop_cycles, p->window_cycles);
-    if (!isnan(p->window_s) && !(p->window_s > 0 && isfinite(p->window_s)))
-        return BAD("window %g s: must be > 0", p->window_s);
-    if (!isnan(p->hop_s) && !(p->hop_s > 0 && isfinite(p->hop_s)))
-        return BAD("hop %g s: must be > 0", p->hop_s);
-    if (!isnan(p->f_dom_hz) && !(p->f_dom_hz > 0 && p->f_dom_hz < 0.5 * rate_hz))
+    if (!isnan(p->f_dom_hz) && !(p->f_dom_hz < 0.5 * rate_hz))
         return BAD("dominant frequency %g Hz: must be in (0, %g) Hz", p->f_dom_hz,
                    0.5 * rate_hz);
-    if (!(p->welch_segment_s > 0 && isfinite(p->welch_segment_s)))
-        return BAD("Welch segment %g s: must be > 0", p->welch_segment_s);
-    if (!(p->v_min_mps > 0 && isfinite(p->v_min_mps)))
-        return BAD("minimum speed %g m/s: must be > 0", p->v_min_mps);
-    if (!(p->min_amp_psi_rad >= 0 && isfinite(p->min_amp_psi_rad)))
-        return BAD("minimum yaw amplitude %g rad: must be >= 0", p->min_amp_psi_rad);
-    if (!(p->min_r2 >= 0 && p->min_r2 <= 1))
-        return BAD("minimum fit quality R^2 %g: must be in [0, 1]", p->min_r2);
-    if (p->min_event_windows < 1)
-        return BAD("minimum event length %zu windows: must be >= 1", p->min_event_windows);
-    if (p->growth_min_windows < 2)
-        return BAD("growth fit run of %zu windows: must be >= 2", p->growth_min_windows);
-    if (!(p->growth_rms_tol > 0 && isfinite(p->growth_rms_tol)))
-        return BAD("growth fit tolerance %g: must be > 0", p->growth_rms_tol);
-    if (!(p->lock_tol > 0 && p->lock_tol < 0.5))
-        return BAD("lock tolerance %g: must be in (0, 0.5)", p->lock_tol);
-    if (p->lock_harmonics < 1 || p->lock_harmonics > 8)
-        return BAD("lock harmonics %d: must be in 1..8", p->lock_harmonics);
-    if (!(p->lock_fraction > 0 && p->lock_fraction <= 1))
-        return BAD("lock fraction %g: must be in (0, 1]", p->lock_fraction);
-    if (!(p->wheel_min_hz >= 0 && isfinite(p->wheel_min_hz)))
-        return BAD("minimum wheel frequency %g Hz: must be >= 0", p->wheel_min_hz);
-    if (!isfinite(p->growth_threshold_per_s))
-        return BAD("growth threshold %g 1/s: must be finite", p->growth_threshold_per_s);
     if ((int)p->reference < 0 || p->reference >= MODEL_TYRE_N_MODELS)
         return BAD("reference tyre model %d: unknown", (int)p->reference);
     if (!(p->tyre.a > 0 && isfinite(p->tyre.a)))
@@ -112,7 +136,7 @@ shimmy_status ident_char_params_check(const ident_char_params *p, double rate_hz
         return BAD("pneumatic trail t_p = %g m: must be >= 0", p->tyre.t_p);
     for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
         model_tyre t;
-        shimmy_status st = model_tyre_bind(&t, (model_tyre_model)m, &p->tyre, err, errlen);
+        st = model_tyre_bind(&t, (model_tyre_model)m, &p->tyre, err, errlen);
         if (st)
             return st;
     }
@@ -152,4 +176,13 @@ const char *ident_verdict_name(ident_verdict v)
 {
     static const char *const names[] = {"none", "damped", "forced", "other", "shimmy"};
     return (int)v >= 0 && (int)v <= IDENT_VERDICT_SHIMMY ? names[v] : NULL;
+}
+
+const char *ident_verdict_rule_name(ident_verdict_rule r)
+{
+    static const char *const names[IDENT_RULE_N] = {
+        "none",           "forced_check",      "growth",
+        "energy",         "too_short",         "no_usable_window",
+        "too_little_usable", "no_oscillation", "worst_event"};
+    return (int)r >= 0 && r < IDENT_RULE_N ? names[r] : NULL;
 }

@@ -91,6 +91,8 @@ static void judge_event(const ident_char_result *r, const ident_char_params *p,
     int inside = as->inside;
     if (forced) {
         e->verdict = IDENT_VERDICT_FORCED;
+        e->rule = IDENT_RULE_FORCED_CHECK;
+        e->rule_reason = e->n_reasons;
         ADD(e,
             "verdict forced: decided by the forced-vibration check (harmonic %d of the "
             "wheel rotation: unbalance or brake excitation, not tyre-driven shimmy)",
@@ -107,6 +109,8 @@ static void judge_event(const ident_char_result *r, const ident_char_params *p,
         grows ? "growing or sustained" : "the oscillation decays");
     if (!grows) {
         e->verdict = IDENT_VERDICT_DAMPED;
+        e->rule = IDENT_RULE_GROWTH;
+        e->rule_reason = e->n_reasons;
         ADD(e, "verdict damped: decided by the growth test (for information: %s the %s "
                "W = 0 circle at lambda = %.1fa, W = %+.3ga)",
             inside ? "inside" : "outside", ref, e->lambda_over_a.median, w_ref);
@@ -123,14 +127,24 @@ static void judge_event(const ident_char_result *r, const ident_char_params *p,
         inside ? "the tyres feed energy into the motion"
                : "the energy does not come from the tyres");
     e->verdict = inside ? IDENT_VERDICT_SHIMMY : IDENT_VERDICT_OTHER;
+    e->rule = IDENT_RULE_ENERGY;
+    e->rule_reason = e->n_reasons;
     ADD(e, "verdict %s: decided by the energy test of the reference model %s (a = %.4g m)",
         ident_verdict_name(e->verdict), ref, a);
+}
+
+/* The recording's rule, stated by the next sentence added to r->reasons. */
+static void decided(ident_char_result *r, ident_verdict_rule rule)
+{
+    r->rule = rule;
+    r->rule_reason = r->n_reasons;
 }
 
 shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int have_wheels,
                          char *err, size_t errlen)
 {
     r->verdict = IDENT_VERDICT_NONE;
+    r->rule = IDENT_RULE_NONE;
     r->n_reasons = 0;
     for (size_t i = 0; i < r->n_events; i++) {
         ident_char_event *e = &r->events[i];
@@ -160,6 +174,7 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
                                    : 0.0;
     if (r->n_windows < p->min_event_windows) {
         /* Too few windows for any event, whatever the motion holds. */
+        decided(r, IDENT_RULE_TOO_SHORT);
         char_reason_add(r->reasons, &r->n_reasons,
                         "verdict none: the record is too short for an event: %zu "
                         "window(s) of %.3g s in %.3g s of motion, an event needs %zu in a "
@@ -168,12 +183,14 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
         return SHIMMY_OK;
     }
     if (r->n_usable == 0) {
+        decided(r, IDENT_RULE_NO_USABLE);
         char_reason_add(r->reasons, &r->n_reasons,
                         "verdict none: no usable window, so no oscillation can be "
                         "judged");
         return SHIMMY_OK;
     }
     if (r->n_usable < p->min_event_windows) {
+        decided(r, IDENT_RULE_TOO_LITTLE_USABLE);
         char_reason_add(r->reasons, &r->n_reasons,
                         "verdict none: too little of the record is usable for an event: "
                         "%zu usable window(s) of %.3g s in %.3g s of motion, an event "
@@ -191,6 +208,7 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
         else
             snprintf(margin, sizeof margin,
                      "no fit outside events converged to a frequency in the band");
+        decided(r, IDENT_RULE_NO_OSCILLATION);
         char_reason_add(r->reasons, &r->n_reasons,
                         "verdict none: no oscillation above the thresholds: %zu of %zu "
                         "usable windows meet yaw amplitude >= %.3g deg and R^2 >= %.2f "
@@ -207,6 +225,7 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
                         "event %zu (%.2f-%.2f s, %.2f Hz): %s", i + 1, e->t_start_s,
                         e->t_end_s, e->f_hz.median, ident_verdict_name(e->verdict));
     }
+    decided(r, IDENT_RULE_WORST_EVENT);
     char_reason_add(r->reasons, &r->n_reasons,
                     "verdict %s: the first of shimmy > other > forced > damped > none "
                     "among the %zu event(s)",

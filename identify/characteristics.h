@@ -22,6 +22,7 @@
 #include <stdio.h>
 
 #include "common/common.h"
+#include "common/params.h"
 #include "model/tyre.h"
 
 /*
@@ -174,6 +175,31 @@ typedef enum ident_verdict {
 /* "none", "damped", "forced", "other", "shimmy"; NULL out of range. */
 const char *ident_verdict_name(ident_verdict v);
 
+/*
+ * The rule that decided a verdict (step 7), kept as data next to the
+ * sentence that states it (reasons[rule_reason] of the event or the
+ * result), so that a report, a comparison or a screening can tell why
+ * without reading the sentence.
+ */
+typedef enum ident_verdict_rule {
+    IDENT_RULE_NONE = 0,          /* not decided (no event judged yet) */
+    /* an event's verdict */
+    IDENT_RULE_FORCED_CHECK,      /* forced: locked to the wheel rotation */
+    IDENT_RULE_GROWTH,            /* damped: growth <= growth_threshold_per_s */
+    IDENT_RULE_ENERGY,            /* shimmy or other: W of the reference model */
+    /* the recording's verdict */
+    IDENT_RULE_TOO_SHORT,         /* none: fewer windows than an event needs */
+    IDENT_RULE_NO_USABLE,         /* none: no usable window */
+    IDENT_RULE_TOO_LITTLE_USABLE, /* none: fewer usable windows than an event needs */
+    IDENT_RULE_NO_OSCILLATION,    /* none: no event above the thresholds */
+    IDENT_RULE_WORST_EVENT,       /* the first of shimmy > other > forced > damped
+                                     among the events */
+    IDENT_RULE_N
+} ident_verdict_rule;
+/* "none", "forced_check", "growth", "energy", "too_short", "no_usable_window",
+ * "too_little_usable", "no_oscillation", "worst_event"; NULL out of range. */
+const char *ident_verdict_rule_name(ident_verdict_rule r);
+
 /* Settings (ident_char_params_init sets the defaults given here). */
 typedef struct ident_char_params {
     ident_dsfit_params fit;    /* band 5-40 Hz, also the f_dom search band */
@@ -277,6 +303,8 @@ typedef struct ident_char_event {
     int lock_harmonic;        /* most frequent locked harmonic (0 none) */
     model_tyre_assessment assess[MODEL_TYRE_N_MODELS];
     ident_verdict verdict;
+    ident_verdict_rule rule;  /* what decided verdict */
+    size_t rule_reason;       /* reasons[rule_reason] states it */
     size_t n_reasons;
     char reasons[IDENT_CHAR_MAX_REASONS][IDENT_CHAR_REASON_LEN];
 } ident_char_event;
@@ -298,6 +326,8 @@ typedef struct ident_char_result {
                                      margin to min_amp_psi_rad */
     size_t n_wheels;            /* wheel-speed signals given */
     ident_verdict verdict;
+    ident_verdict_rule rule;    /* what decided verdict */
+    size_t rule_reason;         /* reasons[rule_reason] states it */
     size_t n_reasons;
     char reasons[IDENT_CHAR_MAX_REASONS][IDENT_CHAR_REASON_LEN];
 } ident_char_result;
@@ -316,7 +346,14 @@ void ident_char_result_release(ident_char_result *r);
 shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_params *p,
                                  ident_char_result *out, char *err, size_t errlen);
 
-/* Validates p (message names the field). */
+/* The scalar fields of ident_char_params as rows (common/params.h): key
+ * (as in the JSON settings), unit, range, help; the options of `identify`
+ * are its SHIMMY_P_OPTION rows. */
+extern const shimmy_param ident_char_params_table[];
+extern const size_t ident_char_params_table_n;
+
+/* Validates p (message names the field): every row of the table, then the
+ * band against the rate, hop <= window, the tyre parameters. */
 shimmy_status ident_char_params_check(const ident_char_params *p, double rate_hz,
                                       char *err, size_t errlen);
 

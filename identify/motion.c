@@ -5,12 +5,43 @@
  */
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "dsp/dsp.h"
 #include "identify/motion_internal.h"
+
+#define ROW(key, unit, type, field, lo, hi, flags, help)                                  \
+    {key, unit, SHIMMY_P_##type, offsetof(ident_motion_params, field), lo, hi, flags, 0, help}
+
+/* The scalar settings (defaults: ident_motion_params_init). */
+const shimmy_param ident_motion_params_table[] = {
+    ROW("highpass_hz", "Hz", DOUBLE, highpass_hz, 0, INFINITY,
+        SHIMMY_P_LO_OPEN | SHIMMY_P_OPTION,
+        "high-pass corner of the double integration (below half the sample rate)"),
+    ROW("highpass_order", "", INT, highpass_order, 1, DSP_BUTTER_MAX_ORDER, 0,
+        "order of the Butterworth high-pass"),
+    ROW("unreliable_s", "s", DOUBLE, unreliable_s, 0, INFINITY, 0,
+        "marked unreliable at each end of every integrated segment"),
+    ROW("max_bridge_s", "s", DOUBLE, max_bridge_s, 0, INFINITY, 0,
+        "longest interior gap bridged by cubic interpolation"),
+    ROW("min_segment_s", "s", DOUBLE, min_segment_s, 0, INFINITY, SHIMMY_P_LO_OPEN,
+        "shortest valid stretch that is integrated"),
+    ROW("ar_order_s", "s", DOUBLE, ar_order_s, 0, INFINITY, SHIMMY_P_LO_OPEN,
+        "AR padding order as a time span (below ar_fit_s)"),
+    ROW("ar_fit_s", "s", DOUBLE, ar_fit_s, 0, INFINITY, SHIMMY_P_LO_OPEN,
+        "samples fitted by the AR padding at each end"),
+    ROW("ar_extend_s", "s", DOUBLE, ar_extend_s, 0, INFINITY, SHIMMY_P_LO_OPEN,
+        "AR extension at each end"),
+    ROW("ar_taper_s", "s", DOUBLE, ar_taper_s, 0, INFINITY, 0,
+        "tapered outer part of the extension (at most ar_extend_s)"),
+    ROW("plateau_fraction", "", DOUBLE, plateau_fraction, 0, 1, 0,
+        "plateau check: beyond this fraction of the largest deviation (0: off)"),
+};
+const size_t ident_motion_params_table_n =
+    sizeof ident_motion_params_table / sizeof ident_motion_params_table[0];
 
 void ident_motion_params_init(ident_motion_params *p)
 {
@@ -76,26 +107,14 @@ void mo_note(ident_motion *m, const char *fmt, ...)
 
 static shimmy_status check_params(const ident_motion_params *p, char *err, size_t errlen)
 {
-    const char *bad = NULL;
-    if (!(isfinite(p->highpass_hz) && p->highpass_hz > 0))
-        bad = "highpass_hz must be > 0";
-    else if (p->highpass_order < 1 || p->highpass_order > DSP_BUTTER_MAX_ORDER)
-        bad = "highpass_order must be 1..10";
-    else if (!(isfinite(p->unreliable_s) && p->unreliable_s >= 0))
-        bad = "unreliable_s must be >= 0";
-    else if (!(isfinite(p->max_bridge_s) && p->max_bridge_s >= 0))
-        bad = "max_bridge_s must be >= 0";
-    else if (!(isfinite(p->min_segment_s) && p->min_segment_s > 0))
-        bad = "min_segment_s must be > 0";
-    else if (!(p->ar_order_s > 0) || !(p->ar_fit_s > p->ar_order_s) ||
-             !(p->ar_extend_s > 0) ||
-             !(p->ar_taper_s >= 0 && p->ar_taper_s <= p->ar_extend_s) ||
-             !isfinite(p->ar_fit_s) || !isfinite(p->ar_extend_s))
-        bad = "AR padding: 0 < order span < fit span, extension > 0, 0 <= taper <= extension";
-    else if (!(p->plateau_fraction >= 0 && p->plateau_fraction <= 1))
-        bad = "plateau_fraction must be in [0, 1]";
-    if (bad != NULL)
-        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "motion: %s", bad);
+    shimmy_status st = shimmy_param_check(ident_motion_params_table,
+                                          ident_motion_params_table_n, p, "motion", err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    if (!(p->ar_fit_s > p->ar_order_s) || !(p->ar_taper_s <= p->ar_extend_s))
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "motion: AR padding: 0 < order span < fit span, extension > 0, "
+                           "0 <= taper <= extension");
     return SHIMMY_OK;
 }
 

@@ -19,6 +19,7 @@
 #include <stddef.h>
 
 #include "common/common.h"
+#include "common/params.h"
 #include "identify/layout.h"
 #include "ingest/ingest.h"
 
@@ -142,6 +143,12 @@ typedef struct ident_motion_params {
 } ident_motion_params;
 
 void ident_motion_params_init(ident_motion_params *p);
+
+/* The scalar fields of ident_motion_params as rows (common/params.h); the
+ * --highpass option is its highpass_hz row. Layout, clip and threads are
+ * not rows. */
+extern const shimmy_param ident_motion_params_table[];
+extern const size_t ident_motion_params_table_n;
 
 #define IDENT_MOTION_MAX_WHEELS 4
 

@@ -9,8 +9,10 @@
 
 #include <stddef.h>
 
+#include "common/adir.h"
 #include "common/common.h"
 #include "identify/identify.h"
+#include "identify/investigation.h"
 #include "ingest/ingest.h"
 
 /* ======================================================================
@@ -418,5 +420,29 @@ shimmy_status report_analysis_write(const report_analysis *in,
 /* The main event of the analysis: the first event whose verdict is the
  * recording's verdict; -1 when there is none. */
 long report_analysis_main_event(const ident_char_result *r);
+
+/*
+ * The whole output directory of `shimmy analyse` from an investigation
+ * (identify/investigation.h), written into the open transaction dir
+ * (common/adir.h; the caller commits or aborts it):
+ *   characteristics.csv  ident_char_write_csv
+ *   motion.mat           ident_motion_write
+ *   report.html, report.pdf, figures/   report_analysis_write
+ *   summary.json         ident_investigation_summary_json plus "report"
+ *                        (the report's files: html, pdf, figures in order,
+ *                        characteristics, motion)
+ * p may be NULL (defaults); progress may be NULL. Errors name the file.
+ */
+shimmy_status report_investigation_write(const ident_investigation *inv,
+                                         const report_analysis_params *p,
+                                         const shimmy_adir *dir,
+                                         void (*progress)(const char *what, double fraction),
+                                         char *err, size_t errlen);
+
+/* Writes a JSON document (indented, keys in insertion order, reals with 15
+ * significant digits) atomically to path ("-": stdout). */
+struct json_t;
+shimmy_status report_write_json(const struct json_t *root, const char *path, char *err,
+                                size_t errlen);
 
 #endif /* SHIMMY_REPORT_H */

@@ -1,8 +1,8 @@
 # test_analyse.sh - `shimmy analyse`: the whole investigation on flight228,
 # damped and quiet (every output file valid: tests/e2e/check_analyse.py),
-# the OUTDIR rules (refuses a non-empty one without --force, replaces its
-# report with --force and removes stale figures, leaves nothing on failure),
-# usage and input errors.
+# the OUTDIR rules (refuses a non-empty one without --force, replaces it as a
+# whole with --force, leaves nothing on failure), usage and input errors.
+# Interrupted runs: test_analyse_interrupt.sh.
 . tests/e2e/lib.sh
 
 T=$E2E_TMP
@@ -22,6 +22,8 @@ expect_error "analyse: unknown option" 2 "unknown option '--bogus'" \
     analyse $F228 -o "$T/x" --bogus
 expect_error "analyse: --gear twice is a usage error" 2 "--gear" \
     analyse $F228 --gear testdata/flight228_v5.gear -o "$T/x"
+expect_error "analyse: --highpass out of the library's range" 2 "--highpass: 0 Hz: must be > 0" \
+    analyse $F228 -o "$T/x" --highpass 0
 expect_error "analyse: unknown reference model" 2 "unknown tyre model 'nope'" \
     analyse $F228 -o "$T/x" --reference nope
 
@@ -68,10 +70,10 @@ echo "my notes" >"$T/f228/notes.txt"
 before=$(stat -c %Y "$T/f228/report.pdf")
 sleep 1
 expect_status "analyse --force into a non-empty OUTDIR" 0 analyse $F228 -o "$T/f228" --force
-if [ -f "$T/f228/notes.txt" ] && [ ! -e "$T/f228/figures/99_old.png" ] &&
+if [ ! -e "$T/f228/notes.txt" ] && [ ! -e "$T/f228/figures/99_old.png" ] &&
     [ "$(stat -c %Y "$T/f228/report.pdf")" -gt "$before" ] &&
     $CHECK "$T/f228" shimmy 8 2>"$T/check.err"
-then ok "analyse --force: report replaced, stale figures gone, other files kept"
+then ok "analyse --force: the directory replaced as a whole (stale figures and other files gone)"
 else fail "analyse --force"; sed 's/^/    /' "$T/check.err" | head -5; fi
 : >"$T/afile"
 expect_error "analyse: OUTDIR is a file" 1 "afile: exists and is not a directory" \
@@ -89,7 +91,8 @@ printf 'time,x\n0,1\n0.001,2\n' >"$T/tiny.csv"
 expect_error "analyse: recording without the gear's channels" 1 "tiny.csv" \
     analyse "$T/tiny.csv" --gear testdata/flight228.gear -o "$T/bad3"
 if [ ! -e "$T/bad1" ] && [ ! -e "$T/bad2" ] && [ ! -e "$T/bad3" ] &&
-    [ -z "$(find "$T" -maxdepth 1 -name '.bad*')" ]; then
+    [ -z "$(find "$T" -maxdepth 1 -name '.bad*')" ] &&
+    [ -z "$(find "$T" -maxdepth 1 -name '.f228.tmp*')" ]; then
     ok "analyse: a failed run leaves no OUTDIR and no temporary directory"
 else fail "analyse: a failed run left files"; fi
 

@@ -87,6 +87,10 @@ expect_error "circles: unwritable output is an error" 1 "no/such/dir" \
 
 # usage errors: status 2 and a message
 expect_error "circles: no arguments" 2 "required" circles
+# an out-of-range model parameter is a usage error with the library's range
+expect_error "circles: --smiley-n beyond the library's order range" 2 \
+    "smiley n = 100: the order must be 1..16" \
+    circles --a 0.085 --sigma 3a --tp 0.5a --lambda 50a --smiley-n 100 -o "$T/x.csv"
 expect_error "circles: negative a" 2 "--a -0.085: must be > 0" \
     circles --a -0.085 --sigma 3a --tp 0.5a --lambda 50a -o "$T/x.csv"
 expect_error "circles: sigma = 0" 2 "--sigma 0a: must be > 0" \

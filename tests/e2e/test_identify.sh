@@ -36,13 +36,22 @@ expect_error "identify: --json without a value" 2 "option '--json' needs a value
     identify r.csv --gear g.gear -o c.csv --json
 expect_error "identify: unknown --reference" 2 "--reference: unknown tyre model 'brush'" \
     identify r.csv --gear g.gear -o c.csv --reference brush
-expect_error "identify: --window-cycles below 1" 2 "--window-cycles: '0.5' is not a number >= 1" \
+expect_error "identify: --window-cycles below 1" 2 "--window-cycles: 0.5: must be in \\[1, 100\\]" \
     identify r.csv --gear g.gear -o c.csv --window-cycles 0.5
-expect_error "identify: --hop-cycles not positive" 2 "--hop-cycles: '0' is not a number > 0" \
+# the library's range, not a copy: 200 passed the old command-line check and
+# failed in the analysis with exit 1
+expect_error "identify: --window-cycles above the library's 100" 2 \
+    "--window-cycles: 200: must be in \\[1, 100\\]" \
+    identify r.csv --gear g.gear -o c.csv --window-cycles 200
+expect_error "identify: --hop-cycles not positive" 2 "--hop-cycles: 0: must be in \\(0, 100\\]" \
     identify r.csv --gear g.gear -o c.csv --hop-cycles 0
+expect_error "identify: --window-cycles not a number" 2 "--window-cycles: 'x' is not a number" \
+    identify r.csv --gear g.gear -o c.csv --window-cycles x
+expect_error "identify: --highpass not positive" 2 "--highpass: -1 Hz: must be > 0" \
+    identify r.csv --gear g.gear -o c.csv --highpass -1
 expect_error "identify: --band not LO,HI" 2 "--band: '40,5' is not LO,HI" \
     identify r.csv --gear g.gear -o c.csv --band 40,5
-expect_error "identify: --highpass not a number" 2 "--highpass: 'abc' is not a frequency" \
+expect_error "identify: --highpass not a number" 2 "--highpass: 'abc' is not a number" \
     identify r.csv --gear g.gear -o c.csv --highpass abc
 
 # ---- simulate -> identify over the scenarios and seeds

@@ -11,9 +11,9 @@ expect_error "motion without --gear" 2 "--gear GEAR is required" motion r.csv -o
 expect_error "motion without -o" 2 "expected -o MOTION.csv\|.mat" motion r.csv --gear g.gear
 expect_error "motion -o with another extension" 2 "expected a file name ending in .csv or .mat" \
     motion r.csv --gear g.gear -o m.txt
-expect_error "motion --highpass not a number" 2 "--highpass: 'abc' is not a frequency" \
+expect_error "motion --highpass not a number" 2 "--highpass: 'abc' is not a number" \
     motion r.csv --gear g.gear -o m.csv --highpass abc
-expect_error "motion --highpass negative" 2 "--highpass: '-1' is not a frequency" \
+expect_error "motion --highpass negative" 2 "--highpass: -1 Hz: must be > 0" \
     motion r.csv --gear g.gear -o m.csv --highpass -1
 expect_error "motion --gear twice" 2 "--gear given twice" \
     motion r.csv --gear g.gear --gear h.gear -o m.csv

@@ -381,7 +381,7 @@ static void inputs_that_cannot_be_analysed(void **state)
     q = p;
     q.lock_fraction = 0;
     assert_int_equal(ident_char_analyse(&in, &q, &r, err, sizeof err), SHIMMY_ERR_INVALID);
-    assert_non_null(strstr(err, "lock fraction"));
+    assert_non_null(strstr(err, "lock_fraction = 0: must be in (0, 1]"));
     q = p;
     q.window_s = 0.004; /* 4 samples */
     assert_int_equal(ident_char_analyse(&in, &q, &r, err, sizeof err), SHIMMY_ERR_INVALID);

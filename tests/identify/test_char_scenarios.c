@@ -41,6 +41,32 @@ static int interior(const testdata_scenario *s, const ident_char_window *w, doub
            a1.v >= 2 * amp_min;
 }
 
+/* The deciding rule is data that agrees with the verdict and points at the
+ * sentence stating it ("verdict <name>: ..."). */
+static void check_rules(const ident_char_result *r)
+{
+    char want[64];
+    for (size_t i = 0; i < r->n_events; i++) {
+        const ident_char_event *e = &r->events[i];
+        ident_verdict_rule rule = e->verdict == IDENT_VERDICT_FORCED   ? IDENT_RULE_FORCED_CHECK
+                                  : e->verdict == IDENT_VERDICT_DAMPED ? IDENT_RULE_GROWTH
+                                                                       : IDENT_RULE_ENERGY;
+        assert_int_equal(e->rule, rule);
+        assert_true(e->rule_reason < e->n_reasons);
+        snprintf(want, sizeof want, "verdict %s: ", ident_verdict_name(e->verdict));
+        assert_true(strncmp(e->reasons[e->rule_reason], want, strlen(want)) == 0);
+    }
+    if (r->n_events > 0)
+        assert_int_equal(r->rule, IDENT_RULE_WORST_EVENT);
+    else
+        assert_true(r->rule >= IDENT_RULE_TOO_SHORT && r->rule <= IDENT_RULE_NO_OSCILLATION);
+    assert_true(r->rule_reason < r->n_reasons);
+    snprintf(want, sizeof want, "verdict %s: ", ident_verdict_name(r->verdict));
+    assert_true(strncmp(r->reasons[r->rule_reason], want, strlen(want)) == 0);
+    assert_non_null(ident_verdict_rule_name(r->rule));
+    assert_null(ident_verdict_rule_name(IDENT_RULE_N));
+}
+
 static void check_seed(const char *name, uint64_t seed, worst *wo)
 {
     ct_input c;
@@ -68,6 +94,7 @@ static void check_seed(const char *name, uint64_t seed, worst *wo)
             print_error("  %s\n", r.reasons[k]);
     }
     assert_string_equal(ident_verdict_name(r.verdict), s->expected_verdict);
+    check_rules(&r);
     if (!s->event.present) {
         assert_int_equal(r.n_events, 0);
         /* margin: the noise stays well below the presence threshold */

@@ -311,7 +311,8 @@ static void bad_input(void **state)
     p.highpass_hz = 0;
     assert_int_equal(run(&f, &p, &m, err, sizeof err), SHIMMY_ERR_INVALID);
     printf("message: %s\n", err);
-    assert_non_null(strstr(err, "highpass_hz must be > 0"));
+    assert_non_null(strstr(err, "highpass_hz = "));
+    assert_non_null(strstr(err, "must be > 0"));
     p.highpass_hz = 600;
     assert_int_equal(run(&f, &p, &m, err, sizeof err), SHIMMY_ERR_INVALID);
     printf("message: %s\n", err);

@@ -1,0 +1,149 @@
+/* investigation.c - the whole investigation of one landing in one call
+ * (identify/investigation.h). */
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "identify/investigation.h"
+
+void ident_investigation_init(ident_investigation *inv)
+{
+    memset(inv, 0, sizeof *inv);
+    ingest_gear_init(&inv->gear);
+    ingest_recording_init(&inv->rec);
+    ident_analysis_init(&inv->an);
+    ingest_survey_init(&inv->survey);
+    ident_landing_params_init(&inv->landing_params);
+}
+
+void ident_investigation_release(ident_investigation *inv)
+{
+    ingest_survey_release(&inv->survey);
+    ident_analysis_release(&inv->an);
+    ingest_recording_release(&inv->rec);
+    ingest_gear_release(&inv->gear);
+    free(inv->recording_path);
+    free(inv->gear_path);
+    ident_investigation_init(inv);
+}
+
+static void analysis_date(char *buf, size_t len)
+{
+    /* SOURCE_DATE_EPOCH (reproducible builds' convention) fixes the date. */
+    const char *e = getenv("SOURCE_DATE_EPOCH");
+    time_t t = time(NULL);
+    if (e != NULL && e[0] != '\0') {
+        char *end = NULL;
+        long long v = strtoll(e, &end, 10);
+        if (end != e && *end == '\0' && v >= 0)
+            t = (time_t)v;
+    }
+    struct tm tm;
+    if (gmtime_r(&t, &tm) == NULL || strftime(buf, len, "%Y-%m-%d %H:%M UTC", &tm) == 0)
+        snprintf(buf, len, "unknown");
+}
+
+shimmy_status ident_investigate(const char *rec_path, const char *gear_path,
+                                const ident_analysis_params *p, ident_investigation *out,
+                                char *err, size_t errlen)
+{
+    ident_investigation_release(out);
+    analysis_date(out->date, sizeof out->date);
+    out->recording_path = shimmy_strdup(rec_path);
+    out->gear_path = shimmy_strdup(gear_path);
+    if (out->recording_path == NULL || out->gear_path == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", rec_path);
+    shimmy_status st = ingest_load(rec_path, gear_path, &out->gear, &out->rec, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ident_analysis_run(&out->rec, &out->gear, p, &out->an, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ingest_survey(&out->rec, NULL, NULL, &out->survey, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ident_landing_from_motion(&out->an.motion, out->gear.rolling_radius_m,
+                                       &out->landing_params, &out->landing, err, errlen);
+    return st;
+}
+
+/* ------------------------------------------------------------ summary -- */
+
+static json_t *num_or_null(double v)
+{
+    return isfinite(v) ? json_real(v) : json_null();
+}
+
+/* Name of wheel k: the k-th of the motion's ", "-separated wheel channels,
+ * else "wheel_<k+1>". */
+static void wheel_name(const char *names, size_t k, char *buf, size_t len)
+{
+    const char *s = names;
+    for (size_t i = 0; i < k && s != NULL; i++)
+        if ((s = strstr(s, ", ")) != NULL)
+            s += 2;
+    if (s == NULL || *s == '\0')
+        snprintf(buf, len, "wheel_%zu", k + 1);
+    else
+        snprintf(buf, len, "%.*s", (int)strcspn(s, ","), s);
+}
+
+static json_t *landing_json(const ident_landing *L, const ident_landing_params *lp,
+                            const ident_motion *m)
+{
+    json_t *o = json_object(), *contacts = json_array(), *spin = json_object(),
+           *set = json_object();
+    if (!o || !contacts || !spin || !set) {
+        json_decref(o);
+        json_decref(contacts);
+        json_decref(spin);
+        json_decref(set);
+        return NULL;
+    }
+    int bad = 0;
+    bad |= json_object_set_new(o, "t_touchdown_s", num_or_null(L->t_touchdown_s));
+    bad |= json_object_set_new(o, "touchdown_by", L->touchdown_by[0]
+                                                      ? json_string(L->touchdown_by)
+                                                      : json_null());
+    bad |= json_object_set_new(o, "on_ground_at_start", json_boolean(L->on_ground_at_start));
+    for (size_t k = 0; k < L->n_contacts; k++)
+        bad |= json_array_append_new(contacts,
+                                     json_pack("{s:o, s:o}", "t_contact_s",
+                                               num_or_null(L->t_contact_s[k]), "t_liftoff_s",
+                                               num_or_null(L->t_liftoff_s[k])));
+    bad |= json_object_set_new(o, "contacts", contacts);
+    for (size_t k = 0; k < L->n_wheels; k++) {
+        char name[128];
+        wheel_name(m->settings.wheels, k, name, sizeof name);
+        bad |= json_object_set_new(spin, name, num_or_null(L->t_spinup_s[k]));
+    }
+    bad |= json_object_set_new(o, "t_spinup_s", spin);
+    bad |= json_object_set_new(set, "strut_threshold_m", json_real(lp->strut_threshold_m));
+    bad |= json_object_set_new(set, "min_air_s", json_real(lp->min_air_s));
+    bad |= json_object_set_new(set, "wheel_fraction", json_real(lp->wheel_fraction));
+    bad |= json_object_set_new(set, "spinup_fraction", json_real(lp->spinup_fraction));
+    bad |= json_object_set_new(set, "hold_s", json_real(lp->hold_s));
+    bad |= json_object_set_new(set, "v_min_mps", json_real(lp->v_min_mps));
+    bad |= json_object_set_new(o, "settings", set);
+    if (bad) {
+        json_decref(o);
+        return NULL;
+    }
+    return o;
+}
+
+json_t *ident_investigation_summary_json(const ident_investigation *inv)
+{
+    json_t *root =
+        ident_analysis_summary_json(&inv->an, inv->recording_path, inv->gear_path);
+    json_t *land = landing_json(&inv->landing, &inv->landing_params, &inv->an.motion);
+    if (root == NULL || land == NULL ||
+        json_object_set_new(root, "landing", land) != 0 ||
+        json_object_set_new(root, "analysis_date", json_string(inv->date)) != 0) {
+        if (root == NULL)
+            json_decref(land);
+        json_decref(root);
+        return NULL;
+    }
+    return root;
+}

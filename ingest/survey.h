@@ -1,0 +1,53 @@
+/*
+ * ingest/survey.h - what every command that analyses a recording starts
+ * with: load (gear file, recording read as the gear file says, converted to
+ * SI) and survey (time-base check and per-channel statistics, the table of
+ * `shimmy info` and of the report's channel list).
+ *
+ * Contents: ingest_load, ingest_survey_result (caller-owned:
+ * ingest_survey_init / _release), ingest_survey.
+ */
+#ifndef SHIMMY_INGEST_SURVEY_H
+#define SHIMMY_INGEST_SURVEY_H
+
+#include <stddef.h>
+
+#include "common/common.h"
+#include "ingest/ingest.h"
+
+/*
+ * Reads the gear file (gear_path; NULL: none, the recording is read as it
+ * is), then the recording with the gear file's read options (time channel
+ * or rate), then applies the gear file (its channels exist, units to SI).
+ * gear and rec must be initialised; the caller releases them (also on
+ * failure). Errors are those of ingest_gear_read, ingest_read and
+ * ingest_gear_apply, each naming its file first.
+ */
+shimmy_status ingest_load(const char *rec_path, const char *gear_path, ingest_gear *gear,
+                          ingest_recording *rec, char *err, size_t errlen);
+
+/* The survey of a recording: one time result per time base, one statistics
+ * record per channel (arrays owned). */
+typedef struct ingest_survey_result {
+    size_t n_timebases, n_channels;
+    ingest_time_result *time;     /* [n_timebases] */
+    ingest_channel_stats *stats;  /* [n_channels] */
+    ingest_time_params time_params; /* as used */
+    ingest_clip_params clip_params; /* as used */
+} ingest_survey_result;
+
+void ingest_survey_init(ingest_survey_result *s);
+void ingest_survey_release(ingest_survey_result *s);
+
+/*
+ * Checks every time base (ingest_check_timebase with tp) and computes every
+ * channel's statistics (ingest_channel_stats_compute with cp, which also
+ * sets the channels' clipping flags: rec is modified there and only there).
+ * tp, cp may be NULL (defaults). out must be initialised; it is released
+ * first. Errors name the recording's file first.
+ */
+shimmy_status ingest_survey(ingest_recording *rec, const ingest_time_params *tp,
+                            const ingest_clip_params *cp, ingest_survey_result *out,
+                            char *err, size_t errlen);
+
+#endif /* SHIMMY_INGEST_SURVEY_H */
