@@ -153,8 +153,10 @@ int cli_cmd_analyse(int argc, char **argv)
     else
         shimmy_adir_abort(&dir);
     shimmy_progress_done("analyse");
-    if (st == SHIMMY_OK)
+    if (st == SHIMMY_OK) {
         print_result(&inv.an.result, a.out);
+        cli_print_plausibility(stdout, &inv.an.plaus);
+    }
     else
         cli_error("%s", err);
     ident_investigation_release(&inv);

@@ -7,6 +7,7 @@
  *   identify/characteristics.h  motion -> characteristics, events, verdict
  *   identify/landing.h          touchdown, lift-off, wheel spin-up
  *   identify/analysis.h         the whole identification in one call
+ *   identify/plausible.h        plausibility checks, roll bound, axis sensitivity
  * The tyre physics they use lives in model/ (model/tyre.h,
  * model/tyre_params.h, model/tyre_load.h).
  *
@@ -22,6 +23,7 @@
 #include "identify/landing.h"
 #include "identify/layout.h"
 #include "identify/motion.h"
+#include "identify/plausible.h"
 #include "model/tyre.h"
 #include "model/tyre_load.h"
 #include "model/tyre_params.h"

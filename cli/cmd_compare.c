@@ -1,0 +1,326 @@
+/*
+ * cmd_compare.c - `shimmy compare MEASURED SIMULATED --gear GEAR
+ * [--sim-gear GEAR] -o OUTDIR [--shift S] [--force]`: a measured event
+ * against a simulation of it (thesis section 6.2). Thin: each side is
+ * analysed as `shimmy identify` does (a recording, or a motion file), the
+ * comparison is identify/compare.h, the report report_comparison_write.
+ * OUTDIR is one transaction (common/adir.h): the outputs are written into
+ * a temporary directory beside it and put in place at the end, so a refusal
+ * (no event on one side, no overlap after the shift, incompatible gear
+ * files), a failure or an interruption leaves OUTDIR as it was; --force
+ * replaces it as a whole.
+ */
+#include <getopt.h>
+#include <jansson.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli/cli.h"
+#include "common/adir.h"
+#include "identify/compare.h"
+#include "identify/identify.h"
+#include "ingest/survey.h"
+#include "report/report.h"
+
+#define CMD "compare"
+
+static void print_help(void)
+{
+    printf(
+        "Usage: shimmy compare MEASURED SIMULATED --gear GEAR [--sim-gear GEAR] -o OUTDIR\n"
+        "                      [--shift S] [--force] [--reference MODEL] [--highpass HZ]\n"
+        "Compares a measured landing with a simulation of it (thesis section 6.2): both\n"
+        "go through the same motion and characteristics stages, each with its own gear\n"
+        "file; MEASURED and SIMULATED are recordings (CSV, MAT) or motion files written by\n"
+        "`shimmy motion` (road-level y_c and psi: what a simulation usually gives).\n"
+        "The simulation is brought onto the measured time base (polyphase resampling) and\n"
+        "shifted in time; events are paired by overlap; per pair the differences\n"
+        "(simulated minus measured) of f, lambda, eta, xi, growth rate and damping ratio\n"
+        "with their standard errors, per window the same against time, and the\n"
+        "Sprague & Geers magnitude, phase and combined errors and the correlation of y_c\n"
+        "and psi over the overlap.\n\n"
+        "OUTDIR receives:\n"
+        "  comparison.json      shift_s, pairs (events, differences, metrics), summary\n"
+        "  differences.csv      one row per window pair\n"
+        "  report.html          the report, one self-contained file\n"
+        "  report.pdf           the same report, A4\n"
+        "  figures/NN_name.png  every figure (150 dpi) and .svg\n\n"
+        "Options:\n"
+        "  --gear GEAR          gear file of the measurement (required)\n"
+        "  --sim-gear GEAR      gear file of the simulation (default: --gear)\n"
+        "  -o, --output OUTDIR  output directory; it must not exist or be empty\n"
+        "  --shift S            time (s) added to the simulation's clock to align it\n"
+        "                       with the measurement (default: automatic, from the onset\n"
+        "                       of the yaw envelopes refined by cross-correlating them)\n"
+        "  --force              replace an existing non-empty OUTDIR as a whole\n"
+        "  --reference MODEL    tyre model of the verdicts and circles (default\n"
+        "                       straight_tangent)\n"
+        "  --highpass HZ        motion high-pass corner for recordings\n"
+        "  -h, --help           this text\n\n"
+        "stdout: the shift, one line per event pair, the paths of the reports.\n"
+        "Refusals (exit 1, nothing written): a side without an oscillation above the\n"
+        "thresholds, no overlap after the shift, gear files whose tyre a, sigma or t_p\n"
+        "differ by more than 2 %%.\n"
+        "Exit status: 0 success, 1 input or processing error, 2 usage error.\n");
+}
+
+typedef struct compare_args {
+    const char *measured, *simulated, *gear, *sim_gear, *out, *shift;
+    int force;
+    ident_analysis_params p;
+    ident_compare_params cp;
+} compare_args;
+
+static int parse_args(int argc, char **argv, compare_args *a)
+{
+    enum { O_GEAR = 256, O_SIMGEAR, O_FORCE, O_SHIFT, O_REF, O_HP };
+    static const struct option longopts[] = {{"gear", required_argument, NULL, O_GEAR},
+                                             {"sim-gear", required_argument, NULL, O_SIMGEAR},
+                                             {"output", required_argument, NULL, 'o'},
+                                             {"force", no_argument, NULL, O_FORCE},
+                                             {"shift", required_argument, NULL, O_SHIFT},
+                                             {"reference", required_argument, NULL, O_REF},
+                                             {"highpass", required_argument, NULL, O_HP},
+                                             {"help", no_argument, NULL, 'h'},
+                                             {NULL, 0, NULL, 0}};
+    memset(a, 0, sizeof *a);
+    ident_analysis_params_init(&a->p);
+    ident_compare_params_init(&a->cp);
+    opterr = 0;
+    optind = 1;
+    int c, rc;
+    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'h': print_help(); return CLI_EXIT_OK;
+        case O_GEAR:
+            if ((rc = cli_set_once(&a->gear, optarg, CMD, "--gear")) >= 0)
+                return rc;
+            break;
+        case O_SIMGEAR:
+            if ((rc = cli_set_once(&a->sim_gear, optarg, CMD, "--sim-gear")) >= 0)
+                return rc;
+            break;
+        case 'o':
+            if ((rc = cli_set_once(&a->out, optarg, CMD, "-o")) >= 0)
+                return rc;
+            break;
+        case O_SHIFT:
+            if ((rc = cli_set_once(&a->shift, optarg, CMD, "--shift")) >= 0)
+                return rc;
+            if (cli_parse_double(optarg, &a->cp.shift_s) != 0)
+                return cli_usage_error(CMD, "--shift: '%s' is not a time in seconds", optarg);
+            break;
+        case O_FORCE: a->force = 1; break;
+        case O_REF:
+            if ((rc = cli_option_reference(CMD, optarg, &a->p)) >= 0)
+                return rc;
+            break;
+        case O_HP:
+            if ((rc = cli_option_highpass(CMD, optarg, &a->p)) >= 0)
+                return rc;
+            break;
+        case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
+        default: return cli_usage_error(CMD, "unknown option '%s'", argv[optind - 1]);
+        }
+    }
+    if (argc - optind != 2)
+        return cli_usage_error(CMD, "expected MEASURED and SIMULATED (got %d input%s)",
+                               argc - optind, argc - optind == 1 ? "" : "s");
+    a->measured = argv[optind];
+    a->simulated = argv[optind + 1];
+    if (a->gear == NULL)
+        return cli_usage_error(CMD, "--gear GEAR is required (the measurement's gear file)");
+    if (a->sim_gear == NULL)
+        a->sim_gear = a->gear;
+    if (a->out == NULL || a->out[0] == '\0')
+        return cli_usage_error(CMD, "expected -o OUTDIR");
+    return -1;
+}
+
+/* ------------------------------------------------------------ a side -- */
+
+typedef struct side {
+    ingest_gear gear;
+    ingest_recording rec;
+    ident_analysis an;
+} side;
+
+static void side_init(side *s)
+{
+    ingest_gear_init(&s->gear);
+    ingest_recording_init(&s->rec);
+    ident_analysis_init(&s->an);
+}
+
+static void side_release(side *s)
+{
+    ident_analysis_release(&s->an);
+    ingest_recording_release(&s->rec);
+    ingest_gear_release(&s->gear);
+}
+
+/* The analysis of one side, as `shimmy identify` runs it: a motion file is
+ * characterised directly, a recording goes through the motion stage. */
+static shimmy_status analyse_side(const char *input, const char *gear,
+                                  const ident_analysis_params *p, side *s, char *err,
+                                  size_t errlen)
+{
+    shimmy_status st;
+    if (ident_motion_file_detect(input)) {
+        st = ingest_gear_read(gear, &s->gear, err, errlen);
+        if (st == SHIMMY_OK)
+            st = ident_motion_read(input, &s->an.motion, err, errlen);
+        if (st == SHIMMY_OK &&
+            (st = ident_analysis_run_motion(&s->gear, p, &s->an, err, errlen)) != SHIMMY_OK &&
+            strncmp(err, gear, strlen(gear)) != 0)
+            shimmy_err_prefix(err, errlen, "%s", input);
+        return st;
+    }
+    st = ingest_load(input, gear, &s->gear, &s->rec, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ident_analysis_run(&s->rec, &s->gear, p, &s->an, err, errlen);
+    return st;
+}
+
+static char *join(const char *a, const char *b)
+{
+    size_t n = strlen(a) + strlen(b) + 2;
+    char *s = malloc(n);
+    if (s != NULL)
+        snprintf(s, n, "%s/%s", a, b);
+    return s;
+}
+
+static void comparison_date(char *buf, size_t len)
+{
+    const char *e = getenv("SOURCE_DATE_EPOCH");
+    time_t t = time(NULL);
+    if (e != NULL && e[0] != '\0') {
+        char *end = NULL;
+        long long v = strtoll(e, &end, 10);
+        if (end != e && *end == '\0' && v >= 0)
+            t = (time_t)v;
+    }
+    struct tm tm;
+    if (gmtime_r(&t, &tm) == NULL || strftime(buf, len, "%Y-%m-%d %H:%M UTC", &tm) == 0)
+        snprintf(buf, len, "unknown");
+}
+
+static void progress(const char *what, double fraction)
+{
+    (void)what;
+    shimmy_progress("compare", 0.5 + 0.5 * fraction);
+}
+
+static shimmy_status write_outputs(const compare_args *a, const side *m, const side *s,
+                                   const ident_comparison *c, const char *dir, char *err,
+                                   size_t errlen)
+{
+    char *p = join(dir, "comparison.json");
+    json_t *root = ident_compare_json(c, &m->an, &s->an, a->measured, a->gear, a->simulated,
+                                      a->sim_gear);
+    shimmy_status st;
+    if (p == NULL || root == NULL)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    else {
+        char date[64];
+        comparison_date(date, sizeof date);
+        json_object_set_new(root, "comparison_date", json_string(date));
+        st = report_write_json(root, p, err, errlen);
+    }
+    json_decref(root);
+    free(p);
+    if (st != SHIMMY_OK)
+        return st;
+    p = join(dir, "differences.csv");
+    st = p ? ident_compare_write_csv(c, &m->an, &s->an, p, err, errlen)
+           : shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    free(p);
+    if (st != SHIMMY_OK)
+        return st;
+    char date[64];
+    comparison_date(date, sizeof date);
+    static const char *const files[] = {"comparison.json", "differences.csv"};
+    report_comparison in = {
+        .measured_path = a->measured,
+        .measured_gear = a->gear,
+        .simulated_path = a->simulated,
+        .simulated_gear = a->sim_gear,
+        .date = date,
+        .measured = &m->an,
+        .simulated = &s->an,
+        .cmp = c,
+        .files = files,
+        .nfiles = 2,
+        .progress = progress,
+    };
+    return report_comparison_write(&in, dir, err, errlen);
+}
+
+static void print_result(const ident_comparison *c, const side *m, const side *s,
+                         const char *out)
+{
+    printf("shift: %+.4f s (%s)\n", c->shift_s, c->align.automatic ? "automatic" : "given");
+    for (size_t k = 0; k < c->n_pairs; k++) {
+        const ident_compare_pair *pr = &c->pairs[k];
+        const ident_char_event *em = &m->an.result.events[pr->measured];
+        const ident_char_event *es = &s->an.result.events[pr->simulated];
+        printf("pair %zu: measured event %zu (%.2f-%.2f s) ~ simulated event %zu "
+               "(%.2f-%.2f s): df %+.2f %%, dlambda %+.2f %%, deta %+.2f %%, dxi %+.1f deg, "
+               "dgrowth %+.2f 1/s; S&G psi %.3f, y_c %.3f\n",
+               k + 1, pr->measured + 1, em->t_start_s, em->t_end_s, pr->simulated + 1,
+               es->t_start_s + c->shift_s, es->t_end_s + c->shift_s, pr->d.f_pct.value,
+               pr->d.lambda_pct.value, pr->d.eta_pct.value, pr->d.xi_deg.value,
+               pr->d.growth_per_s.value, pr->psi.combined, pr->y_c.combined);
+    }
+    size_t n = strlen(out);
+    while (n > 1 && out[n - 1] == '/')
+        n--;
+    printf("report: %.*s/report.html\n", (int)n, out);
+    printf("report: %.*s/report.pdf\n", (int)n, out);
+}
+
+int cli_cmd_compare(int argc, char **argv)
+{
+    compare_args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc >= 0)
+        return rc;
+    char err[SHIMMY_ERRLEN];
+    shimmy_adir dir = {0};
+    side m, s;
+    side_init(&m);
+    side_init(&s);
+    ident_comparison c;
+    ident_comparison_init(&c);
+    /* OUTDIR is checked before the long work: a usage slip fails at once */
+    shimmy_status st = shimmy_adir_open(&dir, a.out, a.force, err, sizeof err);
+    shimmy_progress("compare", 0.0);
+    if (st == SHIMMY_OK)
+        st = analyse_side(a.measured, a.gear, &a.p, &m, err, sizeof err);
+    if (st == SHIMMY_OK) {
+        shimmy_progress("compare", 0.25);
+        st = analyse_side(a.simulated, a.sim_gear, &a.p, &s, err, sizeof err);
+    }
+    if (st == SHIMMY_OK) {
+        shimmy_progress("compare", 0.45);
+        st = ident_compare(&m.an, &s.an, &a.cp, &c, NULL, err, sizeof err);
+    }
+    if (st == SHIMMY_OK)
+        st = write_outputs(&a, &m, &s, &c, shimmy_adir_path(&dir), err, sizeof err);
+    if (st == SHIMMY_OK)
+        st = shimmy_adir_commit(&dir, err, sizeof err);
+    else
+        shimmy_adir_abort(&dir);
+    shimmy_progress_done("compare");
+    if (st == SHIMMY_OK)
+        print_result(&c, &m, &s, a.out);
+    else
+        cli_error("%s", err);
+    ident_comparison_release(&c);
+    side_release(&m);
+    side_release(&s);
+    return cli_exit_for(st);
+}
