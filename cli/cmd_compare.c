@@ -167,21 +167,7 @@ static shimmy_status analyse_side(const char *input, const char *gear,
                                   const ident_analysis_params *p, side *s, char *err,
                                   size_t errlen)
 {
-    shimmy_status st;
-    if (ident_motion_file_detect(input)) {
-        st = ingest_gear_read(gear, &s->gear, err, errlen);
-        if (st == SHIMMY_OK)
-            st = ident_motion_read(input, &s->an.motion, err, errlen);
-        if (st == SHIMMY_OK &&
-            (st = ident_analysis_run_motion(&s->gear, p, &s->an, err, errlen)) != SHIMMY_OK &&
-            strncmp(err, gear, strlen(gear)) != 0)
-            shimmy_err_prefix(err, errlen, "%s", input);
-        return st;
-    }
-    st = ingest_load(input, gear, &s->gear, &s->rec, err, errlen);
-    if (st == SHIMMY_OK)
-        st = ident_analysis_run(&s->rec, &s->gear, p, &s->an, err, errlen);
-    return st;
+    return ident_analysis_run_file(input, gear, p, &s->gear, &s->rec, &s->an, err, errlen);
 }
 
 static char *join(const char *a, const char *b)

@@ -185,20 +185,8 @@ int cli_cmd_identify(int argc, char **argv)
     ingest_gear_init(&gear);
     ingest_recording_init(&rec);
     ident_analysis_init(&an);
-    shimmy_status st;
-    if (ident_motion_file_detect(a.input)) {
-        st = ingest_gear_read(a.gear, &gear, err, sizeof err);
-        if (st == SHIMMY_OK)
-            st = ident_motion_read(a.input, &an.motion, err, sizeof err);
-        if (st == SHIMMY_OK &&
-            (st = ident_analysis_run_motion(&gear, &a.p, &an, err, sizeof err)) != SHIMMY_OK &&
-            strncmp(err, a.gear, strlen(a.gear)) != 0)
-            shimmy_err_prefix(err, sizeof err, "%s", a.input); /* context: the motion file */
-    } else {
-        st = ingest_load(a.input, a.gear, &gear, &rec, err, sizeof err);
-        if (st == SHIMMY_OK)
-            st = ident_analysis_run(&rec, &gear, &a.p, &an, err, sizeof err);
-    }
+    shimmy_status st = ident_analysis_run_file(a.input, a.gear, &a.p, &gear, &rec, &an, err,
+                                               sizeof err);
     if (st == SHIMMY_OK)
         st = ident_char_write_csv(&an.result, a.out, err, sizeof err);
     if (st == SHIMMY_OK && a.json != NULL)

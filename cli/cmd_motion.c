@@ -102,12 +102,8 @@ int cli_cmd_motion(int argc, char **argv)
     ingest_recording_init(&rec);
     ident_motion_init(&m);
     shimmy_status st = ingest_load(rec_path, gear_path, &gear, &rec, err, sizeof err);
-    if (st == SHIMMY_OK) {
+    if (st == SHIMMY_OK) /* its messages name their file */
         st = ident_motion_compute(&rec, &gear, &p, &m, err, sizeof err);
-        if (st != SHIMMY_OK && strncmp(err, rec_path, strlen(rec_path)) != 0 &&
-            strncmp(err, gear_path, strlen(gear_path)) != 0)
-            shimmy_err_prefix(err, sizeof err, "%s", rec_path);
-    }
     if (st == SHIMMY_OK)
         st = ident_motion_write(&m, out, err, sizeof err);
     if (st != SHIMMY_OK)

@@ -212,8 +212,8 @@ static int dir_state(const char *path, int *exists, shimmy_status *st, char *err
         return -1;
     }
     if (!S_ISDIR(sb.st_mode)) {
-        *st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                          "%s: exists and is not a directory", path);
+        *st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "%s: exists and is not a directory",
+                          path);
         return -1;
     }
     *exists = 1;
@@ -403,8 +403,8 @@ char *shimmy_adir_file(const shimmy_adir *d, const char *name, char *err, size_t
 {
     char *p = d->tmp ? join(d->tmp, name) : NULL;
     if (p == NULL)
-        shimmy_errf(err, errlen, d->tmp ? SHIMMY_ERR_NOMEM : SHIMMY_ERR_INVALID,
-                    "%s: %s", d->path ? d->path : "output directory",
+        shimmy_errf(err, errlen, d->tmp ? SHIMMY_ERR_NOMEM : SHIMMY_ERR_INVALID, "%s: %s",
+                    d->path ? d->path : "output directory",
                     d->tmp ? "out of memory" : "not open");
     return p;
 }
@@ -412,8 +412,7 @@ char *shimmy_adir_file(const shimmy_adir *d, const char *name, char *err, size_t
 /* For file systems without RENAME_EXCHANGE: OUTDIR aside (under a name the
  * stale check knows), the new one in, the old one removed. Interrupted
  * between the two renames, OUTDIR is missing for a moment, never mixed. */
-static shimmy_status replace_in_two_steps(shimmy_adir *d, int *gone, char *err,
-                                          size_t errlen)
+static shimmy_status replace_in_two_steps(shimmy_adir *d, int *gone, char *err, size_t errlen)
 {
     size_t n = strlen(d->tmp) + 8;
     char *old = malloc(n);
@@ -422,8 +421,8 @@ static shimmy_status replace_in_two_steps(shimmy_adir *d, int *gone, char *err,
     snprintf(old, n, "%s-old", d->tmp);
     shimmy_status st = SHIMMY_OK;
     if (rename(d->path, old) != 0) {
-        st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot move it aside: %s",
-                         d->path, strerror(errno));
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot move it aside: %s", d->path,
+                         strerror(errno));
     } else if (rename(d->tmp, d->path) != 0) {
         st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot replace it: %s", d->path,
                          strerror(errno));

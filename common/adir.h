@@ -34,10 +34,10 @@
 #include "common/common.h"
 
 typedef struct shimmy_adir {
-    char *path;   /* OUTDIR without trailing slashes (owned) */
-    char *tmp;    /* the temporary directory (owned); NULL: not open */
-    int lock_fd;  /* flock on tmp/.lock, valid while tmp != NULL */
-    int slot;     /* signal-cleanup registration, valid while tmp != NULL */
+    char *path;  /* OUTDIR without trailing slashes (owned) */
+    char *tmp;   /* the temporary directory (owned); NULL: not open */
+    int lock_fd; /* flock on tmp/.lock, valid while tmp != NULL */
+    int slot;    /* signal-cleanup registration, valid while tmp != NULL */
 } shimmy_adir;
 
 /*

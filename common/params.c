@@ -37,7 +37,8 @@ void shimmy_param_set(const shimmy_param *p, void *obj, double v)
 void shimmy_param_range_text(const shimmy_param *p, char *buf, size_t len)
 {
     int lo = isfinite(p->lo), hi = isfinite(p->hi);
-    int lo_open = (p->flags & SHIMMY_P_LO_OPEN) != 0, hi_open = (p->flags & SHIMMY_P_HI_OPEN) != 0;
+    int lo_open = (p->flags & SHIMMY_P_LO_OPEN) != 0,
+        hi_open = (p->flags & SHIMMY_P_HI_OPEN) != 0;
     if (lo && hi)
         snprintf(buf, len, "in %c%.15g, %.15g%c", lo_open ? '(' : '[', p->lo, p->hi,
                  hi_open ? ')' : ']');
@@ -67,8 +68,8 @@ static shimmy_status bad_value(const shimmy_param *p, const char *prefix, const 
 {
     char range[96];
     shimmy_param_range_text(p, range, sizeof range);
-    return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "%s%s%s%s: must be %s%s (%s)",
-                       prefix, shown, p->unit[0] ? " " : "", p->unit, range,
+    return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "%s%s%s%s: must be %s%s (%s)", prefix,
+                       shown, p->unit[0] ? " " : "", p->unit, range,
                        p->type != SHIMMY_P_DOUBLE ? ", a whole number" : "", p->help);
 }
 
@@ -90,8 +91,8 @@ shimmy_status shimmy_param_check(const shimmy_param *t, size_t n, const void *ob
     return SHIMMY_OK;
 }
 
-shimmy_status shimmy_param_parse(const shimmy_param *p, void *obj, const char *text,
-                                 char *err, size_t errlen)
+shimmy_status shimmy_param_parse(const shimmy_param *p, void *obj, const char *text, char *err,
+                                 size_t errlen)
 {
     char *end = NULL;
     errno = 0;

@@ -25,24 +25,24 @@ typedef enum shimmy_param_type {
 
 /* Row flags. */
 enum {
-    SHIMMY_P_LO_OPEN = 1u,  /* value > lo (else >= lo) */
-    SHIMMY_P_HI_OPEN = 2u,  /* value < hi (else <= hi) */
-    SHIMMY_P_NAN_OK = 4u,   /* NAN means "not given" (checked only when given) */
-    SHIMMY_P_OPTION = 8u    /* also a command-line option --<key with '-'> */
+    SHIMMY_P_LO_OPEN = 1u, /* value > lo (else >= lo) */
+    SHIMMY_P_HI_OPEN = 2u, /* value < hi (else <= hi) */
+    SHIMMY_P_NAN_OK = 4u,  /* NAN means "not given" (checked only when given) */
+    SHIMMY_P_OPTION = 8u   /* also a command-line option --<key with '-'> */
 };
 
 typedef struct shimmy_param {
-    const char *key;    /* settings key, as in the JSON summary ("min_amp_psi_deg");
-                           the option is --key with '_' as '-' */
-    const char *unit;   /* unit of the shown value: "Hz", "s", "deg", "" (none) */
+    const char *key;  /* settings key, as in the JSON summary ("min_amp_psi_deg");
+                         the option is --key with '_' as '-' */
+    const char *unit; /* unit of the shown value: "Hz", "s", "deg", "" (none) */
     shimmy_param_type type;
-    size_t offset;      /* of the field in its struct (offsetof) */
-    double lo, hi;      /* valid range of the shown value (-INFINITY, INFINITY:
-                           unbounded; a double must always be finite) */
-    unsigned flags;     /* SHIMMY_P_* */
-    double scale;       /* stored = shown x scale (deg shown, rad stored:
-                           pi / 180); 0 means 1 */
-    const char *help;   /* one line: what it is */
+    size_t offset;    /* of the field in its struct (offsetof) */
+    double lo, hi;    /* valid range of the shown value (-INFINITY, INFINITY:
+                         unbounded; a double must always be finite) */
+    unsigned flags;   /* SHIMMY_P_* */
+    double scale;     /* stored = shown x scale (deg shown, rad stored:
+                         pi / 180); 0 means 1 */
+    const char *help; /* one line: what it is */
 } shimmy_param;
 
 /* The value of row p in obj, in shown units (the field divided by scale). */
@@ -71,8 +71,8 @@ shimmy_status shimmy_param_check(const shimmy_param *t, size_t n, const void *ob
  * "'<text>' is not a number" or "<text> <unit>: must be <range> (<help>)";
  * obj is unchanged then.
  */
-shimmy_status shimmy_param_parse(const shimmy_param *p, void *obj, const char *text,
-                                 char *err, size_t errlen);
+shimmy_status shimmy_param_parse(const shimmy_param *p, void *obj, const char *text, char *err,
+                                 size_t errlen);
 
 /* The row with this key (or, with dashes, this option name without the
  * leading "--"), NULL when none. */

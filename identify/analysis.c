@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ingest/survey.h"
 #include "identify/identify.h"
 
 void ident_analysis_params_init(ident_analysis_params *p)
@@ -215,8 +216,12 @@ static shimmy_status tyre_from_gear(const ingest_gear *gear, ident_analysis *out
     return SHIMMY_OK;
 }
 
+/* data: the file the motion comes from (recording or motion file), named
+ * in the message of a fault of the data; the gear file's faults name the
+ * gear file themselves (tyre_from_gear). */
 static shimmy_status characterise(const ingest_gear *gear, const ident_analysis_params *p,
-                                  ident_analysis *out, char *err, size_t errlen)
+                                  const char *data, ident_analysis *out, char *err,
+                                  size_t errlen)
 {
     shimmy_status st = tyre_from_gear(gear, out, err, errlen);
     if (st != SHIMMY_OK)
@@ -229,6 +234,8 @@ static shimmy_status characterise(const ingest_gear *gear, const ident_analysis_
     in.a_m = out->a_m; /* tyre load: NULL when a is constant */
     st = ident_char_analyse(&in, &out->params, &out->result, err, errlen);
     free(reason);
+    if (st != SHIMMY_OK && data != NULL && data[0] != '\0')
+        shimmy_err_prefix(err, errlen, "%s", data);
     (void)p;
     return st;
 }
@@ -282,7 +289,7 @@ shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear 
         ident_plaus_recording(rec, gear, &p->plaus, &out->plaus);
     st = ident_motion_compute(rec, gear, &p->motion, &out->motion, err, errlen);
     if (st == SHIMMY_OK)
-        st = characterise(gear, p, out, err, errlen);
+        st = characterise(gear, p, rec->source_path, out, err, errlen);
     if (st == SHIMMY_OK && p->checks) {
         ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus);
         if (p->plaus.axis_sensitivity)
@@ -310,9 +317,29 @@ shimmy_status ident_analysis_run_motion(const ingest_gear *gear,
     out->from_motion_file = 1;
     shimmy_status st = gear_checks(gear, p, out, err, errlen);
     if (st == SHIMMY_OK)
-        st = characterise(gear, p, out, err, errlen);
+        st = characterise(gear, p, out->motion.file, out, err, errlen);
     if (st == SHIMMY_OK && p->checks)
         ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus);
+    return st;
+}
+
+shimmy_status ident_analysis_run_file(const char *input, const char *gear_path,
+                                      const ident_analysis_params *p, ingest_gear *gear,
+                                      ingest_recording *rec, ident_analysis *out, char *err,
+                                      size_t errlen)
+{
+    shimmy_status st;
+    if (ident_motion_file_detect(input)) {
+        st = ingest_gear_read(gear_path, gear, err, errlen);
+        if (st == SHIMMY_OK)
+            st = ident_motion_read(input, &out->motion, err, errlen);
+        if (st == SHIMMY_OK)
+            st = ident_analysis_run_motion(gear, p, out, err, errlen);
+        return st;
+    }
+    st = ingest_load(input, gear_path, gear, rec, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ident_analysis_run(rec, gear, p, out, err, errlen);
     return st;
 }
 

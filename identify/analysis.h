@@ -95,6 +95,20 @@ shimmy_status ident_analysis_run_motion(const ingest_gear *gear,
                                         ident_analysis *out, char *err, size_t errlen);
 
 /*
+ * The analysis of a file as `identify` and `compare` run it: a motion file
+ * (ident_motion_file_detect) is read and characterised
+ * (ident_analysis_run_motion), a recording is loaded (ingest_load: gear
+ * file, recording, SI) and analysed (ident_analysis_run). gear, rec and out
+ * must be initialised; the caller releases them (rec stays empty for a
+ * motion file). Every message names its file first: the gear file for its
+ * faults, the recording or motion file for those of the data.
+ */
+shimmy_status ident_analysis_run_file(const char *input, const char *gear_path,
+                                      const ident_analysis_params *p, ingest_gear *gear,
+                                      ingest_recording *rec, ident_analysis *out, char *err,
+                                      size_t errlen);
+
+/*
  * The JSON summary of DESIGN.md section 7 (schema
  * tests/schema/summary.schema.json): ident_char_summary_json plus
  * "recording" (input path), "input_kind" ("recording" | "motion"), "gear"

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/numeric.h"
 #include "dsp/dsp.h"
 #include "identify/char_internal.h"
 
@@ -38,18 +39,9 @@ void char_reason_add(char (*reasons)[IDENT_CHAR_REASON_LEN], size_t *n, const ch
     (*n)++;
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 double char_median(double *x, size_t n)
 {
-    if (n == 0)
-        return NAN;
-    qsort(x, n, sizeof *x, cmp_double);
-    return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+    return shimmy_median(x, n);
 }
 
 static int usable_sample(const ident_char_input *in, size_t i)
@@ -227,8 +219,8 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
     w->eta_m = fr.ratio;
     w->eta_se_m = fr.ratio_se;
     w->eta_over_a = fr.ratio / a;
-    w->xi_deg = fr.dphase_rad * CHAR_DEG;
-    w->xi_se_deg = fr.dphase_se_rad * CHAR_DEG;
+    w->xi_deg = fr.dphase_rad * SHIMMY_DEG_PER_RAD;
+    w->xi_se_deg = fr.dphase_se_rad * SHIMMY_DEG_PER_RAD;
     w->f_se_hz = fr.f_se_hz;
     w->growth_se_per_s = fr.g_se_per_s;
     w->r2_y = fr.r2[0];

@@ -34,7 +34,7 @@ shimmy_status ident_char_write_csv_stream(const ident_char_result *r, FILE *fp)
         fprintf(fp, "%.10g", w->t_start_s);
         double cols[] = {w->t_end_s,      w->t_mid_s,      w->f_hz,
                          w->v_mps,        w->lambda_m,     w->a_m,
-                         w->lambda_over_a, w->amp_y_m,     w->amp_psi_rad * CHAR_DEG,
+                         w->lambda_over_a, w->amp_y_m,     w->amp_psi_rad * SHIMMY_DEG_PER_RAD,
                          w->eta_m,        w->eta_over_a,   w->xi_deg,
                          w->growth_per_s, w->damping_ratio};
         for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++)
@@ -42,7 +42,7 @@ shimmy_status ident_char_write_csv_stream(const ident_char_result *r, FILE *fp)
         for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
             num(fp, w->w_over_a[m]);
         double extra[] = {w->f_se_hz, w->eta_se_m, w->xi_se_deg, w->growth_se_per_s,
-                          w->amp_psi_se_rad * CHAR_DEG, w->r2_y, w->r2_psi, w->r2,
+                          w->amp_psi_se_rad * SHIMMY_DEG_PER_RAD, w->r2_y, w->r2_psi, w->r2,
                           w->f0_hz};
         for (size_t c = 0; c < sizeof extra / sizeof extra[0]; c++)
             num(fp, extra[c]);

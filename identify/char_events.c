@@ -80,13 +80,13 @@ static ident_char_stat stat_xi(const ident_char_result *r, const ident_char_even
 {
     double sc = 0, ss = 0;
     for (size_t k = e->first; k <= e->last; k++) {
-        double x = r->windows[k].xi_deg / CHAR_DEG;
+        double x = r->windows[k].xi_deg / SHIMMY_DEG_PER_RAD;
         if (isfinite(x)) {
             sc += cos(x);
             ss += sin(x);
         }
     }
-    double mean = atan2(ss, sc) * CHAR_DEG;
+    double mean = atan2(ss, sc) * SHIMMY_DEG_PER_RAD;
     ident_char_stat s = {NAN, NAN, NAN, NAN};
     size_t n = 0;
     for (size_t k = e->first; k <= e->last; k++) {

@@ -3,9 +3,8 @@
 #ifndef SHIMMY_CHAR_INTERNAL_H
 #define SHIMMY_CHAR_INTERNAL_H
 
+#include "common/numeric.h"
 #include "identify/identify.h"
-
-#define CHAR_DEG (180.0 / M_PI)
 
 /* Appends a formatted sentence to a reasons list (dropped when full). */
 void char_reason_add(char (*reasons)[IDENT_CHAR_REASON_LEN], size_t *n, const char *fmt,

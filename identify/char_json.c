@@ -52,7 +52,7 @@ static json_t *event_json(const ident_char_result *r, const ident_char_event *e,
     put_stat(o, "eta_m", e->eta_m, 1);
     put_stat(o, "eta_over_a", e->eta_over_a, 1);
     put_stat(o, "xi_deg", e->xi_deg, 1);
-    put_stat(o, "amp_psi_deg", e->amp_psi_rad, CHAR_DEG);
+    put_stat(o, "amp_psi_deg", e->amp_psi_rad, SHIMMY_DEG_PER_RAD);
     put_stat(o, "amp_y_m", e->amp_y_m, 1);
     /* growth: the envelope fit; its _min/_max are the range of the windows'
      * own growth rates (and damping ratios) */
@@ -156,7 +156,7 @@ json_t *ident_char_summary_json(const ident_char_result *r, const ident_char_par
                   (json_int_t)r->hop_n, "count", (json_int_t)r->n_windows, "usable",
                   (json_int_t)r->n_usable, "present", (json_int_t)r->n_present,
                   "unusable_reasons", txt, "max_amp_psi_outside_events_deg",
-                  num(r->max_amp_psi_quiet_rad * CHAR_DEG)));
+                  num(r->max_amp_psi_quiet_rad * SHIMMY_DEG_PER_RAD)));
     json_t *events = json_array();
     for (size_t i = 0; i < r->n_events; i++)
         json_array_append_new(events, event_json(r, &r->events[i], i));

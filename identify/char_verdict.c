@@ -49,10 +49,10 @@ static void judge_event(const ident_char_result *r, const ident_char_params *p,
         "oscillation from %.2f to %.2f s (%zu windows with yaw amplitude >= %.3g deg "
         "and R^2 >= %.2f): f = %.2f Hz (%.2f-%.2f), lambda = %.1fa = %.2f m, "
         "eta = %.2fa = %.3f m, xi = %.1f deg, yaw amplitude up to %.3g deg",
-        e->t_start_s, e->t_end_s, nwin, p->min_amp_psi_rad * CHAR_DEG, p->min_r2,
+        e->t_start_s, e->t_end_s, nwin, p->min_amp_psi_rad * SHIMMY_DEG_PER_RAD, p->min_r2,
         e->f_hz.median, e->f_hz.min, e->f_hz.max, e->lambda_over_a.median,
         e->lambda_m.median, e->eta_over_a.median, e->eta_m.median, e->xi_deg.median,
-        e->amp_psi_rad.max * CHAR_DEG);
+        e->amp_psi_rad.max * SHIMMY_DEG_PER_RAD);
     /* windows right after the event that are not usable: say so */
     if (e->last + 1 < r->n_windows && !r->windows[e->last + 1].usable) {
         size_t k = e->last + 1, c = 0;
@@ -204,7 +204,7 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
             snprintf(margin, sizeof margin,
                      "the largest yaw amplitude of a converged fit outside events is "
                      "%.3g deg",
-                     r->max_amp_psi_quiet_rad * CHAR_DEG);
+                     r->max_amp_psi_quiet_rad * SHIMMY_DEG_PER_RAD);
         else
             snprintf(margin, sizeof margin,
                      "no fit outside events converged to a frequency in the band");
@@ -213,7 +213,7 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
                         "verdict none: no oscillation above the thresholds: %zu of %zu "
                         "usable windows meet yaw amplitude >= %.3g deg and R^2 >= %.2f "
                         "(an event needs %zu in a row); %s",
-                        r->n_present, r->n_usable, p->min_amp_psi_rad * CHAR_DEG,
+                        r->n_present, r->n_usable, p->min_amp_psi_rad * SHIMMY_DEG_PER_RAD,
                         p->min_r2, p->min_event_windows, margin);
         return SHIMMY_OK;
     }

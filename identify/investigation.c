@@ -102,15 +102,13 @@ static json_t *landing_json(const ident_landing *L, const ident_landing_params *
     }
     int bad = 0;
     bad |= json_object_set_new(o, "t_touchdown_s", num_or_null(L->t_touchdown_s));
-    bad |= json_object_set_new(o, "touchdown_by", L->touchdown_by[0]
-                                                      ? json_string(L->touchdown_by)
-                                                      : json_null());
+    bad |= json_object_set_new(
+        o, "touchdown_by", L->touchdown_by[0] ? json_string(L->touchdown_by) : json_null());
     bad |= json_object_set_new(o, "on_ground_at_start", json_boolean(L->on_ground_at_start));
     for (size_t k = 0; k < L->n_contacts; k++)
-        bad |= json_array_append_new(contacts,
-                                     json_pack("{s:o, s:o}", "t_contact_s",
-                                               num_or_null(L->t_contact_s[k]), "t_liftoff_s",
-                                               num_or_null(L->t_liftoff_s[k])));
+        bad |= json_array_append_new(
+            contacts, json_pack("{s:o, s:o}", "t_contact_s", num_or_null(L->t_contact_s[k]),
+                                "t_liftoff_s", num_or_null(L->t_liftoff_s[k])));
     bad |= json_object_set_new(o, "contacts", contacts);
     for (size_t k = 0; k < L->n_wheels; k++) {
         char name[128];
@@ -134,11 +132,9 @@ static json_t *landing_json(const ident_landing *L, const ident_landing_params *
 
 json_t *ident_investigation_summary_json(const ident_investigation *inv)
 {
-    json_t *root =
-        ident_analysis_summary_json(&inv->an, inv->recording_path, inv->gear_path);
+    json_t *root = ident_analysis_summary_json(&inv->an, inv->recording_path, inv->gear_path);
     json_t *land = landing_json(&inv->landing, &inv->landing_params, &inv->an.motion);
-    if (root == NULL || land == NULL ||
-        json_object_set_new(root, "landing", land) != 0 ||
+    if (root == NULL || land == NULL || json_object_set_new(root, "landing", land) != 0 ||
         json_object_set_new(root, "analysis_date", json_string(inv->date)) != 0) {
         if (root == NULL)
             json_decref(land);

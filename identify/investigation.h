@@ -26,13 +26,13 @@
 #include "ingest/survey.h"
 
 typedef struct ident_investigation {
-    char *recording_path;      /* as given (owned copy) */
-    char *gear_path;           /* as given (owned copy) */
-    char date[64];             /* of the analysis, "YYYY-MM-DD HH:MM UTC";
-                                  SOURCE_DATE_EPOCH (seconds) fixes it */
+    char *recording_path; /* as given (owned copy) */
+    char *gear_path;      /* as given (owned copy) */
+    char date[64];        /* of the analysis, "YYYY-MM-DD HH:MM UTC";
+                             SOURCE_DATE_EPOCH (seconds) fixes it */
     ingest_gear gear;
-    ingest_recording rec;      /* in SI, with the clipping flags of step 3 */
-    ident_analysis an;         /* motion, characteristics, verdict */
+    ingest_recording rec; /* in SI, with the clipping flags of step 3 */
+    ident_analysis an;    /* motion, characteristics, verdict */
     ingest_survey_result survey;
     ident_landing_params landing_params; /* as used (defaults) */
     ident_landing landing;

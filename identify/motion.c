@@ -308,8 +308,9 @@ static const ingest_channel *gear_channel_data(const ingest_recording *rec,
 }
 
 /* Ground speed and strut deflection (identify/motion.h step 8). */
+/* *named: set to 1 when the error names the gear file (its own fault). */
 static shimmy_status operating(const ingest_recording *rec, const ingest_gear *gear,
-                               ident_motion *m, double t0, double fs, char *err,
+                               ident_motion *m, double t0, double fs, int *named, char *err,
                                size_t errlen)
 {
     shimmy_status st = SHIMMY_OK;
@@ -359,7 +360,7 @@ static shimmy_status operating(const ingest_recording *rec, const ingest_gear *g
                  gs->name);
     } else if (m->n_wheels > 0) {
         double re = gear->rolling_radius_m;
-        if (!(re > 0.0))
+        if (!(re > 0.0) && (*named = 1))
             return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                                "%s: [gear] rolling_radius is needed: the ground speed comes "
                                "from wheel speed x R_e (no ground_speed channel)",
@@ -440,9 +441,12 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
     for (int c = 0; c < MO_NCOMP; c++)
         dsp_gaps_init(&g[c]);
 
+    int named = 0; /* 1: the message names its file (the gear file) */
     st = choose_layout(gear, p, &L, m, err, errlen);
-    if (st != SHIMMY_OK)
+    if (st != SHIMMY_OK) {
+        named = 1; /* ident_layout_from_gear names the gear file */
         goto done;
+    }
     int integrated = L.kind == IDENT_LAYOUT_ACCELERATION;
     int roll = L.is_solved[IDENT_ROLL];
     int used[MO_NCOMP] = {1, 1, roll};
@@ -469,6 +473,7 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
     if (roll) {
         set->loaded_radius_m = gear->loaded_radius_m;
         if (!(gear->loaded_radius_m > 0.0)) {
+            named = 1;
             st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                              "%s: [gear] loaded_radius is needed: roll is observable and "
                              "y_c = y_axle + R phi",
@@ -617,9 +622,13 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
     note_invalid(m, IDENT_MOTION_YAW, "yaw (psi)");
     if (roll)
         note_invalid(m, IDENT_MOTION_ROLL, "roll (phi)");
-    st = operating(rec, gear, m, in.t0, fs, err, errlen);
+    st = operating(rec, gear, m, in.t0, fs, &named, err, errlen);
 
 done:
+    /* Who names the file: the gear file's faults say so themselves (layout,
+     * radii); every other fault found here is in the recording's data. */
+    if (st != SHIMMY_OK && !named && rec->source_path != NULL && rec->source_path[0])
+        shimmy_err_prefix(err, errlen, "%s", rec->source_path);
     for (int c = 0; c < MO_NCOMP; c++) {
         free(comp[c]);
         free(rel[c]);

@@ -208,6 +208,9 @@ typedef struct ident_motion {
                             or read from a motion file (not written there).
                             For the report's spectrogram. */
     ident_motion_settings settings;
+    char file[IDENT_MOTION_TEXT]; /* the motion file it was read from
+                            (ident_motion_read), "" when computed: named in
+                            the messages of later stages */
     size_t n_notes;
     char **notes;        /* sentences about what was assumed or repaired */
 } ident_motion;

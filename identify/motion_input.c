@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/numeric.h"
 #include "dsp/dsp.h"
 #include "identify/motion_internal.h"
 
@@ -40,52 +41,6 @@ typedef struct chan {
     unsigned char *bad;
 } chan;
 
-/* The k-th smallest of v[0..n) (0-based, k < n), partially reordering v:
- * Hoare's selection with a median-of-three pivot, O(n) on average (a full
- * sort of every channel for its median was the motion stage's largest
- * cost). */
-static double select_kth(double *v, size_t n, size_t k)
-{
-    size_t lo = 0, hi = n - 1;
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        double a = v[lo], b = v[mid], c = v[hi];
-        double piv = a < b ? (b < c ? b : (a < c ? c : a)) : (a < c ? a : (b < c ? c : b));
-        size_t i = lo, j = hi;
-        for (;;) {
-            while (v[i] < piv)
-                i++;
-            while (v[j] > piv)
-                j--;
-            if (i >= j)
-                break;
-            double t = v[i];
-            v[i] = v[j];
-            v[j] = t;
-            i++;
-            j--;
-        }
-        /* v[lo..j] <= piv <= v[j+1..hi] */
-        if (k <= j)
-            hi = j;
-        else
-            lo = j + 1;
-    }
-    return v[k];
-}
-
-/* Median of v[0..m) (m > 0), reordering v. */
-static double median_of(double *v, size_t m)
-{
-    double upper = select_kth(v, m, m / 2);
-    if (m % 2)
-        return upper;
-    /* the lower middle is the largest of the part below m / 2 */
-    double lower = v[0];
-    for (size_t i = 1; i < m / 2; i++)
-        lower = v[i] > lower ? v[i] : lower;
-    return 0.5 * (lower + upper);
-}
 
 /* Plateaus (identify/motion.h step 3): runs of >= min_run equal samples beyond
  * frac of the largest deviation from the median. Returns samples flagged. */
@@ -111,7 +66,7 @@ static size_t flag_plateaus(const double *x, size_t n, const ingest_clip_params 
         }
     size_t flagged = 0;
     if (m > 0 && lo < hi) {
-        double med = median_of(v, m);
+        double med = shimmy_median(v, m);
         double dev = fmax(hi - med, med - lo), tol = cp->rel_tol * (hi - lo);
         size_t i = 0;
         while (i < n) {

@@ -15,9 +15,9 @@
 #include <jansson.h>
 #include <matio.h>
 
+#include "common/numeric.h"
 #include "identify/motion_internal.h"
 
-#define DEG_PER_RAD (180.0 / M_PI)
 
 typedef enum { K_TEXT, K_DOUBLE, K_SIZE, K_INT } key_kind;
 
@@ -166,7 +166,7 @@ static shimmy_status write_csv(const ident_motion *m, const char *path, char *er
     fputs(",valid\n", fp);
     for (size_t i = 0; i < m->n; i++) {
         double row[7] = {m->t_s[i], m->y_axle_m[i], m->y_c_m[i],
-                         m->psi_rad[i] * DEG_PER_RAD, m->phi_rad[i] * DEG_PER_RAD,
+                         m->psi_rad[i] * SHIMMY_DEG_PER_RAD, m->phi_rad[i] * SHIMMY_DEG_PER_RAD,
                          m->v_mps[i], m->strut_m ? m->strut_m[i] : NAN};
         for (int c = 0; c < 7; c++) {
             if (c == 6 && m->strut_m == NULL)
@@ -365,8 +365,8 @@ static shimmy_status read_csv(const char *path, ident_motion *m, char *err, size
         m->t_s[i] = v[C_T];
         m->y_axle_m[i] = v[C_YA];
         m->y_c_m[i] = v[C_YC];
-        m->psi_rad[i] = v[C_PSI] / DEG_PER_RAD;
-        m->phi_rad[i] = v[C_PHI] / DEG_PER_RAD;
+        m->psi_rad[i] = v[C_PSI] / SHIMMY_DEG_PER_RAD;
+        m->phi_rad[i] = v[C_PHI] / SHIMMY_DEG_PER_RAD;
         m->v_mps[i] = v[C_V];
         if (strut)
             m->strut_m[i] = v[C_STRUT];
@@ -464,8 +464,8 @@ static shimmy_status write_mat(const ident_motion *m, const char *path, char *er
                          "%s: cannot create the MAT file", path);
     if (st == SHIMMY_OK) {
         for (size_t i = 0; i < m->n; i++) {
-            deg[i] = m->psi_rad[i] * DEG_PER_RAD;
-            deg[m->n + i] = m->phi_rad[i] * DEG_PER_RAD;
+            deg[i] = m->psi_rad[i] * SHIMMY_DEG_PER_RAD;
+            deg[m->n + i] = m->phi_rad[i] * SHIMMY_DEG_PER_RAD;
         }
         int rc = mat_put(mat, "time_s", MAT_C_DOUBLE, MAT_T_DOUBLE, m->n, m->t_s);
         rc |= mat_put(mat, "y_axle_m", MAT_C_DOUBLE, MAT_T_DOUBLE, m->n, m->y_axle_m);
@@ -596,8 +596,8 @@ static shimmy_status read_mat(const char *path, ident_motion *m, char *err, size
     if (st == SHIMMY_OK) {
         m->n = n;
         for (size_t i = 0; i < n; i++) {
-            m->psi_rad[i] /= DEG_PER_RAD;
-            m->phi_rad[i] /= DEG_PER_RAD;
+            m->psi_rad[i] /= SHIMMY_DEG_PER_RAD;
+            m->phi_rad[i] /= SHIMMY_DEG_PER_RAD;
         }
         matvar_t *s = Mat_VarRead(mat, "settings");
         double rate = NAN;
@@ -668,6 +668,8 @@ shimmy_status ident_motion_read(const char *path, ident_motion *out, char *err, 
         st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: incomplete motion", path);
     if (st != SHIMMY_OK)
         ident_motion_release(out);
+    else
+        snprintf(out->file, sizeof out->file, "%s", path);
     return st;
 }
 

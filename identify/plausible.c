@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/numeric.h"
 #include "identify/identify.h"
 
 void ident_plaus_params_init(ident_plaus_params *p)
@@ -146,12 +147,6 @@ static void bin_means(const ingest_recording *rec, const ingest_channel *c, doub
         mean[k] = count[k] > 0 && 4 * count[k] >= most ? mean[k] / (double)count[k] : NAN;
 }
 
-static int cmp_double(const void *x, const void *y)
-{
-    double u = *(const double *)x, v = *(const double *)y;
-    return (u > v) - (u < v);
-}
-
 /* Median of the finite values of x[0..n) (reorders a copy in buf). */
 static double median_of(const double *x, size_t n, double *buf)
 {
@@ -159,10 +154,7 @@ static double median_of(const double *x, size_t n, double *buf)
     for (size_t i = 0; i < n; i++)
         if (isfinite(x[i]))
             buf[c++] = x[i];
-    if (c == 0)
-        return NAN;
-    qsort(buf, c, sizeof *buf, cmp_double);
-    return c % 2 ? buf[c / 2] : 0.5 * (buf[c / 2 - 1] + buf[c / 2]);
+    return shimmy_median(buf, c);
 }
 
 static const ingest_gear_channel *first_of(const ingest_gear *gear, ingest_role role)

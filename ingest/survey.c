@@ -38,8 +38,8 @@ void ingest_survey_release(ingest_survey_result *s)
 }
 
 shimmy_status ingest_survey(ingest_recording *rec, const ingest_time_params *tp,
-                            const ingest_clip_params *cp, ingest_survey_result *out,
-                            char *err, size_t errlen)
+                            const ingest_clip_params *cp, ingest_survey_result *out, char *err,
+                            size_t errlen)
 {
     ingest_survey_release(out);
     if (tp != NULL)
@@ -58,14 +58,13 @@ shimmy_status ingest_survey(ingest_recording *rec, const ingest_time_params *tp,
     out->n_channels = nc;
     shimmy_status st = SHIMMY_OK;
     for (size_t i = 0; i < nt && st == SHIMMY_OK; i++)
-        st = ingest_check_timebase(&rec->timebases[i], &out->time_params, &out->time[i],
-                                   err, errlen);
+        st = ingest_check_timebase(&rec->timebases[i], &out->time_params, &out->time[i], err,
+                                   errlen);
     for (size_t c = 0; c < nc && st == SHIMMY_OK; c++) {
         ingest_channel *ch = &rec->channels[c];
         st = ingest_channel_stats_compute(rec, ch, &out->clip_params,
                                           ch->timebase < nt ? &out->time[ch->timebase] : NULL,
-                                          &out->stats[c], err,
-                                          errlen);
+                                          &out->stats[c], err, errlen);
     }
     if (st != SHIMMY_OK) {
         /* the checks see arrays, not files: the file is named here */

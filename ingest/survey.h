@@ -30,8 +30,8 @@ shimmy_status ingest_load(const char *rec_path, const char *gear_path, ingest_ge
  * record per channel (arrays owned). */
 typedef struct ingest_survey_result {
     size_t n_timebases, n_channels;
-    ingest_time_result *time;     /* [n_timebases] */
-    ingest_channel_stats *stats;  /* [n_channels] */
+    ingest_time_result *time;       /* [n_timebases] */
+    ingest_channel_stats *stats;    /* [n_channels] */
     ingest_time_params time_params; /* as used */
     ingest_clip_params clip_params; /* as used */
 } ingest_survey_result;
@@ -47,7 +47,7 @@ void ingest_survey_release(ingest_survey_result *s);
  * first. Errors name the recording's file first.
  */
 shimmy_status ingest_survey(ingest_recording *rec, const ingest_time_params *tp,
-                            const ingest_clip_params *cp, ingest_survey_result *out,
-                            char *err, size_t errlen);
+                            const ingest_clip_params *cp, ingest_survey_result *out, char *err,
+                            size_t errlen);
 
 #endif /* SHIMMY_INGEST_SURVEY_H */

@@ -1,6 +1,7 @@
 /* analysis_report.c - the investigation report of `shimmy analyse`
  * (report.h, "The investigation report"): figures to figures/NN_name.png
  * and .svg, and the same document as report.pdf and report.html. */
+#include "common/numeric.h"
 #include "report/analysis_internal.h"
 
 #include <ctype.h>
@@ -11,7 +12,6 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#define RAD2DEG 57.295779513082320876798
 #define NOMEM(err, errlen) shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "report: out of memory")
 
 void report_analysis_params_init(report_analysis_params *p)
@@ -149,7 +149,7 @@ static void verdict_text(sbuf *b, const report_analysis *in)
            "leading ψ by ξ = %.0f°, yaw amplitude up to %.2f°.",
            ev->f_hz.median, ev->f_hz.min, ev->f_hz.max, ev->t_start_s, ev->t_end_s,
            ev->v_mps.median, ev->lambda_m.median, ev->lambda_over_a.median, ev->eta_m.median,
-           ev->eta_over_a.median, ev->xi_deg.median, RAD2DEG * ev->amp_psi_rad.max);
+           ev->eta_over_a.median, ev->xi_deg.median, SHIMMY_DEG_PER_RAD * ev->amp_psi_rad.max);
     if (ev->verdict == IDENT_VERDICT_FORCED) {
         sb_add(b,
                " Its frequency is locked to the wheel rotation (within %.3g %% of harmonic %d "
@@ -222,7 +222,7 @@ static shimmy_status event_table(report_doc *doc, ra_arena *a, const report_anal
     static const char *const unit[] = {"Hz", "m/s", "m", "-", "m", "-", "deg", "deg", "mm"};
     static const char *const fmt[] = {"%.2f", "%.1f", "%.3f", "%.1f", "%.3f",
                                       "%.2f", "%.1f", "%.2f", "%.1f"};
-    static const double scale[] = {1, 1, 1, 1, 1, 1, 1, RAD2DEG, 1e3};
+    static const double scale[] = {1, 1, 1, 1, 1, 1, 1, SHIMMY_DEG_PER_RAD, 1e3};
     enum { NQ = 9, NR = NQ + 2, NC = 5 };
     const char **cells = ra_alloc(a, NR * NC * sizeof *cells);
     if (cells == NULL)
@@ -401,7 +401,7 @@ static shimmy_status settings(report_doc *doc, ra_arena *a, const report_analysi
     kv(&k, "oscillation present",
        ra_printf(a, "yaw amplitude >= %.3g deg and joint R² >= %.2g; events of >= %zu windows; "
                     "speed >= %.3g m/s",
-                 RAD2DEG * cp->min_amp_psi_rad, cp->min_r2, cp->min_event_windows,
+                 SHIMMY_DEG_PER_RAD * cp->min_amp_psi_rad, cp->min_r2, cp->min_event_windows,
                  cp->v_min_mps));
     kv(&k, "growth",
        ra_printf(a, "envelope fit over the longest run of >= %zu windows with ln-residual RMS "
@@ -606,8 +606,8 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
             "No event: no run of at least %zu usable windows with an oscillation (yaw "
             "amplitude >= %.3g deg, R² >= %.2g). The largest yaw amplitude of the usable "
             "windows outside events was %s deg. %zu of %zu windows were usable.",
-            an->params.min_event_windows, RAD2DEG * an->params.min_amp_psi_rad,
-            an->params.min_r2, num(a, RAD2DEG * r->max_amp_psi_quiet_rad, "%.3g"),
+            an->params.min_event_windows, SHIMMY_DEG_PER_RAD * an->params.min_amp_psi_rad,
+            an->params.min_r2, num(a, SHIMMY_DEG_PER_RAD * r->max_amp_psi_quiet_rad, "%.3g"),
             r->n_usable, r->n_windows);
         TRY(report_doc_paragraph(doc, why, err, errlen));
     }

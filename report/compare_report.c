@@ -12,11 +12,11 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "common/numeric.h"
 #include "report/analysis_internal.h"
 #include "identify/compare.h"
 #include "report/report.h"
 
-#define RAD2DEG 57.295779513082320876798
 #define NOMEM(err, errlen) shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "report: out of memory")
 #define TRY(x)                                 \
     do {                                       \
@@ -97,8 +97,8 @@ static shimmy_status fig_axle(const report_comparison *in, ra_figs *fs, char *er
             return NOMEM(err, errlen);
         for (size_t i = 0; i < c->n; i++) {
             y[s][i] = 1e3 * c->y_c_m[s][i];
-            psi[s][i] = RAD2DEG * c->psi_rad[s][i];
-            env[s][i] = RAD2DEG * c->envelope_rad[s][i];
+            psi[s][i] = SHIMMY_DEG_PER_RAD * c->psi_rad[s][i];
+            env[s][i] = SHIMMY_DEG_PER_RAD * c->envelope_rad[s][i];
         }
     }
     static const char *const who[2] = {"measured", "simulated"};

@@ -3,12 +3,12 @@
  * window with standard errors (6.11), amplitudes with the growth fits, the
  * stability-circle plot of each event (2.15 with the measured windows) and
  * the robustness of the verdict per tyre model. */
+#include "common/numeric.h"
 #include "report/analysis_internal.h"
 
 #include <math.h>
 #include <string.h>
 
-#define RAD2DEG 57.295779513082320876798
 #define NOMEM(err, errlen) shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "report: out of memory")
 
 long report_analysis_main_event(const ident_char_result *r)
@@ -63,7 +63,7 @@ shimmy_status ra_fig_axle(const report_analysis *in, const report_analysis_param
         return NOMEM(err, errlen);
     for (size_t i = 0; i < m->n; i++) {
         yc[i] = 1e3 * m->y_c_m[i];
-        psi[i] = RAD2DEG * m->psi_rad[i];
+        psi[i] = SHIMMY_DEG_PER_RAD * m->psi_rad[i];
     }
     ra_series s1, s2;
     if (ra_reduce(a, m->t_s, yc, m->n, x0, x1, p->plot_columns, &s1) ||
@@ -212,9 +212,9 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
             continue;
         double xi = xi_near(w->xi_deg, xi_ref);
         double val[NQ] = {w->f_hz, w->lambda_over_a, xi, w->eta_over_a,
-                          RAD2DEG * w->amp_psi_rad, 1e3 * w->amp_y_m};
+                          SHIMMY_DEG_PER_RAD * w->amp_psi_rad, 1e3 * w->amp_y_m};
         double se[NQ] = {w->f_se_hz, w->lambda_over_a * w->f_se_hz / w->f_hz, w->xi_se_deg,
-                         w->eta_se_m / av, RAD2DEG * w->amp_psi_se_rad, NAN};
+                         w->eta_se_m / av, SHIMMY_DEG_PER_RAD * w->amp_psi_se_rad, NAN};
         for (int q = 0; q < NQ; q++) {
             v[q][k][i] = val[q];
             if (isfinite(se[q])) {
@@ -272,7 +272,7 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
                     if (w->usable && w->present && w->amp_psi_rad > 0.0 &&
                         w->t_mid_s >= ev->growth_t0_s - 1e-9 &&
                         w->t_mid_s <= ev->growth_t1_s + 1e-9) {
-                        sum += log(RAD2DEG * w->amp_psi_rad) - ev->growth_per_s * w->t_mid_s;
+                        sum += log(SHIMMY_DEG_PER_RAD * w->amp_psi_rad) - ev->growth_per_s * w->t_mid_s;
                         cnt++;
                     }
                 }
@@ -320,7 +320,7 @@ shimmy_status ra_fig_characteristics(const report_analysis *in,
         a,
         "Windows without an oscillation (yaw amplitude below %.3g deg or joint R² below "
         "%.2g, or no converged fit in %g-%g Hz) are omitted.",
-        RAD2DEG * cp->min_amp_psi_rad, cp->min_r2, cp->fit.band_lo_hz, cp->fit.band_hi_hz);
+        SHIMMY_DEG_PER_RAD * cp->min_amp_psi_rad, cp->min_r2, cp->fit.band_lo_hz, cp->fit.band_hi_hz);
     const char *cap = ra_printf(
         a,
         "Characteristics per analysis window (thesis figure 6.11): frequency f, wavelength "

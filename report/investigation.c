@@ -17,8 +17,8 @@ shimmy_status report_write_json(const struct json_t *root, const char *path, cha
         return st;
     /* 15 significant digits: every measured quantity is far less precise,
      * and 0.05 stays 0.05 for the reader. */
-    if (json_dumpf(root, af.fp, JSON_INDENT(2) | JSON_PRESERVE_ORDER |
-                                    JSON_REAL_PRECISION(15)) != 0 ||
+    if (json_dumpf(root, af.fp,
+                   JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(15)) != 0 ||
         fputc('\n', af.fp) == EOF) {
         shimmy_afile_abort(&af);
         return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed", path);
@@ -90,8 +90,8 @@ shimmy_status report_investigation_write(const ident_investigation *inv,
                                          char *err, size_t errlen)
 {
     char *path = shimmy_adir_file(dir, "characteristics.csv", err, errlen);
-    shimmy_status st = path ? ident_char_write_csv(&inv->an.result, path, err, errlen)
-                            : SHIMMY_ERR_NOMEM;
+    shimmy_status st =
+        path ? ident_char_write_csv(&inv->an.result, path, err, errlen) : SHIMMY_ERR_NOMEM;
     free(path);
     if (st != SHIMMY_OK)
         return st;

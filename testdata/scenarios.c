@@ -3,6 +3,7 @@
  * Seed 0 is the nominal set; another seed draws each varied parameter
  * uniformly in its range (xoshiro256** stream of the seed), and places the
  * random runway bumps. */
+#include "common/numeric.h"
 #include "testdata/testdata.h"
 #include "testdata/td_internal.h"
 
@@ -10,7 +11,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#define DEG (M_PI / 180.0)
 
 /* ------------------------------------------------------------- helpers -- */
 
@@ -254,7 +254,7 @@ static void make_flight228(builder *b)
     e->present = 1;
     /* Draws in a fixed order (initialiser expressions are unsequenced). */
     double g = vary(b, "growth_per_s", log(7.0) / 1.6, log(5.0) / 1.6, log(9.0) / 1.6);
-    double amp = vary(b, "yaw_amp_rad", 0.8 * DEG, 0.6 * DEG, 1.0 * DEG);
+    double amp = vary(b, "yaw_amp_rad", 0.8 * SHIMMY_RAD_PER_DEG, 0.6 * SHIMMY_RAD_PER_DEG, 1.0 * SHIMMY_RAD_PER_DEG);
     double f_mid = vary(b, "f_mid_hz", 12.85, 12.7, 13.0);
     double df = vary(b, "df_hz", -1.3, -1.5, -1.1);
     e->yaw = (testdata_wave){
@@ -322,7 +322,7 @@ static void growing_event(builder *b)
     testdata_scenario *s = b->scn;
     testdata_event *e = &s->event;
     e->present = 1;
-    double amp = vary(b, "yaw_amp_rad", 0.3 * DEG, 0.2 * DEG, 0.4 * DEG);
+    double amp = vary(b, "yaw_amp_rad", 0.3 * SHIMMY_RAD_PER_DEG, 0.2 * SHIMMY_RAD_PER_DEG, 0.4 * SHIMMY_RAD_PER_DEG);
     double g = vary(b, "growth_per_s", 0.8, 0.6, 1.0);
     double f0 = vary(b, "f0_hz", 11.0, 10.0, 12.0);
     e->yaw = (testdata_wave){
@@ -387,7 +387,7 @@ static void make_damped(builder *b)
     add_bump(s, 3.45, 0.15, 0.010); /* the disturbance */
     testdata_event *e = &s->event;
     e->present = 1;
-    double amp = vary(b, "yaw_amp_rad", 1.5 * DEG, 1.0 * DEG, 2.0 * DEG);
+    double amp = vary(b, "yaw_amp_rad", 1.5 * SHIMMY_RAD_PER_DEG, 1.0 * SHIMMY_RAD_PER_DEG, 2.0 * SHIMMY_RAD_PER_DEG);
     double g = vary(b, "growth_per_s", -3.0, -4.0, -2.0);
     double f0 = vary(b, "f0_hz", 14.0, 13.0, 15.0);
     e->yaw = (testdata_wave){
@@ -426,7 +426,7 @@ static void make_forced(builder *b)
     /* Constant deceleration: V is linear in t, so f = V / (2 pi R_e) is the
      * linear law f0 + f1 (t - t_ref) exactly. */
     double v_ref = s->speed.v_td_mps - d * (t_ref - s->landing.t_td1_s);
-    double amp = vary(b, "yaw_amp_rad", 0.25 * DEG, 0.15 * DEG, 0.35 * DEG);
+    double amp = vary(b, "yaw_amp_rad", 0.25 * SHIMMY_RAD_PER_DEG, 0.15 * SHIMMY_RAD_PER_DEG, 0.35 * SHIMMY_RAD_PER_DEG);
     e->yaw = (testdata_wave){
         .amp = amp,
         .growth_per_s = 0.0,

@@ -2,13 +2,13 @@
  * parameter the generator used, so that a test can compare an analysis
  * against exact values. Keys are documented in testdata/README.md. Reals are
  * written with 17 significant digits (they read back to the same doubles). */
+#include "common/numeric.h"
 #include "testdata/testdata.h"
 
 #include <jansson.h>
 #include <math.h>
 #include <string.h>
 
-#define DEG (M_PI / 180.0)
 #define TABLE_STEP_S 0.05 /* spacing of the characteristics table */
 
 static const char *quantity_name(testdata_quantity q)
@@ -52,7 +52,7 @@ static json_t *vec3(const double *v)
 static double circle_value(const testdata_scenario *s, double lambda, double eta,
                            double xi_deg)
 {
-    double x = eta * cos(xi_deg * DEG), y = eta * sin(xi_deg * DEG);
+    double x = eta * cos(xi_deg * SHIMMY_RAD_PER_DEG), y = eta * sin(xi_deg * SHIMMY_RAD_PER_DEG);
     double a = s->a_m, sg = s->sigma_m, tp = s->tp_m;
     return x * x + y * y + (sg + a - tp) * x +
            (lambda / (2.0 * M_PI) - 2.0 * M_PI * sg * (tp + a) / lambda) * y -
@@ -121,11 +121,11 @@ static json_t *event_json(const testdata_scenario *s)
     setn(roll, "phase_deg", e->roll_phase_deg);
     json_object_set_new(o, "roll", roll);
     /* The axle-centre phasor relative to psi: eta e^{j xi} - R rho e^{j zeta}. */
-    double re = e->eta_m * cos(e->xi_deg * DEG) -
-                s->loaded_radius_m * e->roll_ratio * cos(e->roll_phase_deg * DEG);
-    double im = e->eta_m * sin(e->xi_deg * DEG) -
-                s->loaded_radius_m * e->roll_ratio * sin(e->roll_phase_deg * DEG);
-    double xa = atan2(im, re) / DEG;
+    double re = e->eta_m * cos(e->xi_deg * SHIMMY_RAD_PER_DEG) -
+                s->loaded_radius_m * e->roll_ratio * cos(e->roll_phase_deg * SHIMMY_RAD_PER_DEG);
+    double im = e->eta_m * sin(e->xi_deg * SHIMMY_RAD_PER_DEG) -
+                s->loaded_radius_m * e->roll_ratio * sin(e->roll_phase_deg * SHIMMY_RAD_PER_DEG);
+    double xa = atan2(im, re) / SHIMMY_RAD_PER_DEG;
     json_t *axle = json_object();
     setn(axle, "eta_m", hypot(re, im));
     setn(axle, "xi_deg", xa < 0.0 ? xa + 360.0 : xa);

@@ -186,8 +186,8 @@ static void stale_temporaries_are_removed_live_ones_kept(void **state)
 {
     (void)state;
     char *dir = test_support_tmpdir();
-    char out[512], dead_nolock[600], dead_lock[600], live_lock[600], live_pid[600],
-        f[700], err[SHIMMY_ERRLEN];
+    char out[512], dead_nolock[600], dead_lock[600], live_lock[600], live_pid[600], f[700],
+        err[SHIMMY_ERRLEN];
     snprintf(out, sizeof out, "%s/out", dir);
     /* a pid that is not running: a child that has exited and been reaped */
     pid_t child = fork();

@@ -182,6 +182,11 @@ expect_error "identify: not a MAT-file" 1 "bad.mat: not a MAT-file" \
 head -n 1 "$S.csv" >"$T/trunc.csv"
 expect_error "identify: CSV without data rows" 1 "trunc.csv:[12]: no data rows after the header" \
     identify "$T/trunc.csv" --gear "$S.gear" -o "$T/o.csv" --json "$T/o.json"
+# who names the file: a fault of a motion file's data names the motion file
+head -n 300 "$T/shimmy-3.motion.csv" >"$T/few.motion.csv"
+expect_error "identify: a too short motion file is named first" 1 \
+    "^shimmy: [^ ]*few.motion.csv: record of .* is shorter than one analysis window" \
+    identify "$T/few.motion.csv" --gear "$S.gear" -o "$T/few.csv"
 head -c 3000 "$T/shimmy-3.motion.csv" >"$T/trunc.motion.csv"
 expect_error "identify: truncated motion file" 1 "trunc.motion.csv:[0-9]+: " \
     identify "$T/trunc.motion.csv" --gear "$S.gear" -o "$T/o.csv"

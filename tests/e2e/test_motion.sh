@@ -28,6 +28,12 @@ T=$E2E_TMP
 "$SHIMMY" simulate flight228 -o "$T/f228.csv" --seed 2 2>/dev/null
 "$SHIMMY" simulate roll -o "$T/roll.mat" 2>/dev/null
 "$SHIMMY" simulate shimmy -o "$T/shimmy.csv" --seed 4 2>/dev/null
+# who names the file: a fault of the recording's data names the recording
+# (the library says it; the command adds nothing)
+head -n 500 "$T/f228.csv" >"$T/short.csv"
+expect_error "motion: a too short recording is named first" 1 \
+    "^shimmy: [^ ]*short.csv: motion: the record is too short" \
+    motion "$T/short.csv" --gear "$T/f228.gear" -o "$T/m.csv"
 expect_error "motion: missing recording" 1 "no/such.csv" \
     motion no/such.csv --gear "$T/f228.gear" -o "$T/m.csv"
 

@@ -1,0 +1,22 @@
+/*
+ * common/numeric.h - small numerics every part shares: the degree constants
+ * and the median. (Linear algebra goes through LAPACKE where it is used.)
+ */
+#ifndef SHIMMY_COMMON_NUMERIC_H
+#define SHIMMY_COMMON_NUMERIC_H
+
+#include <math.h>
+#include <stddef.h>
+
+/* Degrees per radian and radians per degree. */
+#define SHIMMY_DEG_PER_RAD (180.0 / M_PI)
+#define SHIMMY_RAD_PER_DEG (M_PI / 180.0)
+
+/*
+ * The median of x[0..n): the middle value, or the mean of the two middle
+ * values for even n; NAN for n == 0. Reorders x (quickselect, expected
+ * O(n)); x must hold no NaN (filter first).
+ */
+double shimmy_median(double *x, size_t n);
+
+#endif /* SHIMMY_COMMON_NUMERIC_H */
