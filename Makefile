@@ -4,6 +4,7 @@
 #   make deps       install the Debian packages the project needs (as root)
 #   make check      deps, build with -Werror, run every test; ends with a summary
 #   make check-asan the suite under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make check-oom  fault injection: each allocation fails in turn, under ASan
 #   make check-browser  headless Chromium opens the report (deps-browser installs it)
 #   make demo       deps, build, `shimmy analyse` of the bundled recording into out/demo
 #   make bench      the benchmarks, side by side with the reference tools
@@ -47,7 +48,7 @@ SHIMMY    = $(BUILD)/shimmy
 
 # One cmocka test program per folder: tests/<folder>/*.c -> build/tests/test_<folder>
 # (support/ holds helpers linked into every program).
-TEST_DIRS  = $(filter-out support e2e bench golden data fuzz,$(patsubst tests/%/,%,$(sort $(dir $(wildcard tests/*/*.c)))))
+TEST_DIRS  = $(filter-out support e2e bench golden data fuzz oom,$(patsubst tests/%/,%,$(sort $(dir $(wildcard tests/*/*.c)))))
 TEST_BINS  = $(TEST_DIRS:%=$(BUILD)/tests/test_%)
 TEST_SUPPORT_SRCS = $(wildcard tests/support/*.c)
 TEST_SUPPORT_OBJS = $(TEST_SUPPORT_SRCS:%.c=$(BUILD)/obj/%.o)
@@ -64,7 +65,7 @@ DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-de
                   poppler-utils
 BROWSER_PACKAGES = chromium
 
-.PHONY: all deps deps-browser check check-asan check-browser demo bench fuzz fuzz-bins clean tests FORCE
+.PHONY: all deps deps-browser check check-asan check-oom check-browser demo bench fuzz fuzz-bins clean tests FORCE
 all: $(SHIMMY)
 
 # Rebuild everything when the flags that change the objects change. -Werror
@@ -161,11 +162,29 @@ check: deps
 
 check-asan: deps
 	$(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" WERROR=-Werror \
-	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" tests
+	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" tests build-asan/tests/check_oom
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  SHIMMY=build-asan/shimmy BUILD=build-asan PYTHON=$(PYTHON) sh tests/run.sh \
-	  $(TEST_DIRS:%=build-asan/tests/test_%)
+	  $(TEST_DIRS:%=build-asan/tests/test_%) build-asan/tests/check_oom
+
+# Fault injection (tests/oom/): the k-th allocation of shimmy's code fails,
+# by the linker's --wrap (only this program is linked so), walked over CSV
+# and MAT read, motion, identify and the analyse output under ASan: every
+# failure SHIMMY_ERR_NOMEM, no leak, no output. `make check-asan` runs it
+# with the suite; `make check-oom` alone.
+OOM_SRCS = $(wildcard tests/oom/*.c)
+OOM_BIN  = $(BUILD)/tests/check_oom
+$(OOM_BIN): $(OOM_SRCS:%.c=$(BUILD)/obj/%.o) $(TEST_SUPPORT_OBJS) $(LIBSHIMMY)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_LDFLAGS) -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc -o $@ \
+	  $(filter %.o,$^) $(LIBSHIMMY) -lcmocka $(ALL_LDLIBS)
+check-oom: deps
+	$(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" WERROR=-Werror \
+	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" build-asan/tests/check_oom
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	  build-asan/tests/check_oom
 
 # Headless Chromium opens the report from disk with the network off.
 check-browser: deps-browser

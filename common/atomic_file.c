@@ -20,7 +20,24 @@ static void set_default_mode(int fd)
     }
 }
 
+static char *temp_path(const char *path, shimmy_status *st, char *err, size_t errlen);
+
 char *shimmy_temp_path_for(const char *path, char *err, size_t errlen)
+{
+    shimmy_status st;
+    return temp_path(path, &st, err, errlen);
+}
+
+shimmy_status shimmy_temp_path(const char *path, char **out, char *err, size_t errlen)
+{
+    shimmy_status st;
+    *out = temp_path(path, &st, err, errlen);
+    return st;
+}
+
+/* The temporary beside path; *st says why not (out of memory, or the
+ * directory refuses it). */
+static char *temp_path(const char *path, shimmy_status *st, char *err, size_t errlen)
 {
     const char *slash = strrchr(path, '/');
     size_t dirlen = slash ? (size_t)(slash - path) + 1 : 0;
@@ -28,20 +45,21 @@ char *shimmy_temp_path_for(const char *path, char *err, size_t errlen)
     size_t n = dirlen + 1 + strlen(base) + strlen(".tmpXXXXXX") + 1;
     char *tmp = malloc(n);
     if (tmp == NULL) {
-        shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+        *st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
         return NULL;
     }
     snprintf(tmp, n, "%.*s.%s.tmpXXXXXX", (int)dirlen, path, base);
     int fd = mkstemp(tmp);
     if (fd < 0) {
-        shimmy_errf(err, errlen, SHIMMY_ERR_IO,
-                    "%s: cannot create a temporary file beside it: %s", path,
-                    strerror(errno));
+        *st = shimmy_errf(err, errlen, SHIMMY_ERR_IO,
+                          "%s: cannot create a temporary file beside it: %s", path,
+                          strerror(errno));
         free(tmp);
         return NULL;
     }
     set_default_mode(fd);
     close(fd);
+    *st = SHIMMY_OK;
     return tmp;
 }
 
@@ -66,18 +84,18 @@ shimmy_status shimmy_afile_open(shimmy_afile *af, const char *path, char *err,
         return SHIMMY_OK;
     }
     af->path = shimmy_strdup(path);
-    af->tmp_path = shimmy_temp_path_for(path, err, errlen);
-    if (af->path == NULL || af->tmp_path == NULL) {
-        shimmy_status st = af->path == NULL
-                               ? shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory")
-                               : SHIMMY_ERR_IO;
+    if (af->path == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    shimmy_status st;
+    af->tmp_path = temp_path(path, &st, err, errlen);
+    if (af->tmp_path == NULL) {
         shimmy_afile_abort(af);
         return st;
     }
     af->fp = fopen(af->tmp_path, "wb");
     if (af->fp == NULL) {
-        shimmy_status st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot write: %s",
-                                       path, strerror(errno));
+        st = shimmy_errf(err, errlen, errno == ENOMEM ? SHIMMY_ERR_NOMEM : SHIMMY_ERR_IO,
+                         "%s: cannot write: %s", path, strerror(errno));
         shimmy_afile_abort(af);
         return st;
     }

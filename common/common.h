@@ -87,6 +87,9 @@ void shimmy_afile_abort(shimmy_afile *af);
  * "<dir>/.<base>.tmpXXXXXX" made unique with mkstemp (the empty file exists
  * afterwards), or NULL with err filled. Rename it with shimmy_rename_into. */
 char *shimmy_temp_path_for(const char *path, char *err, size_t errlen);
+/* The same with the status of a failure (SHIMMY_ERR_NOMEM or _IO); *out is
+ * NULL then. */
+shimmy_status shimmy_temp_path(const char *path, char **out, char *err, size_t errlen);
 shimmy_status shimmy_rename_into(const char *tmp_path, const char *path,
                                  char *err, size_t errlen);
 

@@ -451,9 +451,10 @@ static int write_mat_settings(mat_t *mat, const ident_motion *m)
 static shimmy_status write_mat(const ident_motion *m, const char *path, char *err,
                                size_t errlen)
 {
-    char *tmp = shimmy_temp_path_for(path, err, errlen);
-    if (tmp == NULL)
-        return SHIMMY_ERR_IO;
+    char *tmp = NULL;
+    shimmy_status tst = shimmy_temp_path(path, &tmp, err, errlen);
+    if (tst != SHIMMY_OK)
+        return tst;
     char hdr[116];
     snprintf(hdr, sizeof hdr, "shimmy motion file, version %s", SHIMMY_VERSION);
     mat_t *mat = Mat_CreateVer(tmp, hdr, MAT_FT_MAT5);

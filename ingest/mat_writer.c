@@ -305,9 +305,10 @@ shimmy_status ingest_write_mat(const ingest_recording *rec, const char *path,
                                "%s: channel '%s' has %zu sample(s); a MAT recording needs "
                                "at least 2 per channel", path, rec->channels[i].name, n);
     }
-    char *tmp = shimmy_temp_path_for(path, err, errlen);
-    if (tmp == NULL)
-        return SHIMMY_ERR_IO;
+    char *tmp = NULL;
+    shimmy_status tst = shimmy_temp_path(path, &tmp, err, errlen);
+    if (tst != SHIMMY_OK)
+        return tst;
     ingest_mat_log_begin();
     /* The header text MATLAB shows. It is given for both versions, so that
      * matio does not put the creation date in (same data, same bytes); the

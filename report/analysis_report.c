@@ -675,10 +675,11 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
 static shimmy_status write_doc(const char *path, const doc_job *j, ra_arena *a, size_t *done,
                                char *err, size_t errlen)
 {
-    report_doc *doc = report_doc_create(path, err, errlen);
-    if (doc == NULL)
-        return SHIMMY_ERR_IO;
-    shimmy_status st = build(doc, a, j, done, err, errlen);
+    report_doc *doc = NULL;
+    shimmy_status st = report_doc_open(path, &doc, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    st = build(doc, a, j, done, err, errlen);
     if (st != SHIMMY_OK) {
         report_doc_destroy(doc);
         shimmy_err_prefix(err, errlen, "%s", path);

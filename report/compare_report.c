@@ -650,10 +650,11 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, char 
 static shimmy_status write_doc(const char *path, const doc_job *j, ra_arena *a, char *err,
                                size_t errlen)
 {
-    report_doc *doc = report_doc_create(path, err, errlen);
-    if (doc == NULL)
-        return SHIMMY_ERR_IO;
-    shimmy_status st = build(doc, a, j, err, errlen);
+    report_doc *doc = NULL;
+    shimmy_status st = report_doc_open(path, &doc, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    st = build(doc, a, j, err, errlen);
     if (st != SHIMMY_OK) {
         report_doc_destroy(doc);
         shimmy_err_prefix(err, errlen, "%s", path);

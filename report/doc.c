@@ -22,6 +22,14 @@ struct report_doc {
 
 report_doc *report_doc_create(const char *path, char *err, size_t errlen)
 {
+    report_doc *d = NULL;
+    report_doc_open(path, &d, err, errlen);
+    return d;
+}
+
+static report_doc *doc_open(const char *path, shimmy_status *st, char *err, size_t errlen)
+{
+    *st = SHIMMY_ERR_INVALID;
     if (path == NULL || path[0] == '\0') {
         shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "no output path for the report");
         return NULL;
@@ -33,27 +41,35 @@ report_doc *report_doc_create(const char *path, char *err, size_t errlen)
     int pdf = dot != NULL && strcasecmp(dot, ".pdf") == 0;
     int html = dot != NULL && (strcasecmp(dot, ".html") == 0 || strcasecmp(dot, ".htm") == 0);
     if (!pdf && !html) {
-        shimmy_errf(err, errlen, SHIMMY_ERR_UNSUPPORTED,
-                    "%s: unknown report format '%s' (expected .pdf or .html)", path,
-                    dot != NULL ? dot : "");
+        *st = shimmy_errf(err, errlen, SHIMMY_ERR_UNSUPPORTED,
+                          "%s: unknown report format '%s' (expected .pdf or .html)", path,
+                          dot != NULL ? dot : "");
         return NULL;
     }
     report_doc *d = calloc(1, sizeof *d);
     if (d == NULL || (d->path = shimmy_strdup(path)) == NULL) {
         free(d);
-        shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+        *st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
         return NULL;
     }
     if (pdf)
-        d->pdf = rp_pdf_open(path, err, errlen);
+        d->pdf = rp_pdf_open(path, st, err, errlen);
     else
-        d->html = rp_html_open(path, err, errlen);
+        d->html = rp_html_open(path, st, err, errlen);
     if (d->pdf == NULL && d->html == NULL) {
         free(d->path);
         free(d);
         return NULL;
     }
+    *st = SHIMMY_OK;
     return d;
+}
+
+shimmy_status report_doc_open(const char *path, report_doc **out, char *err, size_t errlen)
+{
+    shimmy_status st;
+    *out = doc_open(path, &st, err, errlen);
+    return st;
 }
 
 static shimmy_status check_doc(const report_doc *d, char *err, size_t errlen)

@@ -203,9 +203,9 @@ shimmy_status report_figure_render(const report_figure *fig, const char *path, c
         shimmy_err_prefix(err, errlen, "%s", path);
         return st;
     }
-    char *tmp = shimmy_temp_path_for(path, err, errlen);
-    if (tmp == NULL)
-        return SHIMMY_ERR_IO;
+    char *tmp = NULL;
+    if ((st = shimmy_temp_path(path, &tmp, err, errlen)) != SHIMMY_OK)
+        return st;
     st = render_to(fig, device, tmp, err, errlen);
     if (st == SHIMMY_OK)
         st = shimmy_rename_into(tmp, path, err, errlen);
@@ -225,9 +225,9 @@ shimmy_status rp_figure_svg(const report_figure *fig, const char *near_path, cha
     shimmy_status st = report_figure_check(fig, err, errlen);
     if (st != SHIMMY_OK)
         return st;
-    char *tmp = shimmy_temp_path_for(near_path, err, errlen);
-    if (tmp == NULL)
-        return SHIMMY_ERR_IO;
+    char *tmp = NULL;
+    if ((st = shimmy_temp_path(near_path, &tmp, err, errlen)) != SHIMMY_OK)
+        return st;
     st = render_to(fig, "svgcairo", tmp, err, errlen);
     FILE *fp = st == SHIMMY_OK ? fopen(tmp, "rb") : NULL;
     if (st == SHIMMY_OK && fp == NULL)

@@ -88,23 +88,22 @@ static shimmy_status status_of(const buf *b)
     return b->nomem ? SHIMMY_ERR_NOMEM : SHIMMY_OK;
 }
 
-rp_html *rp_html_open(const char *path, char *err, size_t errlen)
+rp_html *rp_html_open(const char *path, shimmy_status *st, char *err, size_t errlen)
 {
     rp_html *d = calloc(1, sizeof *d);
     if (d == NULL || (d->path = shimmy_strdup(path)) == NULL) {
         free(d);
-        shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+        *st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
         return NULL;
     }
     /* fail now, not at the end, when the directory is not writable */
-    char *probe = shimmy_temp_path_for(path, err, errlen);
-    if (probe == NULL) {
+    shimmy_afile probe;
+    if ((*st = shimmy_afile_open(&probe, path, err, errlen)) != SHIMMY_OK) {
         free(d->path);
         free(d);
         return NULL;
     }
-    remove(probe);
-    free(probe);
+    shimmy_afile_abort(&probe);
     d->pages = 1;
     return d;
 }

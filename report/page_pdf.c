@@ -48,22 +48,24 @@ static cairo_status_t write_cb(void *closure, const unsigned char *data, unsigne
     return CAIRO_STATUS_SUCCESS;
 }
 
-rp_pdf *rp_pdf_open(const char *path, char *err, size_t errlen)
+rp_pdf *rp_pdf_open(const char *path, shimmy_status *st, char *err, size_t errlen)
 {
     rp_pdf *d = calloc(1, sizeof *d);
     if (d == NULL) {
-        shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+        *st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
         return NULL;
     }
-    if (shimmy_afile_open(&d->af, path, err, errlen) != SHIMMY_OK) {
+    if ((*st = shimmy_afile_open(&d->af, path, err, errlen)) != SHIMMY_OK) {
         free(d);
         return NULL;
     }
     d->surface = cairo_pdf_surface_create_for_stream(write_cb, d, PAGE_W, PAGE_H);
     d->cr = cairo_create(d->surface);
     if (cairo_status(d->cr) != CAIRO_STATUS_SUCCESS) {
-        shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cairo: %s", path,
-                    cairo_status_to_string(cairo_status(d->cr)));
+        cairo_status_t cs = cairo_status(d->cr);
+        *st = shimmy_errf(err, errlen,
+                          cs == CAIRO_STATUS_NO_MEMORY ? SHIMMY_ERR_NOMEM : SHIMMY_ERR_IO,
+                          "%s: cairo: %s", path, cairo_status_to_string(cs));
         rp_pdf_abort(d);
         return NULL;
     }

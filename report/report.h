@@ -305,6 +305,9 @@ typedef struct report_table {
 /* Starts a document for path (.pdf, .html or .htm). Returns NULL with err
  * filled (unknown extension: SHIMMY_ERR_UNSUPPORTED; unwritable directory). */
 report_doc *report_doc_create(const char *path, char *err, size_t errlen);
+/* The same with the failure's status (SHIMMY_ERR_NOMEM, _IO, _UNSUPPORTED,
+ * _INVALID); *out is NULL on failure. */
+shimmy_status report_doc_open(const char *path, report_doc **out, char *err, size_t errlen);
 
 /* Title block: big title and key-value lines (recording, date, gear file,
  * version). The title also heads every PDF page footer and the HTML <title>. */

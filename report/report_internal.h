@@ -140,7 +140,8 @@ shimmy_status rp_figure_cairo(const report_figure *fig, void *cairo_context, cha
 /* ---- document back ends (page_pdf.c, html.c); doc.c checks arguments
  * and numbers figures and tables before calling them ---- */
 typedef struct rp_pdf rp_pdf;
-rp_pdf *rp_pdf_open(const char *path, char *err, size_t errlen);
+/* *st: the status of a failure (NULL returned). */
+rp_pdf *rp_pdf_open(const char *path, shimmy_status *st, char *err, size_t errlen);
 shimmy_status rp_pdf_title(rp_pdf *d, const char *title, const report_kv *items, size_t n);
 shimmy_status rp_pdf_heading(rp_pdf *d, int level, const char *text);
 shimmy_status rp_pdf_paragraph(rp_pdf *d, const char *text);
@@ -155,7 +156,8 @@ shimmy_status rp_pdf_finish(rp_pdf *d, char *err, size_t errlen); /* frees d */
 void rp_pdf_abort(rp_pdf *d);
 
 typedef struct rp_html rp_html;
-rp_html *rp_html_open(const char *path, char *err, size_t errlen);
+/* *st: the status of a failure (NULL returned). */
+rp_html *rp_html_open(const char *path, shimmy_status *st, char *err, size_t errlen);
 shimmy_status rp_html_title(rp_html *d, const char *title, const report_kv *items, size_t n);
 shimmy_status rp_html_heading(rp_html *d, int level, const char *text);
 shimmy_status rp_html_paragraph(rp_html *d, const char *text);
