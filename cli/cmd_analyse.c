@@ -12,6 +12,7 @@
 #include "cli/cli.h"
 #include "common/adir.h"
 #include "identify/investigation.h"
+#include "model/gear.h"
 #include "report/report.h"
 
 #define CMD "analyse"
@@ -40,6 +41,9 @@ static void print_help(void)
         "                       one is written beside it, then swapped in one step)\n"
         "  --reference MODEL    tyre model of the verdict (default straight_tangent)\n"
         "  --highpass HZ        motion high-pass corner (default %g Hz)\n"
+        "  --model MODEL.ini    a gear model (see `shimmy stability`): its modes at the\n"
+        "                       main event's speed join the event's stability-circle\n"
+        "                       figure and a table \"predicted against measured\"\n"
         "  -h, --help           this text\n\n"
         "stdout: one line per event, the verdict, and the paths of report.html and\n"
         "report.pdf. Progress goes to stderr when it is a terminal.\n"
@@ -49,19 +53,20 @@ static void print_help(void)
 }
 
 typedef struct analyse_args {
-    const char *input, *gear, *out;
+    const char *input, *gear, *out, *model;
     int force;
     ident_analysis_params p;
 } analyse_args;
 
 static int parse_args(int argc, char **argv, analyse_args *a)
 {
-    enum { O_GEAR = 256, O_FORCE, O_REF, O_HP };
+    enum { O_GEAR = 256, O_FORCE, O_REF, O_HP, O_MODEL };
     static const struct option longopts[] = {{"gear", required_argument, NULL, O_GEAR},
                                              {"output", required_argument, NULL, 'o'},
                                              {"force", no_argument, NULL, O_FORCE},
                                              {"reference", required_argument, NULL, O_REF},
                                              {"highpass", required_argument, NULL, O_HP},
+                                             {"model", required_argument, NULL, O_MODEL},
                                              {"help", no_argument, NULL, 'h'},
                                              {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
@@ -89,6 +94,10 @@ static int parse_args(int argc, char **argv, analyse_args *a)
             if ((rc = cli_option_highpass(CMD, optarg, &a->p)) >= 0)
                 return rc;
             break;
+        case O_MODEL:
+            if ((rc = cli_set_once(&a->model, optarg, CMD, "--model")) >= 0)
+                return rc;
+            break;
         case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
         default: return cli_usage_error(CMD, "unknown option '%s'", argv[optind - 1]);
         }
@@ -112,7 +121,34 @@ static void progress(const char *what, double fraction)
     shimmy_progress("analyse", 0.3 + 0.7 * fraction);
 }
 
-static void print_result(const ident_char_result *r, const char *out)
+/* A gear model's modes at the main event's speed (--model). */
+typedef struct prediction {
+    model_gear model;
+    model_gear_mode modes[MODEL_GEAR_MAX_N];
+    size_t n_modes;
+    int has_modes;
+    double v_mps;
+} prediction;
+
+static shimmy_status predict(const char *model_path, const ident_investigation *inv,
+                             prediction *pr, char *err, size_t errlen)
+{
+    const ident_char_result *r = &inv->an.result;
+    long me = report_analysis_main_event(r);
+    if (me < 0 || !(r->events[me].v_mps.median > 0))
+        return SHIMMY_OK; /* no event: nothing to predict against */
+    pr->v_mps = r->events[me].v_mps.median;
+    shimmy_status st = model_gear_modes(&pr->model, pr->v_mps, pr->modes, &pr->n_modes, err,
+                                        errlen);
+    if (st != SHIMMY_OK) {
+        shimmy_err_prefix(err, errlen, "%s at %.2f m/s", model_path, pr->v_mps);
+        return st;
+    }
+    pr->has_modes = 1;
+    return SHIMMY_OK;
+}
+
+static void print_result(const ident_char_result *r, const prediction *pr, const char *out)
 {
     for (size_t e = 0; e < r->n_events; e++) {
         const ident_char_event *ev = &r->events[e];
@@ -123,6 +159,12 @@ static void print_result(const ident_char_result *r, const char *out)
                ev->eta_m.median, ev->xi_deg.median, ev->growth_per_s);
     }
     printf("verdict: %s\n", ident_verdict_name(r->verdict));
+    for (size_t k = 0, j = 0; pr->has_modes && k < pr->n_modes; k++)
+        if (pr->modes[k].im > 0)
+            printf("model mode %zu at %.2f m/s: f %.2f Hz, damping %.2f %%, eta %.3f m, xi %.0f "
+                   "deg, lambda %.2f m\n",
+                   ++j, pr->v_mps, pr->modes[k].freq_hz, 100 * pr->modes[k].damping,
+                   pr->modes[k].eta_m, pr->modes[k].xi_deg, pr->modes[k].wavelength_m);
     size_t n = strlen(out);
     while (n > 1 && out[n - 1] == '/')
         n--;
@@ -139,26 +181,35 @@ int cli_cmd_analyse(int argc, char **argv)
     char err[SHIMMY_ERRLEN];
     ident_investigation inv;
     shimmy_adir dir = {0};
+    static prediction pr; /* large (the modes): not on the stack */
+    memset(&pr, 0, sizeof pr);
     ident_investigation_init(&inv);
-    /* OUTDIR is checked before the long work: a usage slip fails at once */
+    model_gear_init(&pr.model);
+    /* OUTDIR and the model file are checked before the long work */
     shimmy_status st = shimmy_adir_open(&dir, a.out, a.force, err, sizeof err);
+    if (st == SHIMMY_OK && a.model != NULL)
+        st = model_gear_read(a.model, NULL, 0, &pr.model, err, sizeof err);
     shimmy_progress("analyse", 0.0);
     if (st == SHIMMY_OK)
         st = ident_investigate(a.input, a.gear, &a.p, &inv, err, sizeof err);
+    if (st == SHIMMY_OK && a.model != NULL)
+        st = predict(a.model, &inv, &pr, err, sizeof err);
     shimmy_progress("analyse", 0.3);
+    report_prediction rp = {a.model, pr.v_mps, pr.modes, pr.n_modes};
     if (st == SHIMMY_OK)
-        st = report_investigation_write(&inv, NULL, &dir, progress, err, sizeof err);
+        st = report_investigation_write(&inv, pr.has_modes ? &rp : NULL, NULL, &dir, progress,
+                                        err, sizeof err);
     if (st == SHIMMY_OK)
         st = shimmy_adir_commit(&dir, err, sizeof err);
     else
         shimmy_adir_abort(&dir);
     shimmy_progress_done("analyse");
     if (st == SHIMMY_OK) {
-        print_result(&inv.an.result, a.out);
+        print_result(&inv.an.result, &pr, a.out);
         cli_print_plausibility(stdout, &inv.an.plaus);
-    }
-    else
+    } else
         cli_error("%s", err);
     ident_investigation_release(&inv);
+    model_gear_release(&pr.model);
     return cli_exit_for(st);
 }

@@ -84,6 +84,7 @@ static json_t *files_json(const char *figdir)
 }
 
 shimmy_status report_investigation_write(const ident_investigation *inv,
+                                         const report_prediction *pred,
                                          const report_analysis_params *p,
                                          const shimmy_adir *dir,
                                          void (*progress)(const char *what, double fraction),
@@ -117,6 +118,7 @@ shimmy_status report_investigation_write(const ident_investigation *inv,
         .files = files,
         .nfiles = sizeof files / sizeof files[0],
         .progress = progress,
+        .prediction = pred,
     };
     st = report_analysis_write(&in, p, shimmy_adir_path(dir), err, errlen);
     if (st != SHIMMY_OK)

@@ -145,7 +145,7 @@ static shimmy_status step_analyse(char *err, size_t errlen)
     if (st == SHIMMY_OK)
         st = shimmy_adir_open(&d, out_path, 0, err, errlen);
     if (st == SHIMMY_OK)
-        st = report_investigation_write(&inv, NULL, &d, NULL, err, errlen);
+        st = report_investigation_write(&inv, NULL, NULL, &d, NULL, err, errlen);
     if (st == SHIMMY_OK)
         st = shimmy_adir_commit(&d, err, errlen);
     else
