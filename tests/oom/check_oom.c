@@ -37,6 +37,11 @@ typedef shimmy_status (*step_fn)(char *err, size_t errlen);
  * an even sample of at most max_runs), total counted in a clean run. */
 static void walk(const char *what, step_fn fn, long max_runs)
 {
+    /* SHIMMY_OOM_RUNS caps the runs per path (a quicker, sparser walk) */
+    const char *cap = getenv("SHIMMY_OOM_RUNS");
+    long c = cap != NULL ? strtol(cap, NULL, 10) : 0;
+    if (c > 0 && c < max_runs)
+        max_runs = c;
     char err[SHIMMY_ERRLEN];
     failalloc_after(-1);
     shimmy_status st = fn(err, sizeof err);
