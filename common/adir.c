@@ -383,7 +383,12 @@ shimmy_status shimmy_adir_open(shimmy_adir *d, const char *path, int force, char
         /* stays private: still a correct output */
     }
     char *lock = join(tmp, LOCK_NAME);
-    d->lock_fd = lock ? open(lock, O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600) : -1;
+    if (lock == NULL) {
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", d->path);
+        shimmy_adir_abort(d);
+        return st;
+    }
+    d->lock_fd = open(lock, O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
     free(lock);
     if (d->lock_fd < 0 || flock(d->lock_fd, LOCK_EX) != 0) {
         st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot lock its temporary %s: %s",
@@ -445,8 +450,13 @@ shimmy_status shimmy_adir_commit(shimmy_adir *d, char *err, size_t errlen)
     /* the lock file is ours, not part of the output; the lock itself stays
      * held on the open descriptor until close_dir */
     char *lock = join(d->tmp, LOCK_NAME);
-    if (lock != NULL)
-        unlink(lock);
+    if (lock == NULL) {
+        shimmy_status nst =
+            shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", d->path);
+        shimmy_adir_abort(d);
+        return nst;
+    }
+    unlink(lock);
     free(lock);
 
     shimmy_status st = SHIMMY_OK;
