@@ -52,18 +52,14 @@ int cli_has_extension(const char *path, const char *ext);
 /* Parses a finite double (whole string). Returns 0 on success. */
 int cli_parse_double(const char *text, double *out);
 
-/* Reads the gear file, then the recording with the gear file's read options
- * (time channel or rate), then applies the gear file (channels exist, units
- * to SI). gear and rec must be initialised; the caller releases them. */
-shimmy_status cli_load_recording(const char *rec_path, const char *gear_path,
-                                 ingest_gear *gear, ingest_recording *rec, char *err,
-                                 size_t errlen);
-
-/* Writes a JSON document (indented, keys in insertion order, reals with 15
- * significant digits) atomically to path ("-": stdout). */
-struct json_t;
-shimmy_status cli_write_json(const struct json_t *root, const char *path, char *err,
-                             size_t errlen);
+/* An option that is a row of a library parameter table (common/params.h):
+ * parses text into obj through the row with this key (e.g. "window_cycles"
+ * for --window-cycles). A bad value is a usage error (opt named first)
+ * whose message gives the library's range. Returns -1 when stored, else the
+ * exit code. */
+struct shimmy_param;
+int cli_option_param(const char *cmd, const char *opt, const struct shimmy_param *table,
+                     size_t n, const char *key, const char *text, void *obj);
 
 /* The analysis options shared by `identify` and `analyse`: --reference MODEL
  * (a tyre-model name) and --highpass HZ (> 0). Each stores its value in p
@@ -96,12 +92,6 @@ int cli_option_analysis(const char *cmd, int code, const char *text,
 /* --from T / --to T (s, finite): stores the time in *slot, which must be NAN
  * before (a repeated option is a usage error). Returns -1 or the code. */
 int cli_option_time(const char *cmd, const char *opt, const char *text, double *slot);
-/* Reads and converts like cli_load_recording, then crops to [from, to]
- * (NAN: open) when either is given. */
-shimmy_status cli_load_recording_range(const char *rec_path, const char *gear_path,
-                                       double from_s, double to_s, ingest_gear *gear,
-                                       ingest_recording *rec, char *err, size_t errlen);
-
 /* After all options: a high-pass corner at or above the band's lower edge
  * is a usage error with the reason. Returns -1 when fine, else the code. */
 int cli_check_highpass_band(const char *cmd, const struct ident_analysis_params *p);
@@ -112,14 +102,8 @@ int cli_check_highpass_band(const char *cmd, const struct ident_analysis_params 
 struct ident_plaus;
 void cli_print_plausibility(FILE *fp, const struct ident_plaus *pl);
 
-/* Provenance of a result (issue 13): the command line as typed (arguments
- * with blanks or quotes single-quoted), the SHA-256 of the recording and of
- * the gear file ("" when not a regular file, e.g. "-"). */
-typedef struct cli_provenance {
-    char command_line[2048];
-    char recording_sha256[SHIMMY_SHA256_HEX];
-    char gear_sha256[SHIMMY_SHA256_HEX];
-} cli_provenance;
+/* Provenance of a result (common.h, shimmy_provenance). */
+typedef shimmy_provenance cli_provenance;
 /* The command line from argv of the subcommand (argv[0] its name), before
  * the option parser reorders argv; clears the hashes. */
 void cli_provenance_command(int argc, char **argv, cli_provenance *out);

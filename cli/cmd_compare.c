@@ -4,25 +4,24 @@
  * against a simulation of it (thesis section 6.2). Thin: each side is
  * analysed as `shimmy identify` does (a recording, or a motion file), the
  * comparison is identify/compare.h, the report report_comparison_write.
- * Everything is computed before OUTDIR is touched, so a refusal (no event
- * on one side, no overlap after the shift, incompatible gear files) leaves
- * nothing there; the outputs are written into a temporary directory beside
- * OUTDIR and put in place at the end.
+ * OUTDIR is one transaction (common/adir.h): the outputs are written into
+ * a temporary directory beside it and put in place at the end, so a refusal
+ * (no event on one side, no overlap after the shift, incompatible gear
+ * files), a failure or an interruption leaves OUTDIR as it was; --force
+ * replaces it as a whole.
  */
-#include <dirent.h>
-#include <errno.h>
 #include <getopt.h>
 #include <jansson.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
-#include <unistd.h>
 
 #include "cli/cli.h"
+#include "common/adir.h"
 #include "identify/compare.h"
 #include "identify/identify.h"
+#include "ingest/survey.h"
 #include "report/report.h"
 
 #define CMD "compare"
@@ -55,7 +54,7 @@ static void print_help(void)
         "  --shift S            time (s) added to the simulation's clock to align it\n"
         "                       with the measurement (default: automatic, from the onset\n"
         "                       of the yaw envelopes refined by cross-correlating them)\n"
-        "  --force              replace the files of an existing non-empty OUTDIR\n"
+        "  --force              replace an existing non-empty OUTDIR as a whole\n"
         "  --reference MODEL    tyre model of the verdicts and circles (default\n"
         "                       straight_tangent)\n"
         "  --highpass HZ        motion high-pass corner for recordings\n"
@@ -168,26 +167,8 @@ static shimmy_status analyse_side(const char *input, const char *gear,
                                   const ident_analysis_params *p, side *s, char *err,
                                   size_t errlen)
 {
-    shimmy_status st;
-    if (ident_motion_file_detect(input)) {
-        st = ingest_gear_read(gear, &s->gear, err, errlen);
-        if (st == SHIMMY_OK)
-            st = ident_motion_read(input, &s->an.motion, err, errlen);
-        if (st == SHIMMY_OK &&
-            (st = ident_analysis_run_motion(&s->gear, p, &s->an, err, errlen)) != SHIMMY_OK &&
-            strncmp(err, gear, strlen(gear)) != 0)
-            shimmy_err_prefix(err, errlen, "%s", input);
-        return st;
-    }
-    st = cli_load_recording(input, gear, &s->gear, &s->rec, err, errlen);
-    if (st == SHIMMY_OK)
-        st = ident_analysis_run(&s->rec, &s->gear, p, &s->an, err, errlen);
-    return st;
+    return ident_analysis_run_file(input, gear, p, &s->gear, &s->rec, &s->an, err, errlen);
 }
-
-/* ------------------------------------------------------- output directory -- */
-/* A temporary directory beside OUTDIR, renamed to it (absent or empty
- * OUTDIR) or whose files replace their namesakes in it (--force). */
 
 static char *join(const char *a, const char *b)
 {
@@ -197,165 +178,6 @@ static char *join(const char *a, const char *b)
         snprintf(s, n, "%s/%s", a, b);
     return s;
 }
-
-/* 1 non-empty directory, 0 absent or empty, -1 error (err filled). */
-static int dir_state(const char *path, int *exists, char *err, size_t errlen)
-{
-    struct stat st;
-    *exists = 0;
-    if (stat(path, &st) != 0) {
-        if (errno == ENOENT)
-            return 0;
-        shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: %s", path, strerror(errno));
-        return -1;
-    }
-    if (!S_ISDIR(st.st_mode)) {
-        shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: exists and is not a directory", path);
-        return -1;
-    }
-    *exists = 1;
-    DIR *d = opendir(path);
-    if (d == NULL) {
-        shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot read: %s", path, strerror(errno));
-        return -1;
-    }
-    int nonempty = 0;
-    struct dirent *e;
-    while (!nonempty && (e = readdir(d)) != NULL)
-        nonempty = strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
-    closedir(d);
-    return nonempty;
-}
-
-static char *make_temp_dir(const char *out, char *err, size_t errlen)
-{
-    size_t len = strlen(out);
-    while (len > 1 && out[len - 1] == '/')
-        len--;
-    size_t n = len + 32;
-    char *t = malloc(n);
-    if (t == NULL) {
-        shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-        return NULL;
-    }
-    const char *slash = NULL;
-    for (size_t i = 0; i < len; i++)
-        if (out[i] == '/')
-            slash = out + i;
-    if (slash != NULL)
-        snprintf(t, n, "%.*s/.%.*s.tmpXXXXXX", (int)(slash - out), out,
-                 (int)(len - (size_t)(slash + 1 - out)), slash + 1);
-    else
-        snprintf(t, n, ".%.*s.tmpXXXXXX", (int)len, out);
-    if (slash == out) /* "/name" */
-        snprintf(t, n, "/.%.*s.tmpXXXXXX", (int)(len - 1), out + 1);
-    for (char *q = t + 1; *q; q++) { /* the parents, as mkdir -p */
-        if (*q != '/')
-            continue;
-        *q = '\0';
-        mkdir(t, 0777);
-        *q = '/';
-    }
-    if (mkdtemp(t) == NULL) {
-        shimmy_errf(err, errlen, SHIMMY_ERR_IO,
-                    "%s: cannot create a temporary directory beside it: %s", out,
-                    strerror(errno));
-        free(t);
-        return NULL;
-    }
-    mode_t mask = umask(0);
-    umask(mask);
-    chmod(t, 0777 & ~mask);
-    return t;
-}
-
-/* Applies fn to every file of dir and dir/figures (relative names). */
-static shimmy_status each_file(const char *dir, shimmy_status (*fn)(const char *rel, void *),
-                               void *ctx)
-{
-    shimmy_status st = SHIMMY_OK;
-    for (int level = 0; level < 2 && st == SHIMMY_OK; level++) {
-        char *d = level ? join(dir, "figures") : shimmy_strdup(dir);
-        DIR *h = d ? opendir(d) : NULL;
-        struct dirent *e;
-        while (h != NULL && st == SHIMMY_OK && (e = readdir(h)) != NULL) {
-            if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0 ||
-                (level == 0 && strcmp(e->d_name, "figures") == 0))
-                continue;
-            char *rel = level ? join("figures", e->d_name) : shimmy_strdup(e->d_name);
-            st = rel ? fn(rel, ctx) : SHIMMY_ERR_NOMEM;
-            free(rel);
-        }
-        if (h != NULL)
-            closedir(h);
-        free(d);
-    }
-    return st;
-}
-
-typedef struct move_ctx {
-    const char *from, *to;
-    char *err;
-    size_t errlen;
-} move_ctx;
-
-static shimmy_status move_one(const char *rel, void *vctx)
-{
-    move_ctx *c = vctx;
-    char *a = join(c->from, rel), *b = join(c->to, rel);
-    shimmy_status st = SHIMMY_OK;
-    if (a == NULL || b == NULL)
-        st = shimmy_errf(c->err, c->errlen, SHIMMY_ERR_NOMEM, "out of memory");
-    else if (c->to != NULL && rename(a, b) != 0)
-        st = shimmy_errf(c->err, c->errlen, SHIMMY_ERR_IO, "%s: cannot replace: %s", b,
-                         strerror(errno));
-    free(a);
-    free(b);
-    return st;
-}
-
-static shimmy_status unlink_one(const char *rel, void *vdir)
-{
-    char *p = join(vdir, rel);
-    if (p != NULL)
-        unlink(p);
-    free(p);
-    return SHIMMY_OK;
-}
-
-static void remove_tree(const char *dir)
-{
-    each_file(dir, unlink_one, (void *)dir);
-    char *f = join(dir, "figures");
-    if (f != NULL)
-        rmdir(f);
-    free(f);
-    rmdir(dir);
-}
-
-/* Puts tmp in place as out. */
-static shimmy_status install(const char *tmp, const char *out, int exists, char *err,
-                             size_t errlen)
-{
-    if (!exists && rename(tmp, out) == 0)
-        return SHIMMY_OK;
-    if (!exists && errno != EEXIST && errno != ENOTEMPTY)
-        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot create: %s", out,
-                           strerror(errno));
-    char *of = join(out, "figures");
-    if (of == NULL)
-        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-    shimmy_status st = SHIMMY_OK;
-    if (mkdir(of, 0777) != 0 && errno != EEXIST)
-        st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: %s", of, strerror(errno));
-    free(of);
-    move_ctx c = {tmp, out, err, errlen};
-    if (st == SHIMMY_OK)
-        st = each_file(tmp, move_one, &c);
-    return st;
-}
-
-/* ------------------------------------------------------------ outputs -- */
 
 static void comparison_date(char *buf, size_t len)
 {
@@ -392,7 +214,7 @@ static shimmy_status write_outputs(const compare_args *a, const side *m, const s
         char date[64];
         comparison_date(date, sizeof date);
         json_object_set_new(root, "comparison_date", json_string(date));
-        st = cli_write_json(root, p, err, errlen);
+        st = report_write_json(root, p, err, errlen);
     }
     json_decref(root);
     free(p);
@@ -453,25 +275,17 @@ int cli_cmd_compare(int argc, char **argv)
     if (rc >= 0)
         return rc;
     char err[SHIMMY_ERRLEN];
-    int exists = 0;
-    int state = dir_state(a.out, &exists, err, sizeof err);
-    if (state < 0) {
-        cli_error("%s", err);
-        return CLI_EXIT_ERROR;
-    }
-    if (state == 1 && !a.force) {
-        cli_error("%s: exists and is not empty: give --force to replace the comparison in it",
-                  a.out);
-        return CLI_EXIT_ERROR;
-    }
+    shimmy_adir dir = {0};
     side m, s;
     side_init(&m);
     side_init(&s);
     ident_comparison c;
     ident_comparison_init(&c);
-    char *tmp = NULL;
+    /* OUTDIR is checked before the long work: a usage slip fails at once */
+    shimmy_status st = shimmy_adir_open(&dir, a.out, a.force, err, sizeof err);
     shimmy_progress("compare", 0.0);
-    shimmy_status st = analyse_side(a.measured, a.gear, &a.p, &m, err, sizeof err);
+    if (st == SHIMMY_OK)
+        st = analyse_side(a.measured, a.gear, &a.p, &m, err, sizeof err);
     if (st == SHIMMY_OK) {
         shimmy_progress("compare", 0.25);
         st = analyse_side(a.simulated, a.sim_gear, &a.p, &s, err, sizeof err);
@@ -480,16 +294,12 @@ int cli_cmd_compare(int argc, char **argv)
         shimmy_progress("compare", 0.45);
         st = ident_compare(&m.an, &s.an, &a.cp, &c, NULL, err, sizeof err);
     }
-    if (st == SHIMMY_OK && (tmp = make_temp_dir(a.out, err, sizeof err)) == NULL)
-        st = SHIMMY_ERR_IO;
     if (st == SHIMMY_OK)
-        st = write_outputs(&a, &m, &s, &c, tmp, err, sizeof err);
+        st = write_outputs(&a, &m, &s, &c, shimmy_adir_path(&dir), err, sizeof err);
     if (st == SHIMMY_OK)
-        st = install(tmp, a.out, exists, err, sizeof err);
-    if (tmp != NULL) {
-        remove_tree(tmp); /* gone already when renamed into place */
-        free(tmp);
-    }
+        st = shimmy_adir_commit(&dir, err, sizeof err);
+    else
+        shimmy_adir_abort(&dir);
     shimmy_progress_done("compare");
     if (st == SHIMMY_OK)
         print_result(&c, &m, &s, a.out);

@@ -9,6 +9,8 @@
 
 #include "cli/cli.h"
 #include "identify/identify.h"
+#include "ingest/survey.h"
+#include "report/report.h"
 
 #define CMD "identify"
 
@@ -158,7 +160,7 @@ static shimmy_status write_json(const ident_analysis *an, const identify_args *a
     if (root == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     cli_provenance_json(root, pv, gear);
-    shimmy_status st = cli_write_json(root, a->json, err, errlen);
+    shimmy_status st = report_write_json(root, a->json, err, errlen);
     json_decref(root);
     return st;
 }
@@ -179,26 +181,8 @@ int cli_cmd_identify(int argc, char **argv)
     ingest_gear_init(&gear);
     ingest_recording_init(&rec);
     ident_analysis_init(&an);
-    shimmy_status st;
-    if (ident_motion_file_detect(a.input) && (!isnan(a.range[0]) || !isnan(a.range[1]))) {
-        st = shimmy_errf(err, sizeof err, SHIMMY_ERR_INVALID,
-                         "%s: --from/--to apply to recordings, not to a motion file (write "
-                         "the motion of the range with `shimmy motion --from T --to T`)",
-                         a.input);
-    } else if (ident_motion_file_detect(a.input)) {
-        st = ingest_gear_read(a.gear, &gear, err, sizeof err);
-        if (st == SHIMMY_OK)
-            st = ident_motion_read(a.input, &an.motion, err, sizeof err);
-        if (st == SHIMMY_OK &&
-            (st = ident_analysis_run_motion(&gear, &a.p, &an, err, sizeof err)) != SHIMMY_OK &&
-            strncmp(err, a.gear, strlen(a.gear)) != 0)
-            shimmy_err_prefix(err, sizeof err, "%s", a.input); /* context: the motion file */
-    } else {
-        st = cli_load_recording_range(a.input, a.gear, a.range[0], a.range[1], &gear, &rec,
-                                      err, sizeof err);
-        if (st == SHIMMY_OK)
-            st = ident_analysis_run(&rec, &gear, &a.p, &an, err, sizeof err);
-    }
+    shimmy_status st = ident_analysis_run_file_range(a.input, a.gear, a.range[0], a.range[1],
+                                                     &a.p, &gear, &rec, &an, err, sizeof err);
     if (st == SHIMMY_OK)
         st = ident_char_write_csv(&an.result, a.out, err, sizeof err);
     if (st == SHIMMY_OK && a.json != NULL)

@@ -10,6 +10,7 @@
 
 #include "cli/cli.h"
 #include "identify/identify.h"
+#include "ingest/survey.h"
 
 static void print_help(void)
 {
@@ -107,10 +108,10 @@ int cli_cmd_motion(int argc, char **argv)
                                out);
     ident_motion_params p;
     ident_motion_params_init(&p);
-    if (hp_text != NULL && (cli_parse_double(hp_text, &p.highpass_hz) != 0 ||
-                            !(p.highpass_hz > 0)))
-        return cli_usage_error("motion", "--highpass: '%s' is not a frequency > 0 (Hz)",
-                               hp_text);
+    if (hp_text != NULL &&
+        (rc = cli_option_param("motion", "--highpass", ident_motion_params_table,
+                               ident_motion_params_table_n, "highpass_hz", hp_text, &p)) >= 0)
+        return rc;
 
     char err[SHIMMY_ERRLEN];
     ingest_gear gear;
@@ -119,14 +120,10 @@ int cli_cmd_motion(int argc, char **argv)
     ingest_gear_init(&gear);
     ingest_recording_init(&rec);
     ident_motion_init(&m);
-    shimmy_status st = cli_load_recording_range(rec_path, gear_path, range[0], range[1],
-                                                &gear, &rec, err, sizeof err);
-    if (st == SHIMMY_OK) {
+    shimmy_status st = ingest_load_range(rec_path, gear_path, range[0], range[1], &gear, &rec,
+                                         err, sizeof err);
+    if (st == SHIMMY_OK) /* its messages name their file */
         st = ident_motion_compute(&rec, &gear, &p, &m, err, sizeof err);
-        if (st != SHIMMY_OK && strncmp(err, rec_path, strlen(rec_path)) != 0 &&
-            strncmp(err, gear_path, strlen(gear_path)) != 0)
-            shimmy_err_prefix(err, sizeof err, "%s", rec_path);
-    }
     if (st == SHIMMY_OK)
         st = ident_motion_write(&m, out, err, sizeof err);
     if (st != SHIMMY_OK)

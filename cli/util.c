@@ -7,10 +7,10 @@
 #include <string.h>
 #include <strings.h>
 
-#include <jansson.h>
-
 #include "cli/cli.h"
+#include "common/params.h"
 #include "identify/identify.h"
+#include "identify/investigation.h"
 
 void cli_error(const char *fmt, ...)
 {
@@ -76,24 +76,6 @@ int cli_parse_length(const char *text, double a_m, double *out_m)
     return 0;
 }
 
-shimmy_status cli_write_json(const struct json_t *root, const char *path, char *err,
-                             size_t errlen)
-{
-    shimmy_afile af;
-    shimmy_status st = shimmy_afile_open(&af, path, err, errlen);
-    if (st != SHIMMY_OK)
-        return st;
-    /* 15 significant digits: every measured quantity is far less precise,
-     * and 0.05 stays 0.05 for the reader. */
-    if (json_dumpf(root, af.fp, JSON_INDENT(2) | JSON_PRESERVE_ORDER |
-                                    JSON_REAL_PRECISION(15)) != 0 ||
-        fputc('\n', af.fp) == EOF) {
-        shimmy_afile_abort(&af);
-        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed", path);
-    }
-    return shimmy_afile_commit(&af, err, errlen);
-}
-
 int cli_has_extension(const char *path, const char *ext)
 {
     size_t n = strlen(path), e = strlen(ext);
@@ -127,11 +109,23 @@ int cli_option_reference(const char *cmd, const char *text, ident_analysis_param
     return -1;
 }
 
+int cli_option_param(const char *cmd, const char *opt, const shimmy_param *table, size_t n,
+                     const char *key, const char *text, void *obj)
+{
+    const shimmy_param *row = shimmy_param_find(table, n, key);
+    char err[SHIMMY_ERRLEN];
+    if (row == NULL)
+        return cli_usage_error(cmd, "%s: no parameter '%s'", opt, key);
+    if (shimmy_param_parse(row, obj, text, err, sizeof err) != SHIMMY_OK)
+        return cli_usage_error(cmd, "%s: %s", opt, err);
+    return -1;
+}
+
 int cli_option_highpass(const char *cmd, const char *text, ident_analysis_params *p)
 {
-    if (cli_parse_double(text, &p->motion.highpass_hz) != 0 || !(p->motion.highpass_hz > 0.0))
-        return cli_usage_error(cmd, "--highpass: '%s' is not a frequency > 0 (Hz)", text);
-    return -1;
+    /* the library's own row: the same range as ident_motion_compute checks */
+    return cli_option_param(cmd, "--highpass", ident_motion_params_table,
+                            ident_motion_params_table_n, "highpass_hz", text, &p->motion);
 }
 
 static int parse_band(const char *text, double *lo, double *hi)
@@ -161,14 +155,12 @@ int cli_option_analysis(const char *cmd, int code, const char *text, ident_analy
     switch (code) {
     case CLI_OPT_REFERENCE: return cli_option_reference(cmd, text, p);
     case CLI_OPT_HIGHPASS: return cli_option_highpass(cmd, text, p);
-    case CLI_OPT_WINDOW_CYCLES:
-        if (cli_parse_double(text, &p->chr.window_cycles) != 0 || !(p->chr.window_cycles >= 1.0))
-            return cli_usage_error(cmd, "--window-cycles: '%s' is not a number >= 1", text);
-        return -1;
+    case CLI_OPT_WINDOW_CYCLES: /* the library's rows: the range the analysis checks */
+        return cli_option_param(cmd, "--window-cycles", ident_char_params_table,
+                                ident_char_params_table_n, "window_cycles", text, &p->chr);
     case CLI_OPT_HOP_CYCLES:
-        if (cli_parse_double(text, &p->chr.hop_cycles) != 0 || !(p->chr.hop_cycles > 0.0))
-            return cli_usage_error(cmd, "--hop-cycles: '%s' is not a number > 0", text);
-        return -1;
+        return cli_option_param(cmd, "--hop-cycles", ident_char_params_table,
+                                ident_char_params_table_n, "hop_cycles", text, &p->chr);
     case CLI_OPT_BAND:
         if (parse_band(text, &p->chr.fit.band_lo_hz, &p->chr.fit.band_hi_hz) != 0)
             return cli_usage_error(cmd, "--band: '%s' is not LO,HI in Hz with 0 < LO < HI",
@@ -257,19 +249,5 @@ shimmy_status cli_provenance_hash(cli_provenance *pv, const char *recording,
 
 void cli_provenance_json(json_t *root, const cli_provenance *pv, const ingest_gear *gear)
 {
-    json_t *o = json_object();
-    json_object_set_new(o, "command_line", json_string(pv->command_line));
-    json_object_set_new(o, "version", json_string(SHIMMY_VERSION));
-    json_object_set_new(o, "build_commit", json_string(shimmy_build_commit()));
-    json_object_set_new(o, "recording_sha256", pv->recording_sha256[0]
-                                                   ? json_string(pv->recording_sha256)
-                                                   : json_null());
-    json_object_set_new(o, "gear_sha256",
-                        pv->gear_sha256[0] ? json_string(pv->gear_sha256) : json_null());
-    json_object_set_new(root, "provenance", o);
-    json_t *c = json_object();
-    for (int k = 0; gear != NULL && k < INGEST_CASE_N_KEYS; k++)
-        if (gear->case_info[k] != NULL)
-            json_object_set_new(c, ingest_case_key_name(k), json_string(gear->case_info[k]));
-    json_object_set_new(root, "case", c);
+    ident_provenance_json(root, pv, gear);
 }

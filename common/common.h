@@ -87,6 +87,9 @@ void shimmy_afile_abort(shimmy_afile *af);
  * "<dir>/.<base>.tmpXXXXXX" made unique with mkstemp (the empty file exists
  * afterwards), or NULL with err filled. Rename it with shimmy_rename_into. */
 char *shimmy_temp_path_for(const char *path, char *err, size_t errlen);
+/* The same with the status of a failure (SHIMMY_ERR_NOMEM or _IO); *out is
+ * NULL then. */
+shimmy_status shimmy_temp_path(const char *path, char **out, char *err, size_t errlen);
 shimmy_status shimmy_rename_into(const char *tmp_path, const char *path,
                                  char *err, size_t errlen);
 
@@ -100,6 +103,15 @@ char *shimmy_format_double(char *buf, size_t n, double v);
 
 /* Owned copy of s (NULL for NULL). */
 char *shimmy_strdup(const char *s);
+
+/* Provenance of a result: the command line as typed (arguments with blanks
+ * or quotes single-quoted), the SHA-256 of the recording and of the gear
+ * file ("" when not a regular file, e.g. "-"). */
+typedef struct shimmy_provenance {
+    char command_line[2048];
+    char recording_sha256[65];
+    char gear_sha256[65];
+} shimmy_provenance;
 
 /* Provenance (common/provenance.c). The build's commit (`git describe
  * --always --dirty` at build time), "unknown" when not built from git. */

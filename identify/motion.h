@@ -19,6 +19,7 @@
 #include <stddef.h>
 
 #include "common/common.h"
+#include "common/params.h"
 #include "identify/layout.h"
 #include "ingest/ingest.h"
 
@@ -143,6 +144,12 @@ typedef struct ident_motion_params {
 
 void ident_motion_params_init(ident_motion_params *p);
 
+/* The scalar fields of ident_motion_params as rows (common/params.h); the
+ * --highpass option is its highpass_hz row. Layout, clip and threads are
+ * not rows. */
+extern const shimmy_param ident_motion_params_table[];
+extern const size_t ident_motion_params_table_n;
+
 #define IDENT_MOTION_MAX_WHEELS 4
 
 /* What was done, for the file header and the report. */
@@ -207,6 +214,9 @@ typedef struct ident_motion {
                             or read from a motion file (not written there).
                             For the report's spectrogram. */
     ident_motion_settings settings;
+    char file[IDENT_MOTION_TEXT]; /* the motion file it was read from
+                            (ident_motion_read), "" when computed: named in
+                            the messages of later stages */
     size_t n_notes;
     char **notes;        /* sentences about what was assumed or repaired */
 } ident_motion;

@@ -1,6 +1,7 @@
 /* analysis_report.c - the investigation report of `shimmy analyse`
  * (report.h, "The investigation report"): figures to figures/NN_name.png
  * and .svg, and the same document as report.pdf and report.html. */
+#include "common/numeric.h"
 #include "report/analysis_internal.h"
 
 #include <ctype.h>
@@ -11,7 +12,6 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#define RAD2DEG 57.295779513082320876798
 #define NOMEM(err, errlen) shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "report: out of memory")
 
 void report_analysis_params_init(report_analysis_params *p)
@@ -162,7 +162,7 @@ static void verdict_text(sbuf *b, const report_analysis *in)
            ev->v_mps.median, ev->lambda_m.median, ev->lambda_over_a.median, ev->eta_m.median,
            ev->eta_over_a.median, ev->xi_deg.median);
     if (isfinite(ev->peak_psi_rad))
-        sb_add(b, " Peak yaw %.1f° at %.2f s", RAD2DEG * ev->peak_psi_rad, ev->t_peak_psi_s);
+        sb_add(b, " Peak yaw %.1f° at %.2f s", SHIMMY_DEG_PER_RAD * ev->peak_psi_rad, ev->t_peak_psi_s);
     if (isfinite(ev->peak_psi_rad) && isfinite(ev->peak_y_c_m))
         sb_add(b, ", peak lateral displacement of the contact centre %.0f mm at %.2f s",
                1e3 * ev->peak_y_c_m, ev->t_peak_y_c_s);
@@ -270,7 +270,7 @@ static shimmy_status event_table(report_doc *doc, ra_arena *a, const report_anal
     static const char *const unit[] = {"Hz", "m/s", "m", "-", "m", "-", "deg", "deg", "mm"};
     static const char *const fmt[] = {"%.2f", "%.1f", "%.3f", "%.1f", "%.3f",
                                       "%.2f", "%.1f", "%.2f", "%.1f"};
-    static const double scale[] = {1, 1, 1, 1, 1, 1, 1, RAD2DEG, 1e3};
+    static const double scale[] = {1, 1, 1, 1, 1, 1, 1, SHIMMY_DEG_PER_RAD, 1e3};
     enum { NQ = 9, NR = NQ + 2, NC = 5 };
     const char **cells = ra_alloc(a, NR * NC * sizeof *cells);
     if (cells == NULL)
@@ -500,7 +500,7 @@ static shimmy_status settings(report_doc *doc, ra_arena *a, const report_analysi
     kv(&k, "oscillation present",
        ra_printf(a, "yaw amplitude >= %.3g deg and joint R² >= %.2g; events of >= %zu windows; "
                     "speed >= %.3g m/s",
-                 RAD2DEG * cp->min_amp_psi_rad, cp->min_r2, cp->min_event_windows,
+                 SHIMMY_DEG_PER_RAD * cp->min_amp_psi_rad, cp->min_r2, cp->min_event_windows,
                  cp->v_min_mps));
     kv(&k, "growth",
        ra_printf(a, "envelope fit over the longest run of >= %zu windows with ln-residual RMS "
@@ -743,8 +743,8 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
             "No event: no run of at least %zu usable windows with an oscillation (yaw "
             "amplitude >= %.3g deg, R² >= %.2g). The largest yaw amplitude of the usable "
             "windows outside events was %s deg. %zu of %zu windows were usable.",
-            an->params.min_event_windows, RAD2DEG * an->params.min_amp_psi_rad,
-            an->params.min_r2, num(a, RAD2DEG * r->max_amp_psi_quiet_rad, "%.3g"),
+            an->params.min_event_windows, SHIMMY_DEG_PER_RAD * an->params.min_amp_psi_rad,
+            an->params.min_r2, num(a, SHIMMY_DEG_PER_RAD * r->max_amp_psi_quiet_rad, "%.3g"),
             r->n_usable, r->n_windows);
         TRY(report_doc_paragraph(doc, why, err, errlen));
     }
@@ -835,10 +835,11 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
 static shimmy_status write_doc(const char *path, const doc_job *j, ra_arena *a, size_t *done,
                                char *err, size_t errlen)
 {
-    report_doc *doc = report_doc_create(path, err, errlen);
-    if (doc == NULL)
-        return SHIMMY_ERR_IO;
-    shimmy_status st = build(doc, a, j, done, err, errlen);
+    report_doc *doc = NULL;
+    shimmy_status st = report_doc_open(path, &doc, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    st = build(doc, a, j, done, err, errlen);
     if (st != SHIMMY_OK) {
         report_doc_destroy(doc);
         shimmy_err_prefix(err, errlen, "%s", path);

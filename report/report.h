@@ -9,10 +9,12 @@
 
 #include <stddef.h>
 
+#include "common/adir.h"
 #include "common/common.h"
 #include "identify/identify.h"
-#include "model/gear.h"
+#include "identify/investigation.h"
 #include "ingest/ingest.h"
+#include "model/gear.h"
 
 /* ======================================================================
  * Figures (PLplot through its cairo devices)
@@ -346,6 +348,9 @@ typedef struct report_table {
 /* Starts a document for path (.pdf, .html or .htm). Returns NULL with err
  * filled (unknown extension: SHIMMY_ERR_UNSUPPORTED; unwritable directory). */
 report_doc *report_doc_create(const char *path, char *err, size_t errlen);
+/* The same with the failure's status (SHIMMY_ERR_NOMEM, _IO, _UNSUPPORTED,
+ * _INVALID); *out is NULL on failure. */
+shimmy_status report_doc_open(const char *path, report_doc **out, char *err, size_t errlen);
 
 /* Title block: big title and key-value lines (recording, date, gear file,
  * version). The title also heads every PDF page footer and the HTML <title>. */
@@ -483,6 +488,32 @@ shimmy_status report_analysis_write(const report_analysis *in,
 /* The main event of the analysis: the first event whose verdict is the
  * recording's verdict; -1 when there is none. */
 long report_analysis_main_event(const ident_char_result *r);
+
+/*
+ * The whole output directory of `shimmy analyse` from an investigation
+ * (identify/investigation.h), written into the open transaction dir
+ * (common/adir.h; the caller commits or aborts it):
+ *   characteristics.csv  ident_char_write_csv
+ *   motion.mat           ident_motion_write
+ *   report.html, report.pdf, figures/   report_analysis_write
+ *   summary.json         ident_investigation_summary_json plus "report"
+ *                        (the report's files: html, pdf, figures in order,
+ *                        characteristics, motion)
+ * pred: a gear model's modes for the report (`analyse --model`), or NULL.
+ * p may be NULL (defaults); progress may be NULL. Errors name the file.
+ */
+shimmy_status report_investigation_write(const ident_investigation *inv,
+                                         const report_prediction *pred,
+                                         const report_analysis_params *p,
+                                         const shimmy_adir *dir,
+                                         void (*progress)(const char *what, double fraction),
+                                         char *err, size_t errlen);
+
+/* Writes a JSON document (indented, keys in insertion order, reals with 15
+ * significant digits) atomically to path ("-": stdout). */
+struct json_t;
+shimmy_status report_write_json(const struct json_t *root, const char *path, char *err,
+                                size_t errlen);
 
 /* ======================================================================
  * The comparison report of `shimmy compare`

@@ -11,9 +11,9 @@ expect_error "motion without --gear" 2 "--gear GEAR is required" motion r.csv -o
 expect_error "motion without -o" 2 "expected -o MOTION.csv\|.mat" motion r.csv --gear g.gear
 expect_error "motion -o with another extension" 2 "expected a file name ending in .csv or .mat" \
     motion r.csv --gear g.gear -o m.txt
-expect_error "motion --highpass not a number" 2 "--highpass: 'abc' is not a frequency" \
+expect_error "motion --highpass not a number" 2 "--highpass: 'abc' is not a number" \
     motion r.csv --gear g.gear -o m.csv --highpass abc
-expect_error "motion --highpass negative" 2 "--highpass: '-1' is not a frequency" \
+expect_error "motion --highpass negative" 2 "--highpass: -1 Hz: must be > 0" \
     motion r.csv --gear g.gear -o m.csv --highpass -1
 expect_error "motion --gear twice" 2 "--gear given twice" \
     motion r.csv --gear g.gear --gear h.gear -o m.csv
@@ -28,6 +28,12 @@ T=$E2E_TMP
 "$SHIMMY" simulate flight228 -o "$T/f228.csv" --seed 2 2>/dev/null
 "$SHIMMY" simulate roll -o "$T/roll.mat" 2>/dev/null
 "$SHIMMY" simulate shimmy -o "$T/shimmy.csv" --seed 4 2>/dev/null
+# who names the file: a fault of the recording's data names the recording
+# (the library says it; the command adds nothing)
+head -n 500 "$T/f228.csv" >"$T/short.csv"
+expect_error "motion: a too short recording is named first" 1 \
+    "^shimmy: [^ ]*short.csv: motion: the record is too short" \
+    motion "$T/short.csv" --gear "$T/f228.gear" -o "$T/m.csv"
 expect_error "motion: missing recording" 1 "no/such.csv" \
     motion no/such.csv --gear "$T/f228.gear" -o "$T/m.csv"
 
