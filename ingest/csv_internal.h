@@ -102,10 +102,10 @@ void ingest_csv_lexer_release(ingest_csv_lexer *lx);
 
 /* What the first lines of a file say about the rest. */
 typedef struct ingest_csv_layout {
-    unsigned char delim;     /* ',' ';' or '\t' */
+    unsigned char delim;     /* ',' ';' '\t' or '|' */
     unsigned char term;      /* '\n' (LF and CRLF files) or '\r' (CR-only files) */
     int crlf;                /* the first line ends with CR LF */
-    int decimal_comma;       /* ',' is a decimal separator (delimiter ';') */
+    int decimal_comma;       /* ',' is a decimal separator (any delimiter but ',') */
     int bom;                 /* a UTF-8 byte-order mark was skipped */
     int units_row;           /* the second row holds the units */
     int header_trailing;     /* the header ended with an empty field (dropped) */
@@ -116,19 +116,26 @@ typedef struct ingest_csv_layout {
     char **units;            /* n_cols units ("" when none), owned */
     off_t data_offset;       /* byte offset of the first data row in the file */
     size_t data_line;        /* 1-based line of the first data row */
+    size_t n_meta;           /* metadata lines above the header (kept as notes) */
+    double meta_rate_hz;     /* a sample rate given there, 0 when none */
+    unsigned char *lenient;  /* n_cols flags or NULL: a column the gear file does
+                                not use; text after numbers makes it a text
+                                column (skipped), not an error; owned */
 } ingest_csv_layout;
 
 void ingest_csv_layout_release(ingest_csv_layout *lay);
 
 /*
  * Finds the layout from the first n bytes of the file (head; whole = the
- * head is the whole file). Encoding errors (UTF-16, NUL bytes, bytes that are
+ * head is the whole file); opt (may be NULL) gives skip_lines, delimiter
+ * and decimal when the gear file sets them. Encoding errors (UTF-16, NUL bytes, bytes that are
  * not UTF-8 in the header), an empty file or a missing header are errors
  * naming path and line. Repairs (renamed columns) are noted in rec.
  */
 shimmy_status ingest_csv_sniff(const char *path, const unsigned char *head, size_t n,
-                               int whole, ingest_recording *rec,
-                               ingest_csv_layout *lay, char *err, size_t errlen);
+                               int whole, const ingest_read_options *opt,
+                               ingest_recording *rec, ingest_csv_layout *lay, char *err,
+                               size_t errlen);
 
 /* Splits a header cell "name [unit]" or "name (unit)" into owned copies of
  * name and unit (unit "" when there is none). Returns 0, or -1 when out of
@@ -183,6 +190,8 @@ typedef struct ingest_csv_data {
     double **values;   /* n_cols arrays of n_rows doubles (owned; NULL for
                           text columns and once taken over) */
     int *is_text;      /* n_cols flags: the column is text (skipped) */
+    unsigned char *mixed; /* n_cols flags: a lenient column with numbers, then
+                            text (text_example is its first text cell) */
     char **text_example; /* n_cols: for text columns the first text cell
                             (owned, shortened), else NULL */
     size_t *text_line; /* n_cols: line of that cell */
@@ -284,6 +293,11 @@ size_t ingest_csv_line_of_row(int fd, off_t file_size, const ingest_csv_layout *
                               size_t row);
 
 /* ------------------------------------------------------ csv_reader.c -- */
+
+/* ingest_read_csv on an open file (a regular file, read with pread; not
+ * closed here); path names it in messages and in rec->source_path. */
+shimmy_status ingest_csv_read_fd(const char *path, int fd, const ingest_read_options *opt,
+                                 ingest_recording *rec, char *err, size_t errlen);
 
 /* ingest_read_csv with the given tuning (ingest_read_csv uses the
  * defaults). */

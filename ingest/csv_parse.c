@@ -53,6 +53,7 @@ void ingest_csv_data_release(ingest_csv_data *data)
     }
     free(data->values);
     free(data->is_text);
+    free(data->mixed);
     free(data->text_example);
     free(data->text_line);
     memset(data, 0, sizeof *data);
@@ -134,7 +135,7 @@ static void text_cell(chunk *ck, col_state *cs, size_t col, const char *text, si
         return;
     cs->mixed_line = line;
     keep_text(cs->mixed_text, text, len);
-    if (ck->is_first)
+    if (ck->is_first && !(ck->lay->lenient != NULL && ck->lay->lenient[col]))
         fail_not_number(ck, col, cs->mixed_text, line);
 }
 
@@ -266,6 +267,8 @@ static int first_error(chunk *cks, size_t n, size_t n_cols, char *err, size_t er
             k0++;
         if (k0 == n || cks[k0].cs[c].state != COL_NUMERIC)
             continue;
+        if (cks[0].lay->lenient != NULL && cks[0].lay->lenient[c])
+            continue; /* numbers, then text: a text column (merge) */
         for (size_t k = k0; k < n; k++) {
             const col_state *cs = &cks[k].cs[c];
             size_t line = cs->state == COL_TEXT ? cs->decided_line : cs->mixed_line;
@@ -296,6 +299,24 @@ static shimmy_status merge(chunk *cks, size_t n, ingest_csv_data *data)
             data->is_text[c] = 1;
             data->text_line[c] = cks[k0].cs[c].decided_line;
             data->text_example[c] = shimmy_strdup(cks[k0].cs[c].decided_text);
+            if (data->text_example[c] == NULL)
+                return SHIMMY_ERR_NOMEM;
+            free(data->values[c]);
+            data->values[c] = NULL;
+        } else if (k0 < n && cks[0].lay->lenient != NULL && cks[0].lay->lenient[c]) {
+            /* a column the gear file does not use: numbers, then text in
+             * some chunk (the first such cell in file order) */
+            size_t k = k0;
+            while (k < n && cks[k].cs[c].state != COL_TEXT && cks[k].cs[c].mixed_line == 0)
+                k++;
+            if (k == n)
+                continue;
+            const col_state *cs = &cks[k].cs[c];
+            data->is_text[c] = 1;
+            data->mixed[c] = 1;
+            data->text_line[c] = cs->state == COL_TEXT ? cs->decided_line : cs->mixed_line;
+            data->text_example[c] =
+                shimmy_strdup(cs->state == COL_TEXT ? cs->decided_text : cs->mixed_text);
             if (data->text_example[c] == NULL)
                 return SHIMMY_ERR_NOMEM;
             free(data->values[c]);
@@ -352,10 +373,11 @@ static shimmy_status allocate(ingest_csv_data *data, size_t n_cols, size_t total
     data->n_cols = n_cols;
     data->values = calloc(n_cols, sizeof *data->values);
     data->is_text = calloc(n_cols, sizeof *data->is_text);
+    data->mixed = calloc(n_cols ? n_cols : 1, sizeof *data->mixed);
     data->text_example = calloc(n_cols, sizeof *data->text_example);
     data->text_line = calloc(n_cols, sizeof *data->text_line);
     if (data->values == NULL || data->is_text == NULL || data->text_example == NULL ||
-        data->text_line == NULL)
+        data->text_line == NULL || data->mixed == NULL)
         return SHIMMY_ERR_NOMEM;
     for (size_t c = 0; c < n_cols; c++)
         if ((data->values[c] = alloc_column(total > 0 ? total : 1)) == NULL)
@@ -381,10 +403,12 @@ static size_t plan_rows(chunk *cks, size_t *n, const ingest_csv_layout *lay)
     }
     size_t total = 0, line = lay->data_line;
     for (size_t k = 0; k < *n; k++) {
-        /* A chunk other than the last ends just after a line end, so every
-         * row it holds ends at one of its line ends; the last may end
-         * without one. */
-        cks[k].cap = ingest_csv_chunk_breaks(&cks[k]) + (k + 1 == *n ? 1 : 0);
+        /* A chunk that ends before the end of the data ends just after a
+         * line end, so every row it holds ends at one of its line ends. */
+        /* every chunk that reaches the end of the data may hold a last row
+         * without a line end (several do when the chunks after it are
+         * empty: a file whose last line is its only data row) */
+        cks[k].cap = ingest_csv_chunk_breaks(&cks[k]) + (cks[k].end >= cks[*n - 1].end ? 1 : 0);
         cks[k].row0 = total;
         cks[k].first_line = line;
         total += cks[k].cap;

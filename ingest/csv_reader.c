@@ -231,7 +231,30 @@ static shimmy_status time_to_seconds(csv_job *job, size_t tc, double *t, size_t 
     ingest_csv_time_resolution(t, n, &quantum, &digits);
     double factor = ingest_csv_time_factor(name, unit, &known, &what);
     double origin_units = 0.0; /* subtracted before scaling (epoch) */
-    if (!known)
+    const char *tf = job->opt->time_format;
+    if (tf != NULL) {
+        /* [recording] time_format: the unit (and epoch) as given */
+        static const char *const units[] = {"s", "ms", "us", "ns"};
+        static const double f[] = {1.0, 1e-3, 1e-6, 1e-9};
+        int unix_time = strncmp(tf, "unix_", 5) == 0;
+        const char *u = unix_time ? tf + 5 : tf;
+        for (int k = 0; k < 4; k++)
+            if (strcmp(u, units[k]) == 0) {
+                factor = f[k];
+                what = units[k];
+                known = 1;
+                tbv->origin = unix_time ? INGEST_ORIGIN_UNIX : INGEST_ORIGIN_RELATIVE;
+                ingest_recording_note(job->rec, "time column '%s': time_format = %s (gear file)",
+                                      name, tf);
+                tf = "";
+                break;
+            }
+        if (tf[0] != '\0')
+            return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
+                               "%s: time column '%s' holds numbers, but the gear file says "
+                               "time_format = %s (times written as text)",
+                               job->path, name, tf);
+    } else if (!known)
         ingest_recording_note(job->rec,
                               "time column '%s' has the unit '%s', which is not a time "
                               "unit (s, ms, us, ns, min, h): taken as seconds",
@@ -576,12 +599,76 @@ static shimmy_status add_time_base(csv_job *job, long tc, size_t *tb)
     if (opt->time_name == NULL && opt->rate_hz > 0.0)
         return ingest_recording_add_timebase(job->rec, n, opt->rate_hz, opt->start_s, NULL,
                                              "rate", tb, job->err, job->errlen);
+    if (opt->time_name == NULL && job->lay.meta_rate_hz > 0.0) {
+        ingest_recording_note(job->rec,
+                              "no time column: the sample rate %.9g Hz of the metadata above "
+                              "the header is used, from 0 s",
+                              job->lay.meta_rate_hz);
+        return ingest_recording_add_timebase(job->rec, n, job->lay.meta_rate_hz, 0.0, NULL,
+                                             "metadata", tb, job->err, job->errlen);
+    }
     ingest_recording_note(job->rec,
                           "no time column (looked for time, t, timestamp, time..., ... time) "
                           "and no rate given: the samples are indexed; name the time column "
                           "or give the rate in the gear file");
     return ingest_recording_add_timebase(job->rec, n, 0.0, 0.0, NULL, "index", tb, job->err,
                                          job->errlen);
+}
+
+/* ------------------------------------------------------ markers -- */
+
+typedef struct marker_scan {
+    const csv_job *job;
+    const ingest_timebase *tb;
+    size_t found;
+    const char *name;
+} marker_scan;
+
+static int marker_cell(void *ctx, size_t row, const char *text, size_t len, size_t line)
+{
+    marker_scan *m = ctx;
+    double v;
+    if (len == 0 || ingest_csv_parse_number(text, len, m->job->lay.decimal_comma, &v) == 1 ||
+        ingest_csv_is_nan_token(text, len))
+        return 0;
+    if (m->found++ < 20) {
+        double t = row < m->tb->n ? (m->tb->t_s != NULL ? m->tb->t_s[row]
+                                                        : m->tb->t0_s + (m->tb->rate_hz > 0
+                                                                             ? (double)row /
+                                                                                   m->tb->rate_hz
+                                                                             : (double)row))
+                                  : NAN;
+        ingest_recording_note(m->job->rec, "marker '%.*s' in column '%s' at %.9g s (line %zu)",
+                              (int)(len < 60 ? len : 60), text, m->name, t, line);
+    }
+    return 0;
+}
+
+/* A column the gear file does not use that holds numbers, then text: a
+ * marker column when it has a few labels (each kept as a note with its
+ * time), else skipped with a note. */
+static void note_mixed_column(csv_job *job, size_t c, size_t tb)
+{
+    marker_scan m = {.job = job, .tb = &job->rec->timebases[tb], .name = job->lay.names[c]};
+    size_t before = job->rec->n_notes;
+    ingest_csv_read_column_text(job->fd, job->size, &job->lay, c, marker_cell, &m);
+    if (m.found > 0 && m.found <= 20) {
+        ingest_recording_note(job->rec,
+                              "column %zu ('%s') holds numbers and %zu text label%s (first "
+                              "'%s', line %zu); the gear file does not use it: kept as "
+                              "markers (the notes above), not as a channel",
+                              c + 1, job->lay.names[c], m.found, m.found == 1 ? "" : "s",
+                              job->data.text_example[c], job->data.text_line[c]);
+        return;
+    }
+    /* many labels: not a marker column; drop the label notes */
+    while (job->rec->n_notes > before)
+        free(job->rec->notes[--job->rec->n_notes]);
+    ingest_recording_note(job->rec,
+                          "column %zu ('%s') holds numbers and text ('%s', line %zu); the gear "
+                          "file does not use it: skipped",
+                          c + 1, job->lay.names[c], job->data.text_example[c],
+                          job->data.text_line[c]);
 }
 
 /* ----------------------------------------------------------- channels -- */
@@ -592,6 +679,10 @@ static shimmy_status add_channels(csv_job *job, long tc, size_t tb)
     for (size_t c = 0; c < lay->n_cols; c++) {
         if ((long)c == tc || (long)c == job->date_col)
             continue;
+        if (job->data.mixed[c]) {
+            note_mixed_column(job, c, tb);
+            continue;
+        }
         if (job->data.is_text[c]) {
             if (is_used(job->opt, lay, c))
                 return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_FORMAT,
@@ -645,7 +736,9 @@ static shimmy_status describe(csv_job *job)
     snprintf(buf, sizeof buf, "CSV, %s delimiter, %s line ends%s%s%s",
              lay->delim == '\t' ? "tab" : lay->delim == ';' ? "';'" : "','",
              lay->term == '\r' ? "CR" : lay->crlf ? "CRLF" : "LF",
-             lay->decimal_comma ? ", decimal comma" : "",
+             lay->decimal_comma && (lay->delim == ';' || job->opt->decimal == ',')
+                 ? ", decimal comma"
+                 : "",
              lay->bom ? ", UTF-8 byte-order mark" : "",
              lay->units_row ? ", units in the second row" : "");
     job->rec->format = INGEST_FORMAT_CSV;
@@ -681,11 +774,36 @@ static shimmy_status build_recording(csv_job *job)
     return st;
 }
 
+/* With a gear file (opt->used_names), the columns it does not use and
+ * that cannot be the time are lenient: text after numbers makes them text
+ * columns (skipped or markers) instead of an error. */
+static shimmy_status mark_lenient(csv_job *job)
+{
+    ingest_csv_layout *lay = &job->lay;
+    if (job->opt->n_used_names == 0 || lay->n_cols == 0)
+        return SHIMMY_OK;
+    lay->lenient = calloc(lay->n_cols, 1);
+    int *all = malloc(lay->n_cols * sizeof *all);
+    if (lay->lenient == NULL || all == NULL) {
+        free(all);
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    }
+    for (size_t c = 0; c < lay->n_cols; c++)
+        all[c] = 1;
+    long tc = ingest_csv_find_time_column(lay->names, all, lay->n_cols);
+    free(all);
+    for (size_t c = 0; c < lay->n_cols; c++)
+        lay->lenient[c] = !is_used(job->opt, lay, c) && (long)c != tc &&
+                          !(job->opt->time_name != NULL && column_is(lay, c, job->opt->time_name));
+    return SHIMMY_OK;
+}
+
 /* ------------------------------------------------------------- entry -- */
 
 static shimmy_status open_input(csv_job *job, unsigned char **head, size_t *n)
 {
-    job->fd = open(job->path, O_RDONLY | O_CLOEXEC);
+    if (job->fd < 0)
+        job->fd = open(job->path, O_RDONLY | O_CLOEXEC);
     if (job->fd < 0)
         return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_IO, "%s: cannot open: %s",
                            job->path, strerror(errno));
@@ -729,24 +847,47 @@ shimmy_status ingest_read_csv(const char *path, const ingest_read_options *opt,
     return ingest_csv_read_tuned(path, opt, &tune, rec, err, errlen);
 }
 
+static shimmy_status read_csv(const char *path, int fd, const ingest_read_options *opt,
+                              const ingest_csv_tuning *tune, ingest_recording *rec, char *err,
+                              size_t errlen);
+
+shimmy_status ingest_csv_read_fd(const char *path, int fd, const ingest_read_options *opt,
+                                 ingest_recording *rec, char *err, size_t errlen)
+{
+    ingest_csv_tuning tune;
+    ingest_csv_tuning_default(&tune);
+    return read_csv(path, fd, opt, &tune, rec, err, errlen);
+}
+
 shimmy_status ingest_csv_read_tuned(const char *path, const ingest_read_options *opt,
                                     const ingest_csv_tuning *tune, ingest_recording *rec,
                                     char *err, size_t errlen)
 {
+    return read_csv(path, -1, opt, tune, rec, err, errlen);
+}
+
+static shimmy_status read_csv(const char *path, int fd, const ingest_read_options *opt,
+                              const ingest_csv_tuning *tune, ingest_recording *rec, char *err,
+                              size_t errlen)
+{
+    int own_fd = fd < 0;
     ingest_read_options defaults;
     if (opt == NULL) {
         ingest_read_options_init(&defaults);
         opt = &defaults;
     }
     ingest_recording_release(rec);
-    csv_job job = {.path = path, .opt = opt, .fd = -1, .rec = rec, .err = err,
+    csv_job job = {.path = path, .opt = opt, .fd = fd, .rec = rec, .err = err,
                    .errlen = errlen, .date_col = -1};
     unsigned char *head = NULL;
     size_t n = 0;
     shimmy_status st = open_input(&job, &head, &n);
     if (st == SHIMMY_OK)
-        st = ingest_csv_sniff(path, head, n, (off_t)n == job.size, rec, &job.lay, err, errlen);
+        st = ingest_csv_sniff(path, head, n, (off_t)n == job.size, opt, rec, &job.lay, err,
+                                 errlen);
     free(head);
+    if (st == SHIMMY_OK)
+        st = mark_lenient(&job);
     if (st == SHIMMY_OK) {
         st = ingest_csv_parse_data(path, job.fd, job.size, &job.lay, worker_count(opt), tune,
                                    &job.data, err, errlen);
@@ -755,7 +896,7 @@ shimmy_status ingest_csv_read_tuned(const char *path, const ingest_read_options 
         ingest_csv_data_release(&job.data);
         ingest_csv_layout_release(&job.lay);
     }
-    if (job.fd >= 0)
+    if (job.fd >= 0 && own_fd)
         close(job.fd);
     if (st != SHIMMY_OK)
         ingest_recording_release(rec);

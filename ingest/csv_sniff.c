@@ -5,6 +5,7 @@
  * holds units. The rules are documented in csv_reader.c. */
 #include "ingest/csv_internal.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,6 +22,7 @@ void ingest_csv_layout_release(ingest_csv_layout *lay)
     }
     free(lay->names);
     free(lay->units);
+    free(lay->lenient);
     memset(lay, 0, sizeof *lay);
 }
 
@@ -80,14 +82,23 @@ static void detect_line_ends(const unsigned char *s, size_t n, size_t pos,
 /* Skips blank lines and lines whose first non-blank character is '#'.
  * Returns the offset of the header line. */
 static size_t skip_comments(const unsigned char *s, size_t n, size_t pos,
-                            ingest_csv_layout *lay, size_t *line)
+                            ingest_csv_layout *lay, size_t *line, size_t *last_comment,
+                            size_t *last_comment_line)
 {
+    *last_comment = (size_t)-1;
     while (pos < n) {
         size_t i = pos;
         while (i < n && (s[i] == ' ' || s[i] == '\t'))
             i++;
         if (i < n && s[i] != '#' && s[i] != '\r' && s[i] != '\n')
             return pos;
+        if (i < n && s[i] == '#') {
+            i++;
+            while (i < n && s[i] == ' ')
+                i++;
+            *last_comment = i; /* the text after '# ' */
+            *last_comment_line = *line;
+        }
         pos = next_line(s, n, pos, lay->term);
         lay->n_comments++;
         (*line)++;
@@ -95,35 +106,37 @@ static size_t skip_comments(const unsigned char *s, size_t n, size_t pos,
     return pos;
 }
 
-/* Occurrences of ',' ';' and tab outside double quotes in one line. */
+/* The candidate delimiters, in the order that breaks ties. */
+static const unsigned char candidates[4] = {',', ';', '\t', '|'};
+#define N_CANDIDATES 4
+
+/* Occurrences of each candidate outside double quotes in one line. */
 static void count_delimiters(const unsigned char *s, size_t n, size_t pos,
-                             unsigned char term, size_t counts[3])
+                             unsigned char term, size_t counts[N_CANDIDATES])
 {
-    counts[0] = counts[1] = counts[2] = 0;
+    for (int k = 0; k < N_CANDIDATES; k++)
+        counts[k] = 0;
     int quoted = 0;
     for (size_t i = pos; i < n && s[i] != term; i++) {
         if (s[i] == '"')
             quoted = !quoted;
-        else if (!quoted) {
-            counts[0] += s[i] == ',';
-            counts[1] += s[i] == ';';
-            counts[2] += s[i] == '\t';
-        }
+        else if (!quoted)
+            for (int k = 0; k < N_CANDIDATES; k++)
+                counts[k] += s[i] == candidates[k];
     }
 }
 
 /* The candidate found most often in the header line; a tie goes to the one
- * found as often in the next line, then to the order , ; tab. No candidate
- * at all: a single column (',' is then as good as any). */
+ * found as often in the next line, then to the order , ; tab |. No
+ * candidate at all: a single column (',' is then as good as any). */
 static unsigned char choose_delimiter(const unsigned char *s, size_t n, size_t pos,
                                       unsigned char term)
 {
-    static const unsigned char candidates[3] = {',', ';', '\t'};
-    size_t h[3], d[3];
+    size_t h[N_CANDIDATES], d[N_CANDIDATES];
     count_delimiters(s, n, pos, term, h);
     count_delimiters(s, n, next_line(s, n, pos, term), term, d);
     int best = -1;
-    for (int i = 0; i < 3; i++) {
+    for (int i = 0; i < N_CANDIDATES; i++) {
         if (h[i] == 0)
             continue;
         if (best < 0 || h[i] > h[best] ||
@@ -131,6 +144,181 @@ static unsigned char choose_delimiter(const unsigned char *s, size_t n, size_t p
             best = i;
     }
     return best < 0 ? ',' : candidates[best];
+}
+
+/* Fields of the line at pos split at delim (outside quotes). */
+static size_t count_fields(const unsigned char *s, size_t n, size_t pos, unsigned char term,
+                           unsigned char delim)
+{
+    size_t f = 1;
+    int quoted = 0;
+    for (size_t i = pos; i < n && s[i] != term; i++) {
+        if (s[i] == '"')
+            quoted = !quoted;
+        else if (!quoted && s[i] == delim)
+            f++;
+    }
+    return f;
+}
+
+/* 1 when the line at pos ends within the head (a complete line). */
+static int complete_line(const unsigned char *s, size_t n, size_t pos, unsigned char term)
+{
+    return memchr(s + pos, term, n - pos) != NULL;
+}
+
+static int blank_line(const unsigned char *s, size_t n, size_t pos)
+{
+    while (pos < n && (s[pos] == ' ' || s[pos] == '\t'))
+        pos++;
+    return pos >= n || s[pos] == '\r' || s[pos] == '\n';
+}
+
+/* A table of *fields columns starts at pos: at least two fields, and the
+ * next two lines that are not blank have as many (or one more or one less:
+ * a trailing delimiter in the rows or in the header). */
+static int table_starts(const unsigned char *s, size_t n, size_t pos, unsigned char term,
+                        size_t *fields, int *checked)
+{
+    unsigned char d = choose_delimiter(s, n, pos, term);
+    size_t f = count_fields(s, n, pos, term, d);
+    *fields = f;
+    *checked = 0;
+    if (f < 2)
+        return 0;
+    size_t p = pos;
+    for (int k = 0; k < 2; k++) {
+        do {
+            if (!complete_line(s, n, p, term))
+                return 1; /* the head ends: nothing against it */
+            p = next_line(s, n, p, term);
+        } while (p < n && blank_line(s, n, p));
+        if (p >= n)
+            return 1;
+        size_t g = count_fields(s, n, p, term, d);
+        if (g + 1 < f || g > f + 1)
+            return 0;
+        (*checked)++;
+    }
+    return 1;
+}
+
+/* Every field of the line at pos is a number (a data row). */
+static int numeric_line(const unsigned char *s, size_t n, size_t pos, unsigned char term,
+                        unsigned char delim, int decimal_comma)
+{
+    size_t i = pos, fields = 0;
+    while (i <= n) {
+        size_t j = i;
+        while (j < n && s[j] != delim && s[j] != term && s[j] != '\r')
+            j++;
+        size_t a = i, b = j;
+        while (a < b && s[a] == ' ')
+            a++;
+        while (b > a && s[b - 1] == ' ')
+            b--;
+        double v;
+        if (b > a && ingest_csv_parse_number((const char *)s + a, b - a, decimal_comma, &v) != 1)
+            return 0;
+        fields++;
+        if (j >= n || s[j] != delim)
+            break;
+        i = j + 1;
+    }
+    return fields > 0;
+}
+
+/* A sample rate in a metadata line ("Sample rate: 1024 Hz", "Sampling
+ * frequency = 2 kHz", "fs,1000"); 0 when none. */
+static double metadata_rate(const char *line)
+{
+    static const char *const keys[] = {"sample rate",        "sampling rate",
+                                       "sample frequency",   "sampling frequency",
+                                       "samplerate",         "sampling_rate",
+                                       "sample_rate",        "scan rate",
+                                       "fs"};
+    char low[160];
+    size_t n = 0;
+    for (; line[n] != '\0' && n + 1 < sizeof low; n++)
+        low[n] = (char)((line[n] >= 'A' && line[n] <= 'Z') ? line[n] + 32 : line[n]);
+    low[n] = '\0';
+    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+        size_t kl = strlen(keys[k]);
+        if (strncmp(low, keys[k], kl) != 0)
+            continue;
+        const char *p = low + kl;
+        while (*p == ' ' || *p == '\t' || *p == ':' || *p == '=' || *p == ',' || *p == ';' ||
+               *p == '"' || (*p == '(' ) || *p == 'h' || *p == 'z' || *p == ')')
+            p++; /* "Sample rate (Hz): 1024" too */
+        char *end;
+        double v = strtod(p, &end);
+        if (end == p || !(v > 0.0) || !isfinite(v))
+            return 0.0;
+        while (*end == ' ' || *end == '"')
+            end++;
+        if (strncmp(end, "khz", 3) == 0)
+            v *= 1e3;
+        else if (strncmp(end, "mhz", 3) == 0)
+            v *= 1e6;
+        return v;
+    }
+    return 0.0;
+}
+
+/* Lines above the header that are not the table (key: value, free text):
+ * skipped from pos, each kept as a note; the table starts where a line and
+ * the two after it have the same number of fields (table_starts). Returns
+ * the position of the header, pos itself when line pos starts the table or
+ * no table is found in the head. */
+static size_t skip_metadata(const unsigned char *s, size_t n, size_t pos,
+                            ingest_csv_layout *lay, size_t *line, ingest_recording *rec)
+{
+    size_t f0, f = 0;
+    int checked;
+    if (table_starts(s, n, pos, lay->term, &f0, &checked))
+        return pos;
+    size_t p = pos, l = *line, count = 0;
+    int found = 0;
+    for (int k = 0; k < 500 && p < n; k++) {
+        if (!blank_line(s, n, p) && table_starts(s, n, p, lay->term, &f, &checked) &&
+            checked > 0) {
+            found = 1;
+            break;
+        }
+        count++;
+        p = next_line(s, n, p, lay->term);
+        l++;
+    }
+    /* only a block of clearly narrower lines (key: value, free text) is
+     * metadata; a ragged table stays an error of the rows */
+    if (!found || !complete_line(s, n, p, lay->term) || f < f0 + 2)
+        return pos;
+    /* the lines skipped, as notes */
+    size_t q = pos, noted = 0;
+    for (size_t k = 0; k < count; k++) {
+        size_t e = next_line(s, n, q, lay->term), len = e - q;
+        while (len > 0 && (s[q + len - 1] == '\n' || s[q + len - 1] == '\r'))
+            len--;
+        char text[160];
+        size_t m = len < sizeof text - 1 ? len : sizeof text - 1;
+        memcpy(text, s + q, m);
+        text[m] = '\0';
+        if (!blank_line(s, n, q)) {
+            double r = metadata_rate(text);
+            if (r > 0.0 && lay->meta_rate_hz == 0.0)
+                lay->meta_rate_hz = r;
+            if (noted++ < 40)
+                ingest_recording_note(rec, "line %zu above the header: '%s'", *line + k,
+                                      text);
+        }
+        q = e;
+    }
+    ingest_recording_note(rec,
+                          "%zu line%s of metadata above the header (line %zu) kept as notes",
+                          count, count == 1 ? "" : "s", l);
+    lay->n_meta = count;
+    *line = l;
+    return p;
 }
 
 /* ------------------------------------------------ header and units rows */
@@ -253,7 +441,11 @@ int ingest_csv_split_name_unit(const char *cell, char **name, char **unit)
         for (const char *p = cell; p < cell + len - 1; p++)
             if (*p == open)
                 o = p;
-        if (o != NULL && o > cell) {
+        /* "gyro_rad[2]" (PX4 ulog2csv): an index, part of the name, not a unit */
+        int index = o != NULL && cell[len - 1] == ']' && o + 1 < cell + len - 1;
+        for (const char *p = o != NULL ? o + 1 : cell; index && p < cell + len - 1; p++)
+            index = *p >= '0' && *p <= '9';
+        if (o != NULL && o > cell && !index) {
             *name = trimmed_copy(cell, (size_t)(o - cell));
             *unit = trimmed_copy(o + 1, (size_t)(cell + len - 1 - (o + 1)));
             if (*name != NULL && (*name)[0] == '\0') {
@@ -413,9 +605,36 @@ static shimmy_status read_header(const char *path, const unsigned char *s, size_
     return st;
 }
 
+/* skip_lines of the gear file: those lines, as notes (a sample rate among
+ * them is taken as for a detected metadata block). */
+static size_t skip_given(const unsigned char *s, size_t n, size_t pos, size_t count,
+                         ingest_csv_layout *lay, size_t *line, ingest_recording *rec)
+{
+    size_t k = 0;
+    for (; k < count && pos < n; k++) {
+        size_t e = next_line(s, n, pos, lay->term), len = e - pos;
+        while (len > 0 && (s[pos + len - 1] == '\n' || s[pos + len - 1] == '\r'))
+            len--;
+        char text[160];
+        size_t m = len < sizeof text - 1 ? len : sizeof text - 1;
+        memcpy(text, s + pos, m);
+        text[m] = '\0';
+        double r = metadata_rate(text);
+        if (r > 0.0 && lay->meta_rate_hz == 0.0)
+            lay->meta_rate_hz = r;
+        if (k < 40 && m > 0)
+            ingest_recording_note(rec, "line %zu skipped (skip_lines): '%s'", *line, text);
+        (*line)++;
+        pos = e;
+    }
+    lay->n_meta = k;
+    return pos;
+}
+
 shimmy_status ingest_csv_sniff(const char *path, const unsigned char *head, size_t n,
-                               int whole, ingest_recording *rec,
-                               ingest_csv_layout *lay, char *err, size_t errlen)
+                               int whole, const ingest_read_options *opt,
+                               ingest_recording *rec, ingest_csv_layout *lay, char *err,
+                               size_t errlen)
 {
     memset(lay, 0, sizeof *lay);
     shimmy_status st = check_encoding(path, head, n, err, errlen);
@@ -427,15 +646,42 @@ shimmy_status ingest_csv_sniff(const char *path, const unsigned char *head, size
         pos = 3;
     }
     detect_line_ends(head, n, pos, lay);
-    pos = skip_comments(head, n, pos, lay, &line);
+    int given_skip = opt != NULL && opt->skip_lines > 0;
+    if (given_skip)
+        pos = skip_given(head, n, pos, opt->skip_lines, lay, &line, rec);
+    size_t last_comment, last_comment_line = 0;
+    pos = skip_comments(head, n, pos, lay, &line, &last_comment, &last_comment_line);
     if (pos >= n)
         return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
                            "%s: no header row: the file is empty or holds only blank or "
                            "comment lines",
                            path);
+    /* NumPy savetxt writes the header as the last comment line ("# a,b")
+     * above rows of numbers */
+    unsigned char d0 = choose_delimiter(head, n, pos, lay->term);
+    if (last_comment != (size_t)-1 && last_comment < pos &&
+        numeric_line(head, n, pos, lay->term, d0, d0 != ',') &&
+        count_fields(head, n, last_comment, lay->term, d0) ==
+            count_fields(head, n, pos, lay->term, d0) &&
+        !numeric_line(head, n, last_comment, lay->term, d0, d0 != ',')) {
+        ingest_recording_note(rec,
+                              "the header is the comment line %zu above the numbers (as "
+                              "NumPy savetxt writes it)",
+                              last_comment_line);
+        pos = last_comment;
+        line = last_comment_line;
+        lay->n_comments--; /* that line is the header */
+    } else if (!given_skip)
+        pos = skip_metadata(head, n, pos, lay, &line, rec);
     lay->header_line = line;
-    lay->delim = choose_delimiter(head, n, pos, lay->term);
-    lay->decimal_comma = lay->delim == ';';
+    lay->delim = opt != NULL && opt->delimiter != 0 ? (unsigned char)opt->delimiter
+                                                   : choose_delimiter(head, n, pos, lay->term);
+    /* a decimal comma with any delimiter but the comma ("1,5" and "1.5") */
+    lay->decimal_comma = opt != NULL && opt->decimal != 0 ? opt->decimal == ','
+                                                         : lay->delim != ',';
+    if (lay->decimal_comma && lay->delim == ',')
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                           "%s: decimal = comma needs a delimiter other than ','", path);
     st = read_header(path, head, n, pos, whole, rec, lay, err, errlen);
     if (st != SHIMMY_OK)
         ingest_csv_layout_release(lay);

@@ -34,6 +34,8 @@ void ingest_gear_release(ingest_gear *gear)
     free(gear->used_names);
     free(gear->path);
     free(gear->time_channel);
+    free(gear->encoding);
+    free(gear->time_format);
     ingest_gear_init(gear);
 }
 
@@ -135,5 +137,10 @@ void ingest_gear_read_options(const ingest_gear *gear, ingest_read_options *opt)
     opt->rate_hz = gear->rate_hz;
     opt->start_s = gear->rate_hz > 0.0 ? gear->start_s : 0.0;
     opt->used_names = gear->used_names;
+    opt->skip_lines = gear->skip_lines;
+    opt->delimiter = gear->delimiter;
+    opt->decimal = gear->decimal;
+    opt->encoding = gear->encoding;
+    opt->time_format = gear->time_format;
     opt->n_used_names = gear->used_names != NULL ? gear->n_channels : 0;
 }

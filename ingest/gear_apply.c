@@ -55,6 +55,23 @@ static int name_in_recording(const ingest_recording *rec, const char *name)
     return 0;
 }
 
+/* The channel whose header cell, name and unit, is `cell` ("ACC_Y [g]" or
+ * "ACC_Y (g)"), or NULL. */
+static ingest_channel *find_with_unit(const ingest_recording *rec, const char *cell)
+{
+    for (size_t i = 0; i < rec->n_channels; i++) {
+        ingest_channel *ch = &rec->channels[i];
+        if (ch->unit_file[0] == '\0')
+            continue;
+        char a[600], b[600];
+        snprintf(a, sizeof a, "%s [%s]", ch->name, ch->unit_file);
+        snprintf(b, sizeof b, "%s (%s)", ch->name, ch->unit_file);
+        if (strcmp(a, cell) == 0 || strcmp(b, cell) == 0)
+            return ch;
+    }
+    return NULL;
+}
+
 static void consider(const char *cand, const char *name, const char **best, size_t *bestd)
 {
     size_t d = edit_distance(name, cand);
@@ -132,6 +149,19 @@ shimmy_status ingest_gear_apply(const ingest_gear *gear, ingest_recording *rec,
     for (size_t i = 0; i < gear->n_channels && st == SHIMMY_OK; i++) {
         const ingest_gear_channel *gc = &gear->channels[i];
         ingest_channel *ch = ingest_find_channel(rec, gc->name);
+        if (ch == NULL && (ch = find_with_unit(rec, gc->name)) != NULL) {
+            /* [channel ACC_Y [g]] names the header cell "ACC_Y [g]": the
+             * channel takes the gear file's name, so that it is found by it */
+            char *copy = shimmy_strdup(gc->name);
+            if (copy == NULL) {
+                st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+                break;
+            }
+            ingest_recording_note(rec, "%s:%u: [channel %s] is the column '%s' with unit '%s'",
+                                  gpath, gc->line, gc->name, ch->name, ch->unit_file);
+            free(ch->name);
+            ch->name = copy;
+        }
         if (ch == NULL) {
             st = missing(rec, gpath, gc->line, "channel", gc->name, err, errlen);
             break;

@@ -37,6 +37,8 @@
 #include <float.h>
 #include <math.h>
 #include <stdarg.h>
+#include <errno.h>
+#include <iconv.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -44,7 +46,9 @@
 enum section { SEC_NONE, SEC_RECORDING, SEC_GEAR, SEC_TYRE, SEC_CHANNEL };
 
 /* Keys of the fixed sections, by section; index = bit in `seen`. */
-static const char *const recording_keys[] = {"time", "rate", "start", NULL};
+static const char *const recording_keys[] = {"time",     "rate",      "start",
+                                             "skip_lines", "delimiter", "decimal",
+                                             "encoding", "time_format", NULL};
 static const char *const gear_keys[] = {"loaded_radius",      "rolling_radius",
                                         "piston_area",        "wheels_per_strut",
                                         "precharge_pressure", "initial_gas_volume",
@@ -55,7 +59,7 @@ static const char *const tyre_keys[] = {"half_contact_length", "relaxation_lengt
                                         "vertical_stiffness",  NULL};
 static const char *const channel_keys[] = {"role", "unit", "position", "axis",
                                            "scale", "offset", NULL};
-enum { K_TIME, K_RATE, K_START };
+enum { K_TIME, K_RATE, K_START, K_SKIP, K_DELIM, K_DECIMAL, K_ENCODING, K_TIME_FORMAT };
 enum { K_LOADED, K_ROLLING, K_PISTON, K_WHEELS, K_P0, K_V0, K_NPOLY, K_PB, N_GEAR_KEYS };
 enum { K_A, K_SIGMA, K_TP, K_R0, K_CZ };
 enum { K_ROLE, K_UNIT, K_POSITION, K_AXIS, K_SCALE, K_OFFSET };
@@ -88,7 +92,7 @@ typedef struct parser {
     chan_extra *extra;        /* one per gear channel */
     unsigned sec_line[4];     /* header line of [recording], [gear], [tyre] */
     unsigned seen[4];         /* keys given, per fixed section */
-    unsigned key_line[4][N_GEAR_KEYS]; /* line of each fixed-section key */
+    unsigned key_line[4][N_GEAR_KEYS + 2]; /* line of each fixed-section key */
     char *len_text[N_LENGTHS];
     unsigned len_line[N_LENGTHS];
     int failed;
@@ -437,6 +441,65 @@ static int fixed_key(parser *p, int sec, const char *name, const char *value)
                             value);
             g->rate_hz = v;
             return 1;
+        case K_SKIP: {
+            char *end;
+            errno = 0;
+            unsigned long long n = strtoull(value, &end, 10);
+            if (end == value || *end != '\0' || errno != 0 || value[0] == '-' || n > 1000000)
+                return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                            "[recording] skip_lines: '%s' is not a number of lines "
+                            "(0 to 1000000)",
+                            value);
+            g->skip_lines = (size_t)n;
+            return 1;
+        }
+        case K_DELIM: {
+            static const char *const names[] = {",", ";", "tab", "\\t", "|", "space", NULL};
+            static const char chars[] = {',', ';', '\t', '\t', '|', ' '};
+            for (int i = 0; names[i] != NULL; i++)
+                if (strcmp(value, names[i]) == 0) {
+                    g->delimiter = chars[i];
+                    return 1;
+                }
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[recording] delimiter: '%s' is not one of , ; tab | space", value);
+        }
+        case K_DECIMAL:
+            if (strcmp(value, ".") == 0 || strcmp(value, "point") == 0)
+                g->decimal = '.';
+            else if (strcmp(value, ",") == 0 || strcmp(value, "comma") == 0)
+                g->decimal = ',';
+            else
+                return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                            "[recording] decimal: '%s' is not . (point) or , (comma)", value);
+            return 1;
+        case K_ENCODING: {
+            iconv_t cd = iconv_open("UTF-8", value);
+            if (cd == (iconv_t)-1)
+                return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                            "[recording] encoding: '%s' is not an encoding iconv knows (e.g. "
+                            "utf-8, latin1, windows-1252, utf-16)",
+                            value);
+            iconv_close(cd);
+            g->encoding = shimmy_strdup(value);
+            return g->encoding ? 1 : fail(p, p->line, SHIMMY_ERR_NOMEM, "out of memory");
+        }
+        case K_TIME_FORMAT: {
+            static const char *const forms[] = {
+                "s",       "ms",      "us",        "ns",          "unix_s",
+                "unix_ms", "unix_us", "unix_ns",   "iso8601",     "time_of_day",
+                "day_of_year", NULL};
+            for (int i = 0; forms[i] != NULL; i++)
+                if (strcmp(value, forms[i]) == 0) {
+                    g->time_format = shimmy_strdup(value);
+                    return g->time_format ? 1
+                                          : fail(p, p->line, SHIMMY_ERR_NOMEM, "out of memory");
+                }
+            return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                        "[recording] time_format: '%s' is not one of s, ms, us, ns, unix_s, "
+                        "unix_ms, unix_us, unix_ns, iso8601, time_of_day, day_of_year",
+                        value);
+        }
         default:
             if (parse_number(value, &v) != 0)
                 return fail(p, p->line, SHIMMY_ERR_FORMAT,

@@ -130,14 +130,31 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
     FILE *fp = af.fp;
     fprintf(fp, "# Gear file for shimmy (format: README.md, section \"The gear file\"). "
                 "Lengths in m.\n");
-    if (gear->time_channel != NULL || gear->rate_hz > 0.0) {
+    int reader = gear->skip_lines > 0 || gear->delimiter != 0 || gear->decimal != 0 ||
+                 gear->encoding != NULL || gear->time_format != NULL;
+    if (gear->time_channel != NULL || gear->rate_hz > 0.0 || reader) {
         fprintf(fp, "[recording]\n");
         if (gear->time_channel != NULL)
             fprintf(fp, "time = %s\n", gear->time_channel);
-        else {
+        else if (gear->rate_hz > 0.0) {
             put_number(fp, "rate", gear->rate_hz);
             put_number(fp, "start", gear->start_s);
         }
+        if (gear->skip_lines > 0)
+            fprintf(fp, "skip_lines = %zu\n", gear->skip_lines);
+        if (gear->delimiter != 0)
+            fprintf(fp, "delimiter = %s\n",
+                    gear->delimiter == '\t'  ? "tab"
+                    : gear->delimiter == ' ' ? "space"
+                    : gear->delimiter == ',' ? ","
+                    : gear->delimiter == ';' ? ";"
+                                             : "|");
+        if (gear->decimal != 0)
+            fprintf(fp, "decimal = %s\n", gear->decimal == ',' ? "comma" : "point");
+        if (gear->encoding != NULL && text_ok(gear->encoding))
+            fprintf(fp, "encoding = %s\n", gear->encoding);
+        if (gear->time_format != NULL && text_ok(gear->time_format))
+            fprintf(fp, "time_format = %s\n", gear->time_format);
     }
     /* [gear] and [tyre]: each number that is given (finite), in SI */
     const struct {

@@ -186,12 +186,10 @@ shimmy_status ingest_apply_rate(ingest_recording *rec, double rate_hz, double st
 
 /*
  * Time columns read as seconds for lack of a unit (unit_assumed): a rate
- * below 2 Hz or above 1 MHz is an error naming the likely unit (the first of
- * ms, us, ns giving 10 Hz to 1 MHz); 2 to 10 Hz is noted. path names the
- * file in the message.
+ * below 10 Hz or above 1 MHz is an error naming the likely unit (the first
+ * of ms, us, ns giving 10 Hz to 1 MHz).
  */
-shimmy_status ingest_check_time_unit(ingest_recording *rec, const char *path, char *err,
-                                     size_t errlen);
+shimmy_status ingest_check_time_unit(ingest_recording *rec, char *err, size_t errlen);
 
 /* Wall-clock text of time t (s) of base tb: "2026-03-14T10:22:31.123Z"
  * (Unix origin, UTC), "075:10:22:33.516" (day of year), "10:22:31.123"
@@ -214,6 +212,18 @@ typedef struct ingest_read_options {
                                among them is an error, not a skipped note */
     size_t n_used_names;
     int threads;            /* worker threads for large files; 0 = all cores */
+    /* Reader settings for what detection cannot know ([recording] keys of
+     * the gear file; README.md, "Recording files"): */
+    const char *encoding;   /* iconv name of the text's encoding ("latin1",
+                               "windows-1252", "utf-16"); NULL: detect */
+    char delimiter;         /* ',' ';' '\t' '|' or ' '; 0: detect */
+    char decimal;           /* '.' or ','; 0: detect (',' with any delimiter
+                               but ',') */
+    size_t skip_lines;      /* lines before the header, skipped and kept as
+                               notes; 0: detect a metadata block */
+    const char *time_format;/* the time column's unit or form: s, ms, us, ns,
+                               unix_s, unix_ms, unix_us, unix_ns, iso8601,
+                               time_of_day, day_of_year; NULL: detect */
 } ingest_read_options;
 
 /* Defaults: detect the time channel, no rate, all cores. */
@@ -327,6 +337,13 @@ typedef struct ingest_gear {
     unsigned time_line;         /* line of the `time =` key, 0 when none */
     double rate_hz;             /* [recording] rate (Hz), 0 when a time channel is used */
     double start_s;             /* [recording] start (s), default 0 */
+    /* [recording] reader settings (ingest_read_options has their meaning):
+       skip_lines (0: detect), delimiter and decimal (0: detect), encoding
+       and time_format (owned, NULL: detect) */
+    size_t skip_lines;
+    char delimiter, decimal;
+    char *encoding;
+    char *time_format;
     double loaded_radius_m;     /* [gear] loaded_radius R (m), NAN when absent */
     double rolling_radius_m;    /* [gear] rolling_radius R_e (m), NAN when absent */
     double half_contact_length_m; /* [tyre] a (m), NAN when absent */

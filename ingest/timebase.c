@@ -456,11 +456,10 @@ void ingest_timebase_describe(const ingest_timebase *tb, char *buf, size_t len)
 /* -------------------------------------------------------- time unit -- */
 
 /* Rates a vibration recording can have: an unlabelled time column implying
- * a rate below RATE_ERROR_LO or above RATE_HI is refused naming the likely
- * unit; below RATE_NOTE_LO it is noted (5 Hz flight-data recorders exist,
- * and their seconds must still read). */
-#define RATE_ERROR_LO 2.0
-#define RATE_NOTE_LO 10.0
+ * a rate below RATE_LO or above RATE_HI is refused naming the likely unit
+ * (a 5 Hz flight-data export in seconds then needs "Time [s]" or
+ * time_format = s). */
+#define RATE_LO 10.0
 #define RATE_HI 1e6
 
 /* The likely unit of unlabelled times with interval d (in the column's
@@ -471,36 +470,31 @@ static const char *likely_unit(double d)
     static const double f[] = {1e-3, 1e-6, 1e-9};
     for (int i = 0; i < 3; i++) {
         double r = 1.0 / (d * f[i]);
-        if (r >= RATE_NOTE_LO && r <= RATE_HI)
+        if (r >= RATE_LO && r <= RATE_HI)
             return names[i];
     }
     return NULL;
 }
 
-shimmy_status ingest_check_time_unit(ingest_recording *rec, const char *path, char *err,
-                                     size_t errlen)
+shimmy_status ingest_check_time_unit(ingest_recording *rec, char *err, size_t errlen)
 {
     for (size_t b = 0; b < rec->n_timebases; b++) {
         const ingest_timebase *tb = &rec->timebases[b];
         double rate = tb->rate_hz;
-        if (!tb->unit_assumed || !(rate > 0.0) || tb->n < 2)
-            continue;
+        if (!tb->unit_assumed || !tb->fitted || !(rate > 0.0) || tb->n < 2)
+            continue; /* times that do not increase: ingest_check_timebase says so */
         const char *lu = likely_unit(1.0 / rate);
-        if (rate < RATE_ERROR_LO || rate > RATE_HI)
+        if (rate < RATE_LO || rate > RATE_HI)
             return shimmy_errf(
                 err, errlen, SHIMMY_ERR_FORMAT,
-                "%s: time column '%s' has no unit, and as seconds its values imply %.6g Hz "
+                "time column '%s' has no unit, and as seconds its values imply %.6g Hz "
                 "(interval %.6g), not a vibration recording's rate (%g Hz to %g MHz)%s%s%s%s%s",
-                path, tb->source, rate, 1.0 / rate, RATE_NOTE_LO, RATE_HI * 1e-6,
+                tb->source, rate, 1.0 / rate, RATE_LO, RATE_HI * 1e-6,
                 lu ? ": the times are probably in " : "", lu ? lu : "",
                 lu ? "; write the unit in the header ('" : "", lu ? tb->source : "",
-                lu ? " [unit]') or set [recording] time_format in the gear file" : "");
-        if (rate < RATE_NOTE_LO)
-            ingest_recording_note(rec,
-                                  "time column '%s' has no unit: taken as seconds, %.6g Hz "
-                                  "(low for vibration data; if the times are in %s, write "
-                                  "the unit in the header)",
-                                  tb->source, rate, lu ? lu : "ms");
+                lu ? " [unit]') or set [recording] time_format in the gear file"
+                   : ": give the unit in the header ('name [s]') or set [recording] "
+                     "time_format");
     }
     return SHIMMY_OK;
 }

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ingest/csv_internal.h"
 #include "ingest/ingest.h"
 #include "tests/support/test_support.h"
 
@@ -45,6 +46,49 @@ static int has_note(const ingest_recording *rec, const char *text)
             return 1;
     print_error("no note '%s'\n", text);
     return 0;
+}
+
+/* ------------------------------------------- reliability reproducers -- */
+
+static void indexed_names_stay_unique(void **state)
+{
+    (void)state;
+    /* PX4 ulog2csv: acc[0], acc[1], acc[2] were acc, acc_2, acc_2 */
+    ingest_recording rec;
+    read_ok(DATA "csv-three-same-names.csv", &rec);
+    assert_int_equal(rec.n_channels, 3);
+    const char *names[3] = {"acc[0]", "acc[1]", "acc[2]"};
+    for (int i = 0; i < 3; i++) {
+        const ingest_channel *ch = ingest_find_channel(&rec, names[i]);
+        assert_non_null(ch);
+        assert_string_equal(ch->unit_file, "");
+        assert_true(ch->samples[1] == 4.0 + i);
+    }
+    ingest_recording_release(&rec);
+}
+
+static void last_row_without_line_end_in_chunks(void **state)
+{
+    (void)state;
+    /* 1 worker gave 1 channel; 3 workers on tiny chunks said "more rows
+     * than line ends" */
+    ingest_csv_tuning tune = {.block_bytes = 3, .min_chunk_bytes = 1};
+    for (int threads = 1; threads <= 3; threads++) {
+        ingest_read_options opt;
+        ingest_read_options_init(&opt);
+        opt.threads = threads;
+        ingest_recording rec;
+        ingest_recording_init(&rec);
+        shimmy_status st = ingest_csv_read_tuned(DATA "csv-no-final-newline-split.csv", &opt,
+                                                 &tune, &rec, err, sizeof err);
+        if (st != SHIMMY_OK)
+            print_error("%d workers: %s\n", threads, err);
+        assert_int_equal(st, SHIMMY_OK);
+        assert_int_equal(rec.n_channels, 1);
+        assert_int_equal(rec.timebases[0].n, 1);
+        assert_true(ingest_find_channel(&rec, "c")->samples[0] == 8.0);
+        ingest_recording_release(&rec);
+    }
 }
 
 /* ------------------------------------------------------- quirk files -- */
@@ -230,6 +274,8 @@ static void imu_flight_log(void **state)
 int test_ingest_csv_files(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(indexed_names_stay_unique),
+        cmocka_unit_test(last_row_without_line_end_in_chunks),
         cmocka_unit_test(bad_files_fail_with_their_message),
         cmocka_unit_test(quirk_files_that_read),
         cmocka_unit_test(flight_data_recorder_export),
