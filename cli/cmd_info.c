@@ -113,6 +113,21 @@ static int gather(info_data *d, const char *gear_path)
         ident_plaus_params_init(&pp);
         ident_plaus_gear(&d->gear, &pp, &d->plaus);
         ident_plaus_recording(&d->rec, &d->gear, &pp, &d->plaus);
+        /* the same checks as identify and motion: the identification runs
+         * (default settings), so "validation: ok" means the analysis will */
+        ident_analysis an;
+        ident_analysis_init(&an);
+        st = ident_analysis_run(&d->rec, &d->gear, NULL, &an, err, sizeof err);
+        if (st == SHIMMY_OK) {
+            d->analysis_events = an.result.n_events;
+            snprintf(d->analysis_verdict, sizeof d->analysis_verdict, "%s",
+                     ident_verdict_name(an.result.verdict));
+        }
+        ident_analysis_release(&an);
+        if (st != SHIMMY_OK) {
+            snprintf(d->analysis_error, sizeof d->analysis_error, "%s", err);
+            st = SHIMMY_OK;
+        }
     }
     return 0;
 fail:
@@ -272,11 +287,19 @@ static void print_text(const info_data *d)
                k == IDENT_LAYOUT_ACCELERATION ? "accelerometer" : "displacement-sensor",
                d->layout[k].n_sensors, text, d->layout[k].condition);
     }
+    if (d->analysis_error[0] != '\0')
+        printf("identification: REFUSED with the default settings: %s\n", d->analysis_error);
+    else
+        printf("identification: runs with the default settings (%zu event%s, verdict %s)\n",
+               d->analysis_events, d->analysis_events == 1 ? "" : "s", d->analysis_verdict);
     for (size_t i = 0; i < d->plaus.n; i++)
         printf("plausibility: %s: %s\n", ident_plaus_level_name(d->plaus.items[i].level),
                d->plaus.items[i].text);
     int worst = ident_plaus_worst(&d->plaus);
-    if (worst == IDENT_PLAUS_ERROR)
+    if (d->analysis_error[0] != '\0')
+        printf("validation: FAILED (identify and motion would refuse this recording with "
+               "this gear file: see 'identification' above)\n");
+    else if (worst == IDENT_PLAUS_ERROR)
         printf("validation: FAILED (the plausibility error above: the gear file cannot be "
                "right)\n");
     else if (worst == IDENT_PLAUS_WARNING)
@@ -339,7 +362,8 @@ int cli_cmd_info(int argc, char **argv)
             rc = cli_info_print_json(&d) == 0 ? CLI_EXIT_OK : CLI_EXIT_ERROR;
         else
             print_text(&d);
-        if (rc == 0 && ident_plaus_worst(&d.plaus) == IDENT_PLAUS_ERROR)
+        if (rc == 0 && (ident_plaus_worst(&d.plaus) == IDENT_PLAUS_ERROR ||
+                        d.analysis_error[0] != '\0'))
             rc = CLI_EXIT_ERROR;
         if (fflush(stdout) != 0 || ferror(stdout)) {
             cli_error("cannot write to stdout");

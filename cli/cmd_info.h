@@ -24,6 +24,10 @@ typedef struct info_data {
     int have_layout[2];        /* by ident_layout_kind */
     ident_layout layout[2];
     ident_plaus plaus;         /* plausibility checks (with a gear file) */
+    size_t analysis_events;    /* with a gear file: events of the identification
+                                  run as a check (default settings) */
+    char analysis_verdict[32]; /* and its verdict */
+    char analysis_error[SHIMMY_ERRLEN]; /* why it refused ("" when it ran) */
 } info_data;
 
 /* Writes the JSON document of `shimmy info --json` to stdout. Returns 0 on

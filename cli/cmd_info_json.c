@@ -133,7 +133,8 @@ static json_t *gear_json(const info_data *d)
                      num(g->pneumatic_trail_m), "channels", chans, "layouts", layouts,
                      "settings",
                      json_pack("{s:f}", "max_condition", d->layout_params.max_condition),
-                     "valid", ident_plaus_worst(&d->plaus) != IDENT_PLAUS_ERROR);
+                     "valid", ident_plaus_worst(&d->plaus) != IDENT_PLAUS_ERROR &&
+                                  d->analysis_error[0] == '\0');
 }
 
 int cli_info_print_json(const info_data *d)
@@ -158,6 +159,15 @@ int cli_info_print_json(const info_data *d)
                              "notes", notes);
     if (root != NULL && d->have_gear)
         json_object_set_new(root, "gear", gear_json(d));
+    if (d->have_gear) {
+        /* the identification run as a check (default settings) */
+        json_t *idn = d->analysis_error[0] != '\0'
+                          ? json_pack("{s:b, s:s}", "runs", 0, "error", d->analysis_error)
+                          : json_pack("{s:b, s:I, s:s}", "runs", 1, "events",
+                                      (json_int_t)d->analysis_events, "verdict",
+                                      d->analysis_verdict);
+        json_object_set_new(json_object_get(root, "gear"), "identification", idn);
+    }
     char *text = root != NULL && !bad ? json_dumps(root, JSON_INDENT(2) | JSON_REAL_PRECISION(17))
                               : NULL;
     json_decref(root);

@@ -56,14 +56,31 @@ expect_stdout "info flags the clipped channel" "^DOME_Y .*CLIPPED [0-9]+/[0-9]+@
 expect_stdout "info counts the empty cell and the inserted rows" "^OMEGA +rpm +4010 .* 11  " info "$R"
 expect_stdout "info flags the time gap" "^DOME_X .*GAPS 1@2\.999" info "$R"
 expect_stdout "info describes the time base" "^time base 1: source time, 4010 samples, t0 0 s, rate 1000 Hz, uniform; first gap at 2.999 s, largest 0.011 s; rate and start fitted to the times: resolution 0.001 s" info "$R"
-expect_stdout "--gear shows conversion to SI" "^DOME_Y +acceleration +g -> m/s\^2 " \
+# DOME_Y, the only lateral sensor, clips most of the time: identify would
+# refuse the recording, so info --gear shows everything, then says so and
+# exits 1 ("validation: ok" means the analysis runs).
+expect_stdout_rc() { # NAME STATUS REGEX ARGS...
+    name=$1; want=$2; regex=$3; shift 3
+    run_shimmy "$@"
+    if [ "$rc" -eq "$want" ] && grep -Eq -- "$regex" "$E2E_TMP/out"; then ok "$name"; else
+        fail "$name (status $rc, expected $want and stdout matching '$regex')"
+        sed 's/^/    /' "$E2E_TMP/err" | head -5
+    fi
+}
+expect_stdout_rc "--gear shows conversion to SI" 1 "^DOME_Y +acceleration +g -> m/s\^2 " \
     info "$R" --gear "$G"
-expect_stdout "--gear shows the layout" \
+expect_stdout_rc "--gear runs the identification as a check" 1 \
+    "^identification: REFUSED with the default settings: motion: no valid stretch of at least 1 s where both lateral translation and yaw are observed" \
+    info "$R" --gear "$G"
+expect_stdout_rc "--gear validation fails when identify would refuse" 1 \
+    "^validation: FAILED \(identify and motion would refuse this recording with this gear file" \
+    info "$R" --gear "$G"
+expect_stdout_rc "--gear shows the layout" 1 \
     "accelerometer layout: 4 sensors; solved a_x, a_y, pitch, yaw; assumed zero: a_z, roll \(so y_c = y_axle\); condition number" \
     info "$R" --gear "$G"
 
 run_shimmy info "$R" --gear "$G" --json
-if [ "$rc" -eq 0 ] && "$PYTHON" - "$E2E_TMP/out" <<'PY'
+if [ "$rc" -eq 1 ] && "$PYTHON" - "$E2E_TMP/out" <<'PY'
 import json, math, sys
 d = json.load(open(sys.argv[1]))
 ch = {c["name"]: c for c in d["channels"]}
@@ -87,6 +104,7 @@ assert lay["assumed_zero"] == ["a_z", "roll"]
 yaw = lay["solve_matrix"][3]
 assert abs(yaw[2] + 1.25) < 1e-9 and abs(yaw[3] - 1.25) < 1e-9, yaw
 assert abs(d["gear"]["relaxation_length_m"] - 0.255) < 1e-12
+assert d["gear"]["identification"]["runs"] is False and not d["gear"]["valid"]
 PY
 then ok "--json carries stats, clipping, conversion and layout"; else
     fail "--json carries stats, clipping, conversion and layout (status $rc)"
