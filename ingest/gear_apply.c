@@ -130,6 +130,7 @@ typedef struct plan {
     ingest_channel *ch;
     double gain, bias; /* si = gain * raw + bias */
     char *si;          /* owned until moved into ch->unit */
+    const char *unit;  /* the unit converted from (borrowed) */
 } plan;
 
 shimmy_status ingest_gear_apply(const ingest_gear *gear, ingest_recording *rec,
@@ -191,6 +192,7 @@ shimmy_status ingest_gear_apply(const ingest_gear *gear, ingest_recording *rec,
         }
         /* raw -> unit: x = scale * raw + offset; unit -> SI: f * x + o. */
         pl[i].ch = ch;
+        pl[i].unit = unit;
         pl[i].gain = f * gc->scale;
         pl[i].bias = f * gc->offset + o;
         pl[i].si = shimmy_strdup(ingest_role_si_unit(gc->role));
@@ -199,6 +201,16 @@ shimmy_status ingest_gear_apply(const ingest_gear *gear, ingest_recording *rec,
     }
     ingest_units_destroy(units);
     if (st == SHIMMY_OK) {
+        for (size_t i = 0; i < gear->n_channels; i++) {
+            int gauge = ingest_units_gauge(pl[i].unit);
+            if (gauge != 0 && gear->channels[i].role == INGEST_ROLE_STRUT_PRESSURE)
+                ingest_recording_note(
+                    rec, "[channel %s]: unit '%s' is %s pressure%s", gear->channels[i].name,
+                    pl[i].unit, gauge > 0 ? "gauge" : "absolute",
+                    gauge > 0 ? ": taken as the gauge strut pressure"
+                              : ": the analysis takes the strut pressure as gauge; subtract "
+                                "the ambient pressure with 'offset =' in its section");
+        }
         for (size_t i = 0; i < gear->n_channels; i++) {
             ingest_channel *ch = pl[i].ch;
             size_t n = ingest_channel_length(rec, ch);

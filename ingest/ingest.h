@@ -444,7 +444,12 @@ const ingest_gear_channel *ingest_gear_find(const ingest_gear *gear, const char 
  *    `rpm` is 2 pi/60 rad/s; a bare `1/s` is refused (radians or
  *    revolutions? say rad/s or rpm);
  *  - angle and wheel_speed units must contain an angle (rad, degree,
- *    revolution): a dimensionless `1` or `counts` is refused.
+ *    revolution): a dimensionless `1` or `counts` is refused;
+ *  - whole-unit spellings of acquisition software, in any case and with or
+ *    without dots (units.c, spellings[]): RPM, r/min, rps; PSI, psig, psia,
+ *    barg, bara, kPag; kt, KTS, knots, KIAS, KCAS, KTAS, KEAS, KGS; mph,
+ *    kph, km/hr; deg/s, dps; and for acceleration G, g's, g0, gn, mg,
+ *    milli-g (gauge suffixes: ingest_units_gauge).
  */
 typedef struct ingest_units ingest_units;
 
@@ -452,6 +457,10 @@ typedef struct ingest_units ingest_units;
  * *out owned by the caller (ingest_units_destroy). */
 shimmy_status ingest_units_create(ingest_units **out, char *err, size_t errlen);
 void ingest_units_destroy(ingest_units *units);
+
+/* 1 when the unit names gauge pressure (psig, barg, kPag), -1 absolute
+ * (psia, bara, kPaa), 0 otherwise. */
+int ingest_units_gauge(const char *unit);
 
 /*
  * The affine map from `unit` to the role's SI unit: si = factor * x + offset.

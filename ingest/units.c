@@ -118,6 +118,106 @@ static int is_blank(char c)
     return c == ' ' || c == '\t' || c == '\r' || c == '\n';
 }
 
+/* Whole-unit spellings of data-acquisition software (compared in lower
+ * case without dots and blanks, so "RPM", "r.p.m.", "KTS", "Knots", "K.I.A.S."
+ * match), by role (INGEST_ROLE_NONE: any). Gauge suffixes: gauge = 1. */
+typedef struct spelling {
+    const char *key;
+    const char *udunits;
+    ingest_role role;
+    int gauge; /* 1 gauge, -1 absolute, 0 neither */
+} spelling;
+
+static const spelling spellings[] = {
+    {"rpm", "(revolution/minute)", INGEST_ROLE_NONE, 0},
+    {"rpms", "(revolution/minute)", INGEST_ROLE_NONE, 0},
+    {"r/min", "(revolution/minute)", INGEST_ROLE_NONE, 0},
+    {"rev/min", "(revolution/minute)", INGEST_ROLE_NONE, 0},
+    {"revs/min", "(revolution/minute)", INGEST_ROLE_NONE, 0},
+    {"rps", "(revolution/second)", INGEST_ROLE_NONE, 0},
+    {"rev/s", "(revolution/second)", INGEST_ROLE_NONE, 0},
+    {"psi", "psi", INGEST_ROLE_NONE, 0},
+    {"psig", "psi", INGEST_ROLE_NONE, 1},
+    {"psia", "psi", INGEST_ROLE_NONE, -1},
+    {"lbf/in^2", "psi", INGEST_ROLE_NONE, 0},
+    {"bar", "bar", INGEST_ROLE_NONE, 0},
+    {"barg", "bar", INGEST_ROLE_NONE, 1},
+    {"bara", "bar", INGEST_ROLE_NONE, -1},
+    {"kpag", "kPa", INGEST_ROLE_NONE, 1},
+    {"kpaa", "kPa", INGEST_ROLE_NONE, -1},
+    {"mpag", "MPa", INGEST_ROLE_NONE, 1},
+    {"kt", "(knot)", INGEST_ROLE_NONE, 0},
+    {"kts", "(knot)", INGEST_ROLE_NONE, 0},
+    {"kn", "(knot)", INGEST_ROLE_NONE, 0},
+    {"knot", "(knot)", INGEST_ROLE_NONE, 0},
+    {"knots", "(knot)", INGEST_ROLE_NONE, 0},
+    {"kias", "(knot)", INGEST_ROLE_NONE, 0},
+    {"kcas", "(knot)", INGEST_ROLE_NONE, 0},
+    {"ktas", "(knot)", INGEST_ROLE_NONE, 0},
+    {"keas", "(knot)", INGEST_ROLE_NONE, 0},
+    {"kgs", "(knot)", INGEST_ROLE_NONE, 0},
+    {"mph", "(mile/hour)", INGEST_ROLE_NONE, 0},
+    {"mi/h", "(mile/hour)", INGEST_ROLE_NONE, 0},
+    {"kph", "(kilometer/hour)", INGEST_ROLE_NONE, 0},
+    {"kmh", "(kilometer/hour)", INGEST_ROLE_NONE, 0},
+    {"kmph", "(kilometer/hour)", INGEST_ROLE_NONE, 0},
+    {"km/hr", "(kilometer/hour)", INGEST_ROLE_NONE, 0},
+    {"m/sec", "m/s", INGEST_ROLE_NONE, 0},
+    {"rad/sec", "rad/s", INGEST_ROLE_NONE, 0},
+    {"deg", "(arc_degree)", INGEST_ROLE_NONE, 0},
+    {"degs", "(arc_degree)", INGEST_ROLE_NONE, 0},
+    {"degree", "(arc_degree)", INGEST_ROLE_NONE, 0},
+    {"degrees", "(arc_degree)", INGEST_ROLE_NONE, 0},
+    {"\xc2\xb0", "(arc_degree)", INGEST_ROLE_NONE, 0},
+    {"deg/s", "(arc_degree/second)", INGEST_ROLE_NONE, 0},
+    {"deg/sec", "(arc_degree/second)", INGEST_ROLE_NONE, 0},
+    {"dps", "(arc_degree/second)", INGEST_ROLE_NONE, 0},
+    {"\xc2\xb0/s", "(arc_degree/second)", INGEST_ROLE_NONE, 0},
+    {"g", "(standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {"gs", "(standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {"g's", "(standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {"g0", "(standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {"gn", "(standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {"gee", "(standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {"mg", "(0.001 standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {"milli-g", "(0.001 standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {"millig", "(0.001 standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {"milli-gs", "(0.001 standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {"mgs", "(0.001 standard_free_fall)", INGEST_ROLE_ACCELERATION, 0},
+    {NULL, NULL, INGEST_ROLE_NONE, 0}};
+
+/* The unit in lower case without dots and blanks ("K.I.A.S." -> "kias"). */
+static void spelling_key(const char *unit, char *out, size_t len)
+{
+    size_t o = 0;
+    for (const char *s = unit; *s != '\0' && o + 1 < len; s++) {
+        if (*s == '.' || is_blank(*s))
+            continue;
+        out[o++] = (char)((*s >= 'A' && *s <= 'Z') ? *s + 32 : *s);
+    }
+    out[o] = '\0';
+}
+
+static const spelling *find_spelling(const char *unit, ingest_role role)
+{
+    char key[64];
+    if (strlen(unit) >= sizeof key)
+        return NULL;
+    spelling_key(unit, key, sizeof key);
+    for (const spelling *sp = spellings; sp->key != NULL; sp++)
+        if (strcmp(sp->key, key) == 0 && (sp->role == INGEST_ROLE_NONE || sp->role == role))
+            return sp;
+    return NULL;
+}
+
+int ingest_units_gauge(const char *unit)
+{
+    if (unit == NULL)
+        return 0;
+    const spelling *sp = find_spelling(unit, INGEST_ROLE_STRUT_PRESSURE);
+    return sp != NULL ? sp->gauge : 0;
+}
+
 shimmy_status ingest_units_to_si(const ingest_units *units, ingest_role role,
                                  const char *unit, double *factor, double *offset,
                                  char *err, size_t errlen)
@@ -144,7 +244,10 @@ shimmy_status ingest_units_to_si(const ingest_units *units, ingest_role role,
     memcpy(trimmed, unit, n);
     trimmed[n] = '\0';
     char text[1024];
-    if (rewrite(trimmed, role, text, sizeof text) != 0)
+    const spelling *sp = find_spelling(trimmed, role);
+    if (sp != NULL)
+        snprintf(text, sizeof text, "%s", sp->udunits);
+    else if (rewrite(trimmed, role, text, sizeof text) != 0)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "unit '%s' too long", trimmed);
 
     ut_unit *from = ut_parse(units->sys, text, UT_UTF8);

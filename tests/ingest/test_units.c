@@ -65,6 +65,27 @@ static void known_units_convert_exactly(void **state)
         {INGEST_ROLE_STRUT_DEFLECTION, "mm", 1e-3, 0},
         {INGEST_ROLE_STRUT_DEFLECTION, "in", 0.0254, 0},
         {INGEST_ROLE_DISPLACEMENT, "m", 1, 0},
+        /* spellings of acquisition software (any case, dots, plurals) */
+        {INGEST_ROLE_WHEEL_SPEED, "RPM", 2 * pi / 60, 0},
+        {INGEST_ROLE_WHEEL_SPEED, "r.p.m.", 2 * pi / 60, 0},
+        {INGEST_ROLE_STRUT_PRESSURE, "PSI", 0.45359237 * 9.80665 / (0.0254 * 0.0254), 0},
+        {INGEST_ROLE_STRUT_PRESSURE, "psig", 0.45359237 * 9.80665 / (0.0254 * 0.0254), 0},
+        {INGEST_ROLE_STRUT_PRESSURE, "barg", 1e5, 0},
+        {INGEST_ROLE_STRUT_PRESSURE, "BAR", 1e5, 0},
+        {INGEST_ROLE_GROUND_SPEED, "KTS", 1852.0 / 3600.0, 0},
+        {INGEST_ROLE_GROUND_SPEED, "Knots", 1852.0 / 3600.0, 0},
+        {INGEST_ROLE_GROUND_SPEED, "KIAS", 1852.0 / 3600.0, 0},
+        {INGEST_ROLE_GROUND_SPEED, "K.I.A.S.", 1852.0 / 3600.0, 0},
+        {INGEST_ROLE_GROUND_SPEED, "mph", 1609.344 / 3600.0, 0},
+        {INGEST_ROLE_GROUND_SPEED, "MPH", 1609.344 / 3600.0, 0},
+        {INGEST_ROLE_GROUND_SPEED, "kph", 1.0 / 3.6, 0},
+        {INGEST_ROLE_GROUND_SPEED, "k.p.h.", 1.0 / 3.6, 0},
+        {INGEST_ROLE_ACCELERATION, "g0", 9.80665, 0},
+        {INGEST_ROLE_ACCELERATION, "g's", 9.80665, 0},
+        {INGEST_ROLE_ACCELERATION, "milli-g", 9.80665e-3, 0},
+        {INGEST_ROLE_ACCELERATION, "Milli-G", 9.80665e-3, 0},
+        {INGEST_ROLE_ANGLE, "Degrees", pi / 180, 0},
+        {INGEST_ROLE_WHEEL_SPEED, "dps", pi / 180, 0},
     };
     char err[SHIMMY_ERRLEN];
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
@@ -124,11 +145,23 @@ static void misfits_are_refused_with_both_units(void **state)
     }
 }
 
+static void gauge_suffixes(void **state)
+{
+    (void)state;
+    assert_int_equal(ingest_units_gauge("psig"), 1);
+    assert_int_equal(ingest_units_gauge("BARG"), 1);
+    assert_int_equal(ingest_units_gauge("kPag"), 1);
+    assert_int_equal(ingest_units_gauge("psia"), -1);
+    assert_int_equal(ingest_units_gauge("bar"), 0);
+    assert_int_equal(ingest_units_gauge(NULL), 0);
+}
+
 int test_ingest_units(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(known_units_convert_exactly),
         cmocka_unit_test(misfits_are_refused_with_both_units),
+        cmocka_unit_test(gauge_suffixes),
     };
     return cmocka_run_group_tests_name("ingest/units", tests, setup, teardown);
 }
