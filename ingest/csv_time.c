@@ -154,8 +154,14 @@ static int printed_decimals(double x, int *sig)
 
 void ingest_csv_time_resolution(const double *t, size_t n, double *quantum, int *digits)
 {
+    /* The printing format is the column's: about 65536 evenly spaced cells
+     * (and the last) find it. Missing a cell with more digits could only
+     * make the resolution coarser (more lenient). */
+    const size_t want = 65536;
+    size_t step = n > want ? n / want : 1;
     int dmax = 0, smax = 0;
-    for (size_t i = 0; i < n; i++) {
+    for (size_t k = 0; k <= n / step; k++) {
+        size_t i = k * step < n ? k * step : n - 1; /* the last cell at the end */
         int s, d = printed_decimals(t[i], &s);
         if (d < 0 || s > 16) { /* a binary double printed in full: exact */
             *quantum = 0.0;

@@ -48,11 +48,43 @@
  * integer rate is that integer. */
 #define SNAP_SAMPLES 0.01
 
-static int cmp_double(const void *a, const void *b)
+/* The k-th smallest of v[0..n) (k < n), reordering v (Hoare's selection,
+ * median-of-three pivot; O(n) on average). */
+static double select_kth(double *v, size_t n, size_t k)
 {
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
+    size_t lo = 0, hi = n - 1;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        double a = v[lo], b = v[mid], c = v[hi];
+        double piv = a < b ? (b < c ? b : (a < c ? c : a)) : (a < c ? a : (b < c ? c : b));
+        size_t i = lo, j = hi;
+        for (;;) {
+            while (v[i] < piv)
+                i++;
+            while (v[j] > piv)
+                j--;
+            if (i >= j)
+                break;
+            double x = v[i];
+            v[i] = v[j];
+            v[j] = x;
+            i++;
+            j--;
+        }
+        if (k <= j)
+            hi = j;
+        else
+            lo = j + 1;
+    }
+    return v[k];
 }
+
+/* Resolution of times by decade: resolution_at without a log10 and a pow
+ * per sample (the decade changes rarely along a time column). */
+typedef struct res_cache {
+    double lo, hi; /* |t| / unit in [lo, hi) has resolution q */
+    double q;
+} res_cache;
 
 /* Resolution of time t (s) of base tb (see ingest_timebase.res_digits). */
 static double resolution_at(const ingest_timebase *tb, double t)
@@ -65,6 +97,20 @@ static double resolution_at(const ingest_timebase *tb, double t)
         q = r > q ? r : q;
     }
     return q;
+}
+
+static double resolution_cached(const ingest_timebase *tb, double t, res_cache *c)
+{
+    if (tb->res_digits <= 0 || t == 0.0)
+        return resolution_at(tb, t);
+    double unit = tb->res_unit_s > 0.0 ? tb->res_unit_s : 1.0, a = fabs(t) / unit;
+    if (!(a >= c->lo && a < c->hi)) {
+        double e = floor(log10(a));
+        c->lo = pow(10.0, e);
+        c->hi = c->lo * 10.0;
+        c->q = resolution_at(tb, t);
+    }
+    return c->q;
 }
 
 /* Tolerance of a residual at time t in a segment of len samples: half the
@@ -145,8 +191,7 @@ static shimmy_status find_segments(const ingest_timebase *tb, segment **out, siz
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     for (size_t i = 0; i < m; i++)
         d[i] = t[i + 1] - t[i];
-    qsort(d, m, sizeof *d, cmp_double);
-    double med = d[m / 2];
+    double med = select_kth(d, m, m / 2);
     free(d);
     double res = resolution_at(tb, t[n - 1]);
     double limit = GAP_FACTOR * (med > res ? med : res) + res;
@@ -240,12 +285,16 @@ shimmy_status ingest_timebase_regularise(ingest_recording *rec, size_t b, char *
     /* Residuals against each segment's own start. */
     double rmax = 0.0, ss = 0.0, excess = 0.0, res_max = 0.0;
     size_t at = 0, over = 0;
-    for (size_t j = 0; j < n_seg; j++)
+    res_cache rc = {1.0, 0.0, 0.0};
+    for (size_t j = 0; j < n_seg; j++) {
+        double fit_err = 2.0 / sqrt((double)seg[j].len);
         for (size_t i = 0; i < seg[j].len; i++) {
             size_t row = seg[j].row + i;
             double r = (t[row] - seg[j].t_ref) - (seg[j].start - seg[j].t_ref + dt * (double)i);
-            double a = fabs(r), tol = tolerance_at(tb, t[row], dt, seg[j].len);
-            double q = resolution_at(tb, t[row]);
+            double q = resolution_cached(tb, t[row], &rc);
+            /* tolerance_at, with the resolution from the cache */
+            double a = fabs(r), tol = q * (0.5 + fit_err) + 1e-7 * dt +
+                                      16.0 * DBL_EPSILON * fabs(t[row]);
             res_max = q > res_max ? q : res_max;
             ss += r * r;
             if (a > rmax) {
@@ -257,17 +306,21 @@ shimmy_status ingest_timebase_regularise(ingest_recording *rec, size_t b, char *
                 excess = a - tol > excess ? a - tol : excess;
             }
         }
+    }
     /* Tidy values where they make no difference: an integer rate when it
      * drifts less than SNAP_SAMPLES over the record, the first time as the
-     * start when it is within 1 % of its resolution of the fitted one. */
+     * start when it is within 1 % of its resolution, or within the fit's
+     * uncertainty, of the fitted one. */
     double span = (double)(seg[n_seg - 1].k0 + (long long)seg[n_seg - 1].len - 1);
     double rate = 1.0 / dt, whole = nearbyint(rate);
     if (whole > 0.0 && fabs(span * (1.0 / whole - dt)) * rate <= SNAP_SAMPLES)
         dt = 1.0 / whole;
     double start = seg[0].start;
+    double rms = sqrt(ss / (double)tb->n);
     if (fabs(t[0] - start) <= 0.01 * resolution_at(tb, t[0]) + 1e-9 * dt +
+                                   10.0 * rms / sqrt((double)seg[0].len) +
                                    16.0 * DBL_EPSILON * fabs(t[0]))
-        start = t[0];
+        start = t[0]; /* within the fit's own uncertainty */
     tb->fitted = 1;
     tb->resolution_s = res_max;
     tb->residual_s = rmax;
