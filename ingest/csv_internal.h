@@ -99,6 +99,9 @@ void ingest_csv_lexer_release(ingest_csv_lexer *lx);
 /* The bytes read at the start of a file to find its layout (header, units
  * row, delimiter): the header and units rows must end within them. */
 #define INGEST_CSV_HEAD_BYTES ((size_t)1 << 20)
+/* ... read again 8x larger, up to this, when the header does not end
+ * within them (a long metadata block above it). */
+#define INGEST_CSV_HEAD_MAX ((size_t)64 << 20)
 
 /* What the first lines of a file say about the rest. */
 typedef struct ingest_csv_layout {
@@ -117,6 +120,8 @@ typedef struct ingest_csv_layout {
     off_t data_offset;       /* byte offset of the first data row in the file */
     size_t data_line;        /* 1-based line of the first data row */
     size_t n_meta;           /* metadata lines above the header (kept as notes) */
+    int need_more;           /* only narrow lines up to the end of the head: the
+                                table may start beyond it */
     double meta_rate_hz;     /* a sample rate given there, 0 when none */
     unsigned char *lenient;  /* n_cols flags or NULL: a column the gear file does
                                 not use; text after numbers makes it a text

@@ -800,7 +800,7 @@ static shimmy_status mark_lenient(csv_job *job)
 
 /* ------------------------------------------------------------- entry -- */
 
-static shimmy_status open_input(csv_job *job, unsigned char **head, size_t *n)
+static shimmy_status open_input(csv_job *job, unsigned char **head, size_t *n, size_t limit)
 {
     if (job->fd < 0)
         job->fd = open(job->path, O_RDONLY | O_CLOEXEC);
@@ -812,8 +812,7 @@ static shimmy_status open_input(csv_job *job, unsigned char **head, size_t *n)
         return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_IO,
                            "%s: not a regular file", job->path);
     job->size = sb.st_size;
-    size_t want = (off_t)INGEST_CSV_HEAD_BYTES < sb.st_size ? INGEST_CSV_HEAD_BYTES
-                                                             : (size_t)sb.st_size;
+    size_t want = (off_t)limit < sb.st_size ? limit : (size_t)sb.st_size;
     *head = malloc(want > 0 ? want : 1);
     if (*head == NULL)
         return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOMEM, "out of memory");
@@ -881,11 +880,21 @@ static shimmy_status read_csv(const char *path, int fd, const ingest_read_option
                    .errlen = errlen, .date_col = -1};
     unsigned char *head = NULL;
     size_t n = 0;
-    shimmy_status st = open_input(&job, &head, &n);
-    if (st == SHIMMY_OK)
-        st = ingest_csv_sniff(path, head, n, (off_t)n == job.size, opt, rec, &job.lay, err,
-                                 errlen);
-    free(head);
+    /* The layout from the first MiB; when the header (after a long
+     * metadata block) does not end within it, from 8x more, up to 64 MiB. */
+    shimmy_status st;
+    for (size_t limit = INGEST_CSV_HEAD_BYTES;; limit *= 8) {
+        st = open_input(&job, &head, &n, limit);
+        if (st == SHIMMY_OK)
+            st = ingest_csv_sniff(path, head, n, (off_t)n == job.size, opt, rec, &job.lay,
+                                  err, errlen);
+        free(head);
+        head = NULL;
+        if (st != SHIMMY_ERR_FORMAT || (off_t)n >= job.size || limit >= INGEST_CSV_HEAD_MAX ||
+            strstr(err, "within the first") == NULL)
+            break;
+        ingest_recording_release(rec); /* the notes of the shorter head */
+    }
     if (st == SHIMMY_OK)
         st = mark_lenient(&job);
     if (st == SHIMMY_OK) {

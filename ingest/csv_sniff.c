@@ -279,7 +279,7 @@ static size_t skip_metadata(const unsigned char *s, size_t n, size_t pos,
         return pos;
     size_t p = pos, l = *line, count = 0;
     int found = 0;
-    for (int k = 0; k < 500 && p < n; k++) {
+    while (p < n) {
         if (!blank_line(s, n, p) && table_starts(s, n, p, lay->term, &f, &checked) &&
             checked > 0) {
             found = 1;
@@ -289,6 +289,11 @@ static size_t skip_metadata(const unsigned char *s, size_t n, size_t pos,
         p = next_line(s, n, p, lay->term);
         l++;
     }
+    /* narrow lines of text up to the end of the head (not a one-column
+     * file of numbers): the table may start beyond it */
+    if (!found && f0 < 2 && complete_line(s, n, pos, lay->term) &&
+        !numeric_line(s, n, next_line(s, n, pos, lay->term), lay->term, ',', 0))
+        lay->need_more = 1;
     /* only a block of clearly narrower lines (key: value, free text) is
      * metadata; a ragged table stays an error of the rows */
     if (!found || !complete_line(s, n, p, lay->term) || f < f0 + 2)
@@ -307,7 +312,7 @@ static size_t skip_metadata(const unsigned char *s, size_t n, size_t pos,
             double r = metadata_rate(text);
             if (r > 0.0 && lay->meta_rate_hz == 0.0)
                 lay->meta_rate_hz = r;
-            if (noted++ < 40)
+            if (noted++ < 40 || r > 0.0) /* the first 40, and any with a rate */
                 ingest_recording_note(rec, "line %zu above the header: '%s'", *line + k,
                                       text);
         }
@@ -594,7 +599,7 @@ static shimmy_status read_header(const char *path, const unsigned char *s, size_
         st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
                          "%s:%zu: %s row does not end within the first %zu bytes", path,
                          h->rows == 0 ? lay->header_line : line_after_header,
-                         h->rows == 0 ? "the header" : "the second", INGEST_CSV_HEAD_BYTES);
+                         h->rows == 0 ? "the header" : "the second", n);
     else
         st = build_columns(path, h, rec, lay, err, errlen);
     if (st == SHIMMY_OK) {
@@ -673,6 +678,11 @@ shimmy_status ingest_csv_sniff(const char *path, const unsigned char *head, size
         lay->n_comments--; /* that line is the header */
     } else if (!given_skip)
         pos = skip_metadata(head, n, pos, lay, &line, rec);
+    if (lay->need_more && !whole)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                           "%s:%zu: no table (a header and rows with the same number of "
+                           "fields) within the first %zu bytes",
+                           path, line, n);
     lay->header_line = line;
     lay->delim = opt != NULL && opt->delimiter != 0 ? (unsigned char)opt->delimiter
                                                    : choose_delimiter(head, n, pos, lay->term);

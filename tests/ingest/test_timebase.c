@@ -406,6 +406,120 @@ static void clock_texts(void **state)
     assert_string_equal(c, "00:00:01.000");
 }
 
+/* n rows "time [s],a,b" at 1 kHz, a = i % 7, b = i % 3 */
+static void table(text *t, size_t n, const char *delim, int comma)
+{
+    add(t, "time [s]%sa%sb\n", delim, delim);
+    for (size_t i = 0; i < n; i++) {
+        char tt[32];
+        snprintf(tt, sizeof tt, "%.3f", (double)i / 1000.0);
+        if (comma)
+            *strchr(tt, '.') = ',';
+        add(t, "%s%s%zu%s%zu\n", tt, delim, i % 7, delim, i % 3);
+    }
+}
+
+static void check_table(const ingest_recording *rec, size_t n)
+{
+    assert_int_equal(rec->timebases[0].n, n);
+    assert_true(rec->timebases[0].rate_hz == 1000.0 && rec->timebases[0].t_s == NULL);
+    const ingest_channel *a = ingest_find_channel(rec, "a");
+    assert_non_null(a);
+    assert_true(a->samples[n - 1] == (double)((n - 1) % 7));
+}
+
+static void files_as_acquisition_software_writes_them(void **state)
+{
+    (void)state;
+    ingest_recording rec;
+    text t = {0};
+    /* a metadata block beyond the first MiB, with a sample rate */
+    for (int i = 0; i < 30000; i++)
+        add(&t, "Comment %d: a line of free text about the set-up of the test\n", i);
+    add(&t, "Sample rate: 1 kHz\n\n");
+    table(&t, 3000, ",", 0);
+    read_ok(put("meta.csv", &t), NULL, &rec);
+    check_table(&rec, 3000);
+    assert_true(has_note(&rec, "30002 lines of metadata above the header (line 30003) kept as "
+                               "notes"));
+    assert_true(has_note(&rec, "line 30001 above the header: 'Sample rate: 1 kHz'"));
+    ingest_recording_release(&rec);
+    /* the metadata's rate when there is no time column */
+    add(&t, "Logger: X\nSampling rate = 2048 Hz\nb,c,d\n1,2,3\n4,5,6\n7,8,9\n");
+    read_ok(put("metarate.csv", &t), NULL, &rec);
+    assert_true(rec.timebases[0].rate_hz == 2048.0);
+    assert_string_equal(rec.timebases[0].source, "metadata");
+    ingest_recording_release(&rec);
+    /* tab with decimal comma; NumPy savetxt's header in a comment */
+    table(&t, 2000, "\t", 1);
+    read_ok(put("tab.txt", &t), NULL, &rec);
+    check_table(&rec, 2000);
+    ingest_recording_release(&rec);
+    add(&t, "# time [s],a,b\n");
+    for (size_t i = 0; i < 2000; i++)
+        add(&t, "%.18e,%.18e,%.18e\n", (double)i / 1000.0, (double)(i % 7), (double)(i % 3));
+    read_ok(put("savetxt.csv", &t), NULL, &rec);
+    check_table(&rec, 2000);
+    assert_true(has_note(&rec, "the header is the comment line 1 above the numbers"));
+    ingest_recording_release(&rec);
+    /* UTF-16 LE with mark (Excel "Unicode text"), Windows-1252 */
+    table(&t, 2000, "\t", 0);
+    text u = {0};
+    add(&u, "%c%c", 0xFF, 0xFE);
+    for (size_t i = 0; i < t.n; i++)
+        add(&u, "%c%c", t.s[i], 0);
+    free(t.s);
+    memset(&t, 0, sizeof t);
+    read_ok(put("utf16.txt", &u), NULL, &rec);
+    check_table(&rec, 2000);
+    assert_true(has_note(&rec, "the text is UTF-16: converted to UTF-8 (iconv)"));
+    ingest_recording_release(&rec);
+    add(&t, "time [s];a;b;Temperatur [\xb0" "C]\n");
+    for (size_t i = 0; i < 2000; i++)
+        add(&t, "%zu,%03zu;%zu;%zu;21,5\n", i / 1000, i % 1000, i % 7, i % 3);
+    read_ok(put("cp1252.csv", &t), NULL, &rec);
+    check_table(&rec, 2000);
+    assert_non_null(ingest_find_channel(&rec, "Temperatur"));
+    assert_string_equal(ingest_find_channel(&rec, "Temperatur")->unit_file, "\xc2\xb0" "C");
+    assert_true(has_note(&rec, "the text is WINDOWS-1252: converted to UTF-8 (iconv)"));
+    ingest_recording_release(&rec);
+    /* the reader settings of [recording] */
+    add(&t, "header of the logger, 3 fields: x, y, z\nsecond line\n");
+    table(&t, 2000, ";", 0);
+    ingest_read_options opt;
+    ingest_read_options_init(&opt);
+    opt.skip_lines = 2;
+    opt.delimiter = ';';
+    opt.decimal = '.';
+    read_ok(put("keys.csv", &t), &opt, &rec);
+    check_table(&rec, 2000);
+    assert_true(has_note(&rec, "line 1 skipped (skip_lines): 'header of the logger"));
+    ingest_recording_release(&rec);
+    add(&t, "stamp,a\n");
+    for (size_t i = 0; i < 2000; i++)
+        add(&t, "%zu,%zu\n", 1773483751000000u + i * 1000u, i % 7);
+    ingest_read_options_init(&opt);
+    opt.time_name = "stamp";
+    opt.time_format = "unix_us";
+    read_ok(put("tf.csv", &t), &opt, &rec);
+    assert_true(rec.timebases[0].rate_hz == 1000.0);
+    assert_int_equal(rec.timebases[0].origin, INGEST_ORIGIN_UNIX);
+    assert_true(rec.timebases[0].origin_s == 1773483751.0);
+    ingest_recording_release(&rec);
+    /* a marker column beside the channels the gear file uses */
+    add(&t, "time [s],a,Marker\n");
+    for (size_t i = 0; i < 2000; i++)
+        add(&t, "%.3f,%zu,%s\n", (double)i / 1000.0, i % 7, i == 1200 ? "TD" : "0");
+    const char *used[] = {"a"};
+    ingest_read_options_init(&opt);
+    opt.used_names = used;
+    opt.n_used_names = 1;
+    read_ok(put("marker.csv", &t), &opt, &rec);
+    assert_null(ingest_find_channel(&rec, "Marker"));
+    assert_true(has_note(&rec, "marker 'TD' in column 'Marker' at 1.2 s (line 1202)"));
+    ingest_recording_release(&rec);
+}
+
 int test_ingest_timebase(void)
 {
     const struct CMUnitTest tests[] = {
@@ -416,6 +530,7 @@ int test_ingest_timebase(void)
         cmocka_unit_test(time_units_from_names_and_values),
         cmocka_unit_test(times_written_as_text),
         cmocka_unit_test(clock_texts),
+        cmocka_unit_test(files_as_acquisition_software_writes_them),
     };
     return cmocka_run_group_tests_name("ingest/timebase", tests, setup, teardown);
 }
