@@ -36,6 +36,8 @@ void ingest_gear_release(ingest_gear *gear)
     free(gear->time_channel);
     for (int k = 0; k < INGEST_CASE_N_KEYS; k++)
         free(gear->case_info[k]);
+    free(gear->encoding);
+    free(gear->time_format);
     ingest_gear_init(gear);
 }
 
@@ -137,6 +139,11 @@ void ingest_gear_read_options(const ingest_gear *gear, ingest_read_options *opt)
     opt->rate_hz = gear->rate_hz;
     opt->start_s = gear->rate_hz > 0.0 ? gear->start_s : 0.0;
     opt->used_names = gear->used_names;
+    opt->skip_lines = gear->skip_lines;
+    opt->delimiter = gear->delimiter;
+    opt->decimal = gear->decimal;
+    opt->encoding = gear->encoding;
+    opt->time_format = gear->time_format;
     opt->n_used_names = gear->used_names != NULL ? gear->n_channels : 0;
 }
 

@@ -55,6 +55,23 @@ static int name_in_recording(const ingest_recording *rec, const char *name)
     return 0;
 }
 
+/* The channel whose header cell, name and unit, is `cell` ("ACC_Y [g]" or
+ * "ACC_Y (g)"), or NULL. */
+static ingest_channel *find_with_unit(const ingest_recording *rec, const char *cell)
+{
+    for (size_t i = 0; i < rec->n_channels; i++) {
+        ingest_channel *ch = &rec->channels[i];
+        if (ch->unit_file[0] == '\0')
+            continue;
+        char a[600], b[600];
+        snprintf(a, sizeof a, "%s [%s]", ch->name, ch->unit_file);
+        snprintf(b, sizeof b, "%s (%s)", ch->name, ch->unit_file);
+        if (strcmp(a, cell) == 0 || strcmp(b, cell) == 0)
+            return ch;
+    }
+    return NULL;
+}
+
 static void consider(const char *cand, const char *name, const char **best, size_t *bestd)
 {
     size_t d = edit_distance(name, cand);
@@ -113,6 +130,7 @@ typedef struct plan {
     ingest_channel *ch;
     double gain, bias; /* si = gain * raw + bias */
     char *si;          /* owned until moved into ch->unit */
+    const char *unit;  /* the unit converted from (borrowed) */
 } plan;
 
 shimmy_status ingest_gear_apply(const ingest_gear *gear, ingest_recording *rec,
@@ -132,6 +150,19 @@ shimmy_status ingest_gear_apply(const ingest_gear *gear, ingest_recording *rec,
     for (size_t i = 0; i < gear->n_channels && st == SHIMMY_OK; i++) {
         const ingest_gear_channel *gc = &gear->channels[i];
         ingest_channel *ch = ingest_find_channel(rec, gc->name);
+        if (ch == NULL && (ch = find_with_unit(rec, gc->name)) != NULL) {
+            /* [channel ACC_Y [g]] names the header cell "ACC_Y [g]": the
+             * channel takes the gear file's name, so that it is found by it */
+            char *copy = shimmy_strdup(gc->name);
+            if (copy == NULL) {
+                st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+                break;
+            }
+            ingest_recording_note(rec, "%s:%u: [channel %s] is the column '%s' with unit '%s'",
+                                  gpath, gc->line, gc->name, ch->name, ch->unit_file);
+            free(ch->name);
+            ch->name = copy;
+        }
         if (ch == NULL) {
             st = missing(rec, gpath, gc->line, "channel", gc->name, err, errlen);
             break;
@@ -161,6 +192,7 @@ shimmy_status ingest_gear_apply(const ingest_gear *gear, ingest_recording *rec,
         }
         /* raw -> unit: x = scale * raw + offset; unit -> SI: f * x + o. */
         pl[i].ch = ch;
+        pl[i].unit = unit;
         pl[i].gain = f * gc->scale;
         pl[i].bias = f * gc->offset + o;
         pl[i].si = shimmy_strdup(ingest_role_si_unit(gc->role));
@@ -169,6 +201,16 @@ shimmy_status ingest_gear_apply(const ingest_gear *gear, ingest_recording *rec,
     }
     ingest_units_destroy(units);
     if (st == SHIMMY_OK) {
+        for (size_t i = 0; i < gear->n_channels; i++) {
+            int gauge = ingest_units_gauge(pl[i].unit);
+            if (gauge != 0 && gear->channels[i].role == INGEST_ROLE_STRUT_PRESSURE)
+                ingest_recording_note(
+                    rec, "[channel %s]: unit '%s' is %s pressure%s", gear->channels[i].name,
+                    pl[i].unit, gauge > 0 ? "gauge" : "absolute",
+                    gauge > 0 ? ": taken as the gauge strut pressure"
+                              : ": the analysis takes the strut pressure as gauge; subtract "
+                                "the ambient pressure with 'offset =' in its section");
+        }
         for (size_t i = 0; i < gear->n_channels; i++) {
             ingest_channel *ch = pl[i].ch;
             size_t n = ingest_channel_length(rec, ch);
