@@ -113,6 +113,7 @@ shimmy_status cli_provenance_hash(cli_provenance *pv, const char *recording,
 /* Adds "provenance" (command_line, version, build_commit, recording_sha256,
  * gear_sha256) and "case" (the gear file's [case] keys given, {} when none)
  * to a summary object. */
+struct json_t;
 void cli_provenance_json(struct json_t *root, const cli_provenance *pv,
                          const ingest_gear *gear);
 

@@ -1,5 +1,6 @@
 /* util.c - helpers shared by the subcommands: messages, number parsing. */
 #include <errno.h>
+#include <jansson.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>

@@ -54,7 +54,7 @@ static json_t *event_json(const ident_char_result *r, const ident_char_event *e,
     put_stat(o, "xi_deg", e->xi_deg, 1);
     put_stat(o, "amp_psi_deg", e->amp_psi_rad, SHIMMY_DEG_PER_RAD);
     put_stat(o, "amp_y_m", e->amp_y_m, 1);
-    json_object_set_new(o, "peak_psi_deg", num(e->peak_psi_rad * CHAR_DEG));
+    json_object_set_new(o, "peak_psi_deg", num(e->peak_psi_rad * SHIMMY_DEG_PER_RAD));
     json_object_set_new(o, "t_peak_psi_s", num(e->t_peak_psi_s));
     json_object_set_new(o, "peak_y_c_m", num(e->peak_y_c_m));
     json_object_set_new(o, "t_peak_y_c_s", num(e->t_peak_y_c_s));
