@@ -553,6 +553,11 @@ int cli_cmd_analyse(int argc, char **argv)
     if (rc >= 0)
         return rc;
     char err[SHIMMY_ERRLEN];
+    const char *inputs[] = {a.input, a.gear};
+    if (shimmy_check_output_path(a.out, "-o", inputs, 2, err, sizeof err) != SHIMMY_OK) {
+        cli_error("%s", err);
+        return CLI_EXIT_ERROR;
+    }
     int exists = 0;
     int state = dir_state(a.out, &exists, err, sizeof err);
     if (state < 0) {

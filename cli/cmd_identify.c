@@ -179,6 +179,12 @@ int cli_cmd_identify(int argc, char **argv)
         return rc;
 
     char err[SHIMMY_ERRLEN];
+    const char *inputs[] = {a.input, a.gear};
+    if (shimmy_check_output_path(a.out, "-o", inputs, 2, err, sizeof err) != SHIMMY_OK ||
+        shimmy_check_output_path(a.json, "--json", inputs, 2, err, sizeof err) != SHIMMY_OK) {
+        cli_error("%s", err);
+        return CLI_EXIT_ERROR;
+    }
     ingest_gear gear;
     ingest_recording rec;
     ident_analysis an;

@@ -94,6 +94,11 @@ int cli_cmd_motion(int argc, char **argv)
                                hp_text);
 
     char err[SHIMMY_ERRLEN];
+    const char *inputs[] = {rec_path, gear_path};
+    if (shimmy_check_output_path(out, "-o", inputs, 2, err, sizeof err) != SHIMMY_OK) {
+        cli_error("%s", err);
+        return CLI_EXIT_ERROR;
+    }
     ingest_gear gear;
     ingest_recording rec;
     ident_motion m;

@@ -91,6 +91,19 @@ shimmy_status shimmy_rename_into(const char *tmp_path, const char *path,
                                  char *err, size_t errlen);
 
 /*
+ * Refuses an output that would overwrite an input: `output` (named on the
+ * command line by `option`, e.g. "-o" or "--json") is the same file as one
+ * of the n_inputs inputs, by device and inode (so a hard link, a symbolic
+ * link or another spelling of the path counts), or `output` is an existing
+ * folder (a report folder that is replaced) holding an input at any depth.
+ * "-" (stdout), NULL entries and paths that do not exist yet pass.
+ * SHIMMY_ERR_INVALID with err naming both paths.
+ */
+shimmy_status shimmy_check_output_path(const char *output, const char *option,
+                                       const char *const *inputs, size_t n_inputs,
+                                       char *err, size_t errlen);
+
+/*
  * Writes v into buf (n >= 32 bytes) with the fewest significant digits
  * (15, 16 or 17, "%.Ng") that read back with strtod to exactly v, so files
  * written for people show 0.52, not 0.52000000000000002. NaN and infinities

@@ -74,6 +74,34 @@ else
     fail "analyse: 14 events (status $rc)"; sed 's/^/    /' "$E2E_TMP/err" | head -5
 fi
 
+# An output that names an input (by device and inode) is refused and the
+# input is left as it was.
+cp testdata/flight228.csv "$E2E_TMP/rec.csv"
+cp testdata/flight228.gear "$E2E_TMP/g.gear"
+ln -s rec.csv "$E2E_TMP/link.csv"
+mkdir "$E2E_TMP/outdir"
+cp testdata/flight228.csv "$E2E_TMP/outdir/inside.csv"
+sum0=$(cksum <"$E2E_TMP/rec.csv"); gsum0=$(cksum <"$E2E_TMP/g.gear")
+expect_error "identify -o naming the recording is refused" 1 \
+    "-o .*rec.csv: this is the input .*rec.csv' \(the same file\)" \
+    identify "$E2E_TMP/rec.csv" --gear "$E2E_TMP/g.gear" -o "$E2E_TMP/rec.csv"
+expect_error "identify --json naming the gear file (another spelling) is refused" 1 \
+    "--json .*: this is the input .*g.gear' \(the same file\)" \
+    identify "$E2E_TMP/rec.csv" --gear "$E2E_TMP/g.gear" -o "$E2E_TMP/c.csv" \
+    --json "$E2E_TMP/./g.gear"
+expect_error "motion -o naming a symbolic link to the recording is refused" 1 \
+    "this is the input .*rec.csv' \(the same file\)" \
+    motion "$E2E_TMP/rec.csv" --gear "$E2E_TMP/g.gear" -o "$E2E_TMP/link.csv"
+expect_error "analyse -o naming the folder that holds the recording is refused" 1 \
+    "the input .*inside.csv' lies inside this folder" \
+    analyse "$E2E_TMP/outdir/inside.csv" --gear "$E2E_TMP/g.gear" -o "$E2E_TMP/outdir" --force
+if [ "$(cksum <"$E2E_TMP/rec.csv")" = "$sum0" ] && [ "$(cksum <"$E2E_TMP/g.gear")" = "$gsum0" ] &&
+    [ -f "$E2E_TMP/outdir/inside.csv" ] && [ ! -e "$E2E_TMP/c.csv" ]; then
+    ok "refused outputs: the inputs are unchanged, nothing written"
+else
+    fail "refused outputs: the inputs are unchanged, nothing written"
+fi
+
 # Every input a fuzz target ever failed on: never a crash, hang or sanitizer
 # report; status 0 (read) or 1 (refused with a message naming the file).
 for f in tests/data/fuzz/*/*; do
