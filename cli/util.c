@@ -88,8 +88,7 @@ shimmy_status cli_write_json(const struct json_t *root, const char *path, char *
     if (json_dumpf(root, af.fp, JSON_INDENT(2) | JSON_PRESERVE_ORDER |
                                     JSON_REAL_PRECISION(15)) != 0 ||
         fputc('\n', af.fp) == EOF) {
-        shimmy_afile_abort(&af);
-        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed", path);
+        return shimmy_afile_fail(&af, err, errlen);
     }
     return shimmy_afile_commit(&af, err, errlen);
 }

@@ -2,6 +2,7 @@
 #include "common/common.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -57,6 +58,26 @@ shimmy_status shimmy_rename_into(const char *tmp_path, const char *path,
     return SHIMMY_OK;
 }
 
+shimmy_status shimmy_commit_temp(const char *tmp_path, const char *path, char *err,
+                                size_t errlen)
+{
+    int fd = open(tmp_path, O_RDONLY);
+    struct stat st;
+    int e = 0;
+    if (fd < 0 || fstat(fd, &st) != 0 || fsync(fd) != 0)
+        e = errno;
+    if (fd >= 0)
+        close(fd);
+    if (e == 0 && st.st_size == 0)
+        e = ENOSPC; /* a library that lost every write leaves an empty file */
+    if (e != 0) {
+        remove(tmp_path);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed: %s", path,
+                           strerror(e));
+    }
+    return shimmy_rename_into(tmp_path, path, err, errlen);
+}
+
 shimmy_status shimmy_afile_open(shimmy_afile *af, const char *path, char *err,
                                 size_t errlen)
 {
@@ -90,7 +111,8 @@ shimmy_status shimmy_afile_commit(shimmy_afile *af, char *err, size_t errlen)
         int bad = fflush(af->fp) != 0 || ferror(af->fp);
         af->fp = NULL;
         if (bad)
-            return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "standard output: write failed");
+            return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "standard output: write failed: %s",
+                               strerror(errno));
         return SHIMMY_OK;
     }
     int bad = fflush(af->fp) != 0 || ferror(af->fp) || fsync(fileno(af->fp)) != 0;
@@ -108,6 +130,18 @@ shimmy_status shimmy_afile_commit(shimmy_afile *af, char *err, size_t errlen)
     free(af->tmp_path);
     free(af->path);
     af->tmp_path = af->path = NULL;
+    return st;
+}
+
+shimmy_status shimmy_afile_fail(shimmy_afile *af, char *err, size_t errlen)
+{
+    int e = errno;
+    const char *path = af->path != NULL ? af->path : "standard output";
+    shimmy_status st = e != 0 ? shimmy_errf(err, errlen, SHIMMY_ERR_IO,
+                                            "%s: write failed: %s", path, strerror(e))
+                              : shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed",
+                                            path);
+    shimmy_afile_abort(af);
     return st;
 }
 

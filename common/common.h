@@ -81,6 +81,10 @@ shimmy_status shimmy_afile_commit(shimmy_afile *af, char *err, size_t errlen);
 /* Closes and removes the temporary file; accepts an afile that was never opened
  * successfully (all fields NULL). */
 void shimmy_afile_abort(shimmy_afile *af);
+/* For a writer that found a failed write (ferror, a short fwrite) before
+ * commit: aborts af and returns SHIMMY_ERR_IO with "PATH: write failed:
+ * REASON" (REASON from errno, e.g. "No space left on device"). */
+shimmy_status shimmy_afile_fail(shimmy_afile *af, char *err, size_t errlen);
 
 /* Creates a temporary path next to `path` (for libraries that write files by
  * name, such as matio or the plot driver): returns an owned string
@@ -89,6 +93,16 @@ void shimmy_afile_abort(shimmy_afile *af);
 char *shimmy_temp_path_for(const char *path, char *err, size_t errlen);
 shimmy_status shimmy_rename_into(const char *tmp_path, const char *path,
                                  char *err, size_t errlen);
+/* The one way to finish such a temporary (every writer that writes by name
+ * uses it, as shimmy_afile_commit does for streams): flushes it to disk
+ * (fsync: delayed write errors surface here), refuses an empty file (a
+ * library that lost all its writes to a full disk), then renames it over
+ * path. On failure the temporary is removed and err says why
+ * ("X.png: write failed: No space left on device"). Libraries that ignore
+ * failed writes (matio) need a check of the content as well: see
+ * ingest_mat_commit. */
+shimmy_status shimmy_commit_temp(const char *tmp_path, const char *path, char *err,
+                                 size_t errlen);
 
 /*
  * Refuses an output that would overwrite an input: `output` (named on the

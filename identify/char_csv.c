@@ -67,8 +67,7 @@ shimmy_status ident_char_write_csv(const ident_char_result *r, const char *path,
     if (st)
         return st;
     if (ident_char_write_csv_stream(r, af.fp)) {
-        shimmy_afile_abort(&af);
-        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed", path);
+        return shimmy_afile_fail(&af, err, errlen);
     }
     return shimmy_afile_commit(&af, err, errlen);
 }

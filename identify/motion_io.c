@@ -182,8 +182,7 @@ static shimmy_status write_csv(const ident_motion *m, const char *path, char *er
         fprintf(fp, ",%u\n", (unsigned)m->valid[i]);
     }
     if (ferror(fp)) {
-        shimmy_afile_abort(&af);
-        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed", path);
+        return shimmy_afile_fail(&af, err, errlen);
     }
     return shimmy_afile_commit(&af, err, errlen);
 }
@@ -490,8 +489,10 @@ static shimmy_status write_mat(const ident_motion *m, const char *path, char *er
     free(deg);
     if (mat != NULL && Mat_Close(mat) != 0 && st == SHIMMY_OK)
         st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: closing the MAT file failed", path);
+    /* the variables above: 6 series, strut, wheels, valid, settings, notes */
+    size_t expected = 9 + (m->strut_m != NULL) + m->n_wheels;
     if (st == SHIMMY_OK)
-        st = shimmy_rename_into(tmp, path, err, errlen);
+        st = ingest_mat_commit(tmp, path, expected, err, errlen);
     else
         remove(tmp);
     free(tmp);

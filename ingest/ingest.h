@@ -187,6 +187,19 @@ shimmy_status ingest_write_csv(const ingest_recording *rec, const char *path,
 shimmy_status ingest_write_mat(const ingest_recording *rec, const char *path,
                                ingest_format version, char *err, size_t errlen);
 
+/*
+ * Finishes a MAT-file that matio wrote to tmp_path (from shimmy_temp_path_for)
+ * for path: matio 1.5 ignores failed writes (a full disk leaves a short file
+ * and a success status), so the file is checked to read back structurally
+ * complete (ingest_mat_check: every variable whole; for v7.3 the HDF5
+ * superblock's end of file within the file) and, for v4/v5 when
+ * expected_vars > 0, to hold that many variables; then shimmy_commit_temp.
+ * On failure tmp_path is removed and err names path ("m.mat: write failed
+ * (the disk may be full): ...").
+ */
+shimmy_status ingest_mat_commit(const char *tmp_path, const char *path,
+                                size_t expected_vars, char *err, size_t errlen);
+
 /* ---------------------------------------------------------- gear file -- */
 /*
  * The gear file (INI, DESIGN.md section 6; format in README.md, "The gear file")

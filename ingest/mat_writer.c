@@ -39,7 +39,33 @@ typedef struct writer {
     const char *path;
     char *err;
     size_t errlen;
+    size_t n_written; /* variables written (checked on commit) */
 } writer;
+
+shimmy_status ingest_mat_commit(const char *tmp_path, const char *path,
+                                size_t expected_vars, char *err, size_t errlen)
+{
+    ingest_mat_info info;
+    char why[SHIMMY_ERRLEN];
+    shimmy_status st = ingest_mat_check(tmp_path, &info, why, sizeof why);
+    if (st == SHIMMY_OK && expected_vars > 0 && info.format != INGEST_FORMAT_MAT_V73 &&
+        info.n_vars != expected_vars) {
+        snprintf(why, sizeof why, "%zu of %zu variables in the file", info.n_vars,
+                 expected_vars);
+        st = SHIMMY_ERR_IO;
+    }
+    ingest_mat_info_release(&info);
+    if (st != SHIMMY_OK) {
+        remove(tmp_path);
+        /* why names the temporary file: keep only what follows its name */
+        size_t n = strlen(tmp_path);
+        const char *msg = strncmp(why, tmp_path, n) == 0 && why[n] == ':' ? why + n + 2 : why;
+        return shimmy_errf(err, errlen, SHIMMY_ERR_IO,
+                           "%s: write failed (the disk may be full): the written file does "
+                           "not read back: %s", path, msg);
+    }
+    return shimmy_commit_temp(tmp_path, path, err, errlen);
+}
 
 static int valid_identifier(const char *s)
 {
@@ -61,8 +87,9 @@ static int reserved(const char *s)
 static shimmy_status write_failed(writer *w, const char *name)
 {
     const char *msg = ingest_mat_log_message(1);
-    return shimmy_errf(w->err, w->errlen, SHIMMY_ERR_IO, "%s: cannot write variable '%s'%s%s",
-                       w->path, name, msg ? ": " : "", msg ? msg : "");
+    return shimmy_errf(w->err, w->errlen, SHIMMY_ERR_IO,
+                       "%s: write failed at variable '%s'%s%s", w->path, name,
+                       msg ? ": " : "", msg ? msg : "");
 }
 
 /* Writes v (and frees it). */
@@ -73,6 +100,7 @@ static shimmy_status put(writer *w, matvar_t *v, const char *name)
                            "%s: out of memory for variable '%s'", w->path, name);
     int rc = Mat_VarWrite(w->mat, v, MAT_COMPRESSION_NONE);
     Mat_VarFree(v);
+    w->n_written++;
     return rc == 0 ? SHIMMY_OK : write_failed(w, name);
 }
 
@@ -330,9 +358,12 @@ shimmy_status ingest_write_mat(const ingest_recording *rec, const char *path,
             st = put_source(&w, rec);
         if (Mat_Close(w.mat) != 0 && st == SHIMMY_OK)
             st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot finish writing", path);
+        const char *msg = ingest_mat_log_message(0); /* HDF5 reports failed writes */
+        if (st == SHIMMY_OK && msg != NULL)
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed: %s", path, msg);
     }
     if (st == SHIMMY_OK)
-        st = shimmy_rename_into(tmp, path, err, errlen);
+        st = ingest_mat_commit(tmp, path, w.n_written, err, errlen);
     else
         remove(tmp);
     free(tmp);

@@ -152,7 +152,7 @@ static shimmy_status render_png(const report_figure *fig, const char *file, doub
         cairo_surface_flush(surface);
         cairo_status_t cs = cairo_surface_write_to_png(surface, file);
         if (cs != CAIRO_STATUS_SUCCESS)
-            st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "writing the PNG: %s",
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "write failed: writing the PNG: %s",
                              cairo_status_to_string(cs));
     }
     cairo_surface_destroy(surface);
@@ -175,14 +175,32 @@ static shimmy_status render_to(const report_figure *fig, const char *device,
     }
     if (st != SHIMMY_OK)
         return st;
+    /* PLplot's cairo drivers ignore failed writes (a full disk leaves a short
+     * file and no error): the file must end as its format ends - SVG with
+     * the closing </svg>, PDF with %%EOF, PNG with its IEND chunk. */
+    const char *trailer = strcmp(device, "svgcairo") == 0   ? "</svg>"
+                          : strcmp(device, "pdfcairo") == 0 ? "%%EOF"
+                                                            : "IEND";
     FILE *fp = fopen(file, "rb");
     long size = -1;
+    char tail[33] = "";
     if (fp != NULL && fseek(fp, 0, SEEK_END) == 0)
         size = ftell(fp);
+    if (size > 0 && fseek(fp, size > 32 ? size - 32 : 0, SEEK_SET) == 0) {
+        size_t got = fread(tail, 1, sizeof tail - 1, fp);
+        for (size_t i = 0; i < got; i++)
+            if (tail[i] == '\0')
+                tail[i] = ' '; /* the PNG CRC may hold NUL bytes */
+        tail[got] = '\0';
+    }
     if (fp != NULL)
         fclose(fp);
     if (size <= 0)
         return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "the plot driver wrote no output");
+    if (strstr(tail, trailer) == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "write failed (the disk may be "
+                           "full): the file is cut short after %ld bytes (no %s at its "
+                           "end)", size, trailer);
     return SHIMMY_OK;
 }
 
@@ -208,7 +226,7 @@ shimmy_status report_figure_render(const report_figure *fig, const char *path, c
         return SHIMMY_ERR_IO;
     st = render_to(fig, device, tmp, err, errlen);
     if (st == SHIMMY_OK)
-        st = shimmy_rename_into(tmp, path, err, errlen);
+        st = shimmy_commit_temp(tmp, path, err, errlen);
     else
         shimmy_err_prefix(err, errlen, "%s", path);
     if (st != SHIMMY_OK)

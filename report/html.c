@@ -332,8 +332,7 @@ shimmy_status rp_html_finish(rp_html *d, char *err, size_t errlen)
                  fputs("</body>\n</html>\n", af.fp) >= 0;
         free(head.s);
         if (!ok) {
-            shimmy_afile_abort(&af);
-            st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: write failed", d->path);
+            st = shimmy_afile_fail(&af, err, errlen);
         } else {
             st = shimmy_afile_commit(&af, err, errlen);
         }

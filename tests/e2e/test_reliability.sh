@@ -102,6 +102,67 @@ else
     fail "refused outputs: the inputs are unchanged, nothing written"
 fi
 
+# A full disk: every writer reports it (exit 1, "write failed"), leaves no
+# output and no temporary file. As root a 256 KiB tmpfs filled to its last
+# 4 KiB is the disk; otherwise `ulimit -f` (SIGXFSZ ignored, so writes past
+# 4 KiB fail with EFBIG) stands in for it.
+FULL="$E2E_TMP/full"
+mkdir "$FULL"
+if [ "$(id -u)" = 0 ] && mount -t tmpfs -o size=256k tmpfs "$FULL" 2>/dev/null; then
+    trap 'umount "$FULL"; rm -rf "$E2E_TMP"' EXIT
+    full_run() {
+        rm -rf "$FULL"/* "$FULL"/.[!.]*
+        dd if=/dev/zero of="$FULL/.fill" bs=1024 count=252 2>/dev/null
+        "$SHIMMY" "$@" >"$E2E_TMP/out" 2>"$E2E_TMP/err"
+        rc=$?
+        rm -f "$FULL/.fill"
+    }
+else
+    full_run() {
+        rm -rf "$FULL"/* "$FULL"/.[!.]*
+        (trap '' XFSZ; ulimit -f 8; exec "$SHIMMY" "$@") >"$E2E_TMP/out" 2>"$E2E_TMP/err"
+        rc=$?
+    }
+fi
+# disk_full NAME OUTPUT ARGS...: ARGS fail on the full disk naming OUTPUT
+disk_full() {
+    name=$1; target=$2; shift 2
+    full_run "$@"
+    left=$(ls -A "$FULL")
+    if [ "$rc" -eq 1 ] && grep -Eq "$target.*write failed|write failed.*$target" "$E2E_TMP/err" &&
+        [ -z "$left" ]; then
+        ok "full disk: $name"
+    else
+        fail "full disk: $name (status $rc, left: $left)"; sed 's/^/    /' "$E2E_TMP/err" | head -5
+    fi
+}
+C="--a 0.085 --sigma 3a --tp 0.5a --lambda 50a"
+disk_full "motion -o X.mat (MAT v5 by matio)" m.mat \
+    motion testdata/flight228.csv --gear testdata/flight228.gear -o "$FULL/m.mat"
+disk_full "motion -o X.csv" m.csv \
+    motion testdata/flight228.csv --gear testdata/flight228.gear -o "$FULL/m.csv"
+disk_full "simulate -o X.mat (MAT v5, not blamed on the gear file)" s.mat \
+    simulate flight228 -o "$FULL/s.mat"
+disk_full "simulate -o X.mat --format v73 (HDF5)" s.mat \
+    simulate flight228 -o "$FULL/s.mat" --format v73
+disk_full "simulate -o X.csv" s.csv simulate flight228 -o "$FULL/s.csv"
+disk_full "circles -o X.pdf (PLplot cairo)" c.pdf circles $C -o "$FULL/c.pdf"
+disk_full "circles -o X.svg (PLplot cairo)" c.svg circles $C -o "$FULL/c.svg"
+disk_full "circles -o X.png" c.png circles $C -o "$FULL/c.png"
+disk_full "identify -o X.csv" i.csv \
+    identify testdata/flight228.csv --gear testdata/flight228.gear -o "$FULL/i.csv"
+disk_full "analyse -o DIR (report folder)" "$FULL" \
+    analyse testdata/flight228.csv --gear testdata/flight228.gear -o "$FULL/an"
+# standard output on a full device
+"$SHIMMY" info testdata/flight228.csv --json >/dev/full 2>"$E2E_TMP/err"; rc=$?
+[ "$rc" -eq 1 ] && ok "full disk: info --json on a full stdout" ||
+    fail "full disk: info --json on a full stdout (status $rc)"
+"$SHIMMY" motion testdata/flight228.csv --gear testdata/flight228.gear -o - >/dev/full \
+    2>"$E2E_TMP/err"; rc=$?
+[ "$rc" -eq 1 ] && grep -q "standard output: write failed: No space left" "$E2E_TMP/err" &&
+    ok "full disk: motion -o - on a full stdout" ||
+    fail "full disk: motion -o - on a full stdout (status $rc)"
+
 # Every input a fuzz target ever failed on: never a crash, hang or sanitizer
 # report; status 0 (read) or 1 (refused with a message naming the file).
 for f in tests/data/fuzz/*/*; do
