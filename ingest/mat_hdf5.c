@@ -22,9 +22,10 @@
  *    inside the file; attribute messages whose name, datatype and
  *    dataspace fit the message; a dataspace of at most 32 dimensions; for
  *    a dataset, a contiguous layout whose data lie inside the file and hold
- *    exactly elements x element size bytes, and a chunked or compact
- *    dataset whose element count x size is at most MAX_RATIO times the file
- *    size (deflate cannot compress by more than about 1032:1).
+ *    exactly elements x element size bytes, compact data of exactly that
+ *    size, and a chunked dataset whose element count x size is at most
+ *    MAX_RATIO times the file size (deflate cannot compress by more than
+ *    about 1032:1).
  *
  * Not checked (libhdf5's to check): chunk B-trees and the chunks
  * themselves, fractal heaps and v2 B-trees of new-style groups (superblock
@@ -268,7 +269,7 @@ typedef struct object {
     uint64_t numel;   /* dataspace elements (1 for scalar), UNDEF when none */
     uint64_t elsize;  /* datatype element size, 0 when none */
     int layout;       /* -1 none, 0 compact, 1 contiguous, 2 chunked */
-    uint64_t data_addr, data_size; /* contiguous */
+    uint64_t data_addr, data_size; /* contiguous; data_size also compact */
     uint64_t btree, heap_addr;     /* symbol-table message */
 } object;
 
@@ -328,8 +329,10 @@ static shimmy_status check_message(h5c *c, unsigned type, const unsigned char *p
                     return bad(c, "contiguous layout message of %zu bytes", n);
                 o->data_addr = get_le(p + 2, c->so);
                 o->data_size = get_le(p + 2 + c->so, c->sl);
-            } else if (p[1] == 0 && (n < 4 || (size_t)(p[2] | p[3] << 8) > n - 4)) {
-                return bad(c, "compact data run past their layout message");
+            } else if (p[1] == 0) {
+                if (n < 4 || (size_t)(p[2] | p[3] << 8) > n - 4)
+                    return bad(c, "compact data run past their layout message");
+                o->data_size = (uint64_t)(p[2] | p[3] << 8);
             }
         } else {
             o->layout = p[1] == 2 ? 2 : p[1];
@@ -438,6 +441,12 @@ static shimmy_status check_dataset(h5c *c, const object *o)
                        (unsigned long long)c->size);
         if (o->data_size != bytes)
             return bad(c, "dataset dimensions need %llu bytes, its data hold %llu",
+                       (unsigned long long)bytes, (unsigned long long)o->data_size);
+        return SHIMMY_OK;
+    }
+    if (o->layout == 0) { /* compact: the data are in the layout message */
+        if (o->data_size != bytes)
+            return bad(c, "dataset dimensions need %llu bytes, its compact data hold %llu",
                        (unsigned long long)bytes, (unsigned long long)o->data_size);
         return SHIMMY_OK;
     }
