@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
 
 /*
  * matio has one process-wide log function (Mat_LogInitFunc), so the
@@ -342,6 +343,18 @@ shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *e
     shimmy_status st = ingest_mat_check(path, &info, err, errlen);
     if (st != SHIMMY_OK)
         return st;
+    if (info.format == INGEST_FORMAT_MAT_V73) {
+        struct stat sb;
+        int used = 0;
+        st = ingest_mat_h5_read(path, stat(path, &sb) == 0 ? (uint64_t)sb.st_size : 0, f,
+                                &used, err, errlen);
+        if (st != SHIMMY_OK || used) {
+            f->info = info;
+            if (st != SHIMMY_OK)
+                ingest_mat_file_release(f);
+            return st;
+        }
+    }
     ingest_mat_log_begin();
     mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
     if (mat == NULL) {

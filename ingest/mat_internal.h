@@ -69,6 +69,21 @@ shimmy_status ingest_mat_check(const char *path, ingest_mat_info *info, char *er
 shimmy_status ingest_mat_check_hdf5(const char *path, FILE *fp, uint64_t size,
                                     uint64_t base, char *err, size_t errlen);
 
+/* ------------------------------------------------------- mat_h5.c -- */
+
+struct ingest_mat_file;
+
+/*
+ * For a v7.3 file (checked): when some top-level variable lacks the
+ * MATLAB-style MATLAB_class attribute matio needs (h5py/hdf5storage files)
+ * or is of a class matio cannot iterate past (function handles, objects),
+ * reads all variables with libhdf5 into f (rules at the top of mat_h5.c) and
+ * sets *used = 1; otherwise *used = 0 and f is untouched (matio reads it).
+ */
+shimmy_status ingest_mat_h5_read(const char *path, uint64_t file_size,
+                                 struct ingest_mat_file *f,
+                                 int *used, char *err, size_t errlen);
+
 /* ----------------------------------------------------- mat_file.c -- */
 
 /* Every top-level variable of a file, read completely by matio. */

@@ -62,6 +62,40 @@ read_ok "v7 file with a MATLAB string object: the object skipped with a note" \
 grep -q "variable 'c' (MATLAB object (string, table, datetime or other class)): skipped" \
     "$E2E_TMP/out" && ok "v7 string object: the note names it" || fail "v7 string object: the note names it"
 
+run_shimmy info --json $R/mat-v73-function-handle-rejects-file.mat
+if [ "$rc" -eq 0 ] && "$PYTHON" - "$E2E_TMP/out" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert [c["name"] for c in d["channels"]] == ["a1x2", "a2x1", "a2x2_1", "a2x2_2"], d["channels"]
+assert any("'handle'" in n and "skipped" in n for n in d["notes"]), d["notes"]
+PY
+then ok "v7.3 file with a function handle: 4 channels read, the handle skipped with a note"
+else fail "v7.3 file with a function handle (status $rc)"; fi
+
+# MAT v7.3 as h5py and hdf5storage write it (tests/golden/make_h5py_mat.py):
+# read as MATLAB's own files are; statistics against the generating formula.
+for f in h5py_nullpad_v73 h5py_noclass_v73; do
+    run_shimmy info --json tests/data/mat/$f.mat
+    if [ "$rc" -eq 0 ] && "$PYTHON" - "$E2E_TMP/out" <<'PY'
+import json, sys
+import numpy as np
+d = json.load(open(sys.argv[1]))
+t = np.arange(512) / 1024.0
+want = {"ACC_Y": np.sin(2 * np.pi * 13.1 * t), "ACC_X": np.cos(2 * np.pi * 13.1 * t)}
+ch = {c["name"]: c for c in d["channels"]}
+assert sorted(ch) == ["ACC_X", "ACC_Y"], sorted(ch)
+for name, x in want.items():
+    c = ch[name]
+    assert c["samples"] == 512
+    for key, v in (("min", x.min()), ("max", x.max()), ("mean", x.mean()),
+                   ("rms", np.sqrt(np.mean(x * x)))):
+        assert abs(c[key] - v) <= 1e-12 * max(1.0, abs(v)), (name, key, c[key], v)
+assert abs(d["timebases"][0]["rate_hz"] - 1024.0) < 1e-9, d["timebases"][0]
+PY
+    then ok "h5py v7.3 ($f): channels, samples and time as written"
+    else fail "h5py v7.3 ($f) (status $rc)"; sed 's/^/    /' "$E2E_TMP/err" | head -5; fi
+done
+
 # Many events: 14 (7 copies of flight228's two events) gave "panel 1: 16
 # curves (at most 12)"; about 100 overflowed a heap buffer. The growth fits
 # of more than 3 events now share one curve.
