@@ -6,6 +6,7 @@
 #include "ingest/mat_layout.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -213,6 +214,49 @@ static ingest_mat_base_req resolve_base(const ingest_mat_scope *s, size_t n)
 
 /* ---------------------------------------------------------- channels -- */
 
+/* Channel-name index (O(1) per name: a file of millions of variables must
+ * not take a linear search per channel). */
+static size_t name_hash(const char *s)
+{
+    size_t h = (size_t)UINT64_C(14695981039346656037);
+    for (; *s; s++)
+        h = (h ^ (unsigned char)*s) * (size_t)UINT64_C(1099511628211);
+    return h;
+}
+
+/* The slot holding `name`, or the free slot where it goes. */
+static size_t *name_slot(const ingest_mat_reader *r, const char *name)
+{
+    size_t mask = r->name_cap - 1, i = name_hash(name) & mask;
+    while (r->name_slots[i] != 0 &&
+           strcmp(r->rec->channels[r->name_slots[i] - 1].name, name) != 0)
+        i = (i + 1) & mask;
+    return &r->name_slots[i];
+}
+
+static int name_taken(const ingest_mat_reader *r, const char *name)
+{
+    return r->name_cap != 0 && *name_slot(r, name) != 0;
+}
+
+/* Indexes channel rec->channels[index] (just added); -1 out of memory. */
+static int name_insert(ingest_mat_reader *r, size_t index)
+{
+    if (2 * (index + 1) >= r->name_cap) {
+        size_t ncap = r->name_cap ? 2 * r->name_cap : 64;
+        size_t *ns = calloc(ncap, sizeof *ns), *old = r->name_slots;
+        if (ns == NULL)
+            return -1;
+        r->name_slots = ns;
+        r->name_cap = ncap;
+        for (size_t k = 0; k < index; k++)
+            *name_slot(r, r->rec->channels[k].name) = k + 1;
+        free(old);
+    }
+    *name_slot(r, r->rec->channels[index].name) = index + 1;
+    return 0;
+}
+
 static shimmy_status add_channel(ingest_mat_reader *r, const char *name, const char *unit,
                                  double *samples, const ingest_mat_base_req *q, size_t n)
 {
@@ -229,7 +273,7 @@ static shimmy_status add_channel(ingest_mat_reader *r, const char *name, const c
     }
     char unique[320];
     snprintf(unique, sizeof unique, "%s", name);
-    for (unsigned k = 2; ingest_find_channel(r->rec, unique) != NULL; k++)
+    for (unsigned k = 2; name_taken(r, unique); k++)
         snprintf(unique, sizeof unique, "%s_%u", name, k);
     if (strcmp(unique, name) != 0)
         ingest_recording_note(r->rec, "channel name '%s' occurs twice: renamed '%s'", name,
@@ -238,6 +282,8 @@ static shimmy_status add_channel(ingest_mat_reader *r, const char *name, const c
                                       r->errlen);
     if (st != SHIMMY_OK)
         shimmy_err_prefix(r->err, r->errlen, "%s", r->path);
+    else if (name_insert(r, r->rec->n_channels - 1) != 0)
+        return ingest_mat_nomem(r);
     return st;
 }
 

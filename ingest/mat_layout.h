@@ -66,6 +66,9 @@ typedef struct ingest_mat_reader {
     char *source_text;
     ingest_mat_base_key *bases;
     size_t n_bases;
+    size_t *name_slots; /* open-addressing index of rec's channel names:
+                           channel index + 1, 0 = free (owned) */
+    size_t name_cap;    /* slots, a power of two > 2 x channels */
 } ingest_mat_reader;
 
 /* The base a channel of n samples goes on: an explicit time vector, a

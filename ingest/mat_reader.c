@@ -362,6 +362,7 @@ shimmy_status ingest_read_mat(const char *path, const ingest_read_options *opt,
         st = set_detail(&r, &f.info);
     free(top.items);
     free(r.bases);
+    free(r.name_slots);
     free(r.source_text);
     ingest_mat_file_release(&f);
     if (st != SHIMMY_OK)
