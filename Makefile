@@ -63,8 +63,10 @@ DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-de
                   python3-numpy python3-scipy python3-pandas python3-h5py python3-jsonschema \
                   poppler-utils
 BROWSER_PACKAGES = chromium
+# clang with its libFuzzer runtime (Debian 12: libclang-rt-14-dev), for `make fuzz` only.
+FUZZ_PACKAGES = clang libclang-rt-14-dev
 
-.PHONY: all deps deps-browser check check-asan check-browser demo bench fuzz fuzz-bins clean tests FORCE
+.PHONY: all deps deps-browser deps-fuzz check check-asan check-browser demo bench fuzz fuzz-bins clean tests FORCE
 all: $(SHIMMY)
 
 # Rebuild everything when the flags that change the objects change. -Werror
@@ -186,10 +188,13 @@ bench: deps
 # corpora from tests/data and testdata/. Failing inputs land in
 # build-fuzz/artifacts/<target>/ (copy them into tests/data/fuzz/ as tests).
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS  = csv mat gear roundtrip
+FUZZ_TARGETS  = csv mat gear model roundtrip
 FUZZ_SAN      = -fsanitize=address,undefined -fno-sanitize-recover=all
 FUZZ_BINS     = $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
-fuzz: deps
+deps-fuzz:
+	$(call install_missing,$(FUZZ_PACKAGES))
+
+fuzz: deps deps-fuzz
 	$(MAKE) BUILD=build-fuzz CC=clang OPT="-O1 -g -fno-omit-frame-pointer" \
 	  SAN="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" fuzz-bins
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) BUILD=build-fuzz sh tests/fuzz/run.sh $(FUZZ_TARGETS)

@@ -1,6 +1,6 @@
 #!/bin/sh
 # run.sh - runs each libFuzzer target named as an argument (csv, mat, gear,
-# roundtrip) for FUZZ_SECONDS seconds, one job each, under ASan + UBSan.
+# model, roundtrip) for FUZZ_SECONDS seconds, one job each, under ASan + UBSan.
 #
 # Corpus of target T: $BUILD/corpus/T (kept between runs, new inputs are
 # added there), seeded with the project's own files of that kind
@@ -24,6 +24,7 @@ seed() { # $1 = target, copies its seed files into the corpus folder
                tests/data/fuzz/csv/* ;;
     mat) set -- tests/data/mat/*.mat testdata/*.mat tests/data/fuzz/mat/* ;;
     gear) set -- testdata/*.gear tests/data/fuzz/gear/* ;;
+    model) set -- models/*.ini tests/data/fuzz/model/* ;;
     roundtrip) set -- tests/data/fuzz/roundtrip/* ;;
     esac
     for f in "$@"; do
