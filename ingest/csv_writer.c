@@ -13,6 +13,11 @@
  * reads the header splits it the same way. */
 static int is_plain_field(const char *s)
 {
+    /* readers trim blanks around a field: a name with them would not read
+     * back the same (found by tests/fuzz/fuzz_roundtrip) */
+    size_t n = strlen(s);
+    if (n > 0 && (s[0] == ' ' || s[n - 1] == ' '))
+        return 0;
     return strpbrk(s, ",;\t\"\r\n[]") == NULL;
 }
 
@@ -33,7 +38,7 @@ shimmy_status ingest_write_csv(const ingest_recording *rec, const char *path,
         if (!is_plain_field(ch->name) || !is_plain_field(ch->unit))
             return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                                "%s: channel name or unit '%s [%s]' holds a delimiter, "
-                               "quote or bracket",
+                               "quote or bracket, or starts or ends with a blank",
                                path, ch->name, ch->unit);
     }
     const ingest_timebase *tb = &rec->timebases[tb_index];

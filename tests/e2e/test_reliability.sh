@@ -204,6 +204,7 @@ for f in tests/data/fuzz/*/*; do
     case "$f" in
     */gear/*) bounded info testdata/flight228.csv --gear "$f" ;; # a gear file
     */model/*) continue ;; # no command reads a model file yet (none has failed)
+    */roundtrip/*) continue ;; # replayed by tests/ingest/test_fuzz_regress.c
     *) bounded info "$f" ;;
     esac
     if { [ "$rc" -eq 0 ] || { [ "$rc" -eq 1 ] && grep -q "$f" "$E2E_TMP/err"; }; } &&

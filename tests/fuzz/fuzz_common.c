@@ -7,23 +7,23 @@
 #include <string.h>
 #include <unistd.h>
 
-static char path[4096];
+static char input_path[4096];
 
 static void remove_input(void)
 {
-    if (path[0] != '\0')
-        unlink(path);
+    if (input_path[0] != '\0')
+        unlink(input_path);
 }
 
 const char *fuzz_input_file(const uint8_t *data, size_t size, const char *suffix)
 {
-    if (path[0] == '\0') {
+    if (input_path[0] == '\0') {
         const char *dir = getenv("TMPDIR");
-        snprintf(path, sizeof path, "%s/shimmy-fuzz-%ld%s", dir && *dir ? dir : "/tmp",
+        snprintf(input_path, sizeof input_path, "%s/shimmy-fuzz-%ld%s", dir && *dir ? dir : "/tmp",
                  (long)getpid(), suffix);
         atexit(remove_input);
     }
-    int fd = open(path, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    int fd = open(input_path, O_WRONLY | O_CREAT | O_TRUNC, 0600);
     if (fd < 0)
         return NULL;
     size_t done = 0;
@@ -36,5 +36,5 @@ const char *fuzz_input_file(const uint8_t *data, size_t size, const char *suffix
         done += (size_t)w;
     }
     close(fd);
-    return path;
+    return input_path;
 }

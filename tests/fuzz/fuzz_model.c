@@ -1,6 +1,7 @@
 /* fuzz_model.c - libFuzzer target: the model-file reader (model_gear_read_string,
  * DESIGN.md section 11); a model that reads has finite SI parameters and
  * its state-space model builds or fails with a message. */
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
