@@ -207,6 +207,11 @@ int cli_cmd_analyse(int argc, char **argv)
         return rc;
     a.pv = pv;
     char err[SHIMMY_ERRLEN];
+    const char *inputs[] = {a.input, a.gear};
+    if (shimmy_check_output_path(a.out, "-o", inputs, 2, err, sizeof err) != SHIMMY_OK) {
+        cli_error("%s", err);
+        return CLI_EXIT_ERROR;
+    }
     if (cli_provenance_hash(&a.pv, a.input, a.gear, err, sizeof err) != SHIMMY_OK) {
         cli_error("%s", err);
         return CLI_EXIT_ERROR;

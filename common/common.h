@@ -81,6 +81,10 @@ shimmy_status shimmy_afile_commit(shimmy_afile *af, char *err, size_t errlen);
 /* Closes and removes the temporary file; accepts an afile that was never opened
  * successfully (all fields NULL). */
 void shimmy_afile_abort(shimmy_afile *af);
+/* For a writer that found a failed write (ferror, a short fwrite) before
+ * commit: aborts af and returns SHIMMY_ERR_IO with "PATH: write failed:
+ * REASON" (REASON from errno, e.g. "No space left on device"). */
+shimmy_status shimmy_afile_fail(shimmy_afile *af, char *err, size_t errlen);
 
 /* Creates a temporary path next to `path` (for libraries that write files by
  * name, such as matio or the plot driver): returns an owned string
@@ -92,6 +96,29 @@ char *shimmy_temp_path_for(const char *path, char *err, size_t errlen);
 shimmy_status shimmy_temp_path(const char *path, char **out, char *err, size_t errlen);
 shimmy_status shimmy_rename_into(const char *tmp_path, const char *path,
                                  char *err, size_t errlen);
+/* The one way to finish such a temporary (every writer that writes by name
+ * uses it, as shimmy_afile_commit does for streams): flushes it to disk
+ * (fsync: delayed write errors surface here), refuses an empty file (a
+ * library that lost all its writes to a full disk), then renames it over
+ * path. On failure the temporary is removed and err says why
+ * ("X.png: write failed: No space left on device"). Libraries that ignore
+ * failed writes (matio) need a check of the content as well: see
+ * ingest_mat_commit. */
+shimmy_status shimmy_commit_temp(const char *tmp_path, const char *path, char *err,
+                                 size_t errlen);
+
+/*
+ * Refuses an output that would overwrite an input: `output` (named on the
+ * command line by `option`, e.g. "-o" or "--json") is the same file as one
+ * of the n_inputs inputs, by device and inode (so a hard link, a symbolic
+ * link or another spelling of the path counts), or `output` is an existing
+ * folder (a report folder that is replaced) holding an input at any depth.
+ * "-" (stdout), NULL entries and paths that do not exist yet pass.
+ * SHIMMY_ERR_INVALID with err naming both paths.
+ */
+shimmy_status shimmy_check_output_path(const char *output, const char *option,
+                                       const char *const *inputs, size_t n_inputs,
+                                       char *err, size_t errlen);
 
 /*
  * Writes v into buf (n >= 32 bytes) with the fewest significant digits
