@@ -39,6 +39,14 @@ manifest "$N" "$W/big.csv"
 cores=$(nproc)
 secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", b - a }'; }
 
+# What the machine gives now: one CPU-bound loop, then two at once (2.0 on
+# two free cores; 1.0 when other work leaves the equivalent of one).
+spin() { "$PYTHON" -c 'x = 0
+for i in range(6000000): x += i'; }
+t0=$(date +%s.%N); spin; t1=$(date +%s.%N); spin & spin; wait; t2=$(date +%s.%N)
+par=$(awk -v a="$(secs "$t0" "$t1")" -v b="$(secs "$t1" "$t2")" 'BEGIN { printf "%.2f", 2 * a / b }')
+echo "available parallelism now (two CPU-bound loops against one): ${par}x"
+
 t0=$(date +%s.%N)
 "$SHIMMY" screen "$W/m40.csv" -o "$W/j1" -j 1 >/dev/null || { echo "FAIL: -j 1"; exit 1; }
 t1=$(date +%s.%N)
@@ -47,7 +55,7 @@ t2=$(date +%s.%N)
 a=$(secs "$t0" "$t1")
 b=$(secs "$t1" "$t2")
 cmp -s "$W/j1/campaign.csv" "$W/j2/campaign.csv" || echo "FAIL: -j 1 and -j 2 differ"
-echo "screen 40 entries: -j 1 $a s, -j 2 $b s: speed-up $(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.2f", a / b }')x (goal >= 1.5x on $cores cores; load average now: $(cut -d' ' -f1-3 /proc/loadavg), other work on the machine lowers it)"
+echo "screen 40 entries: -j 1 $a s, -j 2 $b s: speed-up $(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.2f", a / b }')x (goal >= 1.5x on $cores free cores; available parallelism ${par}x, load average $(cut -d' ' -f1-3 /proc/loadavg))"
 
 t0=$(date +%s.%N)
 /usr/bin/time -f "%M" -o "$W/rss" "$SHIMMY" screen "$W/big.csv" -o "$W/big" -j "$cores" >/dev/null \
