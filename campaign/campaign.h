@@ -17,7 +17,8 @@
  *     log.txt             everything the worker printed
  *     summary.json        the analysis summary (ok entries)
  *     characteristics.csv the window table (ok entries)
- *     report.html, ...    the full investigation report (--report)
+ *     report/             the full investigation report (--report), as
+ *                         `shimmy analyse` writes its OUTDIR
  *   entries/.ID.tmpXXXXXX a folder being built (removed when stale)
  *
  * Ownership: structs documented "caller-owned" use _init/_release.
@@ -82,7 +83,8 @@ typedef struct campaign_params {
     unsigned shard_n;       /* number of shards, >= 1 (1 = the whole manifest);
                                entry i (0-based, manifest order) is in shard i % n */
     int report;             /* non-zero: the full investigation report per
-                               entry (the worker runs `SELF analyse`) */
+                               entry in entries/ID/report (the worker, after
+                               the summary, runs `SELF analyse`) */
     int retry_errors;       /* non-zero: entries that failed are run again even
                                when their inputs are unchanged */
     int progress;           /* non-zero: progress line on stderr */

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "report/report.h"
 
@@ -32,6 +33,7 @@ typedef struct row {
     json_t *entry;    /* entry.json, when any */
     const char *verdict;
     const char *reference;  /* reference model of the summary */
+    int report;             /* the entry has report/report.html */
     json_t *decisive; /* borrowed from summary, or NULL */
 } row;
 
@@ -101,6 +103,15 @@ static void load_row(row *r, const campaign_entry *e, const char *dir, const cha
         return;
     }
     r->ok = 1;
+    {
+        char *ed = campaign_join(dir, "entries");
+        char *d = ed ? campaign_join(ed, e->id) : NULL;
+        char *f = d ? campaign_join(d, "report/report.html") : NULL;
+        r->report = f != NULL && access(f, F_OK) == 0;
+        free(ed);
+        free(d);
+        free(f);
+    }
     /* the per-window table is the bulk of a summary and not needed here:
      * the merge's memory grows by the events of the campaign only */
     json_object_del(r->summary, "windows");
@@ -444,10 +455,10 @@ static shimmy_status write_index(const row *rows, size_t n, const char *dir,
     for (size_t i = 0; i < n; i++) {
         const row *r = &rows[i];
         const json_t *ev = r->decisive;
-        int has_report = r->ok && json_object_get(r->summary, "report") != NULL;
+        int has_report = r->ok && r->report;
         fprintf(fp, "<tr class=\"%s\"><td><a href=\"entries/", r->ok ? "ok" : "error");
         html_text(fp, r->e->id);
-        fprintf(fp, "/%s\">", has_report ? "report.html" : "summary.json");
+        fprintf(fp, "/%s\">", has_report ? "report/report.html" : "summary.json");
         html_text(fp, r->e->id);
         fprintf(fp, "</a></td><td>%s</td>", r->ok ? "ok" : "error");
         if (r->ok) {

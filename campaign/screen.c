@@ -140,7 +140,8 @@ static void fsync_path(const char *path, int dir)
  * renamed to entries/ID. Returns 1 when ok, 0 when the entry failed, -1
  * when the result could not be stored (message in err). */
 static int finish(const char *dir, const campaign_entry *e, const campaign_key *k,
-                  const char *settings, double p_timeout, const slot *s, int status,
+                  const char *settings, double p_timeout, int p_report, const slot *s,
+                  int status,
                   const struct rusage *ru,
                   char *msg, size_t msglen, char *err, size_t errlen)
 {
@@ -165,6 +166,12 @@ static int finish(const char *dir, const campaign_entry *e, const campaign_key *
         ok = sumfile != NULL && stat(sumfile, &st) == 0;
         if (!ok)
             snprintf(msg, msglen, "the worker wrote no summary.json");
+        char *rep = campaign_join(s->tmp, "report/report.html");
+        if (ok && p_report && (rep == NULL || stat(rep, &st) != 0)) {
+            ok = 0;
+            snprintf(msg, msglen, "the report was not written (see log.txt)");
+        }
+        free(rep);
     } else {
         char *text = errfile ? campaign_slurp(errfile, NULL) : NULL;
         if (text != NULL) {
@@ -455,7 +462,7 @@ shimmy_status campaign_screen(const campaign_manifest *m, const char *dir,
                 campaign_rmtree(sl->tmp);
             } else {
                 const campaign_entry *e = &m->entries[sl->entry];
-                int r = finish(dir, e, &keys[sl->key], settings, p->timeout_s, sl, status, &ru, msg,
+                int r = finish(dir, e, &keys[sl->key], settings, p->timeout_s, p->report, sl, status, &ru, msg,
                                sizeof msg, err, errlen);
                 if (r < 0) {
                     st = SHIMMY_ERR_IO;

@@ -69,18 +69,25 @@ static void fault_hook(const char *id)
     }
 }
 
+/* `shimmy analyse` into tmp/report (a folder it creates), after the
+ * summary and the table are written, so that an entry's folder has the same
+ * summary.json with and without the report. */
 static void exec_analyse(const campaign_entry *e, const char *tmp, const campaign_params *p)
 {
+    char *out = campaign_join(tmp, "report");
+    if (out == NULL)
+        finish(tmp, SHIMMY_ERR_NOMEM, "out of memory");
+    fflush(NULL);
     char hp[64];
     snprintf(hp, sizeof hp, "%.17g", p->analysis.motion.highpass_hz);
     const char *ref = model_tyre_model_name(p->analysis.chr.reference);
     if (e->model_path != NULL) /* the gear model's modes join the report */
         execl(p->self_exe, "shimmy", "analyse", e->recording_path, "--gear", e->gear_path,
-              "--model", e->model_path, "-o", tmp, "--force", "--reference", ref,
+              "--model", e->model_path, "-o", out, "--reference", ref,
               "--highpass", hp, (char *)NULL);
     else
         execl(p->self_exe, "shimmy", "analyse", e->recording_path, "--gear", e->gear_path,
-              "-o", tmp, "--force", "--reference", ref, "--highpass", hp, (char *)NULL);
+              "-o", out, "--reference", ref, "--highpass", hp, (char *)NULL);
     char msg[SHIMMY_ERRLEN];
     snprintf(msg, sizeof msg, "%s: cannot run the analysis: %s", p->self_exe, strerror(errno));
     finish(tmp, SHIMMY_ERR_IO, msg);
@@ -99,8 +106,6 @@ void campaign_worker_run(const campaign_entry *e, const char *tmp, const campaig
         }
         fclose(fp);
     }
-    if (p->report)
-        exec_analyse(e, tmp, p);
 
     ingest_gear gear;
     ingest_recording rec;
@@ -146,5 +151,7 @@ void campaign_worker_run(const campaign_entry *e, const char *tmp, const campaig
     ident_analysis_release(&an);
     ingest_recording_release(&rec);
     ingest_gear_release(&gear);
+    if (st == SHIMMY_OK && p->report)
+        exec_analyse(e, tmp, p); /* does not return */
     finish(tmp, st, err);
 }

@@ -217,10 +217,11 @@ R=$T/report.csv
 MODEL=$(cd "$(dirname "$0")/../.." && pwd)/models/table_3_1.ini
 printf 'id,recording,gear,model\nshimmy,data/shimmy.csv,data/shimmy.gear,%s\n' "$MODEL" > "$R"
 run_shimmy screen "$R" -o "$T/CR" --report -j 1
-[ "$rc" -eq 0 ] && [ -s "$T/CR/entries/shimmy/report.html" ] && [ -s "$T/CR/entries/shimmy/summary.json" ] \
-    && grep -q 'href="entries/shimmy/report.html"' "$T/CR/index.html" \
+[ "$rc" -eq 0 ] && [ -s "$T/CR/entries/shimmy/report/report.html" ] && [ -s "$T/CR/entries/shimmy/report/report.pdf" ] \
+    && [ -s "$T/CR/entries/shimmy/summary.json" ] \
+    && grep -q 'href="entries/shimmy/report/report.html"' "$T/CR/index.html" \
     && grep -q '^shimmy,data/shimmy.csv,ok,,shimmy,' "$T/CR/campaign.csv" \
-    && grep -qi 'predicted against measured' "$T/CR/entries/shimmy/report.html" \
+    && grep -qi 'predicted against measured' "$T/CR/entries/shimmy/report/report.html" \
     && ok "--report: the investigation report per entry (with the model column's gear model), linked from index.html" \
     || { fail "--report (status $rc)"; tail -3 "$T/err"; }
 
