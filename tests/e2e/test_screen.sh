@@ -228,7 +228,8 @@ run_shimmy screen "$R" -o "$T/CR" --report -j 1
 # ------------------------------------------------- out of memory hook --
 printf 'id,recording,gear\noom,data/shimmy.csv,data/shimmy.gear\n' > "$T/oom.csv"
 SHIMMY_SCREEN_FAULT=oom:oom run_shimmy screen "$T/oom.csv" -o "$T/CO" --memory 300 -j 1
-grep -Eq '^oom,.*,error,.*(out of memory|signal)' "$T/CO/campaign.csv" 2>/dev/null && [ "$rc" -eq 1 ] \
+# (a sanitised build's allocator reports out-of-memory itself and exits 1)
+grep -Eq '^oom,.*,error,.*(out of memory|signal|out-of-memory|AddressSanitizer)' "$T/CO/campaign.csv" 2>/dev/null && [ "$rc" -eq 1 ] \
     && ok "--memory: a worker running out of memory is its entry's error" \
     || { fail "--memory (status $rc)"; cat "$T/CO/campaign.csv" 2>/dev/null; }
 
