@@ -71,12 +71,66 @@ shimmy_status cli_write_json(const struct json_t *root, const char *path, char *
 struct ident_analysis_params;
 int cli_option_reference(const char *cmd, const char *text, struct ident_analysis_params *p);
 int cli_option_highpass(const char *cmd, const char *text, struct ident_analysis_params *p);
+/* The analysis options shared by identify and analyse (and --from/--to by
+ * motion): --reference, --highpass, --window-cycles, --hop-cycles, --band,
+ * --from, --to. CLI_ANALYSIS_LONGOPTS goes into a getopt_long table; the
+ * option codes are CLI_OPT_*. cli_option_analysis parses one of them into p
+ * (range[0], range[1]: --from, --to in s, NAN when not given); a repeated
+ * option is a usage error (seen: the caller's bits, start 0). Returns -1
+ * when stored, else the exit code. */
+enum {
+    CLI_OPT_REFERENCE = 512, CLI_OPT_HIGHPASS, CLI_OPT_WINDOW_CYCLES, CLI_OPT_HOP_CYCLES,
+    CLI_OPT_BAND, CLI_OPT_FROM, CLI_OPT_TO
+};
+#define CLI_ANALYSIS_LONGOPTS                                                               \
+    {"reference", required_argument, NULL, CLI_OPT_REFERENCE},                             \
+        {"highpass", required_argument, NULL, CLI_OPT_HIGHPASS},                           \
+        {"window-cycles", required_argument, NULL, CLI_OPT_WINDOW_CYCLES},                 \
+        {"hop-cycles", required_argument, NULL, CLI_OPT_HOP_CYCLES},                       \
+        {"band", required_argument, NULL, CLI_OPT_BAND},                                   \
+        {"from", required_argument, NULL, CLI_OPT_FROM},                                   \
+        {"to", required_argument, NULL, CLI_OPT_TO}
+int cli_option_analysis(const char *cmd, int code, const char *text,
+                        struct ident_analysis_params *p, double range[2], unsigned *seen);
+
+/* --from T / --to T (s, finite): stores the time in *slot, which must be NAN
+ * before (a repeated option is a usage error). Returns -1 or the code. */
+int cli_option_time(const char *cmd, const char *opt, const char *text, double *slot);
+/* Reads and converts like cli_load_recording, then crops to [from, to]
+ * (NAN: open) when either is given. */
+shimmy_status cli_load_recording_range(const char *rec_path, const char *gear_path,
+                                       double from_s, double to_s, ingest_gear *gear,
+                                       ingest_recording *rec, char *err, size_t errlen);
+
+/* After all options: a high-pass corner at or above the band's lower edge
+ * is a usage error with the reason. Returns -1 when fine, else the code. */
+int cli_check_highpass_band(const char *cmd, const struct ident_analysis_params *p);
 
 /* The plausibility findings of an analysis on fp (issue 13): every warning
  * and error as "warning: TEXT", then the axis-sensitivity sentences of
  * changed verdicts and the roll bound as "check: TEXT". */
 struct ident_plaus;
 void cli_print_plausibility(FILE *fp, const struct ident_plaus *pl);
+
+/* Provenance of a result (issue 13): the command line as typed (arguments
+ * with blanks or quotes single-quoted), the SHA-256 of the recording and of
+ * the gear file ("" when not a regular file, e.g. "-"). */
+typedef struct cli_provenance {
+    char command_line[2048];
+    char recording_sha256[SHIMMY_SHA256_HEX];
+    char gear_sha256[SHIMMY_SHA256_HEX];
+} cli_provenance;
+/* The command line from argv of the subcommand (argv[0] its name), before
+ * the option parser reorders argv; clears the hashes. */
+void cli_provenance_command(int argc, char **argv, cli_provenance *out);
+/* The hashes. Errors: a file that cannot be read (SHIMMY_ERR_IO, path). */
+shimmy_status cli_provenance_hash(cli_provenance *pv, const char *recording,
+                                  const char *gear, char *err, size_t errlen);
+/* Adds "provenance" (command_line, version, build_commit, recording_sha256,
+ * gear_sha256) and "case" (the gear file's [case] keys given, {} when none)
+ * to a summary object. */
+void cli_provenance_json(struct json_t *root, const cli_provenance *pv,
+                         const ingest_gear *gear);
 
 /* The subcommands (each in its own cmd_*.c). */
 int cli_cmd_info(int argc, char **argv);
