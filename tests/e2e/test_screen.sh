@@ -217,17 +217,19 @@ R=$T/report.csv
 MODEL=$(cd "$(dirname "$0")/../.." && pwd)/models/table_3_1.ini
 printf 'id,recording,gear,model\nshimmy,data/shimmy.csv,data/shimmy.gear,%s\n' "$MODEL" > "$R"
 run_shimmy screen "$R" -o "$T/CR" --report -j 1
-[ "$rc" -eq 0 ] && [ -s "$T/CR/entries/shimmy/report.html" ] && [ -s "$T/CR/entries/shimmy/summary.json" ] \
-    && grep -q 'href="entries/shimmy/report.html"' "$T/CR/index.html" \
+[ "$rc" -eq 0 ] && [ -s "$T/CR/entries/shimmy/report/report.html" ] && [ -s "$T/CR/entries/shimmy/report/report.pdf" ] \
+    && [ -s "$T/CR/entries/shimmy/summary.json" ] \
+    && grep -q 'href="entries/shimmy/report/report.html"' "$T/CR/index.html" \
     && grep -q '^shimmy,data/shimmy.csv,ok,,shimmy,' "$T/CR/campaign.csv" \
-    && grep -qi 'predicted against measured' "$T/CR/entries/shimmy/report.html" \
+    && grep -qi 'predicted against measured' "$T/CR/entries/shimmy/report/report.html" \
     && ok "--report: the investigation report per entry (with the model column's gear model), linked from index.html" \
     || { fail "--report (status $rc)"; tail -3 "$T/err"; }
 
 # ------------------------------------------------- out of memory hook --
 printf 'id,recording,gear\noom,data/shimmy.csv,data/shimmy.gear\n' > "$T/oom.csv"
 SHIMMY_SCREEN_FAULT=oom:oom run_shimmy screen "$T/oom.csv" -o "$T/CO" --memory 300 -j 1
-grep -Eq '^oom,.*,error,.*(out of memory|signal)' "$T/CO/campaign.csv" 2>/dev/null && [ "$rc" -eq 1 ] \
+# (a sanitised build's allocator reports out-of-memory itself and exits 1)
+grep -Eq '^oom,.*,error,.*(out of memory|signal|out-of-memory|AddressSanitizer)' "$T/CO/campaign.csv" 2>/dev/null && [ "$rc" -eq 1 ] \
     && ok "--memory: a worker running out of memory is its entry's error" \
     || { fail "--memory (status $rc)"; cat "$T/CO/campaign.csv" 2>/dev/null; }
 
