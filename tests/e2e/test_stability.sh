@@ -53,8 +53,10 @@ expect_error "stability: missing file" 1 'cannot open' stability "$T/none.ini" -
 [ -e "$T/x.csv" ] && fail "stability: no output after an error" || ok "stability: no output after an error"
 
 # shimmy analyse --model: the model's modes at the main event's speed in the report
+# (56.4 m/s since issue 13: flight228's one event spans the clipped stretch to 20 s,
+# the aircraft decelerating; 57.2 m/s for the 15.4-17.9 s event before)
 expect_stdout "analyse --model: the model's modes at the event's speed" \
-    '^model mode 1 at 57\.[0-9]+ m/s: f [0-9.]+ Hz' \
+    '^model mode 1 at 5[67]\.[0-9]+ m/s: f [0-9.]+ Hz' \
     analyse testdata/flight228.csv --gear testdata/flight228.gear --model models/table_3_1.ini -o "$T/an"
 if grep -q 'Predicted against measured' "$T/an/report.html" &&
    grep -q 'model, mode 3' "$T/an/report.html" && [ -s "$T/an/figures/01_stability_event1.svg" ]
