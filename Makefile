@@ -64,7 +64,8 @@ DEBIAN_PACKAGES = build-essential pkg-config libfftw3-dev libmatio-dev libcsv-de
                   poppler-utils
 BROWSER_PACKAGES = chromium
 
-.PHONY: all deps deps-browser check check-asan check-browser demo bench fuzz fuzz-bins clean tests FORCE
+.PHONY: all deps deps-browser check check-asan check-browser demo bench fuzz fuzz-bins clean tests FORCE \
+        print-flags-stamp
 all: $(SHIMMY)
 
 # Rebuild everything when the flags that change the objects change. -Werror
@@ -77,6 +78,9 @@ FLAGS_STAMP = $(BUILD)/.flags
 $(FLAGS_STAMP): FORCE
 	@mkdir -p $(BUILD)
 	@echo '$(STAMP_FLAGS)' | cmp -s - $@ || echo '$(STAMP_FLAGS)' > $@
+# What the stamp would hold (tests/e2e/test_make.sh compares it across WERROR).
+print-flags-stamp:
+	@echo '$(STAMP_FLAGS)'
 
 # The build's commit for common/provenance.c only: its object depends on a
 # stamp that changes when `git describe` does (so a new commit recompiles one

@@ -122,6 +122,7 @@ static json_t *gear_json(const info_data *d)
     if (plaus != NULL) {
         json_object_del(plaus, "axis_sensitivity"); /* analyses only */
         json_object_del(plaus, "roll_bound");
+        json_object_del(plaus, "y_mirrored");
     }
     return json_pack("{s:o, s:s, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:b}",
                      "plausibility", plaus ? plaus : json_null(), "path",

@@ -212,7 +212,7 @@ void cli_print_plausibility(FILE *fp, const ident_plaus *pl)
         const ident_plaus_item *it = &pl->items[i];
         if (it->level == IDENT_PLAUS_NOTE &&
             ((strcmp(it->check, "axis") == 0 && it->channel[0] != '\0') ||
-             strcmp(it->check, "roll") == 0))
+             strcmp(it->check, "frame") == 0 || strcmp(it->check, "roll") == 0))
             fprintf(fp, "check: %s\n", it->text);
     }
 }

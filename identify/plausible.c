@@ -647,6 +647,17 @@ json_t *ident_plaus_json(const ident_plaus *pl)
     }
     json_object_set_new(root, "checks", checks);
     json_object_set_new(root, "axis_sensitivity", axes);
+    const ident_plaus_axis *mx = &pl->mirror_y;
+    if (mx->ok) {
+        json_t *o = json_object();
+        json_object_set_new(o, "verdict", json_string(ident_verdict_name(mx->verdict)));
+        json_object_set_new(o, "eta_m", num(mx->eta_m));
+        json_object_set_new(o, "xi_deg", num(mx->xi_deg));
+        json_object_set_new(o, "changed", json_boolean(mx->changed));
+        json_object_set_new(root, "y_mirrored", o);
+    } else {
+        json_object_set_new(root, "y_mirrored", json_null());
+    }
     const ident_plaus_roll *rb = &pl->roll;
     if (rb->computed) {
         json_t *o = json_object();

@@ -47,7 +47,9 @@
  *    the yaw amplitude at any phase (below).
  *  - axis: the analysis re-run with each layout sensor's axis reversed in
  *    turn; a changed verdict is named ("with ACC_JD_Y reversed the event
- *    would be outside the circle (verdict other): check its mounting").
+ *    would be outside the circle (verdict other): check its mounting"); and
+ *    once with every sensor's y position negated (the sides swapped, as a
+ *    gear file written in aircraft body axes would have them).
  *
  * Roll bound. An unmodelled roll phi adds the layout's roll column D_r to
  * the readings, so the solved unknowns become u + S D_r phi (S the solve
@@ -126,6 +128,10 @@ typedef struct ident_plaus {
     ident_plaus_item items[IDENT_PLAUS_MAX];
     size_t n_axis;
     ident_plaus_axis axis[IDENT_PLAUS_MAX];
+    /* the re-run with every sensor's y position negated (the inboard and
+     * outboard sides swapped, as a gear file in aircraft body axes, y to the
+     * right, would have them); channel "" (ok 0: not run) */
+    ident_plaus_axis mirror_y;
     ident_plaus_roll roll;
 } ident_plaus;
 

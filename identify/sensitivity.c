@@ -104,6 +104,45 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
             changed++;
         }
     }
+    /* the sides swapped: every position's y negated */
+    ident_plaus_axis *mx = &out->mirror_y;
+    memset(mx, 0, sizeof *mx);
+    mx->eta_m = mx->xi_deg = NAN;
+    int any_y = 0;
+    for (size_t i = 0; i < gear->n_channels; i++) {
+        ingest_gear_channel *gc = &copy.channels[i];
+        if (gc->has_position && gc->position_m[1] != 0.0) {
+            gc->position_m[1] = -gc->position_m[1];
+            any_y = 1;
+        }
+    }
+    if (any_y) {
+        char e2[SHIMMY_ERRLEN];
+        mx->ok = ident_analysis_run(rec, &copy, rp, re, e2, sizeof e2) == SHIMMY_OK;
+        if (mx->ok) {
+            mx->verdict = re->result.verdict;
+            decisive(&re->result, &mx->eta_m, &mx->xi_deg);
+            mx->changed = mx->verdict != a->result.verdict;
+        }
+        if (mx->changed && out->n < IDENT_PLAUS_MAX) {
+            ident_plaus_item *it = &out->items[out->n++];
+            it->level = IDENT_PLAUS_NOTE;
+            snprintf(it->check, sizeof it->check, "frame");
+            it->channel[0] = '\0';
+            char nums[96] = "";
+            if (isfinite(mx->eta_m))
+                snprintf(nums, sizeof nums, ": eta %.3f m, xi %.0f deg", mx->eta_m,
+                         mx->xi_deg);
+            snprintf(it->text, sizeof it->text,
+                     "with every sensor's y position negated (the inboard and outboard sides "
+                     "swapped, as a gear file in aircraft body axes, y to the right, has "
+                     "them) %s (verdict %s instead of %s%s): check that the gear file uses "
+                     "the gear frame, y to the left",
+                     verdict_phrase(mx->verdict), ident_verdict_name(mx->verdict),
+                     ident_verdict_name(a->result.verdict), nums);
+        }
+    }
+    memcpy(copy.channels, gear->channels, gear->n_channels * sizeof *copy.channels);
     if (changed == 0 && out->n_axis > 0 && out->n < IDENT_PLAUS_MAX) {
         ident_plaus_item *it = &out->items[out->n++];
         it->level = IDENT_PLAUS_NOTE;

@@ -231,7 +231,7 @@ static void plausibility_text(sbuf *b, const report_analysis *in)
         const ident_plaus_item *it = &pl->items[i];
         if (it->level == IDENT_PLAUS_NOTE &&
             ((strcmp(it->check, "axis") == 0 && it->channel[0] != '\0') ||
-             strcmp(it->check, "roll") == 0))
+             strcmp(it->check, "frame") == 0 || strcmp(it->check, "roll") == 0))
             sb_add(b, " %c%s.", it->text[0] >= 'a' && it->text[0] <= 'z'
                                     ? it->text[0] - 'a' + 'A' : it->text[0],
                    it->text + 1);

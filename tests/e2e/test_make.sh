@@ -1,9 +1,9 @@
 # test_make.sh - `make check` and `make demo` share their objects (issue 13):
-# after the suite's build (with -Werror), a build without -Werror (what
-# `make demo` and `make` do) compiles nothing (only common/provenance.c may
-# recompile, when the working tree's git state changed since). -Werror is
-# kept out of the flags stamp; warnings are kept in OBJ.warn and `make
-# check` refuses while any is non-empty.
+# the flags stamp that invalidates the objects is the same with and without
+# -Werror (so alternating `make check` and `make demo` rebuilds nothing),
+# and still changes with a flag that changes the objects (-O1); every object
+# keeps its compiler warnings in OBJ.warn, which `make check` inspects.
+# Nothing is built here (the suite may run while the tree is edited).
 . tests/e2e/lib.sh
 : "${BUILD:=build}"
 if ! command -v make >/dev/null 2>&1 || [ ! -f Makefile ]; then
@@ -11,22 +11,15 @@ if ! command -v make >/dev/null 2>&1 || [ ! -f Makefile ]; then
     e2e_finish
     exit $?
 fi
-# the outer `make check` passes WERROR=-Werror down in MAKEFLAGS: drop it
-plain_make() { env -u MAKEFLAGS -u MAKELEVEL -u MFLAGS make --no-print-directory "$@"; }
-plain_make BUILD="$BUILD" all >"$E2E_TMP/log1" 2>&1
-grep -E '^cc .* -c [^ ]+\.c -o ' "$E2E_TMP/log1" | grep -v 'common/provenance.c' >"$E2E_TMP/compiles"
-if [ ! -s "$E2E_TMP/compiles" ]; then
-    ok "make all after make check compiles nothing (objects shared)"
-else
-    fail "make all after make check recompiled $(wc -l <"$E2E_TMP/compiles") files"
-    head -3 "$E2E_TMP/compiles" | cut -c1-200 | sed 's/^/    /'
-fi
-plain_make BUILD="$BUILD" WERROR=-Werror all >"$E2E_TMP/log2" 2>&1
-grep -E '^cc .* -c [^ ]+\.c -o ' "$E2E_TMP/log2" | grep -v 'common/provenance.c' >"$E2E_TMP/compiles2"
-[ ! -s "$E2E_TMP/compiles2" ] && ok "and back with -Werror: nothing either" ||
-    fail "make WERROR=-Werror all recompiled $(wc -l <"$E2E_TMP/compiles2") files"
+pm() { env -u MAKEFLAGS -u MAKELEVEL -u MFLAGS make --no-print-directory -s "$@" print-flags-stamp; }
+a=$(pm)
+b=$(pm WERROR=-Werror)
+c=$(pm OPT=-O1)
+[ -n "$a" ] && [ "$a" = "$b" ] && ok "the flags stamp is the same with and without -Werror (objects shared)" ||
+    fail "the flags stamp differs with -Werror"
+[ "$a" != "$c" ] && ok "the flags stamp changes with -O1 (objects rebuilt)" || fail "the flags stamp ignores OPT"
 n=0; missing=0
-for o in $(find "$BUILD/obj" -name '*.o'); do
+for o in $(find "$BUILD/obj" -name '*.o' 2>/dev/null); do
     n=$((n + 1)); [ -f "$o.warn" ] || missing=$((missing + 1))
 done
 [ "$n" -gt 0 ] && [ "$missing" -eq 0 ] && ok "every object keeps its warnings file ($n)" ||

@@ -16,6 +16,8 @@
 #    the truth (eta, xi of the truth file);
 #  - a redundant layout (roll scenario plus a copy of ACC_JD_Y, then that
 #    copy reversed): consistent, then the disagreement reported;
+#  - the inboard/outboard sides swapped: the re-run with every y position
+#    negated finds the verdict shimmy and names the frame;
 #  - the correct file: no warning, and the summary's plausibility block.
 . tests/e2e/lib.sh
 T=$E2E_TMP
@@ -63,6 +65,15 @@ for slip in jdy swap; do
     then ok "$slip: verdict other, and ACC_JD_Y named by the axis sensitivity"
     else fail "$slip: axis sensitivity (status $rc)"; sed 's/^/    /' "$E2E_TMP/out"; fi
 done
+
+# ---- the sides swapped (body axes): the y-mirrored re-run says so
+run_shimmy identify "$REC" --gear "$T/swap.gear" -o "$T/c.csv" --json "$T/swapm.json"
+if [ "$rc" -eq 0 ] && grep -q "^check: with every sensor's y position negated (the inboard and outboard sides swapped, as a gear file in aircraft body axes, y to the right, has them) the event would be inside the circle (verdict shimmy instead of other: eta 0.45[01] m, xi 220 deg): check that the gear file uses the gear frame, y to the left" "$E2E_TMP/out" &&
+   "$PYTHON" -c "
+import json; m = json.load(open('$T/swapm.json'))['plausibility']['y_mirrored']
+assert m['changed'] and m['verdict'] == 'shimmy', m"
+then ok "swap: the y-mirrored re-run finds the right answer and names the frame"
+else fail "swap: y-mirrored re-run (status $rc)"; fi
 
 # ---- reversed longitudinal axis
 run_shimmy info "$REC" --gear "$T/wix.gear"
