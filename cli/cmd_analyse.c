@@ -592,11 +592,13 @@ static void print_result(const ident_char_result *r, const run *rn, const char *
                e + 1, ev->t_start_s, ev->t_end_s, ident_verdict_name(ev->verdict),
                ev->f_hz.median, ev->lambda_m.median, ev->lambda_over_a.median,
                ev->eta_m.median, ev->xi_deg.median, ev->growth_per_s);
-        if (isfinite(ev->peak_psi_rad))
-            printf("  peak yaw %.2f deg at %.2f s; peak y_c %.1f mm at %.2f s%s\n",
-                   ev->peak_psi_rad * 180.0 / M_PI, ev->t_peak_psi_s, 1e3 * ev->peak_y_c_m,
-                   ev->t_peak_y_c_s,
-                   ev->yaw_only_windows ? "; yaw only (lateral invalid) in part" : "");
+        if (isfinite(ev->peak_psi_rad)) {
+            printf("  peak yaw %.2f deg at %.2f s", ev->peak_psi_rad * 180.0 / M_PI,
+                   ev->t_peak_psi_s);
+            if (isfinite(ev->peak_y_c_m))
+                printf("; peak y_c %.1f mm at %.2f s", 1e3 * ev->peak_y_c_m, ev->t_peak_y_c_s);
+            printf("%s\n", ev->yaw_only_windows ? "; yaw only (lateral invalid) in part" : "");
+        }
         if (ev->decay_of >= 0)
             printf("  the decay of event %ld, not a new occurrence\n", ev->decay_of + 1);
     }
