@@ -148,5 +148,6 @@ int cli_cmd_motion(int argc, char **argv);
 int cli_cmd_analyse(int argc, char **argv);
 int cli_cmd_stability(int argc, char **argv);
 int cli_cmd_compare(int argc, char **argv);
+int cli_cmd_screen(int argc, char **argv);
 
 #endif /* SHIMMY_CLI_H */

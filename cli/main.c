@@ -13,6 +13,7 @@ static const cli_command commands[] = {
     {"analyse", cli_cmd_analyse, "the whole investigation: report (HTML, PDF), figures, data"},
     {"stability", cli_cmd_stability, "gear-model eigenvalues, threshold speed, Nyquist, maps"},
     {"compare", cli_cmd_compare, "a measured event against its simulation: differences, report"},
+    {"screen", cli_cmd_screen, "a whole campaign: every landing, isolated, resumable, shards"},
 };
 
 static void print_help(FILE *out)
