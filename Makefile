@@ -71,7 +71,7 @@ CLUSTER_PACKAGES = slurm-wlm munge
 FUZZ_PACKAGES = clang libclang-rt-14-dev
 
 .PHONY: all deps deps-browser deps-cluster deps-fuzz check check-asan check-oom check-browser \
-        check-cluster demo bench fuzz fuzz-bins clean tests FORCE
+        check-cluster demo bench fuzz fuzz-bins clean tests FORCE print-flags-stamp
 all: $(SHIMMY)
 
 # Rebuild everything when the flags that change the objects change. -Werror
@@ -84,6 +84,9 @@ FLAGS_STAMP = $(BUILD)/.flags
 $(FLAGS_STAMP): FORCE
 	@mkdir -p $(BUILD)
 	@echo '$(STAMP_FLAGS)' | cmp -s - $@ || echo '$(STAMP_FLAGS)' > $@
+# What the stamp would hold (tests/e2e/test_make.sh compares it across WERROR).
+print-flags-stamp:
+	@echo '$(STAMP_FLAGS)'
 
 # The build's commit for common/provenance.c only: its object depends on a
 # stamp that changes when `git describe` does (so a new commit recompiles one
