@@ -70,7 +70,7 @@ expect_stdout_rc() { # NAME STATUS REGEX ARGS...
 expect_stdout_rc "--gear shows conversion to SI" 1 "^DOME_Y +acceleration +g -> m/s\^2 " \
     info "$R" --gear "$G"
 expect_stdout_rc "--gear runs the identification as a check" 1 \
-    "^identification: REFUSED with the default settings: motion: no valid stretch of at least 1 s where both lateral translation and yaw are observed" \
+    "^identification: REFUSED with the default settings: .*rec\.csv: motion: no valid stretch of at least 1 s where both lateral translation and yaw are observed" \
     info "$R" --gear "$G"
 expect_stdout_rc "--gear validation fails when identify would refuse" 1 \
     "^validation: FAILED \(identify and motion would refuse this recording with this gear file" \
