@@ -27,26 +27,14 @@ void campaign_hash_bytes(const void *data, size_t n, char hex[CAMPAIGN_HEX])
 
 shimmy_status campaign_hash_file(const char *path, char hex[CAMPAIGN_HEX])
 {
-    FILE *fp = fopen(path, "rb");
-    if (fp == NULL) {
-        snprintf(hex, CAMPAIGN_HEX, "unreadable: %s", strerror(errno));
-        return SHIMMY_ERR_IO;
+    /* one SHA-256 of a file for the whole program (common/provenance.c) */
+    char err[SHIMMY_ERRLEN];
+    shimmy_status st = shimmy_sha256_file(path, hex, err, sizeof err);
+    if (st != SHIMMY_OK) {
+        const char *why = strrchr(err, ':'); /* "PATH: cannot open: REASON" */
+        snprintf(hex, CAMPAIGN_HEX, "unreadable: %.50s", why != NULL ? why + 2 : err);
     }
-    struct sha256_ctx c;
-    unsigned char buf[1 << 16], d[SHA256_DIGEST_SIZE];
-    sha256_init(&c);
-    size_t r;
-    while ((r = fread(buf, 1, sizeof buf, fp)) > 0)
-        sha256_update(&c, r, buf);
-    int bad = ferror(fp);
-    fclose(fp);
-    if (bad) {
-        snprintf(hex, CAMPAIGN_HEX, "unreadable: read error");
-        return SHIMMY_ERR_IO;
-    }
-    sha256_digest(&c, sizeof d, d);
-    to_hex(d, sizeof d, hex);
-    return SHIMMY_OK;
+    return st;
 }
 
 void campaign_entry_key(const campaign_entry *e, const char *settings, campaign_key *k)
