@@ -1,11 +1,11 @@
-/* numeric.c - the shared median (common/numeric.h). */
+/* numeric.c - the shared selection and median (common/numeric.h). */
 #include "common/numeric.h"
 
 /* The k-th smallest of v[0..n) (0-based, k < n), partially reordering v:
  * Hoare's selection with a median-of-three pivot, O(n) on average (a full
  * sort of every channel for its median was the motion stage's largest
  * cost). */
-static double select_kth(double *v, size_t n, size_t k)
+double shimmy_select_kth(double *v, size_t n, size_t k)
 {
     size_t lo = 0, hi = n - 1;
     while (lo < hi) {
@@ -39,7 +39,7 @@ double shimmy_median(double *x, size_t n)
 {
     if (n == 0)
         return NAN;
-    double upper = select_kth(x, n, n / 2);
+    double upper = shimmy_select_kth(x, n, n / 2);
     if (n % 2)
         return upper;
     /* the lower middle is the largest of the part below n / 2 */

@@ -79,6 +79,7 @@
  * found first, so that each column is allocated once at its final size.
  * Memory is the decoded doubles plus one block per worker.
  */
+#include "common/numeric.h"
 #include "ingest/csv_internal.h"
 
 #include <errno.h>
@@ -149,35 +150,6 @@ static void list_columns(const ingest_csv_layout *lay, char *buf, size_t len)
 
 /* ---------------------------------------------------------- time base -- */
 
-/* The k-th smallest of v[0..n) (Wirth's selection). Reorders v so that
- * v[0..k) <= v[k] <= v[k+1..n). */
-static double select_kth(double *v, size_t n, size_t k)
-{
-    ptrdiff_t lo = 0, hi = (ptrdiff_t)n - 1, kk = (ptrdiff_t)k;
-    while (lo < hi) {
-        double x = v[kk];
-        ptrdiff_t i = lo, j = hi;
-        do {
-            while (v[i] < x)
-                i++;
-            while (x < v[j])
-                j--;
-            if (i <= j) {
-                double t = v[i];
-                v[i] = v[j];
-                v[j] = t;
-                i++;
-                j--;
-            }
-        } while (i <= j);
-        if (j < kk)
-            lo = i;
-        if (kk < i)
-            hi = j;
-    }
-    return v[kk];
-}
-
 /* Median of the n - 1 intervals of t (NaN when n < 2 or out of memory). */
 static double median_interval(const double *t, size_t n)
 {
@@ -189,13 +161,7 @@ static double median_interval(const double *t, size_t n)
         return NAN;
     for (size_t i = 0; i < m; i++)
         d[i] = t[i + 1] - t[i];
-    double med = select_kth(d, m, m / 2);
-    if (m % 2 == 0) {
-        double below = d[0];
-        for (size_t i = 1; i < m / 2; i++)
-            below = d[i] > below ? d[i] : below;
-        med = 0.5 * (med + below);
-    }
+    double med = shimmy_median(d, m);
     free(d);
     return med;
 }

@@ -3,6 +3,7 @@
  * bases (rules 1-5 and 7-8 of mat_reader.c): vectors, matrices with names,
  * trials, channel structs; time vectors, rates and indices.
  */
+#include "common/numeric.h"
 #include "ingest/mat_layout.h"
 
 #include <math.h>
@@ -73,38 +74,6 @@ shimmy_status ingest_mat_skip(ingest_mat_reader *r, const char *path, const char
 
 /* -------------------------------------------------------- time bases -- */
 
-/* k-th smallest of a[0..n-1] (partially reorders a); Hoare's selection. */
-static double select_kth(double *a, size_t n, size_t k)
-{
-    size_t lo = 0, hi = n - 1;
-    while (lo < hi) {
-        double pivot = a[lo + (hi - lo) / 2];
-        size_t i = lo, j = hi;
-        while (i <= j) {
-            while (a[i] < pivot)
-                i++;
-            while (a[j] > pivot)
-                j--;
-            if (i <= j) {
-                double tmp = a[i];
-                a[i] = a[j];
-                a[j] = tmp;
-                i++;
-                if (j == 0)
-                    break;
-                j--;
-            }
-        }
-        if (k <= j)
-            hi = j;
-        else if (k >= i)
-            lo = i;
-        else
-            break;
-    }
-    return a[k];
-}
-
 /* 1 / median sample interval, 0 when not positive (or n < 2). */
 static double rate_from_times(const double *t, size_t n)
 {
@@ -115,7 +84,7 @@ static double rate_from_times(const double *t, size_t n)
         return n > 1 && t[n - 1] > t[0] ? (double)(n - 1) / (t[n - 1] - t[0]) : 0.0;
     for (size_t i = 0; i + 1 < n; i++)
         d[i] = t[i + 1] - t[i];
-    double med = select_kth(d, n - 1, (n - 1) / 2);
+    double med = shimmy_select_kth(d, n - 1, (n - 1) / 2);
     free(d);
     return med > 0.0 && isfinite(med) ? 1.0 / med : 0.0;
 }

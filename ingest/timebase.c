@@ -28,6 +28,7 @@
  *     it is jitter: the explicit times are kept, the base is marked jittered
  *     and the analysis refuses it naming the jitter and the tolerance.
  */
+#include "common/numeric.h"
 #include "ingest/ingest.h"
 
 #include <float.h>
@@ -47,37 +48,6 @@
 /* A fitted rate within this many samples of drift over the record of an
  * integer rate is that integer. */
 #define SNAP_SAMPLES 0.01
-
-/* The k-th smallest of v[0..n) (k < n), reordering v (Hoare's selection,
- * median-of-three pivot; O(n) on average). */
-static double select_kth(double *v, size_t n, size_t k)
-{
-    size_t lo = 0, hi = n - 1;
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        double a = v[lo], b = v[mid], c = v[hi];
-        double piv = a < b ? (b < c ? b : (a < c ? c : a)) : (a < c ? a : (b < c ? c : b));
-        size_t i = lo, j = hi;
-        for (;;) {
-            while (v[i] < piv)
-                i++;
-            while (v[j] > piv)
-                j--;
-            if (i >= j)
-                break;
-            double x = v[i];
-            v[i] = v[j];
-            v[j] = x;
-            i++;
-            j--;
-        }
-        if (k <= j)
-            hi = j;
-        else
-            lo = j + 1;
-    }
-    return v[k];
-}
 
 /* Resolution of times by decade: resolution_at without a log10 and a pow
  * per sample (the decade changes rarely along a time column). */
@@ -191,7 +161,7 @@ static shimmy_status find_segments(const ingest_timebase *tb, segment **out, siz
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     for (size_t i = 0; i < m; i++)
         d[i] = t[i + 1] - t[i];
-    double med = select_kth(d, m, m / 2);
+    double med = shimmy_select_kth(d, m, m / 2);
     free(d);
     double res = resolution_at(tb, t[n - 1]);
     double limit = GAP_FACTOR * (med > res ? med : res) + res;
