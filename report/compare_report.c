@@ -637,7 +637,7 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, char 
     for (size_t i = 0; i < in->nfiles; i++) {
         const char *name = in->files[i], *what = "";
         if (strcmp(name, "comparison.json") == 0)
-            what = "shift, pairs with differences and metrics, summary (DESIGN.md section 12)";
+            what = "shift, pairs with differences and metrics, summary (README, shimmy compare)";
         else if (strcmp(name, "differences.csv") == 0)
             what = "one row per window pair: both sides' characteristics and the differences";
         kv(&f, name, what);
