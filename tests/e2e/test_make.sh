@@ -19,7 +19,10 @@ c=$(pm OPT=-O1)
     fail "the flags stamp differs with -Werror"
 [ "$a" != "$c" ] && ok "the flags stamp changes with -O1 (objects rebuilt)" || fail "the flags stamp ignores OPT"
 n=0; missing=0
+# objects of sources that still exist (a build folder may hold objects of
+# files since moved or removed, built before warnings files existed)
 for o in $(find "$BUILD/obj" -name '*.o' 2>/dev/null); do
+    src=${o#"$BUILD/obj/"}; [ -f "${src%.o}.c" ] || continue
     n=$((n + 1)); [ -f "$o.warn" ] || missing=$((missing + 1))
 done
 [ "$n" -gt 0 ] && [ "$missing" -eq 0 ] && ok "every object keeps its warnings file ($n)" ||
