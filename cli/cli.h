@@ -10,6 +10,7 @@
 #include <stdio.h>
 
 #include "common/common.h"
+#include "cli/options.h"
 #include "ingest/ingest.h"
 
 enum { CLI_EXIT_OK = 0, CLI_EXIT_ERROR = 1, CLI_EXIT_USAGE = 2 };
@@ -41,60 +42,54 @@ int cli_exit_for(shimmy_status status);
  */
 int cli_parse_length(const char *text, double a_m, double *out_m);
 
-/* Stores an option's value in *slot; a second occurrence or an empty value
- * is a usage error (an analysis run twice with two gear files must not
- * silently take one of them). Returns -1 when stored, else the exit code. */
-int cli_set_once(const char **slot, const char *value, const char *cmd, const char *opt);
-
 /* 1 when path ends in ext (case-insensitive, e.g. ".csv") after a file name. */
 int cli_has_extension(const char *path, const char *ext);
 
 /* Parses a finite double (whole string). Returns 0 on success. */
 int cli_parse_double(const char *text, double *out);
 
-/* An option that is a row of a library parameter table (common/params.h):
- * parses text into obj through the row with this key (e.g. "window_cycles"
- * for --window-cycles). A bad value is a usage error (opt named first)
- * whose message gives the library's range. Returns -1 when stored, else the
- * exit code. */
-struct shimmy_param;
-int cli_option_param(const char *cmd, const char *opt, const struct shimmy_param *table,
-                     size_t n, const char *key, const char *text, void *obj);
+/* Option conversions shared by the commands (cli/options.h): the option's
+ * value goes to the ident_analysis_params at o->offset in args.
+ * --reference MODEL: a tyre-model name (an unknown one lists the models);
+ * --band LO,HI: the shimmy band in Hz, 0 < LO < HI. */
+struct cli_opt;
+int cli_conv_reference(const char *cmd, const struct cli_opt *o, const char *text, void *args);
+int cli_conv_band(const char *cmd, const struct cli_opt *o, const char *text, void *args);
+void cli_show_reference(const void *at, char *buf, size_t len);
+void cli_show_band(const void *at, char *buf, size_t len);
 
-/* The analysis options shared by `identify` and `analyse`: --reference MODEL
- * (a tyre-model name) and --highpass HZ (> 0). Each stores its value in p
- * and returns -1, or prints a usage error and returns its exit code. */
+/* The analysis options of identify and analyse (and, in part, motion,
+ * compare, screen): rows of a cli_opt table; type is the command's args
+ * struct, p its ident_analysis_params field, range its double[2] for
+ * --from, --to (s, NAN: open). The numbers are the library's rows. */
+#define CLI_OPT_REFERENCE(type, p)                                                          \
+    CLI_OPT_CONV("reference", 0, type, p, cli_conv_reference, cli_show_reference, "MODEL",    \
+                 "tyre model of the verdict (straight_tangent is the\nconservative choice "  \
+                 "of thesis section 7.1)")
+#define CLI_OPT_HIGHPASS(type, p)                                                           \
+    CLI_OPT_PARAM("highpass", DOUBLE, type, p.motion, ident_motion_params_table,            \
+                  "highpass_hz", "HZ",                                                      \
+                  "motion high-pass corner (recordings only; below the\nband's lower edge)")
+#define CLI_ANALYSIS_OPTS(type, p, range)                                                   \
+    CLI_OPT_REFERENCE(type, p), CLI_OPT_HIGHPASS(type, p),                                  \
+        CLI_OPT_PARAM("window-cycles", DOUBLE, type, p.chr, ident_char_params_table,        \
+                      "window_cycles", "N",                                                 \
+                      "window length in cycles of the dominant frequency"),                 \
+        CLI_OPT_PARAM("hop-cycles", DOUBLE, type, p.chr, ident_char_params_table,           \
+                      "hop_cycles", "N", "hop between windows in cycles (at most the window)"), \
+        CLI_OPT_CONV("band", 0, type, p, cli_conv_band, cli_show_band, "LO,HI",             \
+                     "shimmy band in Hz (0 < LO < HI)"),                                    \
+        CLI_OPT_NUM("from", 0, DOUBLE, type, range[0], &cli_row_time_s, "T",                \
+                    "only the recording's samples from T"),                                 \
+        CLI_OPT_NUM("to", 0, DOUBLE, type, range[1], &cli_row_time_s, "T",                  \
+                    "only the recording's samples up to T")
+
+/* After all options: what one row cannot check, as a usage error naming
+ * the options: the hop at most the window (--hop-cycles, --window-cycles),
+ * a high-pass corner below the band's lower edge (with the reason).
+ * Returns -1 when fine, else the exit code. */
 struct ident_analysis_params;
-int cli_option_reference(const char *cmd, const char *text, struct ident_analysis_params *p);
-int cli_option_highpass(const char *cmd, const char *text, struct ident_analysis_params *p);
-/* The analysis options shared by identify and analyse (and --from/--to by
- * motion): --reference, --highpass, --window-cycles, --hop-cycles, --band,
- * --from, --to. CLI_ANALYSIS_LONGOPTS goes into a getopt_long table; the
- * option codes are CLI_OPT_*. cli_option_analysis parses one of them into p
- * (range[0], range[1]: --from, --to in s, NAN when not given); a repeated
- * option is a usage error (seen: the caller's bits, start 0). Returns -1
- * when stored, else the exit code. */
-enum {
-    CLI_OPT_REFERENCE = 512, CLI_OPT_HIGHPASS, CLI_OPT_WINDOW_CYCLES, CLI_OPT_HOP_CYCLES,
-    CLI_OPT_BAND, CLI_OPT_FROM, CLI_OPT_TO
-};
-#define CLI_ANALYSIS_LONGOPTS                                                               \
-    {"reference", required_argument, NULL, CLI_OPT_REFERENCE},                             \
-        {"highpass", required_argument, NULL, CLI_OPT_HIGHPASS},                           \
-        {"window-cycles", required_argument, NULL, CLI_OPT_WINDOW_CYCLES},                 \
-        {"hop-cycles", required_argument, NULL, CLI_OPT_HOP_CYCLES},                       \
-        {"band", required_argument, NULL, CLI_OPT_BAND},                                   \
-        {"from", required_argument, NULL, CLI_OPT_FROM},                                   \
-        {"to", required_argument, NULL, CLI_OPT_TO}
-int cli_option_analysis(const char *cmd, int code, const char *text,
-                        struct ident_analysis_params *p, double range[2], unsigned *seen);
-
-/* --from T / --to T (s, finite): stores the time in *slot, which must be NAN
- * before (a repeated option is a usage error). Returns -1 or the code. */
-int cli_option_time(const char *cmd, const char *opt, const char *text, double *slot);
-/* After all options: a high-pass corner at or above the band's lower edge
- * is a usage error with the reason. Returns -1 when fine, else the code. */
-int cli_check_highpass_band(const char *cmd, const struct ident_analysis_params *p);
+int cli_check_analysis(const char *cmd, const struct ident_analysis_params *p);
 
 /* The plausibility findings of an analysis on fp (issue 13): every warning
  * and error as "warning: TEXT", then the axis-sensitivity sentences of

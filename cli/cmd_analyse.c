@@ -5,7 +5,6 @@
  * as PNG and SVG, characteristics.csv, motion.mat and summary.json), written
  * into OUTDIR as one transaction (common/adir.h: a failed or interrupted
  * run leaves OUTDIR as it was; --force replaces it as a whole). */
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -19,48 +18,6 @@
 
 #define CMD "analyse"
 
-static void print_help(void)
-{
-    ident_analysis_params p;
-    ident_analysis_params_init(&p);
-    printf(
-        "Usage: shimmy analyse RECORDING --gear GEAR -o OUTDIR [--force] [options]\n"
-        "Runs the whole investigation of a landing recording (CSV or MAT): axle motion\n"
-        "from the accelerometers (thesis section 6.1), shimmy characteristics per window,\n"
-        "events, the energy judgement with the W = 0 circles of the tyre models\n"
-        "(section 2.3) and the verdict, and writes the investigation report.\n\n"
-        "OUTDIR receives:\n"
-        "  report.html          the report, one self-contained file (inline SVG figures)\n"
-        "  report.pdf           the same report, A4\n"
-        "  figures/NN_name.png  every figure (150 dpi) and .svg\n"
-        "  characteristics.csv  one row per analysis window (as `shimmy identify`)\n"
-        "  motion.mat           the axle motion (as `shimmy motion`), MAT v5\n"
-        "  summary.json         events, verdicts, reasons, landing events, settings\n\n"
-        "Options:\n"
-        "  --gear GEAR          gear file (required): channels, layout, tyre a, sigma, t_p\n"
-        "  -o, --output OUTDIR  output directory; it must not exist or be empty\n"
-        "  --force              replace an existing non-empty OUTDIR as a whole (the new\n"
-        "                       one is written beside it, then swapped in one step)\n"
-        "  --reference MODEL    tyre model of the verdict (default straight_tangent)\n"
-        "  --highpass HZ        motion high-pass corner (default %g Hz; below the band's\n"
-        "                       lower edge)\n"
-        "  --window-cycles N    window length in cycles of the dominant frequency (%g)\n"
-        "  --hop-cycles N       hop between windows in cycles (%g)\n"
-        "  --band LO,HI         shimmy band in Hz (%g,%g)\n"
-        "  --from T, --to T     analyse only the recording's samples from T to T (s)\n"
-        "  --model MODEL.ini    a gear model (see `shimmy stability`): its modes at the\n"
-        "                       main event's speed join the event's stability-circle\n"
-        "                       figure and a table \"predicted against measured\"\n"
-        "Every option may be given once.\n"
-        "  -h, --help           this text\n\n"
-        "stdout: one line per event, the verdict, and the paths of report.html and\n"
-        "report.pdf. Progress goes to stderr when it is a terminal.\n"
-        "Exit status: 0 success (whatever the verdict), 1 input or processing error,\n"
-        "2 usage error.\n",
-        p.motion.highpass_hz, p.chr.window_cycles, p.chr.hop_cycles, p.chr.fit.band_lo_hz,
-        p.chr.fit.band_hi_hz);
-}
-
 typedef struct analyse_args {
     const char *input, *gear, *out, *model;
     int force;
@@ -69,68 +26,67 @@ typedef struct analyse_args {
     ident_analysis_params p;
 } analyse_args;
 
+static const cli_opt options[] = {
+    CLI_OPT_STR("gear", 0, PATH, 0, analyse_args, gear, "GEAR",
+                "gear file (required): channels, layout, tyre a, sigma, t_p"),
+    CLI_OPT_STR("output", 'o', PATH, 0, analyse_args, out, "OUTDIR",
+                "output directory; it must not exist or be empty"),
+    CLI_OPT_FLAG("force", 0, analyse_args, force,
+                 "replace an existing non-empty OUTDIR as a whole (the new\n"
+                 "one is written beside it, then swapped in one step)"),
+    CLI_ANALYSIS_OPTS(analyse_args, p, range),
+    CLI_OPT_STR("model", 0, PATH, 0, analyse_args, model, "MODEL.ini",
+                "a gear model (see `shimmy stability`): its modes at the\n"
+                "main event's speed join the event's stability-circle\n"
+                "figure and a table \"predicted against measured\""),
+};
+
+static void print_help(FILE *out, const cli_spec *s, const void *args)
+{
+    fprintf(out,
+            "Usage: shimmy analyse RECORDING --gear GEAR -o OUTDIR [--force] [options]\n"
+            "Runs the whole investigation of a landing recording (CSV or MAT): axle motion\n"
+            "from the accelerometers (thesis section 6.1), shimmy characteristics per window,\n"
+            "events, the energy judgement with the W = 0 circles of the tyre models\n"
+            "(section 2.3) and the verdict, and writes the investigation report.\n\n"
+            "OUTDIR receives:\n"
+            "  report.html          the report, one self-contained file (inline SVG figures)\n"
+            "  report.pdf           the same report, A4\n"
+            "  figures/NN_name.png  every figure (150 dpi) and .svg\n"
+            "  characteristics.csv  one row per analysis window (as `shimmy identify`)\n"
+            "  motion.mat           the axle motion (as `shimmy motion`), MAT v5\n"
+            "  summary.json         events, verdicts, reasons, landing events, settings\n\n"
+            "Options (each at most once):\n");
+    cli_print_options(out, s, args);
+    fprintf(out,
+            "\nstdout: one line per event, the verdict, and the paths of report.html and\n"
+            "report.pdf. Progress goes to stderr when it is a terminal.\n"
+            "Exit status: 0 success (whatever the verdict), 1 input or processing error,\n"
+            "2 usage error.\n");
+}
+
+static const cli_spec spec = {CMD, options, sizeof options / sizeof options[0], print_help};
+
 static int parse_args(int argc, char **argv, analyse_args *a)
 {
-    enum { O_GEAR = 256, O_FORCE, O_MODEL };
-    static const struct option longopts[] = {{"gear", required_argument, NULL, O_GEAR},
-                                             {"output", required_argument, NULL, 'o'},
-                                             {"force", no_argument, NULL, O_FORCE},
-                                             CLI_ANALYSIS_LONGOPTS,
-                                             {"model", required_argument, NULL, O_MODEL},
-                                             {"help", no_argument, NULL, 'h'},
-                                             {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     ident_analysis_params_init(&a->p);
     a->range[0] = a->range[1] = NAN;
-    unsigned seen = 0;
-    opterr = 0;
-    optind = 1;
-    int c, rc;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'h': print_help(); return CLI_EXIT_OK;
-        case O_GEAR:
-            if ((rc = cli_set_once(&a->gear, optarg, CMD, "--gear")) >= 0)
-                return rc;
-            break;
-        case 'o':
-            if ((rc = cli_set_once(&a->out, optarg, CMD, "-o")) >= 0)
-                return rc;
-            break;
-        case O_FORCE:
-            if (a->force)
-                return cli_usage_error(CMD, "--force given twice");
-            a->force = 1;
-            break;
-        case CLI_OPT_REFERENCE:
-        case CLI_OPT_HIGHPASS:
-        case CLI_OPT_WINDOW_CYCLES:
-        case CLI_OPT_HOP_CYCLES:
-        case CLI_OPT_BAND:
-        case CLI_OPT_FROM:
-        case CLI_OPT_TO:
-            if ((rc = cli_option_analysis(CMD, c, optarg, &a->p, a->range, &seen)) >= 0)
-                return rc;
-            break;
-        case O_MODEL:
-            if ((rc = cli_set_once(&a->model, optarg, CMD, "--model")) >= 0)
-                return rc;
-            break;
-        case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
-        default: return cli_usage_error(CMD, "unknown option '%s'", argv[optind - 1]);
-        }
-    }
-    if (optind >= argc)
+    cli_args pos;
+    int rc = cli_parse(&spec, argc, argv, a, &pos);
+    if (rc >= 0)
+        return rc;
+    if (pos.n_pos == 0)
         return cli_usage_error(CMD, "expected one RECORDING");
-    if (optind + 1 < argc)
-        return cli_usage_error(CMD, "expected one RECORDING, got '%s' and '%s'", argv[optind],
-                               argv[optind + 1]);
-    a->input = argv[optind];
+    if (pos.n_pos > 1)
+        return cli_usage_error(CMD, "expected one RECORDING, got '%s' and '%s'", pos.pos[0],
+                               pos.pos[1]);
+    a->input = pos.pos[0];
     if (a->gear == NULL)
         return cli_usage_error(CMD, "--gear GEAR is required (channels and tyre parameters)");
-    if (a->out == NULL || a->out[0] == '\0')
+    if (a->out == NULL)
         return cli_usage_error(CMD, "expected -o OUTDIR");
-    return cli_check_highpass_band(CMD, &a->p);
+    return cli_check_analysis(CMD, &a->p);
 }
 
 static void progress(const char *what, double fraction)
@@ -203,7 +159,7 @@ int cli_cmd_analyse(int argc, char **argv)
 {
     analyse_args a;
     cli_provenance pv;
-    cli_provenance_command(argc, argv, &pv); /* before getopt reorders argv */
+    cli_provenance_command(argc, argv, &pv);
     int rc = parse_args(argc, argv, &a);
     if (rc >= 0)
         return rc;

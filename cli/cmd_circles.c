@@ -21,45 +21,74 @@
 #define BODE_MAX 0.5
 #define MAX_FIG_CIRCLES 20 /* legend entries of one figure */
 
-static void print_help(void)
+static void print_help(FILE *out, const cli_spec *s, const void *args);
+
+typedef struct circles_args {
+    const char *a, *sigma, *tp, *lambda, *models, *out, *rogers_eps;
+    cli_list points;
+    int bode;
+    model_tyre_params p; /* the numbers, through model_tyre_params_table */
+} circles_args;
+
+#define TYRE(name, kind, key, metavar, help)                                                \
+    CLI_OPT_PARAM(name, kind, circles_args, p, model_tyre_params_table, key, metavar, help)
+static const cli_opt options[] = {
+    CLI_OPT_STR("a", 0, STRING, 0, circles_args, a, "M", "half contact length a (m, > 0), required"),
+    CLI_OPT_STR("sigma", 0, STRING, 0, circles_args, sigma, "S", "relaxation length (> 0), required"),
+    CLI_OPT_STR("tp", 0, STRING, 0, circles_args, tp, "T",
+                "pneumatic trail (>= 0), required; segel uses the string's\n"
+                "own (eq. 4.23) and says so"),
+    CLI_OPT_STR("lambda", 0, LIST, 0, circles_args, lambda, "L,...", "wavelengths (> 0), required"),
+    CLI_OPT_STR("models", 0, LIST, 0, circles_args, models, "LIST",
+                "all (default) or a comma-separated list of:\n"
+                "straight_tangent segel von_schlippe smiley parabolic\n"
+                "kluiters rogers keldysh moreland modified_moreland"),
+    CLI_OPT_STR("point", 0, STRING, CLI_REPEAT, circles_args, points, "ETA,XI",
+                "a measured point: eta (m or multiple of a), xi (deg);\n"
+                "writes OUT.points.csv"),
+    CLI_OPT_FLAG("bode", 0, circles_args, bode, "also write OUT.bode.csv (transfer functions)"),
+    TYRE("v", DOUBLE, "v", "V",
+         "forward speed; needed by --moreland-tau > 0,\n"
+         "--moreland-kv, --keldysh-kv, --keldysh-kbeta"),
+    TYRE("cfa", DOUBLE, "cfa", "C",
+         "cornering stiffness; needed by the absolute\n"
+         "stiffness and damping overrides below"),
+    TYRE("smiley-n", INT, "smiley_n", "N", "Smiley Taylor order"),
+    TYRE("kluiters-n", INT, "kluiters_n", "N", "Kluiters Pade order (eq. 4.47)"),
+    CLI_OPT_STR("rogers-eps", 0, STRING, 0, circles_args, rogers_eps, "L",
+                "Rogers' epsilon (length, default 0)"),
+    TYRE("moreland-tau", DOUBLE, "moreland_tau", "S", "tyre time constant (default eq. 4.81)"),
+    TYRE("moreland-cv", DOUBLE, "moreland_c_v", "K",
+         "lateral stiffness c_v (default C_fa/(sigma+a) with\n"
+         "tau from 4.81, else C_fa/sigma, eq. 4.82)"),
+    TYRE("moreland-kv", DOUBLE, "moreland_k_v", "K", "lateral damping k_v"),
+    TYRE("keldysh-p-alpha", DOUBLE, "keldysh_p_alpha", "P", "Keldysh p_alpha (default eq. 4.68)"),
+    TYRE("keldysh-p-beta", DOUBLE, "keldysh_p_beta", "P", "Keldysh p_beta (default eq. 4.68)"),
+    TYRE("keldysh-cv", DOUBLE, "keldysh_c_v", "K", "Keldysh c_v (default eq. 4.68)"),
+    TYRE("keldysh-cbeta", DOUBLE, "keldysh_c_beta", "K", "Keldysh c_beta (default eq. 4.68)"),
+    TYRE("keldysh-kv", DOUBLE, "keldysh_k_v", "K", "Keldysh lateral damping k_v"),
+    TYRE("keldysh-kbeta", DOUBLE, "keldysh_k_beta", "K", "Keldysh yaw damping k_beta"),
+    CLI_OPT_STR("output", 'o', PATH, 0, circles_args, out, "OUT",
+                "OUT.csv: output file, or - for stdout (not with --point,\n"
+                "--bode); OUT.svg|.png|.pdf: the stability-circle figure\n"
+                "instead (thesis figures 2.15, 4.24-4.27): the W = 0 circles\n"
+                "in units of a with the unstable side shaded and the --point\n"
+                "points (not --bode)"),
+};
+
+static const cli_spec spec = {CMD, options, sizeof options / sizeof options[0], print_help};
+
+static void print_help(FILE *out, const cli_spec *s, const void *args)
 {
-    printf(
+    fprintf(out,
         "Usage: shimmy circles --a M --sigma S --tp T --lambda L[,L...] [OPTIONS] -o OUT.csv\n"
         "W = 0 energy circles of linear tyre models (Besselink 2000, sections 2.3 and 4.4):\n"
         "inside or outside each circle the tyre feeds energy into a lateral-yaw motion\n"
         "of amplitude ratio eta and phase lead xi (y_c over psi) at wavelength lambda.\n"
         "Lengths are in metres or multiples of a (\"3a\", \"0.5a\").\n"
-        "\n"
-        "  --a M              half contact length a (m, > 0), required\n"
-        "  --sigma S          relaxation length (> 0), required\n"
-        "  --tp T             pneumatic trail (>= 0), required; segel uses the string's\n"
-        "                     own (eq. 4.23) and says so\n"
-        "  --lambda L,...     wavelengths (> 0), required\n"
-        "  --models LIST      all (default) or a comma-separated list of:\n"
-        "                     straight_tangent segel von_schlippe smiley parabolic\n"
-        "                     kluiters rogers keldysh moreland modified_moreland\n"
-        "  --point ETA,XI     a measured point (repeatable): eta (m or multiple of a),\n"
-        "                     xi (deg); writes OUT.points.csv\n"
-        "  --bode             also write OUT.bode.csv (transfer functions)\n"
-        "  --v V              forward speed (m/s); needed by --moreland-tau > 0,\n"
-        "                     --moreland-kv, --keldysh-kv, --keldysh-kbeta\n"
-        "  --cfa C            cornering stiffness (N/rad); needed by the absolute\n"
-        "                     stiffness and damping overrides below\n"
-        "  --smiley-n N       Smiley Taylor order (default 3)\n"
-        "  --kluiters-n N     Kluiters Pade order (default 2, eq. 4.47)\n"
-        "  --rogers-eps L     Rogers' epsilon (length, default 0)\n"
-        "  --moreland-tau S   tyre time constant (s; default eq. 4.81)\n"
-        "  --moreland-cv K    lateral stiffness c_v (N/m; default C_fa/(sigma+a) with\n"
-        "                     tau from 4.81, else C_fa/sigma, eq. 4.82)\n"
-        "  --moreland-kv K    lateral damping k_v (N s/m; default 0)\n"
-        "  --keldysh-p-alpha P, --keldysh-p-beta P (1/m^2, 1/m), --keldysh-cv K (N/m),\n"
-        "  --keldysh-cbeta K (N m/rad), --keldysh-kv K (N s/m), --keldysh-kbeta K\n"
-        "                     (N m s/rad): Keldysh parameters (default eq. 4.68, no damping)\n"
-        "  -o OUT.csv         output file, or - for stdout (not with --point, --bode)\n"
-        "  -o OUT.svg|.png|.pdf  the stability-circle figure instead (thesis figures\n"
-        "                     2.15, 4.24-4.27): the W = 0 circles in units of a with the\n"
-        "                     unstable side shaded and the --point points (not --bode)\n"
-        "  -h, --help         this text\n"
+        "\nOptions (each at most once, --point repeatable):\n");
+    cli_print_options(out, s, args);
+    fprintf(out,
         "\n"
         "OUT.csv, one row per model and wavelength:\n"
         "  model,lambda_m,lambda_over_a,xc_over_a,yc_over_a,r_over_a,xc_m,yc_m,r_m,\n"
@@ -81,66 +110,6 @@ static void print_help(void)
         "at most %d circles (models x wavelengths).\n"
         "Exit status: 0 success, 1 processing error, 2 usage error.\n",
         BODE_N, BODE_MIN, BODE_MAX, MAX_FIG_CIRCLES);
-}
-
-typedef struct circles_args {
-    const char *a, *sigma, *tp, *lambda, *models, *out, *v, *cfa;
-    const char *points[MAX_LIST];
-    size_t n_points;
-    int bode;
-    /* model overrides: option name -> text */
-    const char *smiley_n, *kluiters_n, *rogers_eps, *m_tau, *m_cv, *m_kv;
-    const char *k_pa, *k_pb, *k_cv, *k_cb, *k_kv, *k_kb;
-} circles_args;
-
-typedef struct opt_slot {
-    const char *name;
-    size_t offset;
-} opt_slot;
-
-#define SLOT(name, field) {name, offsetof(circles_args, field)}
-static const opt_slot slots[] = {
-    SLOT("--a", a), SLOT("--sigma", sigma), SLOT("--tp", tp), SLOT("--lambda", lambda),
-    SLOT("--models", models), SLOT("-o", out), SLOT("--v", v), SLOT("--cfa", cfa),
-    SLOT("--smiley-n", smiley_n), SLOT("--kluiters-n", kluiters_n),
-    SLOT("--rogers-eps", rogers_eps), SLOT("--moreland-tau", m_tau),
-    SLOT("--moreland-cv", m_cv), SLOT("--moreland-kv", m_kv),
-    SLOT("--keldysh-p-alpha", k_pa), SLOT("--keldysh-p-beta", k_pb),
-    SLOT("--keldysh-cv", k_cv), SLOT("--keldysh-cbeta", k_cb),
-    SLOT("--keldysh-kv", k_kv), SLOT("--keldysh-kbeta", k_kb),
-};
-
-static int parse_argv(int argc, char **argv, circles_args *ar)
-{
-    memset(ar, 0, sizeof *ar);
-    for (int i = 1; i < argc; i++) {
-        const char *arg = argv[i];
-        if (strcmp(arg, "--bode") == 0) {
-            ar->bode = 1;
-            continue;
-        }
-        int is_point = strcmp(arg, "--point") == 0;
-        const opt_slot *slot = NULL;
-        for (size_t k = 0; k < sizeof slots / sizeof slots[0] && !is_point; k++)
-            if (strcmp(arg, slots[k].name) == 0)
-                slot = &slots[k];
-        if (!is_point && slot == NULL)
-            return cli_usage_error(CMD, "unknown option '%s'", arg);
-        if (i + 1 >= argc)
-            return cli_usage_error(CMD, "%s needs a value", arg);
-        const char *val = argv[++i];
-        if (is_point) {
-            if (ar->n_points >= MAX_LIST)
-                return cli_usage_error(CMD, "at most %d --point options", MAX_LIST);
-            ar->points[ar->n_points++] = val;
-        } else {
-            const char **field = (const char **)((char *)ar + slot->offset);
-            if (*field != NULL)
-                return cli_usage_error(CMD, "%s given twice", arg);
-            *field = val;
-        }
-    }
-    return 0;
 }
 
 /* Splits `text` at commas into `items` (pointers into the owned copy
@@ -165,34 +134,31 @@ static int split_list(const char *text, char **buf, char *items[MAX_LIST])
     }
 }
 
-static int length_arg(const char *opt, const char *text, double a, int positive, double *out)
+/* The rows of the lengths that are not tyre parameters. */
+static const shimmy_param lambda_row = {"lambda_m", "m", SHIMMY_P_DOUBLE, 0, 0, INFINITY,
+                                        SHIMMY_P_LO_OPEN, 0, "wavelength"};
+static const shimmy_param eta_row = {"eta_m", "m", SHIMMY_P_DOUBLE, 0, 0, INFINITY, 0, 0,
+                                     "amplitude ratio eta of a point"};
+
+/* A length in m or a multiple of a, checked against row (NULL: the tyre
+ * table's row with this key). */
+static int length_arg(const char *opt, const char *text, double a, const shimmy_param *row,
+                      const char *key, double *out)
 {
     if (cli_parse_length(text, a, out) != 0)
         return cli_usage_error(CMD, "%s '%s': expected a length in m or a multiple of a "
                                     "(e.g. 0.25 or 3a)", opt, text);
-    if (positive ? !(*out > 0) : !(*out >= 0))
-        return cli_usage_error(CMD, "%s %s: must be %s", opt, text, positive ? "> 0" : ">= 0");
-    return 0;
-}
-
-/* an optional number: NULL text leaves *out unchanged */
-static int number_arg(const char *opt, const char *text, double *out)
-{
-    if (text == NULL)
-        return 0;
-    if (cli_parse_double(text, out) != 0)
-        return cli_usage_error(CMD, "%s '%s' is not a number", opt, text);
-    return 0;
-}
-
-static int int_arg(const char *opt, const char *text, int *out)
-{
-    if (text == NULL)
-        return 0;
-    double x;
-    if (cli_parse_double(text, &x) != 0 || x != floor(x) || x < 1 || x > 1000)
-        return cli_usage_error(CMD, "%s '%s': expected a whole number >= 1", opt, text);
-    *out = (int)x;
+    if (row == NULL)
+        row = shimmy_param_find(model_tyre_params_table, model_tyre_params_table_n, key);
+    if (row != NULL && !shimmy_param_valid(row, *out)) {
+        char range[96], shown[64];
+        shimmy_param_range_text(row, range, sizeof range);
+        if (text[strlen(text) - 1] == 'a')
+            snprintf(shown, sizeof shown, "%s = %g m", text, *out);
+        else
+            snprintf(shown, sizeof shown, "%s m", text);
+        return cli_usage_error(CMD, "%s: %s: must be %s (%s)", opt, shown, range, row->help);
+    }
     return 0;
 }
 
@@ -213,28 +179,18 @@ static int setup(const circles_args *ar, circles_job *job)
         return cli_usage_error(CMD, "--a, --sigma, --tp, --lambda and -o are required");
     double a, sigma, tp;
     int rc;
-    if ((rc = length_arg("--a", ar->a, NAN, 1, &a)) ||
-        (rc = length_arg("--sigma", ar->sigma, a, 1, &sigma)) ||
-        (rc = length_arg("--tp", ar->tp, a, 0, &tp)))
+    if ((rc = length_arg("--a", ar->a, NAN, NULL, "a_m", &a)) ||
+        (rc = length_arg("--sigma", ar->sigma, a, NULL, "sigma_m", &sigma)) ||
+        (rc = length_arg("--tp", ar->tp, a, NULL, "t_p_m", &tp)))
         return rc;
     model_tyre_params *p = &job->p;
-    model_tyre_params_init(p, a, sigma, tp);
-    if ((rc = number_arg("--v", ar->v, &p->v)) || (rc = number_arg("--cfa", ar->cfa, &p->cfa)) ||
-        (rc = int_arg("--smiley-n", ar->smiley_n, &p->smiley_n)) ||
-        (rc = int_arg("--kluiters-n", ar->kluiters_n, &p->kluiters_n)) ||
-        (rc = number_arg("--moreland-tau", ar->m_tau, &p->moreland_tau)) ||
-        (rc = number_arg("--moreland-cv", ar->m_cv, &p->moreland_c_v)) ||
-        (rc = number_arg("--moreland-kv", ar->m_kv, &p->moreland_k_v)) ||
-        (rc = number_arg("--keldysh-p-alpha", ar->k_pa, &p->keldysh_p_alpha)) ||
-        (rc = number_arg("--keldysh-p-beta", ar->k_pb, &p->keldysh_p_beta)) ||
-        (rc = number_arg("--keldysh-cv", ar->k_cv, &p->keldysh_c_v)) ||
-        (rc = number_arg("--keldysh-cbeta", ar->k_cb, &p->keldysh_c_beta)) ||
-        (rc = number_arg("--keldysh-kv", ar->k_kv, &p->keldysh_k_v)) ||
-        (rc = number_arg("--keldysh-kbeta", ar->k_kb, &p->keldysh_k_beta)))
+    *p = ar->p; /* the numbers given, the defaults of the others */
+    p->a = a;
+    p->sigma = sigma;
+    p->t_p = tp;
+    if (ar->rogers_eps &&
+        (rc = length_arg("--rogers-eps", ar->rogers_eps, a, NULL, "rogers_eps", &p->rogers_eps)))
         return rc;
-    if (ar->rogers_eps && cli_parse_length(ar->rogers_eps, a, &p->rogers_eps) != 0)
-        return cli_usage_error(CMD, "--rogers-eps '%s': expected a length", ar->rogers_eps);
-
     char *buf = NULL, *items[MAX_LIST];
     int n = split_list(ar->lambda, &buf, items);
     if (n < 0) {
@@ -243,7 +199,7 @@ static int setup(const circles_args *ar, circles_job *job)
                                     "to %d lengths", ar->lambda, MAX_LIST);
     }
     for (int i = 0; i < n; i++)
-        if ((rc = length_arg("--lambda", items[i], a, 1, &job->lambda[i]))) {
+        if ((rc = length_arg("--lambda", items[i], a, &lambda_row, NULL, &job->lambda[i]))) {
             free(buf);
             return rc;
         }
@@ -288,8 +244,8 @@ static int setup(const circles_args *ar, circles_job *job)
     }
     job->n_models = nm;
 
-    for (size_t i = 0; i < ar->n_points; i++) {
-        const char *text = ar->points[i];
+    for (size_t i = 0; i < ar->points.n; i++) {
+        const char *text = ar->points.v[i];
         const char *comma = strchr(text, ',');
         char eta_txt[64];
         size_t len = comma ? (size_t)(comma - text) : 0;
@@ -299,11 +255,11 @@ static int setup(const circles_args *ar, circles_job *job)
                                         "multiple of a, xi in degrees)", text);
         memcpy(eta_txt, text, len);
         eta_txt[len] = '\0';
-        if ((rc = length_arg("--point", eta_txt, a, 0, &job->eta[i])))
+        if ((rc = length_arg("--point", eta_txt, a, &eta_row, NULL, &job->eta[i])))
             return rc;
         job->xi_deg[i] = fmod(fmod(job->xi_deg[i], 360.0) + 360.0, 360.0);
     }
-    job->n_points = ar->n_points;
+    job->n_points = ar->points.n;
     return 0;
 }
 
@@ -472,15 +428,16 @@ static int write_figure(const circles_args *ar)
 
 int cli_cmd_circles(int argc, char **argv)
 {
-    for (int i = 1; i < argc; i++)
-        if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
-            print_help();
-            return CLI_EXIT_OK;
-        }
     circles_args ar;
-    int rc = parse_argv(argc, argv, &ar);
-    if (rc)
+    memset(&ar, 0, sizeof ar);
+    model_tyre_params_init(&ar.p, NAN, NAN, NAN);
+    cli_args pos;
+    int rc = cli_parse(&spec, argc, argv, &ar, &pos);
+    if (rc >= 0)
         return rc;
+    if (pos.n_pos > 0)
+        return cli_usage_error(CMD, "unexpected argument '%s' (every input is an option)",
+                               pos.pos[0]);
     int figure = ar.out && (ends_with(ar.out, ".svg") || ends_with(ar.out, ".png") ||
                             ends_with(ar.out, ".pdf"));
     if (figure && ar.bode)
@@ -490,7 +447,7 @@ int cli_cmd_circles(int argc, char **argv)
     if (ar.out && strcmp(ar.out, "-") != 0 && !ends_with(ar.out, ".csv"))
         return cli_usage_error(CMD, "-o %s: the output name must end in .csv (or be - for "
                                     "stdout)", ar.out);
-    if (ar.out && strcmp(ar.out, "-") == 0 && (ar.n_points > 0 || ar.bode))
+    if (ar.out && strcmp(ar.out, "-") == 0 && (ar.points.n > 0 || ar.bode))
         return cli_usage_error(CMD, "--point and --bode write files beside OUT.csv: give "
                                     "-o a file name");
     circles_job *job = calloc(1, sizeof *job);

@@ -10,7 +10,6 @@
  * files), a failure or an interruption leaves OUTDIR as it was; --force
  * replaces it as a whole.
  */
-#include <getopt.h>
 #include <jansson.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,9 +25,33 @@
 
 #define CMD "compare"
 
-static void print_help(void)
+typedef struct compare_args {
+    const char *measured, *simulated, *gear, *sim_gear, *out;
+    int force;
+    ident_analysis_params p;
+    ident_compare_params cp;
+} compare_args;
+
+static const cli_opt options[] = {
+    CLI_OPT_STR("gear", 0, PATH, 0, compare_args, gear, "GEAR",
+                "gear file of the measurement (required)"),
+    CLI_OPT_STR("sim-gear", 0, PATH, 0, compare_args, sim_gear, "GEAR",
+                "gear file of the simulation (default: --gear)"),
+    CLI_OPT_STR("output", 'o', PATH, 0, compare_args, out, "OUTDIR",
+                "output directory; it must not exist or be empty"),
+    CLI_OPT_NUM("shift", 0, DOUBLE, compare_args, cp.shift_s, &cli_row_shift_s, "S",
+                "time (s) added to the simulation's clock to align it\n"
+                "with the measurement (default: automatic, from the onset\n"
+                "of the yaw envelopes refined by cross-correlating them)"),
+    CLI_OPT_FLAG("force", 0, compare_args, force,
+                 "replace an existing non-empty OUTDIR as a whole"),
+    CLI_OPT_REFERENCE(compare_args, p),
+    CLI_OPT_HIGHPASS(compare_args, p),
+};
+
+static void print_help(FILE *out, const cli_spec *s, const void *args)
 {
-    printf(
+    fprintf(out,
         "Usage: shimmy compare MEASURED SIMULATED --gear GEAR [--sim-gear GEAR] -o OUTDIR\n"
         "                      [--shift S] [--force] [--reference MODEL] [--highpass HZ]\n"
         "Compares a measured landing with a simulation of it (thesis section 6.2): both\n"
@@ -47,96 +70,39 @@ static void print_help(void)
         "  report.html          the report, one self-contained file\n"
         "  report.pdf           the same report, A4\n"
         "  figures/NN_name.png  every figure (150 dpi) and .svg\n\n"
-        "Options:\n"
-        "  --gear GEAR          gear file of the measurement (required)\n"
-        "  --sim-gear GEAR      gear file of the simulation (default: --gear)\n"
-        "  -o, --output OUTDIR  output directory; it must not exist or be empty\n"
-        "  --shift S            time (s) added to the simulation's clock to align it\n"
-        "                       with the measurement (default: automatic, from the onset\n"
-        "                       of the yaw envelopes refined by cross-correlating them)\n"
-        "  --force              replace an existing non-empty OUTDIR as a whole\n"
-        "  --reference MODEL    tyre model of the verdicts and circles (default\n"
-        "                       straight_tangent)\n"
-        "  --highpass HZ        motion high-pass corner for recordings\n"
-        "  -h, --help           this text\n\n"
-        "stdout: the shift, one line per event pair, the paths of the reports.\n"
+        "Options (each at most once):\n");
+    cli_print_options(out, s, args);
+    fprintf(out,
+        "\nstdout: the shift, one line per event pair, the paths of the reports.\n"
         "Refusals (exit 1, nothing written): a side without an oscillation above the\n"
         "thresholds, no overlap after the shift, gear files whose tyre a, sigma or t_p\n"
         "differ by more than 2 %%.\n"
         "Exit status: 0 success, 1 input or processing error, 2 usage error.\n");
 }
 
-typedef struct compare_args {
-    const char *measured, *simulated, *gear, *sim_gear, *out, *shift;
-    int force;
-    ident_analysis_params p;
-    ident_compare_params cp;
-} compare_args;
+static const cli_spec spec = {CMD, options, sizeof options / sizeof options[0], print_help};
 
 static int parse_args(int argc, char **argv, compare_args *a)
 {
-    enum { O_GEAR = 256, O_SIMGEAR, O_FORCE, O_SHIFT, O_REF, O_HP };
-    static const struct option longopts[] = {{"gear", required_argument, NULL, O_GEAR},
-                                             {"sim-gear", required_argument, NULL, O_SIMGEAR},
-                                             {"output", required_argument, NULL, 'o'},
-                                             {"force", no_argument, NULL, O_FORCE},
-                                             {"shift", required_argument, NULL, O_SHIFT},
-                                             {"reference", required_argument, NULL, O_REF},
-                                             {"highpass", required_argument, NULL, O_HP},
-                                             {"help", no_argument, NULL, 'h'},
-                                             {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     ident_analysis_params_init(&a->p);
     ident_compare_params_init(&a->cp);
-    opterr = 0;
-    optind = 1;
-    int c, rc;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'h': print_help(); return CLI_EXIT_OK;
-        case O_GEAR:
-            if ((rc = cli_set_once(&a->gear, optarg, CMD, "--gear")) >= 0)
-                return rc;
-            break;
-        case O_SIMGEAR:
-            if ((rc = cli_set_once(&a->sim_gear, optarg, CMD, "--sim-gear")) >= 0)
-                return rc;
-            break;
-        case 'o':
-            if ((rc = cli_set_once(&a->out, optarg, CMD, "-o")) >= 0)
-                return rc;
-            break;
-        case O_SHIFT:
-            if ((rc = cli_set_once(&a->shift, optarg, CMD, "--shift")) >= 0)
-                return rc;
-            if (cli_parse_double(optarg, &a->cp.shift_s) != 0)
-                return cli_usage_error(CMD, "--shift: '%s' is not a time in seconds", optarg);
-            break;
-        case O_FORCE: a->force = 1; break;
-        case O_REF:
-            if ((rc = cli_option_reference(CMD, optarg, &a->p)) >= 0)
-                return rc;
-            break;
-        case O_HP:
-            if ((rc = cli_option_highpass(CMD, optarg, &a->p)) >= 0)
-                return rc;
-            break;
-        case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
-        default: return cli_usage_error(CMD, "unknown option '%s'", argv[optind - 1]);
-        }
-    }
-    if (argc - optind != 2)
-        return cli_usage_error(CMD, "expected MEASURED and SIMULATED (got %d input%s)",
-                               argc - optind, argc - optind == 1 ? "" : "s");
-    a->measured = argv[optind];
-    a->simulated = argv[optind + 1];
+    cli_args pos;
+    int rc = cli_parse(&spec, argc, argv, a, &pos);
+    if (rc >= 0)
+        return rc;
+    if (pos.n_pos != 2)
+        return cli_usage_error(CMD, "expected MEASURED and SIMULATED (got %zu input%s)",
+                               pos.n_pos, pos.n_pos == 1 ? "" : "s");
+    a->measured = pos.pos[0];
+    a->simulated = pos.pos[1];
     if (a->gear == NULL)
         return cli_usage_error(CMD, "--gear GEAR is required (the measurement's gear file)");
     if (a->sim_gear == NULL)
         a->sim_gear = a->gear;
-    if (a->out == NULL || a->out[0] == '\0')
+    if (a->out == NULL)
         return cli_usage_error(CMD, "expected -o OUTDIR");
-    return -1;
+    return cli_check_analysis(CMD, &a->p);
 }
 
 /* ------------------------------------------------------------ a side -- */

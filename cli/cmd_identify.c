@@ -1,7 +1,6 @@
 /* cmd_identify.c - `shimmy identify RECORDING|MOTION --gear GEAR -o
  * CHARACTERISTICS.csv [--json SUMMARY.json]`: shimmy characteristics per
  * window, events, energy judgement and verdict (identify/analysis.h). */
-#include <getopt.h>
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
@@ -14,111 +13,68 @@
 
 #define CMD "identify"
 
-static void print_help(void)
-{
-    ident_analysis_params p;
-    ident_analysis_params_init(&p);
-    const ident_char_params *c = &p.chr;
-    printf(
-        "Usage: shimmy identify RECORDING|MOTION --gear GEAR -o CHARACTERISTICS.csv\n"
-        "                       [--json SUMMARY.json] [options]\n"
-        "Measures the shimmy characteristics of the axle motion (thesis section 6.1,\n"
-        "figure 6.11) in windows of a few cycles: frequency, ground speed, wavelength,\n"
-        "amplitude ratio eta, phase xi, growth rate; groups windows into events; judges\n"
-        "each event with the W = 0 energy circles of the tyre models (section 2.3) and\n"
-        "gives a verdict: shimmy, damped, forced, other or none.\n"
-        "The input is a recording (its motion is computed as `shimmy motion` does) or\n"
-        "a motion file written by `shimmy motion`. The gear file gives the tyre's a,\n"
-        "sigma and t_p (default sigma = 3a, t_p = 0.5a as in section 6.1); without a,\n"
-        "a comes per sample from the strut load when the gear file has the tyre data\n"
-        "(README.md, \"The gear file\").\n\n"
-        "Options:\n"
-        "  --gear GEAR           gear file (required)\n"
-        "  -o, --output FILE     characteristics table, CSV (- for stdout)\n"
-        "  --json FILE           JSON summary: events, verdicts, reasons, settings\n"
-        "  --reference MODEL     tyre model of the verdict (default straight_tangent,\n"
-        "                        the conservative choice of thesis section 7.1)\n"
-        "  --window-cycles N     window length in cycles of the dominant frequency\n"
-        "                        (default %g)\n"
-        "  --hop-cycles N        hop between windows in cycles (default %g)\n"
-        "  --band LO,HI          shimmy band in Hz (default %g,%g)\n"
-        "  --highpass HZ         motion high-pass corner (default %g Hz; recordings only;\n"
-        "                        below the band's lower edge)\n"
-        "  --from T, --to T      analyse only the recording's samples from T to T (s)\n"
-        "Every option may be given once.\n"
-        "  -h, --help            this text\n\n"
-        "stdout: one line per event with its verdict, then the recording's verdict.\n"
-        "Exit status: 0 success (whatever the verdict), 1 input or processing error,\n"
-        "2 usage error.\n",
-        c->window_cycles, c->hop_cycles, c->fit.band_lo_hz, c->fit.band_hi_hz,
-        p.motion.highpass_hz);
-}
-
 typedef struct identify_args {
     const char *input, *gear, *out, *json;
     ident_analysis_params p;
     double range[2]; /* --from, --to (s), NAN: open */
 } identify_args;
 
+static const cli_opt options[] = {
+    CLI_OPT_STR("gear", 0, PATH, 0, identify_args, gear, "GEAR", "gear file (required)"),
+    CLI_OPT_STR("output", 'o', PATH, 0, identify_args, out, "FILE",
+                "characteristics table, CSV (- for stdout)"),
+    CLI_OPT_STR("json", 0, PATH, 0, identify_args, json, "FILE",
+                "JSON summary: events, verdicts, reasons, settings"),
+    CLI_ANALYSIS_OPTS(identify_args, p, range),
+};
+
+static void print_help(FILE *out, const cli_spec *s, const void *args)
+{
+    fprintf(out,
+            "Usage: shimmy identify RECORDING|MOTION --gear GEAR -o CHARACTERISTICS.csv\n"
+            "                       [--json SUMMARY.json] [options]\n"
+            "Measures the shimmy characteristics of the axle motion (thesis section 6.1,\n"
+            "figure 6.11) in windows of a few cycles: frequency, ground speed, wavelength,\n"
+            "amplitude ratio eta, phase xi, growth rate; groups windows into events; judges\n"
+            "each event with the W = 0 energy circles of the tyre models (section 2.3) and\n"
+            "gives a verdict: shimmy, damped, forced, other or none.\n"
+            "The input is a recording (its motion is computed as `shimmy motion` does) or\n"
+            "a motion file written by `shimmy motion`. The gear file gives the tyre's a,\n"
+            "sigma and t_p (default sigma = 3a, t_p = 0.5a as in section 6.1); without a,\n"
+            "a comes per sample from the strut load when the gear file has the tyre data\n"
+            "(README.md, \"The gear file\").\n\n"
+            "Options (each at most once):\n");
+    cli_print_options(out, s, args);
+    fprintf(out,
+            "\nstdout: one line per event with its verdict, then the recording's verdict.\n"
+            "Exit status: 0 success (whatever the verdict), 1 input or processing error,\n"
+            "2 usage error.\n");
+}
+
+static const cli_spec spec = {CMD, options, sizeof options / sizeof options[0], print_help};
+
 /* Returns -1 to go on, else the exit code (help or usage error). */
 static int parse_args(int argc, char **argv, identify_args *a)
 {
-    enum { O_GEAR = 256, O_JSON };
-    static const struct option longopts[] = {
-        {"gear", required_argument, NULL, O_GEAR},
-        {"output", required_argument, NULL, 'o'},
-        {"json", required_argument, NULL, O_JSON},
-        CLI_ANALYSIS_LONGOPTS,
-        {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     ident_analysis_params_init(&a->p);
     a->range[0] = a->range[1] = NAN;
-    unsigned seen = 0;
-    opterr = 0;
-    optind = 1;
-    int c, rc;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'h': print_help(); return CLI_EXIT_OK;
-        case O_GEAR:
-            if ((rc = cli_set_once(&a->gear, optarg, CMD, "--gear")) >= 0)
-                return rc;
-            break;
-        case 'o':
-            if ((rc = cli_set_once(&a->out, optarg, CMD, "-o")) >= 0)
-                return rc;
-            break;
-        case O_JSON:
-            if ((rc = cli_set_once(&a->json, optarg, CMD, "--json")) >= 0)
-                return rc;
-            break;
-        case CLI_OPT_REFERENCE:
-        case CLI_OPT_HIGHPASS:
-        case CLI_OPT_WINDOW_CYCLES:
-        case CLI_OPT_HOP_CYCLES:
-        case CLI_OPT_BAND:
-        case CLI_OPT_FROM:
-        case CLI_OPT_TO:
-            if ((rc = cli_option_analysis(CMD, c, optarg, &a->p, a->range, &seen)) >= 0)
-                return rc;
-            break;
-        case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
-        default: return cli_usage_error(CMD, "unknown option '%s'", argv[optind - 1]);
-        }
-    }
-    if (optind >= argc)
+    cli_args pos;
+    int rc = cli_parse(&spec, argc, argv, a, &pos);
+    if (rc >= 0)
+        return rc;
+    if (pos.n_pos == 0)
         return cli_usage_error(CMD, "expected one RECORDING or MOTION file");
-    if (optind + 1 < argc)
-        return cli_usage_error(CMD, "expected one input, got '%s' and '%s'", argv[optind],
-                               argv[optind + 1]);
-    a->input = argv[optind];
+    if (pos.n_pos > 1)
+        return cli_usage_error(CMD, "expected one input, got '%s' and '%s'", pos.pos[0],
+                               pos.pos[1]);
+    a->input = pos.pos[0];
     if (a->gear == NULL)
         return cli_usage_error(CMD, "--gear GEAR is required (channels and tyre "
                                     "parameters)");
     if (a->out == NULL)
         return cli_usage_error(CMD, "expected -o CHARACTERISTICS.csv");
-    return cli_check_highpass_band(CMD, &a->p);
+    return cli_check_analysis(CMD, &a->p);
 }
 
 static void print_verdicts(const ident_char_result *r, const ident_motion_settings *ms)
@@ -170,7 +126,7 @@ static shimmy_status write_json(const ident_analysis *an, const identify_args *a
 int cli_cmd_identify(int argc, char **argv)
 {
     cli_provenance pv;
-    cli_provenance_command(argc, argv, &pv); /* before getopt reorders argv */
+    cli_provenance_command(argc, argv, &pv);
     identify_args a;
     int rc = parse_args(argc, argv, &a);
     if (rc >= 0)

@@ -12,7 +12,24 @@
 #include "cli/cmd_info.h"
 #include "report/report.h"
 
-static void usage(FILE *out)
+typedef struct info_args {
+    const char *gear, *layout;
+    int json;
+} info_args;
+
+static const cli_opt options[] = {
+    CLI_OPT_STR("gear", 0, PATH, 0, info_args, gear, "GEAR",
+                "read the recording as the gear file describes it, convert\n"
+                "its channels to SI and check the sensor layout (lateral\n"
+                "translation and yaw of the axle must be observable)"),
+    CLI_OPT_STR("output", 'o', PATH, 0, info_args, layout, "LAYOUT",
+                "with --gear: the sensor layout figure (.svg, .png, .pdf:\n"
+                "plan and side view of the gear frame, every sensor's\n"
+                "position and axis)"),
+    CLI_OPT_FLAG("json", 0, info_args, json, "the same as JSON on stdout"),
+};
+
+static void usage(FILE *out, const cli_spec *s, const void *args)
 {
     ingest_clip_params cp;
     ingest_time_params tp;
@@ -24,17 +41,13 @@ static void usage(FILE *out)
             "duration, min, max, mean, RMS, NaN count, suspected clipping (runs of at\n"
             "least %zu samples stuck at the channel's extreme) and time gaps (intervals\n"
             "over %.1f x the median) or jitter (RMS interval deviation over %g %%).\n"
-            "\n"
-            "  --gear GEAR  read the recording as the gear file describes it, convert\n"
-            "               its channels to SI and check the sensor layout (lateral\n"
-            "               translation and yaw of the axle must be observable)\n"
-            "  -o LAYOUT    with --gear: the sensor layout figure (plan and side view\n"
-            "               of the gear frame, every sensor's position and axis)\n"
-            "  --json       the same as JSON on stdout\n"
-            "  -h, --help   this help\n"
-            "\nExit status: 0 success, 1 input or processing error, 2 usage error.\n",
+            "\nOptions (each at most once):\n",
             cp.min_run, tp.gap_factor, 100.0 * tp.jitter_tol);
+    cli_print_options(out, s, args);
+    fprintf(out, "\nExit status: 0 success, 1 input or processing error, 2 usage error.\n");
 }
+
+static const cli_spec spec = {"info", options, sizeof options / sizeof options[0], usage};
 
 static void info_release(info_data *d)
 {
@@ -296,43 +309,20 @@ static void print_text(const info_data *d)
 
 int cli_cmd_info(int argc, char **argv)
 {
-    const char *path = NULL, *gear_path = NULL, *layout_path = NULL;
-    int json = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            usage(stdout);
-            return CLI_EXIT_OK;
-        } else if (strcmp(a, "--json") == 0)
-            json = 1;
-        else if (strcmp(a, "--gear") == 0) {
-            if (i + 1 >= argc)
-                return cli_usage_error("info", "--gear needs a GEAR file");
-            if (gear_path != NULL)
-                return cli_usage_error("info", "--gear given twice");
-            gear_path = argv[++i];
-        } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
-            if (i + 1 >= argc || argv[i + 1][0] == '\0')
-                return cli_usage_error("info", "%s needs a LAYOUT.svg|.png|.pdf file", a);
-            if (layout_path != NULL)
-                return cli_usage_error("info", "-o given twice");
-            layout_path = argv[++i];
-        } else if (strncmp(a, "--gear=", 7) == 0) {
-            if (gear_path != NULL)
-                return cli_usage_error("info", "--gear given twice");
-            gear_path = a + 7;
-        } else if (a[0] == '-' && a[1] != '\0')
-            return cli_usage_error("info", "unknown option '%s'", a);
-        else if (path != NULL)
-            return cli_usage_error("info", "expected one RECORDING, got '%s' and '%s'", path,
-                                   a);
-        else
-            path = a;
-    }
+    info_args a;
+    memset(&a, 0, sizeof a);
+    cli_args pos;
+    int prc = cli_parse(&spec, argc, argv, &a, &pos);
+    if (prc >= 0)
+        return prc;
+    const char *path = pos.n_pos > 0 ? pos.pos[0] : NULL, *gear_path = a.gear,
+               *layout_path = a.layout;
+    int json = a.json;
+    if (pos.n_pos > 1)
+        return cli_usage_error("info", "expected one RECORDING, got '%s' and '%s'", path,
+                               pos.pos[1]);
     if (path == NULL)
         return cli_usage_error("info", "expected one RECORDING");
-    if (gear_path != NULL && gear_path[0] == '\0')
-        return cli_usage_error("info", "--gear needs a GEAR file");
     if (layout_path != NULL && gear_path == NULL)
         return cli_usage_error("info", "-o LAYOUT needs --gear GEAR (the layout figure shows "
                                        "the gear file's sensors)");

@@ -2,7 +2,6 @@
  * [--highpass HZ]`: the axle motion (identify/motion.h)
  * written as a motion file that `shimmy identify` and MATLAB, Octave or
  * Python read. */
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -12,89 +11,73 @@
 #include "identify/identify.h"
 #include "ingest/survey.h"
 
-static void print_help(void)
-{
+typedef struct motion_args {
+    const char *gear, *out;
+    double range[2]; /* --from, --to (s), NAN: open */
     ident_motion_params p;
-    ident_motion_params_init(&p);
-    printf("Usage: shimmy motion RECORDING --gear GEAR -o MOTION.csv|.mat [--highpass HZ]\n"
-           "                     [--from T] [--to T]\n"
-           "Computes the motion of the wheel axle from the recording's sensors: lateral\n"
-           "displacement of the axle centre and of the tyre contact centre, yaw and roll\n"
-           "(NaN when the sensors cannot observe it), ground speed and strut deflection.\n"
-           "Accelerations are solved per sample by least squares over the valid sensors\n"
-           "and integrated twice (zero-phase %d-th order Butterworth high-pass, AR\n"
-           "padding at segment ends); displacement and angle channels are used as they\n"
-           "are. Clipped or missing samples are never integrated through.\n\n"
-           "Options:\n"
-           "  --gear GEAR        gear file describing the channels (required)\n"
-           "  -o, --output FILE  motion file: .csv (settings in '#' lines, then columns\n"
-           "                     time_s, y_axle_m, y_c_m, psi_deg, phi_deg, v_mps,\n"
-           "                     [strut_deflection_m,] [wheel_1_hz, ...,] valid), .mat\n"
-           "                     (MAT v5), or - (CSV on stdout)\n"
-           "  --highpass HZ      high-pass corner (default %g Hz: below the 5-40 Hz shimmy\n"
-           "                     band, above the aircraft's own motion below 2 Hz)\n"
-           "  --from T, --to T   only the recording's samples from T to T (s)\n"
-           "  -h, --help         this text\n\n"
-           "valid (bits): 1 lateral, 2 yaw, 4 roll, 8 y_c, 16 reliable (y_c and psi\n"
-           "valid and %g s or more from every segment end: the samples to analyse),\n"
-           "32 bridged (interpolated across a gap of at most %g s).\n"
-           "Exit status: 0 success, 1 input or processing error, 2 usage error.\n",
-           p.highpass_order, p.highpass_hz, p.unreliable_s, p.max_bridge_s);
+} motion_args;
+
+static const cli_opt options[] = {
+    CLI_OPT_STR("gear", 0, PATH, 0, motion_args, gear, "GEAR",
+                "gear file describing the channels (required)"),
+    CLI_OPT_STR("output", 'o', PATH, 0, motion_args, out, "FILE",
+                "motion file: .csv (settings in '#' lines, then columns\n"
+                "time_s, y_axle_m, y_c_m, psi_deg, phi_deg, v_mps,\n"
+                "[strut_deflection_m,] [wheel_1_hz, ...,] valid), .mat\n"
+                "(MAT v5), or - (CSV on stdout)"),
+    CLI_OPT_PARAM("highpass", DOUBLE, motion_args, p, ident_motion_params_table, "highpass_hz",
+                  "HZ",
+                  "high-pass corner (below the 5-40 Hz shimmy band, above\n"
+                  "the aircraft's own motion below 2 Hz)"),
+    CLI_OPT_NUM("from", 0, DOUBLE, motion_args, range[0], &cli_row_time_s, "T",
+                "only the recording's samples from T"),
+    CLI_OPT_NUM("to", 0, DOUBLE, motion_args, range[1], &cli_row_time_s, "T",
+                "only the recording's samples up to T"),
+};
+
+static void print_help(FILE *out, const cli_spec *s, const void *args)
+{
+    const ident_motion_params *p = &((const motion_args *)args)->p;
+    fprintf(out,
+            "Usage: shimmy motion RECORDING --gear GEAR -o MOTION.csv|.mat [--highpass HZ]\n"
+            "                     [--from T] [--to T]\n"
+            "Computes the motion of the wheel axle from the recording's sensors: lateral\n"
+            "displacement of the axle centre and of the tyre contact centre, yaw and roll\n"
+            "(NaN when the sensors cannot observe it), ground speed and strut deflection.\n"
+            "Accelerations are solved per sample by least squares over the valid sensors\n"
+            "and integrated twice (zero-phase %d-th order Butterworth high-pass, AR\n"
+            "padding at segment ends); displacement and angle channels are used as they\n"
+            "are. Clipped or missing samples are never integrated through.\n\n"
+            "Options (each at most once):\n",
+            p->highpass_order);
+    cli_print_options(out, s, args);
+    fprintf(out,
+            "\nvalid (bits): 1 lateral, 2 yaw, 4 roll, 8 y_c, 16 reliable (y_c and psi\n"
+            "valid and %g s or more from every segment end: the samples to analyse),\n"
+            "32 bridged (interpolated across a gap of at most %g s).\n"
+            "Exit status: 0 success, 1 input or processing error, 2 usage error.\n",
+            p->unreliable_s, p->max_bridge_s);
 }
+
+static const cli_spec spec = {"motion", options, sizeof options / sizeof options[0],
+                              print_help};
 
 int cli_cmd_motion(int argc, char **argv)
 {
-    const char *rec_path = NULL, *gear_path = NULL, *out = NULL, *hp_text = NULL;
-    enum { O_GEAR = 256, O_HP, O_FROM, O_TO };
-    double range[2] = {NAN, NAN};
-    int seen_from = 0, seen_to = 0;
-    static const struct option longopts[] = {{"gear", required_argument, NULL, O_GEAR},
-                                             {"output", required_argument, NULL, 'o'},
-                                             {"highpass", required_argument, NULL, O_HP},
-                                             {"from", required_argument, NULL, O_FROM},
-                                             {"to", required_argument, NULL, O_TO},
-                                             {"help", no_argument, NULL, 'h'},
-                                             {NULL, 0, NULL, 0}};
-    opterr = 0;
-    optind = 1;
-    int c, rc;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'h': print_help(); return CLI_EXIT_OK;
-        case O_GEAR:
-            if ((rc = cli_set_once(&gear_path, optarg, "motion", "--gear")) >= 0)
-                return rc;
-            break;
-        case 'o':
-            if ((rc = cli_set_once(&out, optarg, "motion", "-o")) >= 0)
-                return rc;
-            break;
-        case O_HP:
-            if ((rc = cli_set_once(&hp_text, optarg, "motion", "--highpass")) >= 0)
-                return rc;
-            break;
-        case O_FROM:
-            if (seen_from++)
-                return cli_usage_error("motion", "--from given twice");
-            if ((rc = cli_option_time("motion", "--from", optarg, &range[0])) >= 0)
-                return rc;
-            break;
-        case O_TO:
-            if (seen_to++)
-                return cli_usage_error("motion", "--to given twice");
-            if ((rc = cli_option_time("motion", "--to", optarg, &range[1])) >= 0)
-                return rc;
-            break;
-        case ':':
-            return cli_usage_error("motion", "option '%s' needs a value", argv[optind - 1]);
-        default: return cli_usage_error("motion", "unknown option '%s'", argv[optind - 1]);
-        }
-    }
-    if (optind < argc)
-        rec_path = argv[optind++];
-    if (optind < argc)
+    motion_args a;
+    memset(&a, 0, sizeof a);
+    a.range[0] = a.range[1] = NAN;
+    ident_motion_params_init(&a.p);
+    cli_args pos;
+    int rc = cli_parse(&spec, argc, argv, &a, &pos);
+    if (rc >= 0)
+        return rc;
+    const char *rec_path = pos.n_pos > 0 ? pos.pos[0] : NULL, *gear_path = a.gear,
+               *out = a.out;
+    double *range = a.range;
+    if (pos.n_pos > 1)
         return cli_usage_error("motion", "expected one RECORDING, got '%s' and '%s'",
-                               rec_path, argv[optind]);
+                               rec_path, pos.pos[1]);
     if (rec_path == NULL)
         return cli_usage_error("motion", "expected one RECORDING");
     if (gear_path == NULL)
@@ -106,12 +89,7 @@ int cli_cmd_motion(int argc, char **argv)
         return cli_usage_error("motion",
                                "-o: '%s': expected a file name ending in .csv or .mat, or -",
                                out);
-    ident_motion_params p;
-    ident_motion_params_init(&p);
-    if (hp_text != NULL &&
-        (rc = cli_option_param("motion", "--highpass", ident_motion_params_table,
-                               ident_motion_params_table_n, "highpass_hz", hp_text, &p)) >= 0)
-        return rc;
+    ident_motion_params p = a.p;
 
     char err[SHIMMY_ERRLEN];
     const char *inputs[] = {rec_path, gear_path};

@@ -2,7 +2,6 @@
  * [--shard K/N] [--merge] [--report]`: every landing of a campaign screened
  * unattended (campaign/campaign.h). */
 #include <errno.h>
-#include <getopt.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,11 +14,82 @@
 
 #define CMD "screen"
 
-static void print_help(void)
-{
+typedef struct screen_args {
+    const char *manifest, *out;
+    int merge;
+    int shard_given;
+    int jobs; /* -j (copied into p.jobs) */
     campaign_params p;
-    campaign_params_init(&p);
-    printf(
+} screen_args;
+
+/* The command's own rows: campaign_params has no table of its own. */
+static const shimmy_param jobs_row = {"jobs", "", SHIMMY_P_INT, 0, 1, 1024, 0, 0,
+                                      "worker processes"};
+static const shimmy_param timeout_row = {"timeout_s", "s", SHIMMY_P_DOUBLE, 0, 0, INFINITY,
+                                         SHIMMY_P_LO_OPEN, 0, "wall-clock limit per entry"};
+static const shimmy_param memory_row = {"memory_mb", "MiB", SHIMMY_P_DOUBLE, 0, 0, INFINITY, 0,
+                                        0, "address-space limit per worker, 0 = none"};
+
+static int parse_unsigned(const char *s, unsigned lo, unsigned hi, unsigned *out)
+{
+    char *end = NULL;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end != '\0' || errno != 0 || v < (long)lo || v > (long)hi)
+        return -1;
+    *out = (unsigned)v;
+    return 0;
+}
+
+static int conv_shard(const char *cmd, const cli_opt *o, const char *text, void *args)
+{
+    (void)o;
+    screen_args *a = args;
+    const char *slash = strchr(text, '/');
+    char buf[32];
+    unsigned k, n;
+    int bad = slash == NULL || (size_t)(slash - text) >= sizeof buf;
+    if (!bad) {
+        memcpy(buf, text, (size_t)(slash - text));
+        buf[slash - text] = '\0';
+        bad = parse_unsigned(buf, 0, 1000000, &k) != 0 ||
+              parse_unsigned(slash + 1, 1, 1000000, &n) != 0 || k >= n;
+    }
+    if (bad)
+        return cli_usage_error(cmd, "--shard: '%s' is not K/N with 0 <= K < N", text);
+    a->p.shard_k = k;
+    a->p.shard_n = n;
+    a->shard_given = 1;
+    return -1;
+}
+
+static const cli_opt options[] = {
+    CLI_OPT_STR("output", 'o', PATH, 0, screen_args, out, "DIR",
+                "campaign directory (created; reused to resume)"),
+    CLI_OPT_NUM("jobs", 'j', INT, screen_args, jobs, &jobs_row, "N",
+                "worker processes (default: the online cores)"),
+    CLI_OPT_CONV("shard", 0, screen_args, p, conv_shard, NULL, "K/N",
+                 "screen only entries i with i % N == K (0 <= K < N), for\n"
+                 "GNU parallel or a Slurm job array; writes no tables"),
+    CLI_OPT_FLAG("merge", 0, screen_args, merge,
+                 "build campaign.csv, events.csv and index.html from the\n"
+                 "stored results (after the shards), screening nothing"),
+    CLI_OPT_FLAG("report", 0, screen_args, p.report,
+                 "the full investigation report per entry (slower)"),
+    CLI_OPT_NUM("timeout", 0, DOUBLE, screen_args, p.timeout_s, &timeout_row, "S",
+                "wall-clock limit per entry"),
+    CLI_OPT_NUM("memory", 0, DOUBLE, screen_args, p.memory_mb, &memory_row, "MB",
+                "address-space limit per worker, 0 = none"),
+    CLI_OPT_FLAG("retry-errors", 0, screen_args, p.retry_errors,
+                 "run failed entries again even if their inputs are\n"
+                 "unchanged (a timeout on a busy machine, say)"),
+    CLI_OPT_REFERENCE(screen_args, p.analysis),
+    CLI_OPT_HIGHPASS(screen_args, p.analysis),
+};
+
+static void print_help(FILE *out, const cli_spec *s, const void *args)
+{
+    fprintf(out,
         "Usage: shimmy screen MANIFEST.csv -o CAMPAIGN_DIR [-j N] [--shard K/N] [--merge]\n"
         "                     [--report] [options]\n"
         "Screens every landing of a campaign: each manifest entry (CSV columns\n"
@@ -38,131 +108,34 @@ static void print_help(void)
         "                 stability-circle plot coloured by verdict, links per entry\n"
         "  entries/ID/    entry.json (status, hashes, cost), log.txt, summary.json,\n"
         "                 characteristics.csv (and the report with --report)\n\n"
-        "Options:\n"
-        "  -o, --output DIR     campaign directory (created; reused to resume)\n"
-        "  -j, --jobs N         worker processes (default: the online cores, here %u)\n"
-        "  --shard K/N          screen only entries i with i %% N == K (0 <= K < N), for\n"
-        "                       GNU parallel or a Slurm job array; writes no tables\n"
-        "  --merge              build campaign.csv, events.csv and index.html from the\n"
-        "                       stored results (after the shards), screening nothing\n"
-        "  --report             the full investigation report per entry (slower)\n"
-        "  --timeout S          wall-clock limit per entry in s (default %g)\n"
-        "  --memory MB          address-space limit per worker in MiB, 0 = none\n"
-        "                       (default %g)\n"
-        "  --retry-errors       run failed entries again even if their inputs are\n"
-        "                       unchanged (a timeout on a busy machine, say)\n"
-        "  --reference MODEL    tyre model of the verdict (default straight_tangent)\n"
-        "  --highpass HZ        motion high-pass corner (default %g Hz)\n"
-        "  -h, --help           this text\n\n"
-        "Progress (done, failed, remaining, rate, time left) goes to stderr when it is\n"
+        "Options (each at most once):\n");
+    cli_print_options(out, s, args);
+    fprintf(out,
+        "\nProgress (done, failed, remaining, rate, time left) goes to stderr when it is\n"
         "a terminal; every failed entry is named on stderr.\n"
         "Exit status: 0 every entry ok, 1 some entries failed (\"3 of 19 entries\n"
-        "failed\") or an input error, 2 usage error.\n",
-        p.jobs, p.timeout_s, p.memory_mb, p.analysis.motion.highpass_hz);
+        "failed\") or an input error, 2 usage error.\n");
 }
 
-typedef struct screen_args {
-    const char *manifest, *out;
-    int merge;
-    int shard_given;
-    campaign_params p;
-} screen_args;
-
-static int parse_unsigned(const char *s, unsigned lo, unsigned hi, unsigned *out)
-{
-    char *end = NULL;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end != '\0' || errno != 0 || v < (long)lo || v > (long)hi)
-        return -1;
-    *out = (unsigned)v;
-    return 0;
-}
-
-static int parse_shard(const char *s, unsigned *k, unsigned *n)
-{
-    const char *slash = strchr(s, '/');
-    char buf[32];
-    if (slash == NULL || (size_t)(slash - s) >= sizeof buf)
-        return -1;
-    memcpy(buf, s, (size_t)(slash - s));
-    buf[slash - s] = '\0';
-    if (parse_unsigned(buf, 0, 1000000, k) != 0 || parse_unsigned(slash + 1, 1, 1000000, n) != 0)
-        return -1;
-    return *k < *n ? 0 : -1;
-}
+static const cli_spec spec = {CMD, options, sizeof options / sizeof options[0], print_help};
 
 static int parse_args(int argc, char **argv, screen_args *a)
 {
-    enum { O_SHARD = 256, O_MERGE, O_REPORT, O_TIMEOUT, O_MEMORY, O_RETRY, O_REF, O_HP };
-    static const struct option longopts[] = {{"output", required_argument, NULL, 'o'},
-                                             {"jobs", required_argument, NULL, 'j'},
-                                             {"shard", required_argument, NULL, O_SHARD},
-                                             {"merge", no_argument, NULL, O_MERGE},
-                                             {"report", no_argument, NULL, O_REPORT},
-                                             {"timeout", required_argument, NULL, O_TIMEOUT},
-                                             {"memory", required_argument, NULL, O_MEMORY},
-                                             {"retry-errors", no_argument, NULL, O_RETRY},
-                                             {"reference", required_argument, NULL, O_REF},
-                                             {"highpass", required_argument, NULL, O_HP},
-                                             {"help", no_argument, NULL, 'h'},
-                                             {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     campaign_params_init(&a->p);
-    opterr = 0;
-    optind = 1;
-    int c, rc;
-    while ((c = getopt_long(argc, argv, ":o:j:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'h': print_help(); return CLI_EXIT_OK;
-        case 'o':
-            if ((rc = cli_set_once(&a->out, optarg, CMD, "-o")) >= 0)
-                return rc;
-            break;
-        case 'j':
-            if (parse_unsigned(optarg, 1, 1024, &a->p.jobs) != 0)
-                return cli_usage_error(CMD, "-j: '%s' is not a whole number 1..1024", optarg);
-            break;
-        case O_SHARD:
-            if (a->shard_given)
-                return cli_usage_error(CMD, "--shard given twice");
-            if (parse_shard(optarg, &a->p.shard_k, &a->p.shard_n) != 0)
-                return cli_usage_error(CMD, "--shard: '%s' is not K/N with 0 <= K < N",
-                                       optarg);
-            a->shard_given = 1;
-            break;
-        case O_MERGE: a->merge = 1; break;
-        case O_REPORT: a->p.report = 1; break;
-        case O_TIMEOUT:
-            if (cli_parse_double(optarg, &a->p.timeout_s) != 0 || !(a->p.timeout_s > 0))
-                return cli_usage_error(CMD, "--timeout: '%s' is not a number of seconds > 0",
-                                       optarg);
-            break;
-        case O_MEMORY:
-            if (cli_parse_double(optarg, &a->p.memory_mb) != 0 || !(a->p.memory_mb >= 0))
-                return cli_usage_error(CMD, "--memory: '%s' is not a number of MiB >= 0",
-                                       optarg);
-            break;
-        case O_RETRY: a->p.retry_errors = 1; break;
-        case O_REF:
-            if ((rc = cli_option_reference(CMD, optarg, &a->p.analysis)) >= 0)
-                return rc;
-            break;
-        case O_HP:
-            if ((rc = cli_option_highpass(CMD, optarg, &a->p.analysis)) >= 0)
-                return rc;
-            break;
-        case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
-        default: return cli_usage_error(CMD, "unknown option '%s'", argv[optind - 1]);
-        }
-    }
-    if (optind >= argc)
+    a->jobs = (int)a->p.jobs;
+    cli_args pos;
+    int rc = cli_parse(&spec, argc, argv, a, &pos);
+    if (rc >= 0)
+        return rc;
+    a->p.jobs = (unsigned)a->jobs;
+    if (pos.n_pos == 0)
         return cli_usage_error(CMD, "expected one MANIFEST.csv");
-    if (optind + 1 < argc)
-        return cli_usage_error(CMD, "expected one MANIFEST, got '%s' and '%s'", argv[optind],
-                               argv[optind + 1]);
-    a->manifest = argv[optind];
-    if (a->out == NULL || a->out[0] == '\0')
+    if (pos.n_pos > 1)
+        return cli_usage_error(CMD, "expected one MANIFEST, got '%s' and '%s'", pos.pos[0],
+                               pos.pos[1]);
+    a->manifest = pos.pos[0];
+    if (a->out == NULL)
         return cli_usage_error(CMD, "expected -o CAMPAIGN_DIR");
     if (a->merge && a->shard_given)
         return cli_usage_error(CMD, "--merge reads every shard's results: give it without "

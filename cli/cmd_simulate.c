@@ -2,7 +2,6 @@
  * [--format v5|v73]`: writes a synthetic landing recording, its gear file and
  * its truth file (testdata/testdata.h). */
 #include <errno.h>
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,27 +10,41 @@
 #include "cli/cli.h"
 #include "testdata/testdata.h"
 
-static void print_help(void)
+typedef struct simulate_args {
+    const char *out, *seed, *format;
+} simulate_args;
+
+static const cli_opt options[] = {
+    CLI_OPT_STR("output", 'o', PATH, 0, simulate_args, out, "FILE",
+                "recording to write: .csv, or .mat (MAT v5 unless --format)"),
+    CLI_OPT_STR("seed", 0, STRING, 0, simulate_args, seed, "N",
+                "0 (default): the nominal parameter set; N > 0 draws the\n"
+                "varied parameters within their documented ranges\n"
+                "(a whole number, 0 to 2^64 - 1)"),
+    CLI_OPT_STR("format", 0, STRING, 0, simulate_args, format, "v5|v73",
+                "MAT-file version (.mat only; default v5)"),
+};
+
+static void print_help(FILE *out, const cli_spec *s, const void *args)
 {
-    printf("Usage: shimmy simulate SCENARIO -o RECORDING.csv|.mat [--seed N] "
-           "[--format v5|v73]\n"
-           "       shimmy simulate --model MODEL.ini --speed V --duration T -o RECORDING "
-           "(see shimmy simulate --model x --help)\n"
-           "Writes a synthetic landing recording with exactly known motion, its gear\n"
-           "file (RECORDING with extension .gear) and its truth file (.truth.json).\n\n"
-           "Scenarios:\n");
+    fprintf(out, "Usage: shimmy simulate SCENARIO -o RECORDING.csv|.mat [--seed N] "
+                 "[--format v5|v73]\n"
+                 "       shimmy simulate --model MODEL.ini --speed V --duration T -o RECORDING "
+                 "(see shimmy simulate --model x --help)\n"
+                 "Writes a synthetic landing recording with exactly known motion, its gear\n"
+                 "file (RECORDING with extension .gear) and its truth file (.truth.json).\n\n"
+                 "Scenarios:\n");
     const char *const *names = testdata_scenario_names();
     for (size_t i = 0; names[i] != NULL; i++)
-        printf("  %-10s %s\n", names[i], testdata_scenario_summary(names[i]));
-    printf("\nOptions:\n"
-           "  -o, --output FILE  recording to write: .csv, or .mat (MAT v5 unless --format)\n"
-           "  --seed N           0 (default): the nominal parameter set; N > 0 draws the\n"
-           "                     varied parameters within their documented ranges\n"
-           "  --format v5|v73    MAT-file version (.mat only; default v5)\n"
-           "  -h, --help         this text\n\n"
-           "Parameter sets and ranges: testdata/README.md.\n"
-           "Exit status: 0 success, 1 write error, 2 usage error.\n");
+        fprintf(out, "  %-10s %s\n", names[i], testdata_scenario_summary(names[i]));
+    fprintf(out, "\nOptions (each at most once):\n");
+    cli_print_options(out, s, args);
+    fprintf(out, "\nParameter sets and ranges: testdata/README.md.\n"
+                 "Exit status: 0 success, 1 write error, 2 usage error.\n");
 }
+
+static const cli_spec spec = {"simulate", options, sizeof options / sizeof options[0],
+                              print_help};
 
 /* A seed: decimal digits only, within 64 bits. */
 static int parse_seed(const char *text, uint64_t *out)
@@ -51,41 +64,17 @@ int cli_cmd_simulate(int argc, char **argv)
     for (int i = 1; i < argc; i++) /* a gear model instead of a scenario */
         if (strcmp(argv[i], "--model") == 0 || strncmp(argv[i], "--model=", 8) == 0)
             return cli_cmd_simulate_model(argc, argv);
-    const char *scenario = NULL, *out = NULL, *seed_text = NULL, *format_text = NULL;
-    enum { O_SEED = 256, O_FORMAT };
-    static const struct option longopts[] = {{"output", required_argument, NULL, 'o'},
-                                             {"seed", required_argument, NULL, O_SEED},
-                                             {"format", required_argument, NULL, O_FORMAT},
-                                             {"help", no_argument, NULL, 'h'},
-                                             {NULL, 0, NULL, 0}};
-    opterr = 0;
-    optind = 1;
-    int c, rc;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'h': print_help(); return CLI_EXIT_OK;
-        case 'o':
-            if ((rc = cli_set_once(&out, optarg, "simulate", "-o")) >= 0)
-                return rc;
-            break;
-        case O_SEED:
-            if ((rc = cli_set_once(&seed_text, optarg, "simulate", "--seed")) >= 0)
-                return rc;
-            break;
-        case O_FORMAT:
-            if ((rc = cli_set_once(&format_text, optarg, "simulate", "--format")) >= 0)
-                return rc;
-            break;
-        case ':':
-            return cli_usage_error("simulate", "option '%s' needs a value", argv[optind - 1]);
-        default: return cli_usage_error("simulate", "unknown option '%s'", argv[optind - 1]);
-        }
-    }
-    if (optind < argc)
-        scenario = argv[optind++];
-    if (optind < argc)
+    simulate_args a;
+    memset(&a, 0, sizeof a);
+    cli_args pos;
+    int rc = cli_parse(&spec, argc, argv, &a, &pos);
+    if (rc >= 0)
+        return rc;
+    const char *scenario = pos.n_pos > 0 ? pos.pos[0] : NULL, *out = a.out,
+               *seed_text = a.seed, *format_text = a.format;
+    if (pos.n_pos > 1)
         return cli_usage_error("simulate", "unexpected argument '%s' (one SCENARIO)",
-                               argv[optind]);
+                               pos.pos[1]);
     if (scenario == NULL)
         return cli_usage_error("simulate", "expected a SCENARIO");
     if (out == NULL)

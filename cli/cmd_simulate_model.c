@@ -1,7 +1,6 @@
 /* cmd_simulate_model.c - `shimmy simulate --model MODEL.ini ...`: the
  * time-domain simulation of a gear model with its non-linear elements
  * (model/simulate.h), written as a recording and a gear file. */
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,9 +14,59 @@
 #define CMD "simulate"
 #define MAX_SET 64
 
-static void print_help(void)
+typedef struct opts {
+    const char *model, *disturbance, *sensors, *out, *gear_out, *format;
+    cli_list set;
+    int linear;
+    model_sim_params p; /* --speed, --decel, --duration, --rate */
+} opts;
+
+/* The command's own rows (model_sim_params has no table): speeds in the
+ * model file's units, converted after the model is read. */
+static const shimmy_param speed_row = {"speed", "", SHIMMY_P_DOUBLE, 0, 0, INFINITY,
+                                       SHIMMY_P_LO_OPEN | SHIMMY_P_NAN_OK, 0,
+                                       "ground speed at t = 0 (model-file units)"};
+static const shimmy_param decel_row = {"decel", "", SHIMMY_P_DOUBLE, 0, 0, INFINITY, 0, 0,
+                                       "constant deceleration (model-file units per s)"};
+static const shimmy_param duration_row = {"duration", "s", SHIMMY_P_DOUBLE, 0, 0, INFINITY,
+                                          SHIMMY_P_LO_OPEN | SHIMMY_P_NAN_OK, 0,
+                                          "time simulated"};
+static const shimmy_param rate_row = {"rate", "Hz", SHIMMY_P_DOUBLE, 0, 0, INFINITY,
+                                      SHIMMY_P_LO_OPEN, 0, "output rate"};
+
+static const cli_opt options[] = {
+    CLI_OPT_STR("model", 0, PATH, 0, opts, model, "FILE",
+                "the gear model file (README.md, \"Gear models\")"),
+    CLI_OPT_NUM("speed", 0, DOUBLE, opts, p.v0_mps, &speed_row, "V",
+                "ground speed at t = 0, in the model file's units (m/s, or\n"
+                "R_ref/s for a non-dimensional file)"),
+    CLI_OPT_NUM("decel", 0, DOUBLE, opts, p.decel_mps2, &decel_row, "A",
+                "constant deceleration (landing roll), same units per s"),
+    CLI_OPT_NUM("duration", 0, DOUBLE, opts, p.duration_s, &duration_row, "T",
+                "seconds simulated"),
+    CLI_OPT_NUM("rate", 0, DOUBLE, opts, p.rate_hz, &rate_row, "HZ", "output rate"),
+    CLI_OPT_STR("disturbance", 0, STRING, 0, opts, disturbance, "D",
+                "yaw=DEG initial yaw angle of the wheel (default yaw=0.1),\n"
+                "lateral_velocity=M/S initial dy_c/dt, or pulse=T0,N[,WIDTH]\n"
+                "a lateral force N (N) at the contact from T0 for WIDTH s\n"
+                "(default 0.01)"),
+    CLI_OPT_STR("sensors", 0, PATH, 0, opts, sensors, "GEAR",
+                "also synthesise the acceleration channels of that gear file\n"
+                "(its positions and axes), n . (a + alpha x r)"),
+    CLI_OPT_STR("gear-out", 0, PATH, 0, opts, gear_out, "GEAR",
+                "write a gear file describing the written channels (road-level\n"
+                "y_c and psi, or the sensors with --sensors; speeds; the model's\n"
+                "tyre parameters and radii), for identify, analyse, compare"),
+    CLI_OPT_STR("set", 0, STRING, CLI_REPEAT, opts, set, "S.K=V", "override a model-file key"),
+    CLI_OPT_FLAG("linear", 0, opts, linear, "leave the non-linear elements out"),
+    CLI_OPT_STR("format", 0, STRING, 0, opts, format, "v5|v73",
+                "MAT-file version (.mat only; default v5)"),
+    CLI_OPT_STR("output", 'o', PATH, 0, opts, out, "FILE", "the recording: .csv or .mat"),
+};
+
+static void print_help(FILE *out, const cli_spec *s, const void *args)
 {
-    printf(
+    fprintf(out,
         "Usage: shimmy simulate --model MODEL.ini --speed V --duration T -o RECORDING.csv|.mat\n"
         "                       [--decel A] [--rate HZ] [--disturbance yaw=DEG|\n"
         "                       lateral_velocity=M/S|pulse=T0,N[,WIDTH]] [--sensors GEAR]\n"
@@ -26,39 +75,16 @@ static void print_help(void)
         "Simulates the gear model in the time domain, with the non-linear elements of its\n"
         "model file ([freeplay], [friction], [nonlinear_damper], [tyre_saturation]), and\n"
         "writes a recording that every other command reads.\n\n"
-        "Options:\n"
-        "  --model FILE       the gear model file (README.md, \"Gear models\")\n"
-        "  --speed V          ground speed at t = 0, in the model file's units (m/s, or\n"
-        "                     R_ref/s for a non-dimensional file)\n"
-        "  --decel A          constant deceleration (landing roll), same units per s (0)\n"
-        "  --duration T       seconds simulated (> 0)\n"
-        "  --rate HZ          output rate (default 2048)\n"
-        "  --disturbance D    yaw=DEG initial yaw angle of the wheel (default yaw=0.1),\n"
-        "                     lateral_velocity=M/S initial dy_c/dt, or pulse=T0,N[,WIDTH]\n"
-        "                     a lateral force N (N) at the contact from T0 for WIDTH s\n"
-        "                     (default 0.01)\n"
-        "  --sensors GEAR     also synthesise the acceleration channels of that gear file\n"
-        "                     (its positions and axes), n . (a + alpha x r)\n"
-        "  --gear-out GEAR    write a gear file describing the written channels (road-level\n"
-        "                     y_c and psi, or the sensors with --sensors; speeds; the model's\n"
-        "                     tyre parameters and radii), for identify, analyse, compare\n"
-        "  --set S.K=V        override a model-file key (repeatable)\n"
-        "  --linear           leave the non-linear elements out\n"
-        "  --format v5|v73    MAT-file version (.mat only; default v5)\n"
-        "  -o, --output FILE  the recording: .csv or .mat\n\n"
-        "Channels: time, y_c [m], psi [rad], ground_speed [m/s], wheel_N_speed [rad/s],\n"
+        "Options (each at most once, --set repeatable):\n");
+    cli_print_options(out, s, args);
+    fprintf(out,
+        "\nChannels: time, y_c [m], psi [rad], ground_speed [m/s], wheel_N_speed [rad/s],\n"
         "y_axle [m], roll [rad], yaw_element_angle [rad], yaw_element_moment [N m],\n"
         "tyre_force [N], damper_angle [rad] (with a damper), then the sensors [m/s^2].\n"
         "Exit status: 0 success, 1 input or processing error, 2 usage error.\n");
 }
 
-typedef struct opts {
-    const char *model, *speed, *decel, *duration, *rate, *disturbance, *sensors, *out,
-        *gear_out, *format;
-    const char *set[MAX_SET];
-    size_t n_set;
-    int linear;
-} opts;
+static const cli_spec spec = {CMD, options, sizeof options / sizeof options[0], print_help};
 
 static int parse_disturbance(const char *text, model_sim_params *p)
 {
@@ -102,15 +128,6 @@ static int parse_disturbance(const char *text, model_sim_params *p)
         p->disturbance = MODEL_SIM_DIST_PULSE;
         return 0;
     }
-    return -1;
-}
-
-/* A number option > 0 (or >= 0 when zero_ok). */
-static int number(const char *text, const char *opt, int zero_ok, double *out)
-{
-    if (cli_parse_double(text, out) != 0 || (zero_ok ? !(*out >= 0.0) : !(*out > 0.0)))
-        return cli_usage_error(CMD, "%s: '%s' is not a number %s", opt, text,
-                               zero_ok ? ">= 0" : "> 0");
     return -1;
 }
 
@@ -180,21 +197,14 @@ static shimmy_status gear_out(const opts *o, const model_gear *g, const model_si
 static int run(const opts *o)
 {
     char err[SHIMMY_ERRLEN];
-    model_sim_params p;
-    model_sim_params_init(&p);
+    model_sim_params p = o->p;
     double v;
-    int rc;
     if (o->model == NULL)
         return cli_usage_error(CMD, "expected --model MODEL.ini");
-    if (o->speed == NULL || o->duration == NULL)
+    if (isnan(p.v0_mps) || isnan(p.duration_s))
         return cli_usage_error(CMD, "expected --speed V and --duration T");
     if (o->out == NULL)
         return cli_usage_error(CMD, "expected -o RECORDING.csv|.mat");
-    if ((rc = number(o->speed, "--speed", 0, &p.v0_mps)) >= 0 ||
-        (rc = number(o->duration, "--duration", 0, &p.duration_s)) >= 0 ||
-        (o->decel != NULL && (rc = number(o->decel, "--decel", 1, &p.decel_mps2)) >= 0) ||
-        (o->rate != NULL && (rc = number(o->rate, "--rate", 0, &p.rate_hz)) >= 0))
-        return rc;
     p.disturbance = MODEL_SIM_DIST_YAW;
     p.disturbance_value = 0.1 * M_PI / 180.0;
     if (o->disturbance != NULL && parse_disturbance(o->disturbance, &p) != 0)
@@ -222,9 +232,9 @@ static int run(const opts *o)
     /* the gear (model/gear.h) and its elements (model/nonlinear.h), --set split */
     const char *gear_set[MAX_SET];
     size_t n_gear_set = 0;
-    for (size_t i = 0; i < o->n_set; i++)
-        if (!model_nonlinear_is_override(o->set[i]))
-            gear_set[n_gear_set++] = o->set[i];
+    for (size_t i = 0; i < o->set.n; i++)
+        if (!model_nonlinear_is_override(o->set.v[i]))
+            gear_set[n_gear_set++] = o->set.v[i];
     model_gear g;
     model_gear_init(&g);
     model_nonlinear nl;
@@ -236,7 +246,7 @@ static int run(const opts *o)
     size_t n_ss = 0;
     shimmy_status st = model_gear_read(o->model, gear_set, n_gear_set, &g, err, sizeof err);
     if (st == SHIMMY_OK)
-        st = model_nonlinear_read(o->model, o->set, o->n_set, &nl, err, sizeof err);
+        st = model_nonlinear_read(o->model, o->set.v, o->set.n, &nl, err, sizeof err);
     if (st == SHIMMY_OK)
         st = model_sim_elements_for_gear(&g, &nl, err, sizeof err);
     v = model_gear_speed_ref(&g);
@@ -288,55 +298,14 @@ int cli_cmd_simulate_model(int argc, char **argv)
 {
     opts o;
     memset(&o, 0, sizeof o);
-    enum {
-        O_MODEL = 256, O_SPEED, O_DECEL, O_DURATION, O_RATE, O_DIST, O_SENSORS, O_GEAR_OUT,
-        O_SET, O_LINEAR, O_FORMAT
-    };
-    static const struct option longopts[] = {
-        {"model", required_argument, NULL, O_MODEL},
-        {"speed", required_argument, NULL, O_SPEED},
-        {"decel", required_argument, NULL, O_DECEL},
-        {"duration", required_argument, NULL, O_DURATION},
-        {"rate", required_argument, NULL, O_RATE},
-        {"disturbance", required_argument, NULL, O_DIST},
-        {"sensors", required_argument, NULL, O_SENSORS},
-        {"gear-out", required_argument, NULL, O_GEAR_OUT},
-        {"set", required_argument, NULL, O_SET},
-        {"linear", no_argument, NULL, O_LINEAR},
-        {"format", required_argument, NULL, O_FORMAT},
-        {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0}};
-    opterr = 0;
-    optind = 1;
-    int c, rc = -1;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'h': print_help(); return CLI_EXIT_OK;
-        case 'o': rc = cli_set_once(&o.out, optarg, CMD, "-o"); break;
-        case O_MODEL: rc = cli_set_once(&o.model, optarg, CMD, "--model"); break;
-        case O_SPEED: rc = cli_set_once(&o.speed, optarg, CMD, "--speed"); break;
-        case O_DECEL: rc = cli_set_once(&o.decel, optarg, CMD, "--decel"); break;
-        case O_DURATION: rc = cli_set_once(&o.duration, optarg, CMD, "--duration"); break;
-        case O_RATE: rc = cli_set_once(&o.rate, optarg, CMD, "--rate"); break;
-        case O_DIST: rc = cli_set_once(&o.disturbance, optarg, CMD, "--disturbance"); break;
-        case O_SENSORS: rc = cli_set_once(&o.sensors, optarg, CMD, "--sensors"); break;
-        case O_GEAR_OUT: rc = cli_set_once(&o.gear_out, optarg, CMD, "--gear-out"); break;
-        case O_FORMAT: rc = cli_set_once(&o.format, optarg, CMD, "--format"); break;
-        case O_LINEAR: o.linear = 1; break;
-        case O_SET:
-            if (o.n_set == MAX_SET)
-                return cli_usage_error(CMD, "--set: at most %d", MAX_SET);
-            o.set[o.n_set++] = optarg;
-            break;
-        case ':': return cli_usage_error(CMD, "option '%s' needs a value", argv[optind - 1]);
-        default: return cli_usage_error(CMD, "unknown option '%s'", argv[optind - 1]);
-        }
-        if (rc >= 0)
-            return rc;
-    }
-    if (optind < argc)
+    model_sim_params_init(&o.p);
+    o.p.v0_mps = o.p.duration_s = NAN; /* required */
+    cli_args pos;
+    int rc = cli_parse(&spec, argc, argv, &o, &pos);
+    if (rc >= 0)
+        return rc;
+    if (pos.n_pos > 0)
         return cli_usage_error(CMD, "unexpected argument '%s' (a SCENARIO goes without --model)",
-                               argv[optind]);
+                               pos.pos[0]);
     return run(&o);
 }

@@ -18,51 +18,6 @@
 #define MAX_SET 64
 #define NYQ_N 4000
 
-static void print_help(void)
-{
-    printf(
-        "Usage: shimmy stability MODEL.ini (--speed V | --sweep V0:V1:N) [OPTIONS] -o OUT\n"
-        "Linear stability of a gear model (Besselink 2000, chapters 2-3): eigenvalues\n"
-        "(LAPACK dgeev) with each mode's shape at road level, modes tracked over a sweep\n"
-        "by eigenvector continuity (MAC), the threshold speed by root bracketing, the\n"
-        "open-loop transfer function (eq. 2.29-2.38) and stability maps.\n"
-        "Speeds and --map values are in the model file's units: V* (R_ref per second)\n"
-        "for a non-dimensional file, m/s for an SI file.\n"
-        "\n"
-        "  --speed V           one speed (> 0)\n"
-        "  --sweep V0:V1:N     N >= 2 speeds from V0 to V1 (0 < V0 < V1)\n"
-        "  --set SEC.KEY=VAL   override a model-file key (repeatable), e.g.\n"
-        "                      --set structure.yaw_stiffness=18\n"
-        "  --map P1=A:B:N P2=A:B:N  stability map at --speed over two keys (A < B,\n"
-        "                      N >= 2), e.g. --map structure.mechanical_trail=-0.5:1:61\n"
-        "                      structure.yaw_stiffness=0:40:81\n"
-        "  --plot KIND         what -o draws or tabulates: speed (damping and frequency\n"
-        "                      against speed, fig. 3.2; default of --sweep), modes (the\n"
-        "                      modes on the polar plane with W = 0 circles, fig. 3.3;\n"
-        "                      default of --speed), nyquist (open loop at --speed, fig.\n"
-        "                      2.29/3.5), map (default of --map)\n"
-        "  --fmax HZ           highest frequency of the open loop (default 40)\n"
-        "  --amplitude A0:A1:N with --speed: least damping against the amplitude (deg)\n"
-        "                      of the non-linear elements' describing functions (fig.\n"
-        "                      5.27) and the predicted limit cycle; table amplitude_deg,\n"
-        "                      damping_ratio,freq_hz, or the figure (.svg|.png|.pdf)\n"
-        "  -o OUT.csv|-        the table; OUT.svg|.png|.pdf the figure\n"
-        "  -h, --help          this text\n"
-        "\n"
-        "Tables (CSV):\n"
-        "  speed, modes: speed_mps,mode,real_per_s,imag_rad_per_s,freq_hz,damping_ratio,\n"
-        "    eta_m,xi_deg,wavelength_m - one row per eigenvalue with Im >= 0 per speed;\n"
-        "    oscillatory modes are numbered 1.. by increasing frequency at the first speed\n"
-        "    and keep their number over the sweep (a real pair that turns complex\n"
-        "    keeps the numbers of its branches); real eigenvalues follow; freq_hz is\n"
-        "    Im/2pi, damping_ratio -Re/|lambda|, eta_m and xi_deg the mode's y_c against\n"
-        "    psi (xi: phase lead of y_c), wavelength_m 2 pi V / Im (empty when real).\n"
-        "  nyquist: f_hz,re,im,magnitude,phase_deg of H = -H_lg H_tyre (eq. 2.38).\n"
-        "  map: P1,P2 (file units),max_real_per_s,least_damping_ratio.\n"
-        "A summary (threshold speed, margins) is printed unless -o is -.\n"
-        "Exit status: 0 success, 1 input or processing error, 2 usage error.\n");
-}
-
 typedef struct range3 {
     double a, b;
     size_t n;
@@ -130,57 +85,89 @@ static shimmy_status write_modes_csv(const model_gear_sweep *s, const char *path
 }
 
 typedef struct stab_args {
-    const char *model, *speed, *sweep, *plot, *out, *fmax, *map1, *map2, *amplitude;
-    const char *set[MAX_SET];
-    size_t nset;
+    const char *model, *sweep, *plot, *out, *map[2], *amplitude;
+    double speed, fmax;
+    cli_list set;
 } stab_args;
+
+static const shimmy_param speed_row = {"speed", "", SHIMMY_P_DOUBLE, 0, 0, INFINITY,
+                                       SHIMMY_P_LO_OPEN | SHIMMY_P_NAN_OK, 0,
+                                       "one speed (model-file units)"};
+static const shimmy_param fmax_row = {"fmax", "Hz", SHIMMY_P_DOUBLE, 0, 0, INFINITY,
+                                      SHIMMY_P_LO_OPEN, 0,
+                                      "highest frequency of the open loop"};
+
+static const cli_opt options[] = {
+    CLI_OPT_NUM("speed", 0, DOUBLE, stab_args, speed, &speed_row, "V", "one speed"),
+    CLI_OPT_STR("sweep", 0, STRING, 0, stab_args, sweep, "V0:V1:N",
+                "N >= 2 speeds from V0 to V1 (0 < V0 < V1)"),
+    CLI_OPT_STR("set", 0, STRING, CLI_REPEAT, stab_args, set, "SEC.KEY=VAL",
+                "override a model-file key, e.g.\n--set structure.yaw_stiffness=18"),
+    {"map", 0, CLI_ARG_STRING, CLI_PAIR, offsetof(stab_args, map), NULL, NULL, NULL, NULL, NULL,
+     NULL, "P1=A:B:N P2=A:B:N",
+     "stability map at --speed over two keys (A < B,\n"
+     "N >= 2), e.g. --map structure.mechanical_trail=-0.5:1:61\n"
+     "structure.yaw_stiffness=0:40:81"},
+    CLI_OPT_STR("plot", 0, STRING, 0, stab_args, plot, "KIND",
+                "what -o draws or tabulates: speed (damping and frequency\n"
+                "against speed, fig. 3.2; default of --sweep), modes (the\n"
+                "modes on the polar plane with W = 0 circles, fig. 3.3;\n"
+                "default of --speed), nyquist (open loop at --speed, fig.\n"
+                "2.29/3.5), map (default of --map)"),
+    CLI_OPT_NUM("fmax", 0, DOUBLE, stab_args, fmax, &fmax_row, "HZ",
+                "highest frequency of the open loop"),
+    CLI_OPT_STR("amplitude", 0, STRING, 0, stab_args, amplitude, "A0:A1:N",
+                "with --speed: least damping against the amplitude (deg)\n"
+                "of the non-linear elements' describing functions (fig.\n"
+                "5.27) and the predicted limit cycle; table amplitude_deg,\n"
+                "damping_ratio,freq_hz, or the figure (.svg|.png|.pdf)"),
+    CLI_OPT_STR("output", 'o', PATH, 0, stab_args, out, "OUT",
+                "OUT.csv or - the table; OUT.svg|.png|.pdf the figure"),
+};
+
+static void print_help(FILE *out, const cli_spec *s, const void *args)
+{
+    fprintf(out,
+        "Usage: shimmy stability MODEL.ini (--speed V | --sweep V0:V1:N) [OPTIONS] -o OUT\n"
+        "Linear stability of a gear model (Besselink 2000, chapters 2-3): eigenvalues\n"
+        "(LAPACK dgeev) with each mode's shape at road level, modes tracked over a sweep\n"
+        "by eigenvector continuity (MAC), the threshold speed by root bracketing, the\n"
+        "open-loop transfer function (eq. 2.29-2.38) and stability maps.\n"
+        "Speeds and --map values are in the model file's units: V* (R_ref per second)\n"
+        "for a non-dimensional file, m/s for an SI file.\n"
+        "\n"
+        "Options (each at most once, --set repeatable):\n");
+    cli_print_options(out, s, args);
+    fprintf(out,
+        "\n"
+        "Tables (CSV):\n"
+        "  speed, modes: speed_mps,mode,real_per_s,imag_rad_per_s,freq_hz,damping_ratio,\n"
+        "    eta_m,xi_deg,wavelength_m - one row per eigenvalue with Im >= 0 per speed;\n"
+        "    oscillatory modes are numbered 1.. by increasing frequency at the first speed\n"
+        "    and keep their number over the sweep (a real pair that turns complex\n"
+        "    keeps the numbers of its branches); real eigenvalues follow; freq_hz is\n"
+        "    Im/2pi, damping_ratio -Re/|lambda|, eta_m and xi_deg the mode's y_c against\n"
+        "    psi (xi: phase lead of y_c), wavelength_m 2 pi V / Im (empty when real).\n"
+        "  nyquist: f_hz,re,im,magnitude,phase_deg of H = -H_lg H_tyre (eq. 2.38).\n"
+        "  map: P1,P2 (file units),max_real_per_s,least_damping_ratio.\n"
+        "A summary (threshold speed, margins) is printed unless -o is -.\n"
+        "Exit status: 0 success, 1 input or processing error, 2 usage error.\n");
+}
+
+static const cli_spec spec = {CMD, options, sizeof options / sizeof options[0], print_help};
 
 static int parse_args(int argc, char **argv, stab_args *a)
 {
     memset(a, 0, sizeof *a);
-    for (int i = 1; i < argc; i++) {
-        const char *arg = argv[i];
-        if (!strcmp(arg, "-h") || !strcmp(arg, "--help")) {
-            print_help();
-            return CLI_EXIT_OK;
-        }
-        if (arg[0] != '-' || !strcmp(arg, "-")) {
-            if (a->model != NULL)
-                return cli_usage_error(CMD, "one model file, not '%s' too", arg);
-            a->model = arg;
-            continue;
-        }
-        if (i + 1 >= argc)
-            return cli_usage_error(CMD, "%s needs a value", arg);
-        const char *v = argv[++i];
-        int rc = -1;
-        if (!strcmp(arg, "--speed"))
-            rc = cli_set_once(&a->speed, v, CMD, arg);
-        else if (!strcmp(arg, "--sweep"))
-            rc = cli_set_once(&a->sweep, v, CMD, arg);
-        else if (!strcmp(arg, "--plot"))
-            rc = cli_set_once(&a->plot, v, CMD, arg);
-        else if (!strcmp(arg, "-o"))
-            rc = cli_set_once(&a->out, v, CMD, arg);
-        else if (!strcmp(arg, "--fmax"))
-            rc = cli_set_once(&a->fmax, v, CMD, arg);
-        else if (!strcmp(arg, "--amplitude"))
-            rc = cli_set_once(&a->amplitude, v, CMD, arg);
-        else if (!strcmp(arg, "--set")) {
-            if (a->nset >= MAX_SET)
-                return cli_usage_error(CMD, "at most %d --set options", MAX_SET);
-            a->set[a->nset++] = v;
-        } else if (!strcmp(arg, "--map")) {
-            if (i + 1 >= argc)
-                return cli_usage_error(CMD, "--map needs two ranges P1=A:B:N P2=A:B:N");
-            rc = cli_set_once(&a->map1, v, CMD, arg);
-            if (rc == -1)
-                a->map2 = argv[++i];
-        } else
-            return cli_usage_error(CMD, "unknown option '%s'", arg);
-        if (rc != -1)
-            return rc;
-    }
+    a->speed = NAN;
+    a->fmax = 40;
+    cli_args pos;
+    int rc = cli_parse(&spec, argc, argv, a, &pos);
+    if (rc >= 0)
+        return rc;
+    if (pos.n_pos > 1)
+        return cli_usage_error(CMD, "one model file, not '%s' too", pos.pos[1]);
+    a->model = pos.n_pos > 0 ? pos.pos[0] : NULL;
     return -1;
 }
 
@@ -334,31 +321,28 @@ int cli_cmd_stability(int argc, char **argv)
         return rc;
     if (a.model == NULL || a.out == NULL)
         return cli_usage_error(CMD, "a model file and -o are required");
-    if ((a.speed != NULL) == (a.sweep != NULL))
+    const int has_speed = !isnan(a.speed);
+    if (has_speed == (a.sweep != NULL))
         return cli_usage_error(CMD, "give one of --speed and --sweep");
-    if (a.map1 != NULL && a.speed == NULL)
+    if (a.map[0] != NULL && !has_speed)
         return cli_usage_error(CMD, "--map needs --speed");
     const char *plot = a.plot;
     if (plot == NULL)
-        plot = a.map1 ? "map" : a.sweep ? "speed" : "modes";
+        plot = a.map[0] ? "map" : a.sweep ? "speed" : "modes";
     if (strcmp(plot, "speed") && strcmp(plot, "modes") && strcmp(plot, "nyquist") &&
         strcmp(plot, "map"))
         return cli_usage_error(CMD, "--plot '%s': expected speed, modes, nyquist or map", plot);
-    if (!strcmp(plot, "map") && a.map1 == NULL)
+    if (!strcmp(plot, "map") && a.map[0] == NULL)
         return cli_usage_error(CMD, "--plot map needs --map");
-    if (!strcmp(plot, "nyquist") && a.speed == NULL)
+    if (!strcmp(plot, "nyquist") && !has_speed)
         return cli_usage_error(CMD, "--plot nyquist needs --speed");
     int is_csv = cli_has_extension(a.out, ".csv") || !strcmp(a.out, "-");
     if (!is_csv && !cli_has_extension(a.out, ".svg") && !cli_has_extension(a.out, ".png") &&
         !cli_has_extension(a.out, ".pdf"))
         return cli_usage_error(CMD, "-o %s: expected .csv, .svg, .png, .pdf or -", a.out);
-    double fmax = 40;
-    if (a.fmax && (cli_parse_double(a.fmax, &fmax) || !(fmax > 0)))
-        return cli_usage_error(CMD, "--fmax '%s': expected a frequency > 0 (Hz)", a.fmax);
-    double v1 = 0;
+    double fmax = a.fmax;
+    double v1 = has_speed ? a.speed : 0;
     range3 sw = {0, 0, 0};
-    if (a.speed && (cli_parse_double(a.speed, &v1) || !(v1 > 0)))
-        return cli_usage_error(CMD, "--speed '%s': expected a speed > 0", a.speed);
     if (a.sweep && (parse_range(a.sweep, &sw) || !(sw.a > 0)))
         return cli_usage_error(CMD, "--sweep '%s': expected V0:V1:N with 0 < V0 < V1, N >= 2",
                                a.sweep);
@@ -368,9 +352,9 @@ int cli_cmd_stability(int argc, char **argv)
     /* --set of the non-linear element sections go to model/nonlinear.h */
     const char *gset[MAX_SET];
     size_t ngset = 0;
-    for (size_t i = 0; i < a.nset; i++)
-        if (!model_nonlinear_is_override(a.set[i]))
-            gset[ngset++] = a.set[i];
+    for (size_t i = 0; i < a.set.n; i++)
+        if (!model_nonlinear_is_override(a.set.v[i]))
+            gset[ngset++] = a.set.v[i];
     shimmy_status st = model_gear_read(a.model, gset, ngset, &g, err, sizeof err);
     if (st) {
         cli_error("%s", err);
@@ -378,15 +362,15 @@ int cli_cmd_stability(int argc, char **argv)
     }
     const double vref = model_gear_speed_ref(&g);
     if (a.amplitude) {
-        rc = a.speed == NULL ? cli_usage_error(CMD, "--amplitude needs --speed")
-                             : cli_stability_amplitude(&g, a.set, a.nset, v1 * vref,
+        rc = !has_speed ? cli_usage_error(CMD, "--amplitude needs --speed")
+                        : cli_stability_amplitude(&g, a.set.v, a.set.n, v1 * vref,
                                                        a.amplitude, a.out);
         model_gear_release(&g);
         return rc;
     }
     const int quiet = !strcmp(a.out, "-");
-    if (a.map1) {
-        rc = run_map(&g, v1 * vref, a.map1, a.map2, a.plot, a.out, quiet);
+    if (a.map[0]) {
+        rc = run_map(&g, v1 * vref, a.map[0], a.map[1], a.plot, a.out, quiet);
         model_gear_release(&g);
         return rc;
     }

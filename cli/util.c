@@ -1,4 +1,5 @@
-/* util.c - helpers shared by the subcommands: messages, number parsing. */
+/* util.c - helpers shared by the subcommands: messages, number parsing, the
+ * conversions of the shared options (cli/options.h). */
 #include <errno.h>
 #include <jansson.h>
 #include <math.h>
@@ -83,18 +84,9 @@ int cli_has_extension(const char *path, const char *ext)
     return n > e && strcasecmp(path + n - e, ext) == 0 && path[n - e - 1] != '/';
 }
 
-int cli_set_once(const char **slot, const char *value, const char *cmd, const char *opt)
+int cli_conv_reference(const char *cmd, const cli_opt *o, const char *text, void *args)
 {
-    if (*slot != NULL)
-        return cli_usage_error(cmd, "%s given twice", opt);
-    if (*value == '\0')
-        return cli_usage_error(cmd, "%s needs a value", opt);
-    *slot = value;
-    return -1;
-}
-
-int cli_option_reference(const char *cmd, const char *text, ident_analysis_params *p)
-{
+    ident_analysis_params *p = (ident_analysis_params *)(void *)((char *)args + o->offset);
     int m = model_tyre_model_find(text);
     if (m < 0) {
         char names[256];
@@ -110,23 +102,10 @@ int cli_option_reference(const char *cmd, const char *text, ident_analysis_param
     return -1;
 }
 
-int cli_option_param(const char *cmd, const char *opt, const shimmy_param *table, size_t n,
-                     const char *key, const char *text, void *obj)
+void cli_show_reference(const void *at, char *buf, size_t len)
 {
-    const shimmy_param *row = shimmy_param_find(table, n, key);
-    char err[SHIMMY_ERRLEN];
-    if (row == NULL)
-        return cli_usage_error(cmd, "%s: no parameter '%s'", opt, key);
-    if (shimmy_param_parse(row, obj, text, err, sizeof err) != SHIMMY_OK)
-        return cli_usage_error(cmd, "%s: %s", opt, err);
-    return -1;
-}
-
-int cli_option_highpass(const char *cmd, const char *text, ident_analysis_params *p)
-{
-    /* the library's own row: the same range as ident_motion_compute checks */
-    return cli_option_param(cmd, "--highpass", ident_motion_params_table,
-                            ident_motion_params_table_n, "highpass_hz", text, &p->motion);
+    const ident_analysis_params *p = at;
+    snprintf(buf, len, "%s", model_tyre_model_name(p->chr.reference));
 }
 
 static int parse_band(const char *text, double *lo, double *hi)
@@ -142,48 +121,30 @@ static int parse_band(const char *text, double *lo, double *hi)
     return *lo > 0 && *hi > *lo ? 0 : -1;
 }
 
-int cli_option_analysis(const char *cmd, int code, const char *text, ident_analysis_params *p,
-                        double range[2], unsigned *seen)
+int cli_conv_band(const char *cmd, const cli_opt *o, const char *text, void *args)
 {
-    static const char *const names[] = {"--reference", "--highpass", "--window-cycles",
-                                        "--hop-cycles", "--band", "--from", "--to"};
-    int k = code - CLI_OPT_REFERENCE;
-    if (k < 0 || k > 6)
-        return cli_usage_error(cmd, "unknown option");
-    if (*seen & (1u << k))
-        return cli_usage_error(cmd, "%s given twice", names[k]);
-    *seen |= 1u << k;
-    switch (code) {
-    case CLI_OPT_REFERENCE: return cli_option_reference(cmd, text, p);
-    case CLI_OPT_HIGHPASS: return cli_option_highpass(cmd, text, p);
-    case CLI_OPT_WINDOW_CYCLES: /* the library's rows: the range the analysis checks */
-        return cli_option_param(cmd, "--window-cycles", ident_char_params_table,
-                                ident_char_params_table_n, "window_cycles", text, &p->chr);
-    case CLI_OPT_HOP_CYCLES:
-        return cli_option_param(cmd, "--hop-cycles", ident_char_params_table,
-                                ident_char_params_table_n, "hop_cycles", text, &p->chr);
-    case CLI_OPT_BAND:
-        if (parse_band(text, &p->chr.fit.band_lo_hz, &p->chr.fit.band_hi_hz) != 0)
-            return cli_usage_error(cmd, "--band: '%s' is not LO,HI in Hz with 0 < LO < HI",
-                                   text);
-        return -1;
-    case CLI_OPT_FROM: return cli_option_time(cmd, "--from", text, &range[0]);
-    case CLI_OPT_TO: return cli_option_time(cmd, "--to", text, &range[1]);
-    }
+    ident_analysis_params *p = (ident_analysis_params *)(void *)((char *)args + o->offset);
+    double lo, hi;
+    if (parse_band(text, &lo, &hi) != 0)
+        return cli_usage_error(cmd, "--band: '%s' is not LO,HI in Hz with 0 < LO < HI", text);
+    p->chr.fit.band_lo_hz = lo;
+    p->chr.fit.band_hi_hz = hi;
     return -1;
 }
 
-int cli_option_time(const char *cmd, const char *opt, const char *text, double *slot)
+void cli_show_band(const void *at, char *buf, size_t len)
 {
-    double v;
-    if (cli_parse_double(text, &v) != 0)
-        return cli_usage_error(cmd, "%s: '%s' is not a time in s", opt, text);
-    *slot = v;
-    return -1;
+    const ident_analysis_params *p = at;
+    snprintf(buf, len, "%g,%g", p->chr.fit.band_lo_hz, p->chr.fit.band_hi_hz);
 }
 
-int cli_check_highpass_band(const char *cmd, const ident_analysis_params *p)
+int cli_check_analysis(const char *cmd, const ident_analysis_params *p)
 {
+    if (!(p->chr.hop_cycles <= p->chr.window_cycles))
+        return cli_usage_error(cmd,
+                               "--hop-cycles %g: must be at most the window (--window-cycles "
+                               "%g)",
+                               p->chr.hop_cycles, p->chr.window_cycles);
     double hp = p->motion.highpass_hz, lo = p->chr.fit.band_lo_hz;
     if (hp >= lo)
         return cli_usage_error(cmd,

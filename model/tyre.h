@@ -25,6 +25,7 @@
 #include <stddef.h>
 
 #include "common/common.h"
+#include "common/params.h"
 
 /*
  * Linear tyre models of the seed thesis, chapter 4, as data: every model is
@@ -127,6 +128,12 @@ typedef struct model_tyre_params {
     double moreland_c_v;
     double moreland_k_v;
 } model_tyre_params;
+
+/* The parameter table (common/params.h): one row per field a user sets
+ * (key, unit, range, help; NAN "not given" where the field allows it).
+ * `shimmy circles` reads its options and their ranges from it. */
+extern const shimmy_param model_tyre_params_table[];
+extern const size_t model_tyre_params_table_n;
 
 /* Sets a, sigma, t_p (m) and every other field to its default (NAN/0/3/2). */
 void model_tyre_params_init(model_tyre_params *p, double a, double sigma, double t_p);

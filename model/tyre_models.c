@@ -13,6 +13,7 @@
  * formulas are kept in the tests as the oracle for that algebra.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -550,6 +551,47 @@ void model_tyre_params_init(model_tyre_params *p, double a, double sigma, double
     p->moreland_c_v = NAN;
     p->moreland_k_v = 0.0;
 }
+
+#define TROW(key, unit, type, field, lo, hi, flags, help)                                 \
+    {key, unit, SHIMMY_P_##type, offsetof(model_tyre_params, field), lo, hi, flags, 0, help}
+#define T_GT0 SHIMMY_P_LO_OPEN
+#define T_NAN SHIMMY_P_NAN_OK
+
+/* One row per user-settable field (defaults: model_tyre_params_init). */
+const shimmy_param model_tyre_params_table[] = {
+    TROW("a_m", "m", DOUBLE, a, 0, INFINITY, T_GT0 | T_NAN, "half contact length a"),
+    TROW("sigma_m", "m", DOUBLE, sigma, 0, INFINITY, T_GT0 | T_NAN, "relaxation length sigma"),
+    TROW("t_p_m", "m", DOUBLE, t_p, 0, INFINITY, T_NAN, "pneumatic trail t_p"),
+    TROW("cfa", "N/rad", DOUBLE, cfa, 0, INFINITY, T_GT0 | T_NAN,
+         "cornering stiffness C_f,alpha"),
+    TROW("v", "m/s", DOUBLE, v, 0, INFINITY, T_GT0 | T_NAN, "forward speed"),
+    TROW("smiley_n", "", INT, smiley_n, 1, MODEL_TYRE_MAX_ORDER, 0,
+         "Smiley Taylor order (eq. 4.34)"),
+    TROW("kluiters_n", "", INT, kluiters_n, 1, MODEL_TYRE_MAX_ORDER, 0,
+         "Kluiters Pade order (eq. 4.46-4.47)"),
+    TROW("rogers_eps", "m", DOUBLE, rogers_eps, -INFINITY, INFINITY, 0,
+         "Rogers' turn-slip parameter epsilon (eq. 4.53)"),
+    TROW("keldysh_p_alpha", "1/m^2", DOUBLE, keldysh_p_alpha, 0, INFINITY, T_GT0 | T_NAN,
+         "Keldysh p_alpha (default eq. 4.68)"),
+    TROW("keldysh_p_beta", "1/m", DOUBLE, keldysh_p_beta, 0, INFINITY, T_GT0 | T_NAN,
+         "Keldysh p_beta (default eq. 4.68)"),
+    TROW("keldysh_c_v", "N/m", DOUBLE, keldysh_c_v, 0, INFINITY, T_GT0 | T_NAN,
+         "Keldysh lateral stiffness c_v"),
+    TROW("keldysh_c_beta", "N m/rad", DOUBLE, keldysh_c_beta, 0, INFINITY, T_NAN,
+         "Keldysh yaw stiffness c_beta"),
+    TROW("keldysh_k_v", "N s/m", DOUBLE, keldysh_k_v, 0, INFINITY, 0,
+         "Keldysh lateral damping k_v"),
+    TROW("keldysh_k_beta", "N m s/rad", DOUBLE, keldysh_k_beta, 0, INFINITY, 0,
+         "Keldysh yaw damping k_beta"),
+    TROW("moreland_tau", "s", DOUBLE, moreland_tau, 0, INFINITY, T_NAN,
+         "Moreland tyre time constant (default eq. 4.81)"),
+    TROW("moreland_c_v", "N/m", DOUBLE, moreland_c_v, 0, INFINITY, T_GT0 | T_NAN,
+         "Moreland lateral stiffness c_v (default eq. 4.68 or 4.82)"),
+    TROW("moreland_k_v", "N s/m", DOUBLE, moreland_k_v, 0, INFINITY, 0,
+         "Moreland lateral damping k_v"),
+};
+const size_t model_tyre_params_table_n =
+    sizeof model_tyre_params_table / sizeof model_tyre_params_table[0];
 
 shimmy_status model_tyre_bind(model_tyre *t, model_tyre_model id,
                               const model_tyre_params *p, char *err, size_t errlen)

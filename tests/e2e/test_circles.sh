@@ -89,17 +89,17 @@ expect_error "circles: unwritable output is an error" 1 "no/such/dir" \
 expect_error "circles: no arguments" 2 "required" circles
 # an out-of-range model parameter is a usage error with the library's range
 expect_error "circles: --smiley-n beyond the library's order range" 2 \
-    "smiley n = 100: the order must be 1..16" \
+    "--smiley-n: 100: must be in \\[1, 16\\]" \
     circles --a 0.085 --sigma 3a --tp 0.5a --lambda 50a --smiley-n 100 -o "$T/x.csv"
-expect_error "circles: negative a" 2 "--a -0.085: must be > 0" \
+expect_error "circles: negative a" 2 "--a: -0.085 m: must be > 0 \\(half contact length a\\)" \
     circles --a -0.085 --sigma 3a --tp 0.5a --lambda 50a -o "$T/x.csv"
-expect_error "circles: sigma = 0" 2 "--sigma 0a: must be > 0" \
+expect_error "circles: sigma = 0" 2 "--sigma: 0a = 0 m: must be > 0" \
     circles --a 0.085 --sigma 0a --tp 0.5a --lambda 50a -o "$T/x.csv"
-expect_error "circles: negative sigma" 2 "--sigma -3a: must be > 0" \
+expect_error "circles: negative sigma" 2 "--sigma: -3a = -0.255 m: must be > 0" \
     circles --a 0.085 --sigma -3a --tp 0.5a --lambda 50a -o "$T/x.csv"
-expect_error "circles: negative t_p" 2 "--tp -0.1a: must be >= 0" \
+expect_error "circles: negative t_p" 2 "--tp: -0.1a = -0.0085 m: must be >= 0" \
     circles --a 0.085 --sigma 3a --tp -0.1a --lambda 50a -o "$T/x.csv"
-expect_error "circles: negative wavelength" 2 "--lambda -50a: must be > 0" \
+expect_error "circles: negative wavelength" 2 "--lambda: -50a = -4.25 m: must be > 0" \
     circles $BASE --lambda 50a,-50a -o "$T/x.csv"
 expect_error "circles: malformed wavelength list" 2 "--lambda '50a,,60a'" \
     circles $BASE --lambda 50a,,60a -o "$T/x.csv"
@@ -115,7 +115,7 @@ expect_error "circles: malformed point" 2 "--point '5a': expected ETA,XI" \
     circles $BASE --lambda 50a --point 5a -o "$T/x.csv"
 expect_error "circles: unknown option" 2 "unknown option '--sigmaa'" \
     circles --sigmaa 3a
-expect_error "circles: option without value" 2 "-o needs a value" \
+expect_error "circles: option without value" 2 "option '-o' needs a value" \
     circles $BASE --lambda 50a -o
 expect_error "circles: other extensions" 2 "must end in .csv" \
     circles $BASE --lambda 50a -o "$T/x.txt"
@@ -123,7 +123,7 @@ expect_error "circles: companions need a file" 2 "give -o a file name" \
     circles $BASE --lambda 50a --bode -o -
 expect_error "circles: tau needs a speed" 2 "moreland: moreland tau makes the model speed dependent" \
     circles $BASE --lambda 50a --moreland-tau 0.01 -o "$T/x.csv"
-expect_error "circles: bad order" 2 "--kluiters-n '0'" \
+expect_error "circles: bad order" 2 "--kluiters-n: 0: must be in \\[1, 16\\]" \
     circles $BASE --lambda 50a --kluiters-n 0 -o "$T/x.csv"
 if [ ! -e "$T/x.csv" ]; then ok "circles: nothing written on a usage error"
 else fail "circles: nothing written on a usage error"; fi

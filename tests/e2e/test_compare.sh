@@ -65,7 +65,7 @@ expect_error "compare with one input" 2 "expected MEASURED and SIMULATED \(got 1
     compare "$R" --gear "$G" -o "$T/x"
 expect_error "compare without --gear" 2 "--gear GEAR is required" compare "$R" "$R" -o "$T/x"
 expect_error "compare without -o" 2 "expected -o OUTDIR" compare "$R" "$R" --gear "$G"
-expect_error "compare: --shift not a number" 2 "--shift: 'soon' is not a time in seconds" \
+expect_error "compare: --shift not a number" 2 "--shift: 'soon' is not a number" \
     compare "$R" "$R" --gear "$G" -o "$T/x" --shift soon
 expect_error "compare: --shift twice" 2 "--shift" \
     compare "$R" "$R" --gear "$G" -o "$T/x" --shift 1 --shift 2

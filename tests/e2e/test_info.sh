@@ -9,9 +9,9 @@ expect_error "info with two recordings" 2 "expected one RECORDING, got 'a.csv' a
     info a.csv b.csv
 expect_error "info with an unknown option" 2 "shimmy info: unknown option '--frobnicate'" \
     info a.csv --frobnicate
-expect_error "info --gear without a file" 2 "shimmy info: --gear needs a GEAR file" \
+expect_error "info --gear without a file" 2 "shimmy info: option '--gear' needs a value" \
     info a.csv --gear
-expect_error "info --gear= empty" 2 "shimmy info: --gear needs a GEAR file" info a.csv --gear=
+expect_error "info --gear= empty" 2 "shimmy info: option '--gear' needs a value" info a.csv --gear=
 expect_error "info --gear twice" 2 "shimmy info: --gear given twice" \
     info a.csv --gear x.gear --gear y.gear
 expect_error "usage errors suggest --help" 2 "Try 'shimmy info --help'" info

@@ -236,7 +236,7 @@ grep -Eq '^oom,.*,error,.*(out of memory|signal|out-of-memory|AddressSanitizer)'
 # ----------------------------------------------------- bad invocations --
 expect_error "usage: shard K >= N" 2 "--shard: '3/3' is not K/N" screen "$M" -o "$T/X" --shard 3/3
 expect_error "usage: --merge with --shard" 2 "without --shard" screen "$M" -o "$T/X" --merge --shard 0/2
-expect_error "usage: -j 0" 2 "-j: '0'" screen "$M" -o "$T/X" -j 0
+expect_error "usage: -j 0" 2 "-j: 0: must be in \\[1, 1024\\]" screen "$M" -o "$T/X" -j 0
 expect_error "usage: no -o" 2 "expected -o CAMPAIGN_DIR" screen "$M"
 printf 'id,recording,gear\na,x.csv,x.gear\nb,y.csv,y.gear\na,z.csv,z.gear\n' > "$T/dup.csv"
 expect_error "manifest: repeated id names both lines" 1 "dup.csv:4: id 'a' repeats line 2" \
