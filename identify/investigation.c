@@ -144,12 +144,10 @@ static json_t *landing_json(const ident_landing *L, const ident_landing_params *
         bad |= json_object_set_new(spin, name, num_or_null(L->t_spinup_s[k]));
     }
     bad |= json_object_set_new(o, "t_spinup_s", spin);
-    bad |= json_object_set_new(set, "strut_threshold_m", json_real(lp->strut_threshold_m));
-    bad |= json_object_set_new(set, "min_air_s", json_real(lp->min_air_s));
-    bad |= json_object_set_new(set, "wheel_fraction", json_real(lp->wheel_fraction));
-    bad |= json_object_set_new(set, "spinup_fraction", json_real(lp->spinup_fraction));
-    bad |= json_object_set_new(set, "hold_s", json_real(lp->hold_s));
-    bad |= json_object_set_new(set, "v_min_mps", json_real(lp->v_min_mps));
+    for (size_t i = 0; i < ident_landing_params_table_n; i++) /* the rows: their keys */
+        bad |= json_object_set_new(set, ident_landing_params_table[i].key,
+                                   json_real(shimmy_param_get(&ident_landing_params_table[i],
+                                                              lp)));
     bad |= json_object_set_new(o, "settings", set);
     if (bad) {
         json_decref(o);

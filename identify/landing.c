@@ -4,6 +4,7 @@
 #include "identify/identify.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #define TWO_PI 6.28318530717958647692
@@ -17,6 +18,26 @@ void ident_landing_params_init(ident_landing_params *p)
     p->hold_s = 0.01;
     p->v_min_mps = 2.0;
 }
+
+#define ROW(key, unit, field, lo, hi, flags, help)                                         \
+    {key, unit, SHIMMY_P_DOUBLE, offsetof(ident_landing_params, field), lo, hi, flags, 0, help}
+
+/* In the order of the summary's landing.settings. */
+const shimmy_param ident_landing_params_table[] = {
+    ROW("strut_threshold_m", "m", strut_threshold_m, 0, INFINITY, SHIMMY_P_LO_OPEN,
+        "on the ground: strut deflection above this"),
+    ROW("min_air_s", "s", min_air_s, 0, INFINITY, 0,
+        "lift-off: the strut below its threshold at least this long"),
+    ROW("wheel_fraction", "", wheel_fraction, 0, 1, SHIMMY_P_LO_OPEN | SHIMMY_P_HI_OPEN,
+        "on the ground: a wheel's rim speed above this fraction of V (below spinup_fraction)"),
+    ROW("spinup_fraction", "", spinup_fraction, 0, 1, SHIMMY_P_LO_OPEN,
+        "spin-up: the rim speed reaches this fraction of V"),
+    ROW("hold_s", "s", hold_s, 0, INFINITY, 0, "every condition held at least this long"),
+    ROW("v_min_mps", "m/s", v_min_mps, 0, INFINITY, SHIMMY_P_LO_OPEN,
+        "wheel conditions only where the ground speed is above this"),
+};
+const size_t ident_landing_params_table_n =
+    sizeof ident_landing_params_table / sizeof ident_landing_params_table[0];
 
 /* A condition "margin > 0" on the samples: the strut deflection above its
  * threshold (wheel == NULL), or a wheel's rim speed above frac x V. */
@@ -74,22 +95,16 @@ static double crossing(const cond *c, const double *t, size_t i)
 
 static shimmy_status check(const ident_landing_params *p, char *err, size_t errlen)
 {
-    if (!(p->strut_threshold_m > 0.0) || !isfinite(p->strut_threshold_m))
-        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                           "landing: strut_threshold_m = %g must be > 0", p->strut_threshold_m);
-    if (!(p->min_air_s >= 0.0) || !(p->hold_s >= 0.0) || !isfinite(p->min_air_s) ||
-        !isfinite(p->hold_s))
-        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                           "landing: min_air_s = %g and hold_s = %g must be >= 0",
-                           p->min_air_s, p->hold_s);
-    if (!(p->spinup_fraction > 0.0 && p->spinup_fraction <= 1.0) ||
-        !(p->wheel_fraction > 0.0 && p->wheel_fraction < p->spinup_fraction))
+    /* every field against its row; then what depends on two fields */
+    shimmy_status st = shimmy_param_check(ident_landing_params_table,
+                                          ident_landing_params_table_n, p, "landing", err,
+                                          errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    if (!(p->wheel_fraction < p->spinup_fraction))
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "landing: need 0 < wheel_fraction (%g) < spinup_fraction (%g) <= 1",
                            p->wheel_fraction, p->spinup_fraction);
-    if (!(p->v_min_mps > 0.0) || !isfinite(p->v_min_mps))
-        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                           "landing: v_min_mps = %g must be > 0", p->v_min_mps);
     return SHIMMY_OK;
 }
 

@@ -51,6 +51,12 @@ typedef struct ident_landing_params {
 
 void ident_landing_params_init(ident_landing_params *p);
 
+/* The fields of ident_landing_params as rows (common/params.h): key (the
+ * summary's landing.settings key), unit, range, help. The landing check,
+ * the summary's settings and the report's settings list read them. */
+extern const shimmy_param ident_landing_params_table[];
+extern const size_t ident_landing_params_table_n;
+
 /* Result (plain struct, no memory owned). Times in s; NAN = not found. */
 typedef struct ident_landing {
     double t_touchdown_s;      /* first contact, NAN: none in the record */

@@ -36,6 +36,7 @@
 #include <errno.h>
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdarg.h>
 #include <errno.h>
 #include <iconv.h>
@@ -69,6 +70,46 @@ enum { L_LOADED, L_ROLLING, L_SIGMA, L_TP, N_LENGTHS };
 static const char *const length_label[N_LENGTHS] = {
     "[gear] loaded_radius", "[gear] rolling_radius", "[tyre] relaxation_length",
     "[tyre] pneumatic_trail"};
+
+#define GROW(key, unit, type, field, lo, hi, flags, help)                                  \
+    {key, unit, SHIMMY_P_##type, offsetof(ingest_gear, field), lo, hi, flags, 0, help}
+const shimmy_param ingest_gear_params_table[] = {
+    GROW("rate", "Hz", DOUBLE, rate_hz, 0, INFINITY, SHIMMY_P_LO_OPEN, "[recording] sample rate"),
+    GROW("loaded_radius", "m", DOUBLE, loaded_radius_m, 0, INFINITY, SHIMMY_P_LO_OPEN,
+         "[gear] loaded radius R"),
+    GROW("rolling_radius", "m", DOUBLE, rolling_radius_m, 0, INFINITY, SHIMMY_P_LO_OPEN,
+         "[gear] rolling radius R_e"),
+    GROW("piston_area", "m^2", DOUBLE, piston_area_m2, 0, INFINITY, SHIMMY_P_LO_OPEN,
+         "[gear] strut piston area A0"),
+    GROW("wheels_per_strut", "", INT, wheels_per_strut, 1, 64, 0,
+         "[gear] wheels sharing the strut load"),
+    GROW("precharge_pressure", "Pa", DOUBLE, precharge_pressure_pa, 0, INFINITY,
+         SHIMMY_P_LO_OPEN, "[gear] eq. 5.1 precharge pressure P0 (absolute)"),
+    GROW("initial_gas_volume", "m^3", DOUBLE, initial_gas_volume_m3, 0, INFINITY,
+         SHIMMY_P_LO_OPEN, "[gear] eq. 5.1 gas volume V0"),
+    GROW("polytropic_exponent", "", DOUBLE, polytropic_exponent, 1, 2, 0,
+         "[gear] eq. 5.1 polytropic exponent n (1 isothermal)"),
+    GROW("ambient_pressure", "Pa", DOUBLE, ambient_pressure_pa, 0, INFINITY, 0,
+         "[gear] eq. 5.1 ambient pressure P_b"),
+    GROW("half_contact_length", "m", DOUBLE, half_contact_length_m, 0, INFINITY,
+         SHIMMY_P_LO_OPEN, "[tyre] half contact length a"),
+    GROW("relaxation_length", "m", DOUBLE, relaxation_length_m, 0, INFINITY, SHIMMY_P_LO_OPEN,
+         "[tyre] relaxation length sigma"),
+    GROW("pneumatic_trail", "m", DOUBLE, pneumatic_trail_m, 0, INFINITY, 0,
+         "[tyre] pneumatic trail t_p (0: Moreland's model)"),
+    GROW("unloaded_radius", "m", DOUBLE, unloaded_radius_m, 0, INFINITY, SHIMMY_P_LO_OPEN,
+         "[tyre] unloaded radius R0"),
+    GROW("vertical_stiffness", "N/m", DOUBLE, vertical_stiffness_npm, 0, INFINITY,
+         SHIMMY_P_LO_OPEN, "[tyre] vertical stiffness c_z"),
+};
+const size_t ingest_gear_params_table_n =
+    sizeof ingest_gear_params_table / sizeof ingest_gear_params_table[0];
+
+/* The row of a numeric key (ingest_gear_params_table). */
+static const shimmy_param *key_row(const char *key)
+{
+    return shimmy_param_find(ingest_gear_params_table, ingest_gear_params_table_n, key);
+}
 
 /* A vector whose squared norm is within this of 1 is taken as already unit
  * length and kept bit for bit, so that written axes read back identically
@@ -360,11 +401,13 @@ static int set_length(parser *p, int which, const char *label, const char *value
 
 /* Tyre-load keys: a plain number in SI within [lo, hi] (lo excluded when
  * lo_open), written to *dest. */
-static int set_number(parser *p, const char *label, const char *value, double lo,
-                      int lo_open, double hi, const char *what, double *dest)
+/* A number checked against the row of its key (label and what: the message). */
+static int set_number(parser *p, const char *label, const char *value, const char *key,
+                      const char *what, double *dest)
 {
     double v;
-    if (parse_number(value, &v) != 0 || (lo_open ? !(v > lo) : !(v >= lo)) || !(v <= hi))
+    const shimmy_param *row = key_row(key);
+    if (parse_number(value, &v) != 0 || row == NULL || !shimmy_param_valid(row, v))
         return fail(p, p->line, SHIMMY_ERR_FORMAT, "%s: '%s' is not %s", label, value,
                     what);
     *dest = v;
@@ -377,11 +420,11 @@ static int strut_key(parser *p, int k, const char *value)
     ingest_gear *g = p->gear;
     switch (k) {
     case K_PISTON:
-        return set_number(p, "[gear] piston_area", value, 0.0, 1, HUGE_VAL,
+        return set_number(p, "[gear] piston_area", value, "piston_area",
                           "an area > 0 in m^2", &g->piston_area_m2);
     case K_WHEELS: {
         double v = NAN;
-        if (!set_number(p, "[gear] wheels_per_strut", value, 1.0, 0, 64.0,
+        if (!set_number(p, "[gear] wheels_per_strut", value, "wheels_per_strut",
                         "a whole number of wheels, 1 to 64", &v))
             return 0;
         if (v != floor(v))
@@ -393,16 +436,16 @@ static int strut_key(parser *p, int k, const char *value)
         return 1;
     }
     case K_P0:
-        return set_number(p, "[gear] precharge_pressure", value, 0.0, 1, HUGE_VAL,
+        return set_number(p, "[gear] precharge_pressure", value, "precharge_pressure",
                           "a pressure > 0 in Pa (absolute)", &g->precharge_pressure_pa);
     case K_V0:
-        return set_number(p, "[gear] initial_gas_volume", value, 0.0, 1, HUGE_VAL,
+        return set_number(p, "[gear] initial_gas_volume", value, "initial_gas_volume",
                           "a volume > 0 in m^3", &g->initial_gas_volume_m3);
     case K_NPOLY:
-        return set_number(p, "[gear] polytropic_exponent", value, 1.0, 0, 2.0,
+        return set_number(p, "[gear] polytropic_exponent", value, "polytropic_exponent",
                           "a number from 1 (isothermal) to 2", &g->polytropic_exponent);
     default:
-        return set_number(p, "[gear] ambient_pressure", value, 0.0, 0, HUGE_VAL,
+        return set_number(p, "[gear] ambient_pressure", value, "ambient_pressure",
                           "a pressure >= 0 in Pa", &g->ambient_pressure_pa);
     }
 }
@@ -445,7 +488,7 @@ static int fixed_key(parser *p, int sec, const char *name, const char *value)
                             "[recording] give either time or rate, not both "
                             "(time at line %u)",
                             p->key_line[sec][K_TIME]);
-            if (parse_number(value, &v) != 0 || !(v > 0.0))
+            if (parse_number(value, &v) != 0 || !shimmy_param_valid(key_row("rate"), v))
                 return fail(p, p->line, SHIMMY_ERR_FORMAT,
                             "[recording] rate: '%s' is not a sample rate "
                             "(a number > 0, in Hz)",
@@ -522,18 +565,19 @@ static int fixed_key(parser *p, int sec, const char *name, const char *value)
     if (sec == SEC_GEAR && k != K_LOADED && k != K_ROLLING)
         return strut_key(p, k, value);
     if (sec == SEC_TYRE && k == K_R0)
-        return set_number(p, "[tyre] unloaded_radius", value, 0.0, 1, HUGE_VAL,
+        return set_number(p, "[tyre] unloaded_radius", value, "unloaded_radius",
                           "a length > 0 in m (R0; not a multiple of a)",
                           &g->unloaded_radius_m);
     if (sec == SEC_TYRE && k == K_CZ)
-        return set_number(p, "[tyre] vertical_stiffness", value, 0.0, 1, HUGE_VAL,
+        return set_number(p, "[tyre] vertical_stiffness", value, "vertical_stiffness",
                           "a stiffness > 0 in N/m", &g->vertical_stiffness_npm);
     if (sec == SEC_GEAR)
         return set_length(p, k == K_LOADED ? L_LOADED : L_ROLLING,
                           k == K_LOADED ? "[gear] loaded_radius" : "[gear] rolling_radius",
                           value);
     if (k == K_A) {
-        if (parse_number(value, &v) != 0 || !(v > 0.0))
+        if (parse_number(value, &v) != 0 ||
+            !shimmy_param_valid(key_row("half_contact_length"), v))
             return fail(p, p->line, SHIMMY_ERR_FORMAT,
                         "[tyre] half_contact_length: '%s' is not a length > 0 in m "
                         "(a itself cannot be a multiple of a)",
@@ -746,11 +790,17 @@ static void finish(parser *p)
             break;
         }
         double m = mult ? v * a : v; /* NAN: a comes from the strut load */
-        /* The trail may be zero (Moreland's model) but no length is negative. */
+        /* The trail may be zero (Moreland's model) but no length is negative:
+         * the rows say so (ingest_gear_params_table). */
+        static const char *const keys[N_LENGTHS] = {"loaded_radius", "rolling_radius",
+                                                    "relaxation_length", "pneumatic_trail"};
+        const shimmy_param *row = key_row(keys[i]);
         double chk = isfinite(m) ? m : v;
-        if (i == L_TP ? !(chk >= 0.0) : !(chk > 0.0)) {
+        if (!shimmy_param_valid(row, chk)) {
+            char range[96];
+            shimmy_param_range_text(row, range, sizeof range);
             fail(p, p->len_line[i], SHIMMY_ERR_FORMAT, "%s = %s must be %s", length_label[i],
-                 p->len_text[i], i == L_TP ? ">= 0" : "> 0");
+                 p->len_text[i], range);
             break;
         }
         *dest[i] = m;

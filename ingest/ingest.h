@@ -18,6 +18,7 @@
 #include <stddef.h>
 
 #include "common/common.h"
+#include "common/params.h"
 
 /* ---------------------------------------------------------------- model -- */
 
@@ -424,6 +425,13 @@ void ingest_gear_release(ingest_gear *gear);
 ingest_gear_channel *ingest_gear_add_channel(ingest_gear *gear, const char *name,
                                              ingest_role role, char *err,
                                              size_t errlen);
+
+/* The gear file's numeric [recording], [gear] and [tyre] keys as rows
+ * (common/params.h) over ingest_gear: key as in the file
+ * ("relaxation_length"), unit, valid range, help. ingest_gear_read checks
+ * every such key against its row. */
+extern const shimmy_param ingest_gear_params_table[];
+extern const size_t ingest_gear_params_table_n;
 
 /* Parses a gear file (INI). Unknown sections or keys, bad numbers, positions
  * or axes, roles without the position or axis they need, duplicates: errors

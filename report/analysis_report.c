@@ -7,6 +7,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,6 +25,26 @@ void report_analysis_params_init(report_analysis_params *p)
     p->max_event_figures = 6;
 }
 
+#define ROW(key, unit, type, field, lo, hi, flags, help)                                   \
+    {key, unit, SHIMMY_P_##type, offsetof(report_analysis_params, field), lo, hi, flags, 0,     \
+     help}
+const shimmy_param report_analysis_params_table[] = {
+    ROW("spec_segment_s", "s", DOUBLE, spec_segment_s, 0, INFINITY, SHIMMY_P_LO_OPEN,
+        "spectrogram: Hann segment length (rounded up to a fast FFT size)"),
+    ROW("spec_overlap", "", DOUBLE, spec_overlap, 0, 1, SHIMMY_P_HI_OPEN,
+        "spectrogram: overlap fraction of the segments"),
+    ROW("spec_range_db", "dB", DOUBLE, spec_range_db, 0, INFINITY, SHIMMY_P_LO_OPEN,
+        "spectrogram: largest colour range, from the 5th percentile up"),
+    ROW("plot_columns", "", SIZE, plot_columns, 100, INFINITY, 0,
+        "long series drawn as min/max of this many time bins"),
+    ROW("event_margin_s", "s", DOUBLE, event_margin_s, 0, INFINITY, 0,
+        "shown before and after the events in the time figures"),
+    ROW("max_event_figures", "", SIZE, max_event_figures, 1, INFINITY, 0,
+        "stability plots for at most this many events"),
+};
+const size_t report_analysis_params_table_n =
+    sizeof report_analysis_params_table / sizeof report_analysis_params_table[0];
+
 static shimmy_status check_input(const report_analysis *in, const report_analysis_params *p,
                                  char *err, size_t errlen)
 {
@@ -36,16 +57,8 @@ static shimmy_status check_input(const report_analysis *in, const report_analysi
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "report: the analysis has no motion (%zu samples)",
                            in->an->motion.n);
-    if (!(p->spec_segment_s > 0.0) || !(p->spec_overlap >= 0.0 && p->spec_overlap < 1.0) ||
-        !(p->spec_range_db > 0.0) || p->plot_columns < 100 || !(p->event_margin_s >= 0.0) ||
-        p->max_event_figures < 1)
-        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                           "report: bad presentation settings (spectrogram segment %g s, "
-                           "overlap %g, range %g dB, %zu plot columns, margin %g s, %zu event "
-                           "figures)",
-                           p->spec_segment_s, p->spec_overlap, p->spec_range_db,
-                           p->plot_columns, p->event_margin_s, p->max_event_figures);
-    return SHIMMY_OK;
+    return shimmy_param_check(report_analysis_params_table, report_analysis_params_table_n, p,
+                              "report", err, errlen);
 }
 
 /* ------------------------------------------------------------- text -- */
@@ -367,6 +380,19 @@ static void kv(kvs *k, const char *key, const char *value)
         k->kv[k->n++] = (report_kv){key, value};
 }
 
+/* One entry per row of a parameter table (common/params.h): the row's help,
+ * then its value, unit and key, "not given" for a NAN that means so. */
+static void kv_rows(kvs *k, ra_arena *a, const shimmy_param *t, size_t n, const void *obj)
+{
+    for (size_t i = 0; i < n; i++) {
+        double v = shimmy_param_get(&t[i], obj);
+        kv(k, t[i].help,
+           isnan(v) ? ra_printf(a, "not given (%s)", t[i].key)
+                    : ra_printf(a, "%.4g%s%s (%s)", v, t[i].unit[0] ? " " : "", t[i].unit,
+                                t[i].key));
+    }
+}
+
 /* "Predicted against measured": the main event and the model's modes at its
  * speed (f, damping, eta, xi, lambda). */
 static shimmy_status prediction_table(report_doc *doc, ra_arena *a, const report_analysis *in,
@@ -497,21 +523,12 @@ static shimmy_status settings(report_doc *doc, ra_arena *a, const report_analysi
     kv(&k, "windows counted",
        ra_printf(a, "%zu, of which %zu usable and %zu with an oscillation", r->n_windows,
                  r->n_usable, r->n_present));
-    kv(&k, "oscillation present",
-       ra_printf(a, "yaw amplitude >= %.3g deg and joint R² >= %.2g; events of >= %zu windows; "
-                    "speed >= %.3g m/s",
-                 SHIMMY_DEG_PER_RAD * cp->min_amp_psi_rad, cp->min_r2, cp->min_event_windows,
-                 cp->v_min_mps));
-    kv(&k, "growth",
-       ra_printf(a, "envelope fit over the longest run of >= %zu windows with ln-residual RMS "
-                    "<= %.3g; damped when growth <= %.3g 1/s",
-                 cp->growth_min_windows, cp->growth_rms_tol, cp->growth_threshold_per_s));
-    kv(&k, "forced check",
-       ra_printf(a, "f within %.3g %% of harmonic 1-%d of a wheel's rotation (wheels above "
-                    "%.3g Hz) in >= %.0f %% of the windows",
-                 100.0 * cp->lock_tol, cp->lock_harmonics, cp->wheel_min_hz,
-                 100.0 * cp->lock_fraction));
     kv(&k, "reference tyre model", model_tyre_model_title(cp->reference));
+    TRY(report_doc_kvlist(doc, k.kv, k.n, err, errlen));
+    /* the settings themselves: the rows of the library's table */
+    k.n = 0;
+    TRY(report_doc_heading(doc, 2, "Characteristics settings", err, errlen));
+    kv_rows(&k, a, ident_char_params_table, ident_char_params_table_n, cp);
     TRY(report_doc_kvlist(doc, k.kv, k.n, err, errlen));
 
     k.n = 0;
@@ -531,20 +548,8 @@ static shimmy_status settings(report_doc *doc, ra_arena *a, const report_analysi
 
     k.n = 0;
     TRY(report_doc_heading(doc, 2, "Landing events and figures", err, errlen));
-    kv(&k, "on the ground (strut)",
-       ra_printf(a, "deflection > %.3g mm, held %.3g s; lift-off when below for %.3g s",
-                 1e3 * lp.strut_threshold_m, lp.hold_s, lp.min_air_s));
-    kv(&k, "on the ground (wheel)",
-       ra_printf(a, "rim speed > %.0f %% of V (V > %.3g m/s)", 100.0 * lp.wheel_fraction,
-                 lp.v_min_mps));
-    kv(&k, "spin-up", ra_printf(a, "rim speed reaches %.0f %% of V", 100.0 * lp.spinup_fraction));
-    kv(&k, "spectrogram",
-       ra_printf(a, "Hann segments of %.3g s (rounded up to a fast FFT size), %.0f %% overlap, "
-                    "colours from the 5th percentile to the maximum (at most %.3g dB)",
-                 p->spec_segment_s, 100.0 * p->spec_overlap, p->spec_range_db));
-    kv(&k, "plotting",
-       ra_printf(a, "series longer than %zu points drawn as min/max per bin of %zu bins",
-                 2 * p->plot_columns, p->plot_columns));
+    kv_rows(&k, a, ident_landing_params_table, ident_landing_params_table_n, &lp);
+    kv_rows(&k, a, report_analysis_params_table, report_analysis_params_table_n, p);
     TRY(report_doc_kvlist(doc, k.kv, k.n, err, errlen));
     return a->oom ? NOMEM(err, errlen) : SHIMMY_OK;
 }

@@ -436,6 +436,11 @@ typedef struct report_analysis_params {
 
 void report_analysis_params_init(report_analysis_params *p);
 
+/* Its fields as rows (common/params.h): the report checks them and lists
+ * them in its settings. */
+extern const shimmy_param report_analysis_params_table[];
+extern const size_t report_analysis_params_table_n;
+
 /* What the report is made of (all borrowed). */
 typedef struct report_analysis {
     const char *recording_path;   /* as given by the user (shown only) */

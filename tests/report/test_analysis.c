@@ -200,12 +200,12 @@ static void bad_input_is_named(void **state)
     assert_int_equal(report_analysis_write(&in, &p, "build", err, sizeof err),
                      SHIMMY_ERR_INVALID);
     print_message("bad settings: %s\n", err);
-    assert_non_null(strstr(err, "10 plot columns"));
+    assert_non_null(strstr(err, "report: plot_columns = 10: must be >= 100"));
     report_analysis_params_init(&p);
     p.spec_overlap = 1.0;
     assert_int_equal(report_analysis_write(&in, &p, "build", err, sizeof err),
                      SHIMMY_ERR_INVALID);
-    assert_non_null(strstr(err, "overlap 1"));
+    assert_non_null(strstr(err, "report: spec_overlap = 1: must be in [0, 1)"));
     assert_int_equal(report_analysis_write(&in, NULL, "build/no/such/dir", err, sizeof err),
                      SHIMMY_ERR_IO);
     print_message("unwritable: %s\n", err);
