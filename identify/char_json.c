@@ -128,11 +128,18 @@ static json_t *settings_json(const ident_char_params *p)
     }
     json_object_set_new(o, "reference_model",
                         json_string(model_tyre_model_name(p->reference)));
-    json_object_set_new(o, "tyre",
-                        json_pack("{s:o, s:o, s:o, s:b, s:b}", "a_m", num(p->tyre.a),
-                                  "sigma_m", num(p->tyre.sigma), "t_p_m", num(p->tyre.t_p),
-                                  "sigma_follows_a", p->sigma_follows_a, "t_p_follows_a",
-                                  p->t_p_follows_a));
+    /* a, sigma, t_p: the rows of the tyre table (model/tyre.h), by key */
+    json_t *tyre = json_object();
+    static const char *const tyre_keys[] = {"a_m", "sigma_m", "t_p_m"};
+    for (size_t i = 0; tyre != NULL && i < 3; i++) {
+        const shimmy_param *row = shimmy_param_find(model_tyre_params_table,
+                                                    model_tyre_params_table_n, tyre_keys[i]);
+        json_object_set_new(tyre, tyre_keys[i],
+                            num(row ? shimmy_param_get(row, &p->tyre) : NAN));
+    }
+    json_object_set_new(tyre, "sigma_follows_a", json_boolean(p->sigma_follows_a));
+    json_object_set_new(tyre, "t_p_follows_a", json_boolean(p->t_p_follows_a));
+    json_object_set_new(o, "tyre", tyre);
     json_object_set_new(o, "box",
                         json_pack("{s:f, s:f, s:I, s:f, s:f, s:I}", "sigma_min_over_a",
                                   p->box.sigma_min, "sigma_max_over_a", p->box.sigma_max,
