@@ -140,7 +140,7 @@ static int parse_args(int argc, char **argv, screen_args *a)
     if (a->merge && a->shard_given)
         return cli_usage_error(CMD, "--merge reads every shard's results: give it without "
                                     "--shard, after the shards have run");
-    return -1;
+    return cli_check_analysis(CMD, &a->p.analysis); /* as identify and analyse */
 }
 
 /* Progress and failed entries on stderr. */
