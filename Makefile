@@ -138,6 +138,9 @@ $(BUILD)/tests/test_%: $$(call test_objs,$$*) $(BUILD)/tests/%_main.o $(TEST_SUP
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIBSHIMMY) -lcmocka $(ALL_LDLIBS)
 
+# tests/cli/ tests the command layer's option parser: its objects, without main.
+$(BUILD)/tests/test_cli: $(filter-out $(BUILD)/obj/cli/main.o,$(CLI_OBJS))
+
 tests: $(SHIMMY) $(TEST_BINS)
 
 # Benchmark programs: tests/bench/bench_<name>.c -> build/bench/bench_<name>.
