@@ -32,12 +32,16 @@ typedef struct circles_args {
 
 #define TYRE(name, kind, key, metavar, help)                                                \
     CLI_OPT_PARAM(name, kind, circles_args, p, model_tyre_params_table, key, metavar, help)
+/* a length ("0.085", "3a") checked against the tyre table's row after a is known */
+#define LENGTH(name, field, key, metavar, help)                                             \
+    {name, 0, CLI_ARG_STRING, 0, offsetof(circles_args, field), model_tyre_params_table,     \
+     &model_tyre_params_table_n, key, NULL, NULL, NULL, metavar, help}
 static const cli_opt options[] = {
-    CLI_OPT_STR("a", 0, STRING, 0, circles_args, a, "M", "half contact length a (m, > 0), required"),
-    CLI_OPT_STR("sigma", 0, STRING, 0, circles_args, sigma, "S", "relaxation length (> 0), required"),
-    CLI_OPT_STR("tp", 0, STRING, 0, circles_args, tp, "T",
-                "pneumatic trail (>= 0), required; segel uses the string's\n"
-                "own (eq. 4.23) and says so"),
+    LENGTH("a", a, "a_m", "M", "half contact length a in m, required"),
+    LENGTH("sigma", sigma, "sigma_m", "S", "relaxation length, required"),
+    LENGTH("tp", tp, "t_p_m", "T",
+           "pneumatic trail, required; segel uses the string's\n"
+           "own (eq. 4.23) and says so"),
     CLI_OPT_STR("lambda", 0, LIST, 0, circles_args, lambda, "L,...", "wavelengths (> 0), required"),
     CLI_OPT_STR("models", 0, LIST, 0, circles_args, models, "LIST",
                 "all (default) or a comma-separated list of:\n"
@@ -55,8 +59,7 @@ static const cli_opt options[] = {
          "stiffness and damping overrides below"),
     TYRE("smiley-n", INT, "smiley_n", "N", "Smiley Taylor order"),
     TYRE("kluiters-n", INT, "kluiters_n", "N", "Kluiters Pade order (eq. 4.47)"),
-    CLI_OPT_STR("rogers-eps", 0, STRING, 0, circles_args, rogers_eps, "L",
-                "Rogers' epsilon (length, default 0)"),
+    LENGTH("rogers-eps", rogers_eps, "rogers_eps", "L", "Rogers' epsilon (a length, default 0)"),
     TYRE("moreland-tau", DOUBLE, "moreland_tau", "S", "tyre time constant (default eq. 4.81)"),
     TYRE("moreland-cv", DOUBLE, "moreland_c_v", "K",
          "lateral stiffness c_v (default C_fa/(sigma+a) with\n"

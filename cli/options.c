@@ -17,8 +17,6 @@ const shimmy_param cli_row_shift_s = {"shift_s", "s", SHIMMY_P_DOUBLE, 0, -INFIN
 
 const shimmy_param *cli_opt_row(const cli_opt *o)
 {
-    if (o->kind != CLI_ARG_DOUBLE && o->kind != CLI_ARG_INT)
-        return NULL;
     if (o->row != NULL)
         return o->row;
     if (o->table == NULL || o->table_n == NULL || o->key == NULL)
@@ -254,8 +252,10 @@ void cli_print_options(FILE *out, const cli_spec *s, const void *args)
         }
         char note[192] = "";
         const shimmy_param *row = cli_opt_row(o);
-        if (row != NULL)
-            row_note(row, args ? (const char *)args + o->offset : NULL, note, sizeof note);
+        int number = o->kind == CLI_ARG_DOUBLE || o->kind == CLI_ARG_INT;
+        if (row != NULL) /* the default only where the value is the row's field */
+            row_note(row, args && number ? (const char *)args + o->offset : NULL, note,
+                     sizeof note);
         else if (o->show != NULL && args != NULL) {
             char def[96];
             o->show((const char *)args + o->offset, def, sizeof def);

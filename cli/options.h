@@ -75,7 +75,9 @@ typedef struct cli_opt {
     size_t offset;     /* where the value goes in the command's args (see kind) */
     /* The row of a number (DOUBLE, INT): the library's, found by key in a
      * parameter table (table, table_n, key), or the command's own (row) for
-     * a number no library function checks (--from, -j). */
+     * a number no library function checks (--from, -j). A STRING option may
+     * name a row too, for a value its command converts and then checks
+     * against the row (circles' "3a" lengths): the help shows its range. */
     const shimmy_param *table;
     const size_t *table_n;
     const char *key;
@@ -132,8 +134,8 @@ typedef struct cli_args {
  */
 int cli_parse(const cli_spec *s, int argc, char **argv, void *args, cli_args *pos);
 
-/* The row of a number option (NULL for other kinds, or when the key is not
- * in its table: a programming error that cli_parse reports). */
+/* The row of an option (NULL when it has none, or when the key is not in
+ * its table: for a number a programming error that cli_parse reports). */
 const shimmy_param *cli_opt_row(const cli_opt *o);
 
 /* "--name" or, when the option has one, "-o" (as in the messages). */
