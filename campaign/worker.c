@@ -3,6 +3,7 @@
  * characteristics, verdict) into summary.json and characteristics.csv, or,
  * with the report, `shimmy analyse` exec'd into the entry's folder. */
 #include "campaign/campaign_internal.h"
+#include "ingest/survey.h"
 
 #include <jansson.h>
 #include <signal.h>
@@ -113,14 +114,9 @@ void campaign_worker_run(const campaign_entry *e, const char *tmp, const campaig
     ingest_gear_init(&gear);
     ingest_recording_init(&rec);
     ident_analysis_init(&an);
-    shimmy_status st = ingest_gear_read(e->gear_path, &gear, err, sizeof err);
-    if (st == SHIMMY_OK) {
-        ingest_read_options opt;
-        ingest_gear_read_options(&gear, &opt);
-        st = ingest_read(e->recording_path, &opt, &rec, err, sizeof err);
-    }
-    if (st == SHIMMY_OK)
-        st = ingest_gear_apply(&gear, &rec, err, sizeof err);
+    /* the one load path of every command (gear file, parts, unit conversion) */
+    shimmy_status st =
+        ingest_load(e->recording_path, e->gear_path, &gear, &rec, err, sizeof err);
     /* the screen's parallelism is across entries: each worker's filter
      * threads share the cores with the other workers (results do not
      * depend on the thread count) */

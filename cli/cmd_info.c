@@ -141,6 +141,11 @@ static void print_text(const info_data *d)
     const ingest_recording *rec = &d->rec;
     printf("recording: %s (%s%s%s)\n", d->path, ingest_format_name(rec->format),
            rec->format_detail ? ", " : "", rec->format_detail ? rec->format_detail : "");
+    for (size_t i = 0; i < rec->n_parts; i++) {
+        char part[1024];
+        ingest_part_describe(&rec->parts[i], part, sizeof part);
+        printf("  file %zu: %s\n", i + 1, part);
+    }
     for (size_t i = 0; i < rec->n_timebases; i++) {
         const ingest_timebase *tb = &rec->timebases[i];
         const ingest_time_result *tr = &d->survey.time[i];

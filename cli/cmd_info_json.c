@@ -159,6 +159,23 @@ int cli_info_print_json(const info_data *d)
                              str_or_null(rec->format_detail), "version", SHIMMY_VERSION,
                              "settings", settings, "timebases", tbs, "channels", chans,
                              "notes", notes);
+    if (root != NULL && rec->n_parts > 0) {
+        /* the files the recording was assembled from ([recording] files, file =) */
+        json_t *parts = json_array();
+        for (size_t i = 0; i < rec->n_parts; i++) {
+            const ingest_part *p = &rec->parts[i];
+            json_array_append_new(
+                parts, json_pack("{s:s, s:s, s:o, s:I, s:f, s:o, s:o, s:I}", "path", p->path,
+                                 "format", ingest_format_name(p->format), "channels",
+                                 str_or_null(p->channels), "samples", (json_int_t)p->n,
+                                 "rate_hz", p->rate_hz, "t_first_s",
+                                 isfinite(p->t_first_s) ? json_real(p->t_first_s) : json_null(),
+                                 "t_last_s",
+                                 isfinite(p->t_last_s) ? json_real(p->t_last_s) : json_null(),
+                                 "rows_before", (json_int_t)p->rows_before));
+        }
+        json_object_set_new(root, "parts", parts);
+    }
     if (root != NULL && d->have_gear)
         json_object_set_new(root, "gear", gear_json(d));
     if (d->have_gear) {

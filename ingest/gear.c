@@ -29,7 +29,11 @@ void ingest_gear_release(ingest_gear *gear)
     for (size_t i = 0; i < gear->n_channels; i++) {
         free(gear->channels[i].name);
         free(gear->channels[i].unit);
+        free(gear->channels[i].file);
     }
+    for (size_t i = 0; i < gear->n_files; i++)
+        free(gear->files[i]);
+    free(gear->files);
     free(gear->channels);
     free(gear->used_names);
     free(gear->path);

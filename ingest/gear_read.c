@@ -3,7 +3,7 @@
  *
  * The format is documented for users in README.md ("The gear file"). In short:
  *
- *   [recording]  time = NAME  |  rate = HZ [start = S]
+ *   [recording]  time = NAME  |  rate = HZ [start = S], files = PART PART ...
  *   [gear]       loaded_radius = LENGTH, rolling_radius = LENGTH,
  *                piston_area = M2, wheels_per_strut = N, precharge_pressure = PA,
  *                initial_gas_volume = M3, polytropic_exponent = N,
@@ -11,7 +11,7 @@
  *   [tyre]       half_contact_length = M, relaxation_length = LENGTH,
  *                pneumatic_trail = LENGTH, unloaded_radius = M,
  *                vertical_stiffness = N/M
- *   [channel NAME]  role, position = X Y Z, axis, unit, scale, offset
+ *   [channel NAME]  role, position = X Y Z, axis, unit, scale, offset, file
  *
  * LENGTH is metres or a multiple of the half contact length a ("3a", "0.5a",
  * "a"); a may come later in the file, so these are resolved at the end.
@@ -48,7 +48,7 @@ enum section { SEC_NONE, SEC_RECORDING, SEC_GEAR, SEC_TYRE, SEC_CHANNEL, SEC_CAS
 /* Keys of the fixed sections, by section; index = bit in `seen`. */
 static const char *const recording_keys[] = {"time",     "rate",      "start",
                                              "skip_lines", "delimiter", "decimal",
-                                             "encoding", "time_format", NULL};
+                                             "encoding", "time_format", "files", NULL};
 static const char *const gear_keys[] = {"loaded_radius",      "rolling_radius",
                                         "piston_area",        "wheels_per_strut",
                                         "precharge_pressure", "initial_gas_volume",
@@ -58,11 +58,12 @@ static const char *const tyre_keys[] = {"half_contact_length", "relaxation_lengt
                                         "pneumatic_trail",     "unloaded_radius",
                                         "vertical_stiffness",  NULL};
 static const char *const channel_keys[] = {"role", "unit", "position", "axis",
-                                           "scale", "offset", NULL};
-enum { K_TIME, K_RATE, K_START, K_SKIP, K_DELIM, K_DECIMAL, K_ENCODING, K_TIME_FORMAT };
+                                           "scale", "offset", "file", NULL};
+enum { K_TIME, K_RATE, K_START, K_SKIP, K_DELIM, K_DECIMAL, K_ENCODING, K_TIME_FORMAT,
+       K_FILES };
 enum { K_LOADED, K_ROLLING, K_PISTON, K_WHEELS, K_P0, K_V0, K_NPOLY, K_PB, N_GEAR_KEYS };
 enum { K_A, K_SIGMA, K_TP, K_R0, K_CZ };
-enum { K_ROLE, K_UNIT, K_POSITION, K_AXIS, K_SCALE, K_OFFSET };
+enum { K_ROLE, K_UNIT, K_POSITION, K_AXIS, K_SCALE, K_OFFSET, K_FILE };
 
 /* Lengths that may be given as multiples of a: resolved in finish(). */
 enum { L_LOADED, L_ROLLING, L_SIGMA, L_TP, N_LENGTHS };
@@ -407,6 +408,56 @@ static int strut_key(parser *p, int k, const char *value)
     }
 }
 
+/* `files = a.csv "part two.csv" ...`: names separated by blanks, a name
+ * with blanks in double quotes. Each name once. */
+static int parse_files(parser *p, const char *value)
+{
+    ingest_gear *g = p->gear;
+    const char *s = value;
+    for (;;) {
+        while (is_blank(*s))
+            s++;
+        if (*s == '\0')
+            break;
+        const char *b = s, *e;
+        if (*s == '"') {
+            b = ++s;
+            e = strchr(s, '"');
+            if (e == NULL)
+                return fail(p, p->line, SHIMMY_ERR_FORMAT,
+                            "[recording] files: a quote (\") is not closed");
+            s = e + 1;
+        } else {
+            while (*s != '\0' && !is_blank(*s))
+                s++;
+            e = s;
+        }
+        if (e == b)
+            return fail(p, p->line, SHIMMY_ERR_FORMAT, "[recording] files: an empty name");
+        char **f = realloc(g->files, (g->n_files + 1) * sizeof *f);
+        if (f == NULL)
+            return fail(p, p->line, SHIMMY_ERR_NOMEM, "out of memory");
+        g->files = f;
+        char *name = malloc((size_t)(e - b) + 1);
+        if (name == NULL)
+            return fail(p, p->line, SHIMMY_ERR_NOMEM, "out of memory");
+        memcpy(name, b, (size_t)(e - b));
+        name[e - b] = '\0';
+        for (size_t i = 0; i < g->n_files; i++)
+            if (strcmp(g->files[i], name) == 0) {
+                int r = fail(p, p->line, SHIMMY_ERR_FORMAT,
+                             "[recording] files: '%s' is listed twice", name);
+                free(name);
+                return r;
+            }
+        g->files[g->n_files++] = name;
+    }
+    if (g->n_files == 0)
+        return fail(p, p->line, SHIMMY_ERR_FORMAT, "[recording] files: no file names");
+    g->files_line = p->line;
+    return 1;
+}
+
 static int fixed_key(parser *p, int sec, const char *name, const char *value)
 {
     const char *const *keys = sec == SEC_RECORDING ? recording_keys
@@ -511,6 +562,8 @@ static int fixed_key(parser *p, int sec, const char *name, const char *value)
                         "unix_ms, unix_us, unix_ns, iso8601, time_of_day, day_of_year",
                         value);
         }
+        case K_FILES:
+            return parse_files(p, value);
         default:
             if (parse_number(value, &v) != 0)
                 return fail(p, p->line, SHIMMY_ERR_FORMAT,
@@ -620,6 +673,10 @@ static int channel_key(parser *p, const char *name, const char *value)
         gc->has_axis = 1;
         return 1;
     }
+    case K_FILE:
+        gc->file = shimmy_strdup(value);
+        gc->file_line = p->line;
+        return gc->file ? 1 : fail(p, p->line, SHIMMY_ERR_NOMEM, "out of memory");
     case K_SCALE:
         if (parse_number(value, &v) != 0 || !(v > 0.0))
             return fail(p, p->line, SHIMMY_ERR_FORMAT,

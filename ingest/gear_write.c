@@ -83,6 +83,17 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "%s: wheels_per_strut %u is not 1 to 64", path,
                            gear->wheels_per_strut);
+    size_t files_len = 8;
+    for (size_t i = 0; i < gear->n_files; i++) {
+        const char *f = gear->files[i];
+        files_len += strlen(f) + 3;
+        if (!text_ok(f) || strchr(f, '"') != NULL || files_len > MAX_LINE)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                               "%s: [recording] files: '%s' cannot be written to a gear "
+                               "file (a quote, a comment character after a blank, control "
+                               "characters, or the list too long)",
+                               path, f);
+    }
     for (size_t i = 0; i < gear->n_channels; i++) {
         const ingest_gear_channel *gc = &gear->channels[i];
         if (!text_ok(gc->name) || strlen(gc->name) + 10 > MAX_LINE)
@@ -99,6 +110,11 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
         if (gc->role == INGEST_ROLE_NONE)
             return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                                "%s: channel '%s' has no role", path, gc->name);
+        if (gc->file != NULL && (!text_ok(gc->file) || strlen(gc->file) + 7 > MAX_LINE))
+            return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
+                               "%s: channel '%s': file '%s' cannot be written to a gear "
+                               "file",
+                               path, gc->name, gc->file);
         if (!(gc->scale > 0.0) || !isfinite(gc->scale) || !isfinite(gc->offset))
             return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                                "%s: channel '%s': scale %g must be finite and > 0, offset "
@@ -131,7 +147,7 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
     fprintf(fp, "# Gear file for shimmy (format: README.md, section \"The gear file\"). "
                 "Lengths in m.\n");
     int reader = gear->skip_lines > 0 || gear->delimiter != 0 || gear->decimal != 0 ||
-                 gear->encoding != NULL || gear->time_format != NULL;
+                 gear->encoding != NULL || gear->time_format != NULL || gear->n_files > 0;
     if (gear->time_channel != NULL || gear->rate_hz > 0.0 || reader) {
         fprintf(fp, "[recording]\n");
         if (gear->time_channel != NULL)
@@ -155,6 +171,13 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
             fprintf(fp, "encoding = %s\n", gear->encoding);
         if (gear->time_format != NULL && text_ok(gear->time_format))
             fprintf(fp, "time_format = %s\n", gear->time_format);
+        if (gear->n_files > 0) {
+            fprintf(fp, "files =");
+            for (size_t i = 0; i < gear->n_files; i++)
+                fprintf(fp, strpbrk(gear->files[i], " \t") != NULL ? " \"%s\"" : " %s",
+                        gear->files[i]);
+            fprintf(fp, "\n");
+        }
     }
     /* [gear] and [tyre]: each number that is given (finite), in SI */
     const struct {
@@ -213,6 +236,8 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
             put_number(fp, "scale", gc->scale);
         if (gc->offset != 0.0)
             put_number(fp, "offset", gc->offset);
+        if (gc->file != NULL)
+            fprintf(fp, "file = %s\n", gc->file);
     }
     if (ferror(fp)) {
         shimmy_afile_abort(&af);

@@ -103,6 +103,21 @@ typedef enum ingest_format {
     INGEST_FORMAT_MAT_V73   /* HDF5 */
 } ingest_format;
 
+/* One file of a recording assembled from several (ingest_read_recording). */
+typedef struct ingest_part {
+    char *path;            /* the file as opened: gear file's folder + name (owned) */
+    ingest_format format;
+    char *channels;        /* NULL: a part of the whole recording ([recording]
+                              files); else the channels taken from it (`file =`),
+                              ", "-separated (owned) */
+    size_t n;              /* samples per channel in the file */
+    double rate_hz;        /* its sample rate (Hz; 0: no time) */
+    double t_first_s;      /* its first and last sample on the recording's */
+    double t_last_s;       /* time axis (s) */
+    size_t rows_before;    /* missing rows (NaN) inserted between the previous
+                              part and this one */
+} ingest_part;
+
 typedef struct ingest_recording {
     char *source_path;        /* file the recording was read from (owned) */
     ingest_format format;
@@ -115,6 +130,9 @@ typedef struct ingest_recording {
     char **notes;             /* things the reader skipped or repaired, one
                                  sentence each ("column 'Status' is text:
                                  skipped"); owned */
+    size_t n_parts;           /* files it was assembled from (0: one file,
+                                 source_path); parts[0] is source_path */
+    ingest_part *parts;       /* owned array */
 } ingest_recording;
 
 void ingest_recording_init(ingest_recording *rec);
@@ -348,6 +366,12 @@ typedef struct ingest_gear_channel {
     double offset;         /* in the channel's unit; default 0 */
     unsigned line;         /* line of the [channel ...] header in the gear file
                               (0 when built in memory) */
+    char *file;            /* `file =`: the channel is read from this file (as
+                              written, relative to the gear file's folder) and
+                              merged onto the recording's time grid
+                              (ingest_read_recording); NULL: from the
+                              recording itself (owned) */
+    unsigned file_line;    /* line of `file =`, 0 when none */
 } ingest_gear_channel;
 
 /* Keys of the optional [case] section, in this order: aircraft, flight,
@@ -378,6 +402,12 @@ typedef struct ingest_gear {
     char delimiter, decimal;
     char *encoding;
     char *time_format;
+    /* [recording] files: the parts of the recording in time order, as
+       written (relative to the gear file's folder); n_files 0: the recording
+       is the one file named on the command line (owned) */
+    char **files;
+    size_t n_files;
+    unsigned files_line;        /* line of `files =`, 0 when none */
     double loaded_radius_m;     /* [gear] loaded_radius R (m), NAN when absent */
     double rolling_radius_m;    /* [gear] rolling_radius R_e (m), NAN when absent */
     double half_contact_length_m; /* [tyre] a (m), NAN when absent */
@@ -438,6 +468,23 @@ shimmy_status ingest_gear_read(const char *path, ingest_gear *gear, char *err,
  * leading/trailing blanks, line breaks). Written atomically. */
 shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
                                 char *err, size_t errlen);
+
+/*
+ * Reads the recording that the gear file describes (gear NULL: rec_path as
+ * it is, ingest_read): one file, or the parts of `[recording] files`
+ * concatenated in time, plus the channels with `file =` merged onto the
+ * recording's fastest time base (ingest/assemble.c documents the rules).
+ * With `files`, rec_path must be one of the parts (as named on the command
+ * line). rec->parts lists the files read when there are several. rec must be
+ * initialised; on failure it is left released. Errors name the file and what
+ * differs (channel, unit, rate, order, overlap, time ranges).
+ */
+shimmy_status ingest_read_recording(const char *rec_path, const ingest_gear *gear,
+                                    ingest_recording *rec, char *err, size_t errlen);
+
+/* One line on a part: "p2.csv (csv, 7680 samples, 1024 Hz, 17.5 to 25 s)",
+ * and for `file =` parts the channels taken from it. */
+void ingest_part_describe(const ingest_part *part, char *buf, size_t len);
 
 /* Read options (time channel or rate, names used) for reading the recording
  * that this gear file describes. opt is initialised here; the returned

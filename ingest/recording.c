@@ -32,6 +32,11 @@ void ingest_recording_release(ingest_recording *rec)
     for (size_t i = 0; i < rec->n_notes; i++)
         free(rec->notes[i]);
     free(rec->notes);
+    for (size_t i = 0; i < rec->n_parts; i++) {
+        free(rec->parts[i].path);
+        free(rec->parts[i].channels);
+    }
+    free(rec->parts);
     free(rec->source_path);
     free(rec->format_detail);
     memset(rec, 0, sizeof *rec);

@@ -9,16 +9,13 @@
 shimmy_status ingest_load(const char *rec_path, const char *gear_path, ingest_gear *gear,
                           ingest_recording *rec, char *err, size_t errlen)
 {
-    ingest_read_options opt;
-    ingest_read_options_init(&opt);
     shimmy_status st = SHIMMY_OK;
     if (gear_path != NULL) {
         st = ingest_gear_read(gear_path, gear, err, errlen);
         if (st != SHIMMY_OK)
             return st;
-        ingest_gear_read_options(gear, &opt);
     }
-    st = ingest_read(rec_path, &opt, rec, err, errlen);
+    st = ingest_read_recording(rec_path, gear_path != NULL ? gear : NULL, rec, err, errlen);
     if (st == SHIMMY_OK && gear_path != NULL)
         st = ingest_gear_apply(gear, rec, err, errlen);
     return st;

@@ -18,7 +18,9 @@
 /*
  * Reads the gear file (gear_path; NULL: none, the recording is read as it
  * is), then the recording with the gear file's read options (time channel
- * or rate), then applies the gear file (its channels exist, units to SI).
+ * or rate) through ingest_read_recording (the parts of `[recording] files`,
+ * channels with `file =`), then applies the gear file (its channels exist,
+ * units to SI). Every command that analyses a recording loads it here.
  * gear and rec must be initialised; the caller releases them (also on
  * failure). Errors are those of ingest_gear_read, ingest_read and
  * ingest_gear_apply, each naming its file first.

@@ -520,6 +520,50 @@ static void tyre_load_keys(void **state)
     assert_non_null(strstr(f->err, "wheels_per_strut 0 is not 1 to 64"));
 }
 
+/* [recording] files and a channel's file: parsed as written (a quoted name
+ * with a blank), written back identically; a repeated part, an open quote
+ * and an empty list are errors naming the line. */
+static void files_and_channel_file(void **state)
+{
+    fixture *f = *state;
+    assert_int_equal(read_text(f, "[recording]\ntime = t\nfiles = a.csv \"part two.mat\"  "
+                                  "c.csv\n[channel GS]\nrole = ground_speed\nfile = "
+                                  "slow/gs.csv\n"),
+                     SHIMMY_OK);
+    assert_int_equal(f->gear.n_files, 3);
+    assert_string_equal(f->gear.files[0], "a.csv");
+    assert_string_equal(f->gear.files[1], "part two.mat");
+    assert_string_equal(f->gear.files[2], "c.csv");
+    assert_int_equal(f->gear.files_line, 3);
+    assert_string_equal(f->gear.channels[0].file, "slow/gs.csv");
+    assert_int_equal(f->gear.channels[0].file_line, 6);
+    char out[600];
+    snprintf(out, sizeof out, "%s/out.gear", f->dir);
+    assert_int_equal(ingest_gear_write(&f->gear, out, f->err, sizeof f->err), SHIMMY_OK);
+    ingest_gear back;
+    ingest_gear_init(&back);
+    assert_int_equal(ingest_gear_read(out, &back, f->err, sizeof f->err), SHIMMY_OK);
+    assert_same_gear(&f->gear, &back);
+    assert_int_equal(back.n_files, 3);
+    for (size_t i = 0; i < 3; i++)
+        assert_string_equal(back.files[i], f->gear.files[i]);
+    assert_string_equal(back.channels[0].file, "slow/gs.csv");
+    ingest_gear_release(&back);
+    static const struct {
+        const char *text, *message;
+    } bad[] = {
+        {"[recording]\nfiles = a.csv b.csv a.csv\n", ":2: [recording] files: 'a.csv' is listed twice"},
+        {"[recording]\nfiles = a.csv \"b.csv\n", ":2: [recording] files: a quote"},
+        {"[recording]\nfiles = \"\"\n", ":2: [recording] files: an empty name"},
+        {"[recording]\nfiles = a.csv\nfiles = b.csv\n", ":3: [recording] files is given twice"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        assert_int_not_equal(read_text(f, bad[i].text), SHIMMY_OK);
+        if (strstr(f->err, bad[i].message) == NULL)
+            fail_msg("case %zu: '%s', expected '%s'", i, f->err, bad[i].message);
+    }
+}
+
 static void role_names_round_trip(void **state)
 {
     (void)state;
@@ -547,6 +591,7 @@ int test_ingest_gear(void)
         cmocka_unit_test_setup_teardown(write_refuses_what_would_not_read_back, setup,
                                         teardown),
         cmocka_unit_test_setup_teardown(tyre_load_keys, setup, teardown),
+        cmocka_unit_test_setup_teardown(files_and_channel_file, setup, teardown),
         cmocka_unit_test(role_names_round_trip),
     };
     return cmocka_run_group_tests_name("ingest/gear", tests, NULL, NULL);
