@@ -166,13 +166,23 @@ static shimmy_status predict(const char *model_path, const ident_investigation *
     return SHIMMY_OK;
 }
 
-static void print_result(const ident_char_result *r, const prediction *pr, const char *out)
+static void print_result(const ident_char_result *r, const ident_motion_settings *ms,
+                         const prediction *pr, const char *out)
 {
+    /* absolute times: each event's wall-clock start, as identify prints it */
+    ingest_timebase tb;
+    memset(&tb, 0, sizeof tb);
+    tb.origin = ms->time_origin;
+    tb.origin_s = ms->time_origin_s;
     for (size_t e = 0; e < r->n_events; e++) {
         const ident_char_event *ev = &r->events[e];
-        printf("event %zu: %.2f-%.2f s: %s (f %.2f Hz, lambda %.2f m = %.1fa, eta %.3f m, "
+        char clock[64], at[80] = "";
+        ingest_timebase_clock(&tb, ev->t_start_s, clock, sizeof clock);
+        if (clock[0] != '\0')
+            snprintf(at, sizeof at, " (from %s)", clock);
+        printf("event %zu: %.2f-%.2f s%s: %s (f %.2f Hz, lambda %.2f m = %.1fa, eta %.3f m, "
                "xi %.0f deg, growth %+.2f 1/s)\n",
-               e + 1, ev->t_start_s, ev->t_end_s, ident_verdict_name(ev->verdict),
+               e + 1, ev->t_start_s, ev->t_end_s, at, ident_verdict_name(ev->verdict),
                ev->f_hz.median, ev->lambda_m.median, ev->lambda_over_a.median,
                ev->eta_m.median, ev->xi_deg.median, ev->growth_per_s);
         if (isfinite(ev->peak_psi_rad)) {
@@ -246,7 +256,7 @@ int cli_cmd_analyse(int argc, char **argv)
         shimmy_adir_abort(&dir);
     shimmy_progress_done("analyse");
     if (st == SHIMMY_OK) {
-        print_result(&inv.an.result, &pr, a.out);
+        print_result(&inv.an.result, &inv.an.motion.settings, &pr, a.out);
         cli_print_plausibility(stdout, &inv.an.plaus);
     } else
         cli_error("%s", err);

@@ -219,6 +219,16 @@ static void print_text(const info_data *d)
         else
             printf("%s\n", tr->jitter_flag ? "JITTER" : "ok");
     }
+    if (rec->n_events > 0) {
+        printf("\nevents of the recording:\n");
+        for (size_t i = 0; i < rec->n_events; i++) {
+            const ingest_event *ev = &rec->events[i];
+            char clock[64];
+            ingest_timebase_clock(&rec->timebases[ev->timebase], ev->t_s, clock, sizeof clock);
+            printf("  %.9g s%s%s%s: %s (column '%s', line %zu)\n", ev->t_s, clock[0] ? " (" : "",
+                   clock, clock[0] ? ")" : "", ev->label, ev->source, ev->line);
+        }
+    }
     if (rec->n_notes > 0) {
         printf("\nnotes:\n");
         for (size_t i = 0; i < rec->n_notes; i++)

@@ -159,6 +159,21 @@ int cli_info_print_json(const info_data *d)
                              str_or_null(rec->format_detail), "version", SHIMMY_VERSION,
                              "settings", settings, "timebases", tbs, "channels", chans,
                              "notes", notes);
+    if (root != NULL) {
+        /* the recording's own events: marker labels with their times */
+        json_t *evs = json_array();
+        for (size_t i = 0; i < rec->n_events; i++) {
+            const ingest_event *ev = &rec->events[i];
+            char clock[64];
+            ingest_timebase_clock(&rec->timebases[ev->timebase], ev->t_s, clock, sizeof clock);
+            json_array_append_new(evs, json_pack("{s:s, s:s, s:f, s:o, s:I}", "label",
+                                                 ev->label, "source", ev->source, "t_s",
+                                                 ev->t_s, "t_clock",
+                                                 clock[0] ? json_string(clock) : json_null(),
+                                                 "line", (json_int_t)ev->line));
+        }
+        json_object_set_new(root, "events", evs);
+    }
     if (root != NULL && rec->n_parts > 0) {
         /* the files the recording was assembled from ([recording] files, file =) */
         json_t *parts = json_array();

@@ -38,7 +38,33 @@ void ident_analysis_release(ident_analysis *a)
     free(a->a_m); /* tyre load */
     a->a_m = NULL;
     a->a_source[0] = '\0';
+    free(a->marks);
+    a->marks = NULL;
+    a->n_marks = 0;
     ident_plaus_init(&a->plaus);
+}
+
+/* The recording's events (marker labels) on the motion's time axis. */
+static shimmy_status copy_marks(const ingest_recording *rec, ident_analysis *out, char *err,
+                                size_t errlen)
+{
+    if (rec->n_events == 0)
+        return SHIMMY_OK;
+    out->marks = calloc(rec->n_events, sizeof *out->marks);
+    if (out->marks == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    const ident_motion_settings *ms = &out->motion.settings;
+    for (size_t i = 0; i < rec->n_events; i++) {
+        const ingest_event *ev = &rec->events[i];
+        const ingest_timebase *tb = &rec->timebases[ev->timebase];
+        ident_mark *m = &out->marks[out->n_marks++];
+        snprintf(m->label, sizeof m->label, "%s", ev->label);
+        snprintf(m->source, sizeof m->source, "%s", ev->source);
+        m->t_s = ev->t_s + (tb->origin == ms->time_origin ? tb->origin_s - ms->time_origin_s
+                                                          : 0.0);
+        ingest_timebase_clock(tb, ev->t_s, m->clock, sizeof m->clock);
+    }
+    return SHIMMY_OK;
 }
 
 static void add_note(ident_analysis *a, const char *fmt, ...) SHIMMY_PRINTF(2, 3);
@@ -297,6 +323,8 @@ shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear 
         ident_plaus_recording(rec, gear, &p->plaus, &out->plaus);
     st = ident_motion_compute(rec, gear, &p->motion, &out->motion, err, errlen);
     if (st == SHIMMY_OK)
+        st = copy_marks(rec, out, err, errlen);
+    if (st == SHIMMY_OK)
         st = characterise(gear, p, rec->source_path, out, err, errlen);
     if (st == SHIMMY_OK && p->checks) {
         ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus);
@@ -401,6 +429,16 @@ json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_p
         json_object_set_new(json_array_get(events, e), "t_start_clock", json_string(c0));
         json_object_set_new(json_array_get(events, e), "t_end_clock", json_string(c1));
     }
+    /* the recording's own events: marker labels with their times */
+    json_t *marks = json_array();
+    for (size_t i = 0; i < a->n_marks; i++) {
+        const ident_mark *m = &a->marks[i];
+        json_array_append_new(marks, json_pack("{s:s, s:s, s:f, s:o}", "label", m->label,
+                                               "source", m->source, "t_s", m->t_s, "t_clock",
+                                               m->clock[0] ? json_string(m->clock)
+                                                           : json_null()));
+    }
+    json_object_set_new(root, "recording_events", marks);
     /* tyre load: where a came from */
     json_t *tyre = json_object_get(json_object_get(settings, "characteristics"), "tyre");
     if (tyre != NULL)

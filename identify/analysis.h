@@ -54,6 +54,16 @@ void ident_analysis_params_init(ident_analysis_params *p);
 
 #define IDENT_ANALYSIS_MAX_NOTES 8
 
+/* An event of the recording itself (a marker column's label,
+ * ingest_event), on the motion's time axis. */
+typedef struct ident_mark {
+    char label[64];   /* as written (cut at 63 bytes) */
+    char source[64];  /* the column it came from */
+    double t_s;       /* time (s), the axis of the motion and the windows */
+    char clock[40];   /* its wall-clock time (ingest_timebase_clock), "" for
+                         relative times */
+} ident_mark;
+
 /* Caller-owned result (ident_analysis_init / ident_analysis_release). */
 typedef struct ident_analysis {
     ident_plaus plaus;           /* plausibility checks, roll bound, axis
@@ -69,6 +79,9 @@ typedef struct ident_analysis {
                                          "parameters", or "strut load: ..." */
     double *a_m;                 /* motion.n values: a per sample (m) when from
                                     the strut load, else NULL (owned) */
+    size_t n_marks;              /* the recording's own events (marker labels),
+                                    in time order (summary: recording_events) */
+    ident_mark *marks;           /* owned array */
 } ident_analysis;
 
 void ident_analysis_init(ident_analysis *a);

@@ -132,6 +132,13 @@ static size_t main_base(const ingest_recording *rec)
     return best;
 }
 
+static shimmy_status add_event_copy(ingest_recording *rec, const ingest_event *ev, size_t b,
+                                    double t, char *err, size_t errlen)
+{
+    return ingest_recording_add_event(rec, ev->label, strlen(ev->label), ev->source, b, t,
+                                      ev->line, err, errlen);
+}
+
 /* ------------------------------------------------------ concatenation -- */
 
 /* Rows to insert between base ta (part a) and tb (part b, file bname),
@@ -345,6 +352,17 @@ static shimmy_status join(ingest_recording *acc, const char *aname, ingest_recor
                               pname, frac_max, aname);
     for (size_t i = 0; i < p->n_notes && st == SHIMMY_OK; i++)
         ingest_recording_note(acc, "%s: %s", pname, p->notes[i]);
+    /* the part's events, on the joined base's axis */
+    for (size_t i = 0; i < p->n_events && st == SHIMMY_OK; i++) {
+        const ingest_event *ev = &p->events[i];
+        size_t b = 0;
+        while (b < nb && map[b] != ev->timebase)
+            b++;
+        if (b == nb)
+            b = 0;
+        double d = p->timebases[ev->timebase].origin_s - acc->timebases[b].origin_s;
+        st = add_event_copy(acc, ev, b, ev->t_s + d, err, errlen);
+    }
     free(map);
     free(rows);
     return st;
@@ -520,6 +538,11 @@ static shimmy_status side_file(ingest_recording *rec, const ingest_gear *gear,
     }
     for (size_t i = 0; i < side.n_notes && st == SHIMMY_OK; i++)
         ingest_recording_note(rec, "%s: %s", path, side.notes[i]);
+    for (size_t i = 0; i < side.n_events && st == SHIMMY_OK; i++) {
+        const ingest_event *ev = &side.events[i];
+        double d = side.timebases[ev->timebase].origin_s - rec->timebases[mb].origin_s;
+        st = add_event_copy(rec, ev, mb, ev->t_s + d, err, errlen);
+    }
     ingest_recording_release(&side);
     free(names);
     free(list);

@@ -66,5 +66,17 @@ shimmy_status ingest_recording_crop(ingest_recording *rec, double from_s, double
         }
         tb->n = n;
     }
+    /* the recording's own events outside the range go with it */
+    size_t k = 0;
+    for (size_t i = 0; i < rec->n_events; i++) {
+        ingest_event *ev = &rec->events[i];
+        if (ev->t_s >= lo && ev->t_s <= hi)
+            rec->events[k++] = *ev;
+        else {
+            free(ev->label);
+            free(ev->source);
+        }
+    }
+    rec->n_events = k;
     return SHIMMY_OK;
 }

@@ -586,6 +586,7 @@ static shimmy_status add_time_base(csv_job *job, long tc, size_t *tb)
 typedef struct marker_scan {
     const csv_job *job;
     const ingest_timebase *tb;
+    size_t tb_index;
     size_t found;
     const char *name;
 } marker_scan;
@@ -606,6 +607,10 @@ static int marker_cell(void *ctx, size_t row, const char *text, size_t len, size
                                   : NAN;
         ingest_recording_note(m->job->rec, "marker '%.*s' in column '%s' at %.9g s (line %zu)",
                               (int)(len < 60 ? len : 60), text, m->name, t, line);
+        /* and an event of the recording (out of memory: the note stays) */
+        char e[8];
+        ingest_recording_add_event(m->job->rec, text, len, m->name, m->tb_index, t, line, e,
+                                   sizeof e);
     }
     return 0;
 }
@@ -615,21 +620,32 @@ static int marker_cell(void *ctx, size_t row, const char *text, size_t len, size
  * time), else skipped with a note. */
 static void note_mixed_column(csv_job *job, size_t c, size_t tb)
 {
-    marker_scan m = {.job = job, .tb = &job->rec->timebases[tb], .name = job->lay.names[c]};
+    marker_scan m = {.job = job, .tb = &job->rec->timebases[tb], .tb_index = tb,
+                     .name = job->lay.names[c]};
     size_t before = job->rec->n_notes;
     ingest_csv_read_column_text(job->fd, job->size, &job->lay, c, marker_cell, &m);
     if (m.found > 0 && m.found <= 20) {
         ingest_recording_note(job->rec,
                               "column %zu ('%s') holds numbers and %zu text label%s (first "
                               "'%s', line %zu); the gear file does not use it: kept as "
-                              "markers (the notes above), not as a channel",
+                              "markers (events of the recording), not as a channel",
                               c + 1, job->lay.names[c], m.found, m.found == 1 ? "" : "s",
                               job->data.text_example[c], job->data.text_line[c]);
         return;
     }
-    /* many labels: not a marker column; drop the label notes */
+    /* many labels: not a marker column; drop the label notes and events */
     while (job->rec->n_notes > before)
         free(job->rec->notes[--job->rec->n_notes]);
+    size_t k = 0, ne = job->rec->n_events; /* in time order: this column's anywhere */
+    for (size_t i = 0; i < ne; i++) {
+        ingest_event *ev = &job->rec->events[i];
+        if (strcmp(ev->source, job->lay.names[c]) == 0) {
+            free(ev->label);
+            free(ev->source);
+        } else
+            job->rec->events[k++] = *ev;
+    }
+    job->rec->n_events = k;
     ingest_recording_note(job->rec,
                           "column %zu ('%s') holds numbers and text ('%s', line %zu); the gear "
                           "file does not use it: skipped",

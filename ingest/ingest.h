@@ -103,6 +103,16 @@ typedef enum ingest_format {
     INGEST_FORMAT_MAT_V73   /* HDF5 */
 } ingest_format;
 
+/* An event of the recording itself: a label of a marker column (`0`, later
+ * `TD`) at the time of its row. */
+typedef struct ingest_event {
+    char *label;           /* the label as written (owned) */
+    char *source;          /* the column it came from (owned) */
+    size_t timebase;       /* the time base its time is on (for the origin) */
+    double t_s;            /* its time on that base's axis (s) */
+    size_t line;           /* line in the file (0: unknown) */
+} ingest_event;
+
 /* One file of a recording assembled from several (ingest_read_recording). */
 typedef struct ingest_part {
     char *path;            /* the file as opened: gear file's folder + name (owned) */
@@ -130,6 +140,8 @@ typedef struct ingest_recording {
     char **notes;             /* things the reader skipped or repaired, one
                                  sentence each ("column 'Status' is text:
                                  skipped"); owned */
+    size_t n_events;          /* labels of marker columns, in time order */
+    ingest_event *events;     /* owned array */
     size_t n_parts;           /* files it was assembled from (0: one file,
                                  source_path); parts[0] is source_path */
     ingest_part *parts;       /* owned array */
@@ -165,6 +177,12 @@ shimmy_status ingest_recording_add_channel(ingest_recording *rec, const char *na
 /* Appends a note (printf-style). Out of memory drops the note silently. */
 void ingest_recording_note(ingest_recording *rec, const char *fmt, ...)
     SHIMMY_PRINTF(2, 3);
+
+/* Adds an event (label: len bytes, at most 200 kept) at time t_s of base
+ * timebase, kept in time order. Errors: out of memory. */
+shimmy_status ingest_recording_add_event(ingest_recording *rec, const char *label, size_t len,
+                                         const char *source, size_t timebase, double t_s,
+                                         size_t line, char *err, size_t errlen);
 
 /* The channel with exactly this name, or NULL. */
 ingest_channel *ingest_find_channel(const ingest_recording *rec, const char *name);

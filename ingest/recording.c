@@ -32,6 +32,11 @@ void ingest_recording_release(ingest_recording *rec)
     for (size_t i = 0; i < rec->n_notes; i++)
         free(rec->notes[i]);
     free(rec->notes);
+    for (size_t i = 0; i < rec->n_events; i++) {
+        free(rec->events[i].label);
+        free(rec->events[i].source);
+    }
+    free(rec->events);
     for (size_t i = 0; i < rec->n_parts; i++) {
         free(rec->parts[i].path);
         free(rec->parts[i].channels);
@@ -134,6 +139,34 @@ void ingest_recording_note(ingest_recording *rec, const char *fmt, ...)
     char *copy = shimmy_strdup(buf);
     if (copy != NULL)
         notes[rec->n_notes++] = copy;
+}
+
+shimmy_status ingest_recording_add_event(ingest_recording *rec, const char *label, size_t len,
+                                         const char *source, size_t timebase, double t_s,
+                                         size_t line, char *err, size_t errlen)
+{
+    if (len > 200)
+        len = 200;
+    ingest_event *ev = realloc(rec->events, (rec->n_events + 1) * sizeof *ev);
+    if (ev == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    rec->events = ev;
+    char *l = malloc(len + 1), *s = shimmy_strdup(source ? source : "");
+    if (l == NULL || s == NULL) {
+        free(l);
+        free(s);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    }
+    memcpy(l, label, len);
+    l[len] = '\0';
+    size_t at = rec->n_events;
+    while (at > 0 && ev[at - 1].t_s > t_s)
+        at--;
+    memmove(ev + at + 1, ev + at, (rec->n_events - at) * sizeof *ev);
+    ev[at] = (ingest_event){.label = l, .source = s, .timebase = timebase, .t_s = t_s,
+                            .line = line};
+    rec->n_events++;
+    return SHIMMY_OK;
 }
 
 ingest_channel *ingest_find_channel(const ingest_recording *rec, const char *name)

@@ -254,6 +254,66 @@ static shimmy_status verdict_box(report_doc *doc, const report_analysis *in, cha
     return st;
 }
 
+/* One table of the events in time order: the oscillation events of the
+ * analysis (span, frequency, verdict) and the recording's own events (marker
+ * labels), each with its wall-clock time when the recording has absolute
+ * times. Nothing when there are neither. */
+static shimmy_status events_overview(report_doc *doc, ra_arena *a, const report_analysis *in,
+                                     char *err, size_t errlen)
+{
+    const ident_analysis *an = in->an;
+    const ident_char_result *r = &an->result;
+    size_t n = r->n_events + an->n_marks;
+    if (n == 0)
+        return SHIMMY_OK;
+    ingest_timebase tb;
+    memset(&tb, 0, sizeof tb);
+    tb.origin = an->motion.settings.time_origin;
+    tb.origin_s = an->motion.settings.time_origin_s;
+    int clock = tb.origin != INGEST_ORIGIN_RELATIVE;
+    enum { NC = 4 };
+    const char **cells = ra_alloc(a, n * NC * sizeof *cells);
+    if (cells == NULL)
+        return NOMEM(err, errlen);
+    size_t e = 0, m = 0;
+    for (size_t row = 0; row < n; row++) {
+        const char **c = cells + row * NC;
+        int take_event = e < r->n_events &&
+                         (m >= an->n_marks || r->events[e].t_start_s <= an->marks[m].t_s);
+        char buf[64];
+        if (take_event) {
+            const ident_char_event *ev = &r->events[e];
+            ingest_timebase_clock(&tb, ev->t_start_s, buf, sizeof buf);
+            c[0] = ra_printf(a, "%.2f-%.2f", ev->t_start_s, ev->t_end_s);
+            c[1] = clock ? ra_printf(a, "%s", buf) : "-";
+            c[2] = ra_printf(a, "event %zu (analysis)", e + 1);
+            c[3] = ra_printf(a, "%.2f Hz, %s", ev->f_hz.median, ident_verdict_name(ev->verdict));
+            e++;
+        } else {
+            const ident_mark *mk = &an->marks[m];
+            c[0] = ra_printf(a, "%.2f", mk->t_s);
+            c[1] = mk->clock[0] ? ra_printf(a, "%s", mk->clock) : "-";
+            c[2] = ra_printf(a, "recording: column %s", mk->source);
+            c[3] = ra_printf(a, "%s", mk->label);
+            m++;
+        }
+    }
+    static const char *const hdr[NC] = {"time (s)", "wall clock", "event", "what"};
+    static const report_align al[NC] = {REPORT_ALIGN_LEFT, REPORT_ALIGN_LEFT, REPORT_ALIGN_LEFT,
+                                        REPORT_ALIGN_LEFT};
+    report_table t = {
+        ra_printf(a,
+                  "Events in time order: the oscillation events the analysis found and the "
+                  "recording's own events (marker labels)%s.",
+                  clock ? "; wall clock from the recording's absolute times (start of each "
+                          "event)"
+                        : ""),
+        NC, n, hdr, cells, al, 0.0};
+    if (t.caption == NULL || a->oom)
+        return NOMEM(err, errlen);
+    return report_doc_table(doc, &t, err, errlen);
+}
+
 static shimmy_status event_table(report_doc *doc, ra_arena *a, const report_analysis *in,
                                  size_t e, char *err, size_t errlen)
 {
@@ -748,6 +808,7 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
             r->n_usable, r->n_windows);
         TRY(report_doc_paragraph(doc, why, err, errlen));
     }
+    TRY(events_overview(doc, a, in, err, errlen));
     for (size_t e = 0; e < r->n_events; e++) {
         const ident_char_event *ev = &r->events[e];
         TRY(report_doc_heading(doc, 2,

@@ -23,7 +23,11 @@ also the event speed V within 0.1 %). At the first rate the refusals are
 checked by their messages: parts at different rates, overlapping parts,
 parts out of order, a part without a channel, a channel's file whose times
 do not overlap the recording's, a channel's file faster than the recording,
-a recording argument that is not one of the parts.
+a recording argument that is not one of the parts. Also at the first rate:
+a marker column (0, TD, GEAR_UP) across Unix-time parts: the labels are
+events of the recording with their times and wall clock (summary
+recording_events, info --json events), and analyse's event line and the
+report's event table give the wall-clock start.
 
 Prints one line per check in the format of tests/e2e/lib.sh. Exit status 0
 when every check passed.
@@ -112,6 +116,82 @@ def check_refused(rec, gear, name, tag, expect):
               "got: %s" % (msg if got is None else "exit 0"))
 
 
+def clock_ms(t):
+    """The wall-clock text shimmy prints for time t (s) of the recording."""
+    a = rf.START + rf.dt.timedelta(seconds=float(t))
+    a = a.replace(microsecond=0) + rf.dt.timedelta(milliseconds=round(a.microsecond / 1000.0))
+    return a.strftime("%Y-%m-%dT%H:%M:%S.") + "%03dZ" % (a.microsecond // 1000)
+
+
+def markers(t, cols, rate, ref):
+    """A marker column (0, TD at 12.6 s, GEAR_UP at 19.0 s) in Unix-time
+    parts: the labels are events of the recording with their times and wall
+    clock in `info --json`, in the summary (recording_events), and the
+    analysis' printed event lines and the report's event table give the
+    wall-clock start."""
+    import json
+    import subprocess
+    heads = list(cols.keys())
+    n = len(t)
+    i_td, i_up = int(round(2.6 * rate)), int(round(9.0 * rate))
+    mk = np.full(n, "0", dtype=object)
+    mk[i_td], mk[i_up] = "TD", "GEAR_UP"
+    half = np.arange(n) < n // 2
+    names = []
+    for k, part in enumerate([half, ~half]):
+        nm = "mk%d_%d.csv" % (k + 1, rate)
+        lines = rf.fmt_rows(["%.6f" % x for x in t[part] + rf.EPOCH],
+                            {h: c[part] for h, c in cols.items()})
+        lines = [a + "," + m for a, m in zip(lines, mk[part])]
+        rf.write_text(os.path.join(rf.WORK, nm), ",".join(["time"] + heads + ["Marker"]), lines)
+        names.append(nm)
+    rec = os.path.join(rf.WORK, names[0])
+    gear = files_gear(names)
+    got = check_same(ref, rec, gear, "%g Hz: Unix-time parts with a marker column" % rate,
+                     "markers_%d" % rate)
+    if got is None:
+        return
+    origin = np.floor(rf.EPOCH + t[0])
+    want = [("TD", t[i_td]), ("GEAR_UP", t[i_up])]
+    ev = got.get("recording_events", [])
+    ok = len(ev) == 2 and all(
+        e["label"] == w[0] and e["source"] == "Marker" and
+        abs(e["t_s"] - (rf.EPOCH + w[1] - origin)) < 2e-6 and e["t_clock"] == clock_ms(w[1])
+        for e, w in zip(ev, want))
+    rf.report(ok, "%g Hz: the marker labels are events of the recording in the summary, with "
+              "times and wall clock (TD in the first part, GEAR_UP in the second)" % rate,
+              "got %s, want %s" % (ev, [(w[0], rf.EPOCH + w[1] - origin, clock_ms(w[1]))
+                                        for w in want]))
+    ts = got["events"][0]["t_start_s"] if got["events"] else float("nan")
+    rf.report(got["events"] and got["events"][0].get("t_start_clock") ==
+              clock_ms(ts + origin - rf.EPOCH),
+              "%g Hz: the summary's event has its wall-clock start" % rate,
+              str(got["events"][0] if got["events"] else None))
+    gp = os.path.join(rf.WORK, "markers_%d.gear" % rate)
+    p = subprocess.run([rf.SHIMMY, "info", rec, "--gear", gp, "--json"], capture_output=True,
+                       text=True)
+    ij = json.loads(p.stdout) if p.returncode == 0 else {}
+    ie = ij.get("events", [])
+    rf.report([e["label"] for e in ie] == ["TD", "GEAR_UP"] and
+              ie[1]["t_clock"] == clock_ms(want[1][1]),
+              "%g Hz: info --json lists the recording's events" % rate, p.stderr + str(ie))
+    out = os.path.join(rf.WORK, "markers_out_%d" % rate)
+    p = subprocess.run([rf.SHIMMY, "analyse", rec, "--gear", gp, "-o", out, "--force"],
+                       capture_output=True, text=True)
+    line = re.search(r"^event 1: [0-9.]+-[0-9.]+ s \(from ([0-9T:.Z-]+)\): shimmy", p.stdout,
+                     re.M)
+    rf.report(line is not None and line.group(1) == clock_ms(ts + origin - rf.EPOCH),
+              "%g Hz: analyse prints the event's wall-clock start" % rate,
+              p.stdout[:300] + p.stderr[-300:])
+    html = open(os.path.join(out, "report.html"), encoding="utf-8").read() \
+        if p.returncode == 0 else ""
+    ok = all(s in html for s in ["Events in time order", clock_ms(want[0][1]),
+                                 clock_ms(want[1][1]), "GEAR_UP",
+                                 clock_ms(ts + origin - rf.EPOCH)])
+    rf.report(ok, "%g Hz: the report's event table lists the marker events and the event, "
+              "with wall-clock times" % rate)
+
+
 def main():
     os.makedirs(rf.WORK, exist_ok=True)
     W = rf.WORK
@@ -177,6 +257,7 @@ def main():
                    "side_iso_%d" % rate, speed=True)
         if k != 0:
             continue
+        markers(t, cols, rate, ref)
         # ------------------------------------------------------ refusals --
         other = 1000.0 if rate != 1000.0 else 1024.0
         t2, cols2 = rf.base(other)
