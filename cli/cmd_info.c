@@ -19,7 +19,8 @@ static void usage(FILE *out)
     ingest_clip_params_init(&cp);
     ingest_time_params_init(&tp);
     fprintf(out,
-            "Usage: shimmy info RECORDING [--gear GEAR [-o LAYOUT.svg|.png|.pdf]] [--json]\n"
+            "Usage: shimmy info RECORDING [--gear GEAR [-o LAYOUT.svg|.png|.pdf] [analysis "
+            "options]] [--json]\n"
             "Lists the channels of a recording (CSV or MAT): unit, samples, rate,\n"
             "duration, min, max, mean, RMS, NaN count, suspected clipping (runs of at\n"
             "least %zu samples stuck at the channel's extreme) and time gaps (intervals\n"
@@ -30,6 +31,9 @@ static void usage(FILE *out)
             "               translation and yaw of the axle must be observable)\n"
             "  -o LAYOUT    with --gear: the sensor layout figure (plan and side view\n"
             "               of the gear frame, every sensor's position and axis)\n"
+            "  --reference MODEL, --highpass HZ, --window-cycles N, --hop-cycles N,\n"
+            "  --band LO,HI with --gear: identify's analysis options, for the\n"
+            "               identification check (default: identify's defaults)\n"
             "  --json       the same as JSON on stdout\n"
             "  -h, --help   this help\n"
             "\nExit status: 0 success, 1 input or processing error, 2 usage error.\n",
@@ -97,10 +101,11 @@ static int gather(info_data *d, const char *gear_path)
         ident_plaus_gear(&d->gear, &pp, &d->plaus);
         ident_plaus_recording(&d->rec, &d->gear, &pp, &d->plaus);
         /* the same checks as identify and motion: the identification runs
-         * (default settings), so "validation: ok" means the analysis will */
+         * (identify's settings, or the analysis options given), so
+         * "validation: ok" means the analysis will */
         ident_analysis an;
         ident_analysis_init(&an);
-        st = ident_analysis_run(&d->rec, &d->gear, NULL, &an, err, sizeof err);
+        st = ident_analysis_run(&d->rec, &d->gear, &d->analysis_params, &an, err, sizeof err);
         if (st == SHIMMY_OK) {
             d->analysis_events = an.result.n_events;
             snprintf(d->analysis_verdict, sizeof d->analysis_verdict, "%s",
@@ -285,10 +290,11 @@ static void print_text(const info_data *d)
                k == IDENT_LAYOUT_ACCELERATION ? "accelerometer" : "displacement-sensor",
                d->layout[k].n_sensors, text, d->layout[k].condition);
     }
+    const char *with = d->analysis_given ? "the analysis options given" : "the default settings";
     if (d->analysis_error[0] != '\0')
-        printf("identification: REFUSED with the default settings: %s\n", d->analysis_error);
+        printf("identification: REFUSED with %s: %s\n", with, d->analysis_error);
     else
-        printf("identification: runs with the default settings (%zu event%s, verdict %s)\n",
+        printf("identification: runs with %s (%zu event%s, verdict %s)\n", with,
                d->analysis_events, d->analysis_events == 1 ? "" : "s", d->analysis_verdict);
     for (size_t i = 0; i < d->plaus.n; i++)
         printf("plausibility: %s: %s\n", ident_plaus_level_name(d->plaus.items[i].level),
@@ -312,7 +318,11 @@ static void print_text(const info_data *d)
 int cli_cmd_info(int argc, char **argv)
 {
     const char *path = NULL, *gear_path = NULL, *layout_path = NULL;
-    int json = 0;
+    int json = 0, given = 0;
+    ident_analysis_params analysis;
+    ident_analysis_params_init(&analysis);
+    double range[2] = {NAN, NAN};
+    unsigned seen = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
@@ -332,6 +342,21 @@ int cli_cmd_info(int argc, char **argv)
             if (layout_path != NULL)
                 return cli_usage_error("info", "-o given twice");
             layout_path = argv[++i];
+        } else if (strcmp(a, "--reference") == 0 || strcmp(a, "--highpass") == 0 ||
+                   strcmp(a, "--window-cycles") == 0 || strcmp(a, "--hop-cycles") == 0 ||
+                   strcmp(a, "--band") == 0) {
+            /* identify's analysis options, for the identification check */
+            static const char *const opts[] = {"--reference", "--highpass", "--window-cycles",
+                                               "--hop-cycles", "--band"};
+            int code = CLI_OPT_REFERENCE;
+            while (strcmp(opts[code - CLI_OPT_REFERENCE], a) != 0)
+                code++;
+            if (i + 1 >= argc)
+                return cli_usage_error("info", "option '%s' needs a value", a);
+            int orc = cli_option_analysis("info", code, argv[++i], &analysis, range, &seen);
+            if (orc >= 0)
+                return orc;
+            given = 1;
         } else if (strncmp(a, "--gear=", 7) == 0) {
             if (gear_path != NULL)
                 return cli_usage_error("info", "--gear given twice");
@@ -351,6 +376,13 @@ int cli_cmd_info(int argc, char **argv)
     if (layout_path != NULL && gear_path == NULL)
         return cli_usage_error("info", "-o LAYOUT needs --gear GEAR (the layout figure shows "
                                        "the gear file's sensors)");
+    if (given && gear_path == NULL)
+        return cli_usage_error("info", "--reference, --highpass, --window-cycles, --hop-cycles "
+                                       "and --band need --gear GEAR (they set the "
+                                       "identification check)");
+    int hrc = given ? cli_check_highpass_band("info", &analysis) : -1;
+    if (hrc >= 0)
+        return hrc;
 
     info_data d;
     memset(&d, 0, sizeof d);
@@ -362,6 +394,8 @@ int cli_cmd_info(int argc, char **argv)
     ingest_survey_init(&d.survey);
     ident_plaus_init(&d.plaus);
     ident_layout_params_init(&d.layout_params);
+    d.analysis_params = analysis;
+    d.analysis_given = given;
     int rc = gather(&d, gear_path);
     if (rc == 0) {
         if (json)

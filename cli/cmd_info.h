@@ -27,6 +27,9 @@ typedef struct info_data {
                                   run as a check (default settings) */
     char analysis_verdict[32]; /* and its verdict */
     char analysis_error[SHIMMY_ERRLEN]; /* why it refused ("" when it ran) */
+    ident_analysis_params analysis_params; /* of that run: identify's defaults, or
+                                              --reference, --highpass, ... as given */
+    int analysis_given;        /* 1: an analysis option was given */
 } info_data;
 
 /* Writes the JSON document of `shimmy info --json` to stdout. Returns 0 on

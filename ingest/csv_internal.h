@@ -103,6 +103,9 @@ void ingest_csv_lexer_release(ingest_csv_lexer *lx);
  * within them (a long metadata block above it). */
 #define INGEST_CSV_HEAD_MAX ((size_t)64 << 20)
 
+/* "Channel N unit: U" lines of a metadata block kept, at most. */
+#define INGEST_CSV_META_UNITS 64
+
 /* What the first lines of a file say about the rest. */
 typedef struct ingest_csv_layout {
     unsigned char delim;     /* ',' ';' '\t' or '|' */
@@ -123,6 +126,12 @@ typedef struct ingest_csv_layout {
     int need_more;           /* only narrow lines up to the end of the head: the
                                 table may start beyond it */
     double meta_rate_hz;     /* a sample rate given there, 0 when none */
+    /* units given there, for columns without one (csv_sniff.c, metadata_units) */
+    char meta_units_list[160];  /* "s, g, g, ..." of a "Units:" line; "" none */
+    size_t meta_units_line;     /* its line */
+    size_t n_meta_unit;         /* "Channel N unit: U" lines */
+    size_t meta_unit_col[INGEST_CSV_META_UNITS]; /* N: 1-based header column */
+    char meta_unit[INGEST_CSV_META_UNITS][32];   /* U */
     unsigned char *lenient;  /* n_cols flags or NULL: a column the gear file does
                                 not use; text after numbers makes it a text
                                 column (skipped), not an error; owned */

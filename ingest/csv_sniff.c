@@ -265,6 +265,152 @@ static double metadata_rate(const char *line)
     return 0.0;
 }
 
+/* A "Units:" / "Unit =" line (the list form of metadata_units) at p: never
+ * the start of the table, however many fields it has. */
+static int units_list_line(const unsigned char *s, size_t n, size_t p)
+{
+    static const char key[] = "unit";
+    size_t i = 0;
+    for (; i < 4; i++)
+        if (p + i >= n || (s[p + i] | 0x20) != key[i])
+            return 0;
+    if (p + i < n && (s[p + i] | 0x20) == 's')
+        i++;
+    while (p + i < n && (s[p + i] == ' ' || s[p + i] == '\t'))
+        i++;
+    return p + i < n && (s[p + i] == ':' || s[p + i] == '=');
+}
+
+/* Units in a metadata line, for columns that have none: "Units: s, g, g"
+ * (a list, one per column, separated by ',', ';', tabs or blanks) or
+ * "Channel 3 unit: g" / "Unit 3: g" (column 3 of the header, 1-based, the
+ * time column included). */
+static void metadata_units(const char *line, size_t lineno, ingest_csv_layout *lay)
+{
+    char low[160];
+    size_t n = 0;
+    for (; line[n] != '\0' && n + 1 < sizeof low; n++)
+        low[n] = (char)((line[n] >= 'A' && line[n] <= 'Z') ? line[n] + 32 : line[n]);
+    low[n] = '\0';
+    const char *p = low;
+    long col = -1;
+    if (strncmp(p, "channel", 7) == 0) {
+        p += 7;
+        char *end;
+        col = strtol(p, &end, 10);
+        if (end == p || col < 1)
+            return;
+        p = end;
+        while (*p == ' ')
+            p++;
+        if (strncmp(p, "unit", 4) != 0)
+            return;
+        p += 4;
+    } else if (strncmp(p, "unit", 4) == 0) {
+        p += 4;
+    } else
+        return;
+    if (*p == 's')
+        p++;
+    while (*p == ' ' || *p == '\t')
+        p++;
+    if (col < 0 && *p >= '0' && *p <= '9') { /* "Unit 3: g" */
+        char *end;
+        col = strtol(p, &end, 10);
+        if (col < 1)
+            return;
+        p = end;
+        while (*p == ' ')
+            p++;
+    }
+    if (*p != ':' && *p != '=')
+        return;
+    p++;
+    while (*p == ' ' || *p == '\t')
+        p++;
+    const char *value = line + (p - low); /* as written, not lowered */
+    if (*value == '\0')
+        return;
+    if (col > 0) {
+        if (lay->n_meta_unit < INGEST_CSV_META_UNITS) {
+            lay->meta_unit_col[lay->n_meta_unit] = (size_t)col;
+            snprintf(lay->meta_unit[lay->n_meta_unit], sizeof lay->meta_unit[0], "%s", value);
+            lay->n_meta_unit++;
+        }
+    } else if (lay->meta_units_list[0] == '\0') {
+        snprintf(lay->meta_units_list, sizeof lay->meta_units_list, "%s", value);
+        lay->meta_units_line = lineno;
+    }
+}
+
+/* The units of metadata_units for the columns that have none (noted). */
+static void apply_metadata_units(ingest_csv_layout *lay, ingest_recording *rec)
+{
+    size_t given = 0;
+    for (size_t k = 0; k < lay->n_meta_unit; k++) {
+        size_t c = lay->meta_unit_col[k] - 1;
+        if (c >= lay->n_cols) {
+            ingest_recording_note(rec, "metadata: a unit for channel %zu, but the header has "
+                                       "%zu columns: not used",
+                                  c + 1, lay->n_cols);
+            continue;
+        }
+        if (lay->units[c][0] != '\0')
+            continue;
+        char *u = shimmy_strdup(lay->meta_unit[k]);
+        if (u == NULL)
+            continue;
+        free(lay->units[c]);
+        lay->units[c] = u;
+        given++;
+    }
+    if (lay->meta_units_list[0] != '\0') {
+        /* split at ',' ';' or tabs when there are any, else at blanks */
+        char buf[160], *items[128];
+        size_t m = 0;
+        snprintf(buf, sizeof buf, "%s", lay->meta_units_list);
+        const char *seps = strpbrk(buf, ",;\t") != NULL ? ",;\t" : " ";
+        char *q = buf;
+        while (*q != '\0' && m < 128) {
+            size_t len = strcspn(q, seps);
+            char *item = q;
+            q += len;
+            if (*q != '\0')
+                *q++ = '\0';
+            while (*item == ' ' || *item == '[')
+                item++;
+            size_t l = strlen(item);
+            while (l > 0 && (item[l - 1] == ' ' || item[l - 1] == ']'))
+                item[--l] = '\0';
+            if (l > 0 || seps[0] == ',')
+                items[m++] = item;
+        }
+        size_t first = m == lay->n_cols ? 0 : m + 1 == lay->n_cols ? 1 : (size_t)-1;
+        if (first == (size_t)-1)
+            ingest_recording_note(rec,
+                                  "metadata line %zu lists %zu units for %zu columns: not "
+                                  "used",
+                                  lay->meta_units_line, m, lay->n_cols);
+        for (size_t k = 0; first != (size_t)-1 && k < m; k++) {
+            size_t c = first + k;
+            if (lay->units[c][0] != '\0' || items[k][0] == '\0' ||
+                strcmp(items[k], "-") == 0)
+                continue;
+            char *u = shimmy_strdup(items[k]);
+            if (u == NULL)
+                continue;
+            free(lay->units[c]);
+            lay->units[c] = u;
+            given++;
+        }
+    }
+    if (given > 0)
+        ingest_recording_note(rec,
+                              "units of %zu column%s taken from the metadata above the header "
+                              "(the columns had none)",
+                              given, given == 1 ? "" : "s");
+}
+
 /* Lines above the header that are not the table (key: value, free text):
  * skipped from pos, each kept as a note; the table starts where a line and
  * the two after it have the same number of fields (table_starts). Returns
@@ -275,13 +421,13 @@ static size_t skip_metadata(const unsigned char *s, size_t n, size_t pos,
 {
     size_t f0, f = 0;
     int checked;
-    if (table_starts(s, n, pos, lay->term, &f0, &checked))
+    if (table_starts(s, n, pos, lay->term, &f0, &checked) && !units_list_line(s, n, pos))
         return pos;
     size_t p = pos, l = *line, count = 0;
     int found = 0;
     while (p < n) {
         if (!blank_line(s, n, p) && table_starts(s, n, p, lay->term, &f, &checked) &&
-            checked > 0) {
+            checked > 0 && !units_list_line(s, n, p)) {
             found = 1;
             break;
         }
@@ -309,6 +455,7 @@ static size_t skip_metadata(const unsigned char *s, size_t n, size_t pos,
         memcpy(text, s + q, m);
         text[m] = '\0';
         if (!blank_line(s, n, q)) {
+            metadata_units(text, *line + k, lay);
             double r = metadata_rate(text);
             if (r > 0.0 && lay->meta_rate_hz == 0.0)
                 lay->meta_rate_hz = r;
@@ -627,6 +774,7 @@ static size_t skip_given(const unsigned char *s, size_t n, size_t pos, size_t co
         double r = metadata_rate(text);
         if (r > 0.0 && lay->meta_rate_hz == 0.0)
             lay->meta_rate_hz = r;
+        metadata_units(text, *line, lay);
         if (k < 40 && m > 0)
             ingest_recording_note(rec, "line %zu skipped (skip_lines): '%s'", *line, text);
         (*line)++;
@@ -695,5 +843,7 @@ shimmy_status ingest_csv_sniff(const char *path, const unsigned char *head, size
     st = read_header(path, head, n, pos, whole, rec, lay, err, errlen);
     if (st != SHIMMY_OK)
         ingest_csv_layout_release(lay);
+    else
+        apply_metadata_units(lay, rec);
     return st;
 }

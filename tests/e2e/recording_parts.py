@@ -27,7 +27,9 @@ a recording argument that is not one of the parts. Also at the first rate:
 a marker column (0, TD, GEAR_UP) across Unix-time parts: the labels are
 events of the recording with their times and wall clock (summary
 recording_events, info --json events), and analyse's event line and the
-report's event table give the wall-clock start.
+report's event table give the wall-clock start. Units from the metadata
+block above the header (a "Units:" list, "Channel N unit:" lines) when the
+columns and the gear file give none.
 
 Prints one line per check in the format of tests/e2e/lib.sh. Exit status 0
 when every check passed.
@@ -192,6 +194,34 @@ def markers(t, cols, rate, ref):
               "with wall-clock times" % rate)
 
 
+def metadata_units(t, cols, rate, ref):
+    """Units from the metadata block above the header when the columns have
+    none (and the gear file gives none): a "Units:" list (comma file, one per
+    column) and "Channel N unit:" lines (tab file)."""
+    heads = [rf.plain(h) for h in cols]
+    units = [h.split(" [")[1].rstrip("]") for h in cols]
+    gear = re.sub(r"(?m)^unit = .*\n", "", rf.gear_text())
+    p = os.path.join(rf.WORK, "meta_units_%d.csv" % rate)
+    pre = "Test: FT-228\nUnits: %s\nSample rate: %g Hz\n\n" % (", ".join(["s"] + units), rate)
+    rf.write_text(p, ",".join(["time"] + heads), rf.fmt_rows(["%.6f" % x for x in t], cols),
+                  pre=pre)
+    check_same(ref, p, gear, "%g Hz: units from a 'Units:' line above the header" % rate,
+               "meta_list_%d" % rate)
+    p = os.path.join(rf.WORK, "meta_chan_%d.txt" % rate)
+    pre = "Test: FT-228\n" + "".join("Channel %d unit: %s\n" % (k + 2, u)
+                                    for k, u in enumerate(units)) + "\n"
+    rf.write_text(p, "\t".join(["time [s]"] + heads),
+                  rf.fmt_rows(["%.6f" % x for x in t], cols, "%.9g", "\t"), pre=pre)
+    check_same(ref, p, gear, "%g Hz: units from 'Channel N unit:' lines above the header" % rate,
+               "meta_chan_%d" % rate)
+    # without them the gear file has no unit for the channels: refused
+    p = os.path.join(rf.WORK, "meta_none_%d.csv" % rate)
+    rf.write_text(p, ",".join(["time"] + heads), rf.fmt_rows(["%.6f" % x for x in t], cols),
+                  pre="Test: FT-228\nSample rate: %g Hz\n\n" % rate)
+    check_refused(p, gear, "%g Hz: no units anywhere" % rate, "meta_none_%d" % rate,
+                  r"ACC_JD_X.*unit")
+
+
 def main():
     os.makedirs(rf.WORK, exist_ok=True)
     W = rf.WORK
@@ -258,6 +288,7 @@ def main():
         if k != 0:
             continue
         markers(t, cols, rate, ref)
+        metadata_units(t, cols, rate, ref)
         # ------------------------------------------------------ refusals --
         other = 1000.0 if rate != 1000.0 else 1024.0
         t2, cols2 = rf.base(other)

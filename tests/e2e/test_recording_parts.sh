@@ -22,4 +22,12 @@ expect_stdout "info --gear lists a channel's file" \
     info "$D/main_1024.csv" --gear "$D/side_1024.gear"
 expect_stdout "info --json lists the parts" '"rows_before": 297' \
     info "$D/g1_1024.csv" --gear "$D/parts_gap_1024.gear" --json
+# info --gear runs the identification check with the analysis options given
+expect_stdout "info --gear checks with the default settings" \
+    "^identification: runs with the default settings \(1 event, verdict shimmy\)" \
+    info "$D/p1_1024.csv" --gear "$D/parts_csv_1024.gear"
+expect_stdout "info --gear checks with the analysis options given" \
+    "^identification: runs with the analysis options given \(0 events, verdict none\)" \
+    info "$D/p1_1024.csv" --gear "$D/parts_csv_1024.gear" --band 30,60 --highpass 10
+expect_status "info: analysis options need --gear" 2 info "$D/p1_1024.csv" --highpass 2
 e2e_finish
