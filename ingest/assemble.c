@@ -380,9 +380,9 @@ static shimmy_status merge_channel(ingest_recording *rec, size_t mb, const inges
     if (ch == NULL) {
         name_list(side, list, sizeof list);
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOT_FOUND,
-                           "%s:%u: [channel %s] file = %s: it has no channel '%s' (it has: %s)",
-                           gear->path ? gear->path : "gear", gc->file_line, gc->name, sname,
-                           gc->name, list);
+                           "%s:%u: [channel %s] file = %s: it has no channel '%s' (%s has: %s)",
+                           gear->path ? gear->path : "gear", gc->file_line, gc->name, gc->file,
+                           gc->name, sname, list);
     }
     const ingest_timebase *sb = &side->timebases[ch->timebase];
     const ingest_timebase *tb = &rec->timebases[mb];
