@@ -15,6 +15,7 @@
 typedef struct info_args {
     const char *gear, *layout;
     int json;
+    ident_analysis_params p; /* the identification check's settings */
 } info_args;
 
 static const cli_opt options[] = {
@@ -27,6 +28,14 @@ static const cli_opt options[] = {
                 "plan and side view of the gear frame, every sensor's\n"
                 "position and axis)"),
     CLI_OPT_FLAG("json", 0, info_args, json, "the same as JSON on stdout"),
+    CLI_OPT_REFERENCE(info_args, p),
+    CLI_OPT_HIGHPASS(info_args, p),
+    CLI_OPT_PARAM("window-cycles", DOUBLE, info_args, p.chr, ident_char_params_table,
+                  "window_cycles", "N", "with --gear: identify's window length in cycles"),
+    CLI_OPT_PARAM("hop-cycles", DOUBLE, info_args, p.chr, ident_char_params_table,
+                  "hop_cycles", "N", "with --gear: identify's hop between windows in cycles"),
+    CLI_OPT_CONV("band", 0, info_args, p, cli_conv_band, cli_show_band, "LO,HI",
+                 "with --gear: identify's shimmy band in Hz, for the\nidentification check"),
 };
 
 static void usage(FILE *out, const cli_spec *s, const void *args)
@@ -36,7 +45,8 @@ static void usage(FILE *out, const cli_spec *s, const void *args)
     ingest_clip_params_init(&cp);
     ingest_time_params_init(&tp);
     fprintf(out,
-            "Usage: shimmy info RECORDING [--gear GEAR [-o LAYOUT.svg|.png|.pdf]] [--json]\n"
+            "Usage: shimmy info RECORDING [--gear GEAR [-o LAYOUT.svg|.png|.pdf] [analysis "
+            "options]] [--json]\n"
             "Lists the channels of a recording (CSV or MAT): unit, samples, rate,\n"
             "duration, min, max, mean, RMS, NaN count, suspected clipping (runs of at\n"
             "least %zu samples stuck at the channel's extreme) and time gaps (intervals\n"
@@ -110,10 +120,11 @@ static int gather(info_data *d, const char *gear_path)
         ident_plaus_gear(&d->gear, &pp, &d->plaus);
         ident_plaus_recording(&d->rec, &d->gear, &pp, &d->plaus);
         /* the same checks as identify and motion: the identification runs
-         * (default settings), so "validation: ok" means the analysis will */
+         * (identify's settings, or the analysis options given), so
+         * "validation: ok" means the analysis will */
         ident_analysis an;
         ident_analysis_init(&an);
-        st = ident_analysis_run(&d->rec, &d->gear, NULL, &an, err, sizeof err);
+        st = ident_analysis_run(&d->rec, &d->gear, &d->analysis_params, &an, err, sizeof err);
         if (st == SHIMMY_OK) {
             d->analysis_events = an.result.n_events;
             snprintf(d->analysis_verdict, sizeof d->analysis_verdict, "%s",
@@ -154,6 +165,11 @@ static void print_text(const info_data *d)
     const ingest_recording *rec = &d->rec;
     printf("recording: %s (%s%s%s)\n", d->path, ingest_format_name(rec->format),
            rec->format_detail ? ", " : "", rec->format_detail ? rec->format_detail : "");
+    for (size_t i = 0; i < rec->n_parts; i++) {
+        char part[1024];
+        ingest_part_describe(&rec->parts[i], part, sizeof part);
+        printf("  file %zu: %s\n", i + 1, part);
+    }
     for (size_t i = 0; i < rec->n_timebases; i++) {
         const ingest_timebase *tb = &rec->timebases[i];
         const ingest_time_result *tr = &d->survey.time[i];
@@ -227,6 +243,16 @@ static void print_text(const info_data *d)
         else
             printf("%s\n", tr->jitter_flag ? "JITTER" : "ok");
     }
+    if (rec->n_events > 0) {
+        printf("\nevents of the recording:\n");
+        for (size_t i = 0; i < rec->n_events; i++) {
+            const ingest_event *ev = &rec->events[i];
+            char clock[64];
+            ingest_timebase_clock(&rec->timebases[ev->timebase], ev->t_s, clock, sizeof clock);
+            printf("  %.9g s%s%s%s: %s (column '%s', line %zu)\n", ev->t_s, clock[0] ? " (" : "",
+                   clock, clock[0] ? ")" : "", ev->label, ev->source, ev->line);
+        }
+    }
     if (rec->n_notes > 0) {
         printf("\nnotes:\n");
         for (size_t i = 0; i < rec->n_notes; i++)
@@ -283,10 +309,11 @@ static void print_text(const info_data *d)
                k == IDENT_LAYOUT_ACCELERATION ? "accelerometer" : "displacement-sensor",
                d->layout[k].n_sensors, text, d->layout[k].condition);
     }
+    const char *with = d->analysis_given ? "the analysis options given" : "the default settings";
     if (d->analysis_error[0] != '\0')
-        printf("identification: REFUSED with the default settings: %s\n", d->analysis_error);
+        printf("identification: REFUSED with %s: %s\n", with, d->analysis_error);
     else
-        printf("identification: runs with the default settings (%zu event%s, verdict %s)\n",
+        printf("identification: runs with %s (%zu event%s, verdict %s)\n", with,
                d->analysis_events, d->analysis_events == 1 ? "" : "s", d->analysis_verdict);
     for (size_t i = 0; i < d->plaus.n; i++)
         printf("plausibility: %s: %s\n", ident_plaus_level_name(d->plaus.items[i].level),
@@ -311,6 +338,7 @@ int cli_cmd_info(int argc, char **argv)
 {
     info_args a;
     memset(&a, 0, sizeof a);
+    ident_analysis_params_init(&a.p);
     cli_args pos;
     int prc = cli_parse(&spec, argc, argv, &a, &pos);
     if (prc >= 0)
@@ -321,11 +349,31 @@ int cli_cmd_info(int argc, char **argv)
     if (pos.n_pos > 1)
         return cli_usage_error("info", "expected one RECORDING, got '%s' and '%s'", path,
                                pos.pos[1]);
+    /* identify's analysis options, for the identification check: given when
+     * any of them is on the command line (long options are never abbreviated) */
+    static const char *const analysis_opts[] = {"--reference", "--highpass",
+                                                "--window-cycles", "--hop-cycles", "--band"};
+    int given = 0;
+    for (int i = 1; i < argc; i++)
+        for (size_t k = 0; k < sizeof analysis_opts / sizeof analysis_opts[0]; k++) {
+            size_t n = strlen(analysis_opts[k]);
+            if (strncmp(argv[i], analysis_opts[k], n) == 0 &&
+                (argv[i][n] == '\0' || argv[i][n] == '='))
+                given = 1;
+        }
+    ident_analysis_params analysis = a.p;
     if (path == NULL)
         return cli_usage_error("info", "expected one RECORDING");
     if (layout_path != NULL && gear_path == NULL)
         return cli_usage_error("info", "-o LAYOUT needs --gear GEAR (the layout figure shows "
                                        "the gear file's sensors)");
+    if (given && gear_path == NULL)
+        return cli_usage_error("info", "--reference, --highpass, --window-cycles, --hop-cycles "
+                                       "and --band need --gear GEAR (they set the "
+                                       "identification check)");
+    int hrc = given ? cli_check_analysis("info", &analysis) : -1;
+    if (hrc >= 0)
+        return hrc;
 
     info_data d;
     memset(&d, 0, sizeof d);
@@ -337,6 +385,8 @@ int cli_cmd_info(int argc, char **argv)
     ingest_survey_init(&d.survey);
     ident_plaus_init(&d.plaus);
     ident_layout_params_init(&d.layout_params);
+    d.analysis_params = analysis;
+    d.analysis_given = given;
     int rc = gather(&d, gear_path);
     if (rc == 0) {
         if (json)
