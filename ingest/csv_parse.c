@@ -348,16 +348,18 @@ static shimmy_status merge(chunk *cks, size_t n, ingest_csv_data *data)
 
 /* ------------------------------------------------------------ driver -- */
 
-/* A column array (malloc-compatible: free and realloc work on it). Large
- * ones are aligned to 2 MiB and marked for transparent huge pages where the
- * system offers them: each row is written once, and touching 144 MB in 4 KiB
- * pages costs tens of thousands of page faults. */
+/* A column array (malloc-compatible: free and realloc work on it). Ones of
+ * at least one huge page are aligned to 2 MiB and marked for transparent
+ * huge pages where the system offers them: each row is written once, and
+ * touching 72 MB in 4 KiB pages costs 18000 page faults (a sixth of the
+ * parse of a 1e6-row file; the earlier limit of 8 MiB missed exactly the
+ * 8 MB columns of 1e6 rows). */
 static double *alloc_column(size_t n)
 {
     size_t bytes = n * sizeof(double);
 #if defined(MADV_HUGEPAGE)
     const size_t huge = (size_t)2 << 20;
-    if (bytes >= 4 * huge) {
+    if (bytes >= huge) {
         void *p = NULL;
         if (posix_memalign(&p, huge, bytes) != 0)
             return NULL;
