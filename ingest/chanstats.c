@@ -3,6 +3,7 @@
  * the clipping check, computed in one place. */
 #include "ingest/ingest.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -34,18 +35,22 @@ shimmy_status ingest_channel_stats_compute(const ingest_recording *rec, ingest_c
     /* Sums of deviations from a reference sample (shifted data: a constant
      * channel has its exact mean, and the RMS loses no digits to the mean). */
     double ref = NAN, sum = 0.0, sum2 = 0.0;
-    size_t finite = 0;
-    for (size_t i = 0; i < tb->n; i++) {
-        double x = ch->samples[i];
-        if (isnan(x))
-            s->nan_count++;
-        else if (isfinite(x)) {
-            if (finite == 0)
-                ref = x;
+    size_t finite = 0, i = 0;
+    const double *xs = ch->samples;
+    /* up to the first finite sample, which is the reference; then the
+     * sums in sample order (fabs(x) <= DBL_MAX: finite, in one test) */
+    for (; i < tb->n && !(fabs(xs[i]) <= DBL_MAX); i++)
+        s->nan_count += isnan(xs[i]) ? 1u : 0u;
+    if (i < tb->n)
+        ref = xs[i];
+    for (; i < tb->n; i++) {
+        double x = xs[i];
+        if (fabs(x) <= DBL_MAX) {
             sum += x - ref;
             sum2 += (x - ref) * (x - ref);
             finite++;
-        }
+        } else if (isnan(x))
+            s->nan_count++;
     }
     if (finite > 0) {
         double m = sum / (double)finite; /* mean - ref */

@@ -7,6 +7,7 @@
  * also in shorter runs (a peak that just reached the level). */
 #include "ingest/ingest.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,17 +40,22 @@ shimmy_status ingest_check_clipping(const ingest_recording *rec, ingest_channel 
         ch->flags = calloc(n, 1);
         if (ch->flags == NULL)
             return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    } else {
+        const unsigned char keep = (unsigned char)~(INGEST_FLAG_CLIPPED | INGEST_FLAG_MISSING);
+        for (size_t i = 0; i < n; i++)
+            ch->flags[i] &= keep;
     }
     const double *x = ch->samples;
     double lo = INFINITY, hi = -INFINITY;
+    /* fabs(v) <= DBL_MAX: finite (false for NaN and the infinities) in one
+     * comparison; the extremes in the same order as a plain scan */
     for (size_t i = 0; i < n; i++) {
-        ch->flags[i] &= (unsigned char)~(INGEST_FLAG_CLIPPED | INGEST_FLAG_MISSING);
-        if (isnan(x[i]))
+        double v = x[i];
+        if (fabs(v) <= DBL_MAX) {
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
+        } else if (isnan(v))
             ch->flags[i] |= INGEST_FLAG_MISSING;
-        else if (isfinite(x[i])) {
-            lo = x[i] < lo ? x[i] : lo;
-            hi = x[i] > hi ? x[i] : hi;
-        }
     }
     if (lo <= hi) {
         r.min = lo;
@@ -58,6 +64,7 @@ shimmy_status ingest_check_clipping(const ingest_recording *rec, ingest_channel 
     }
     if (lo < hi) {
         double tol = p->rel_tol * (hi - lo);
+        const double at_hi = hi - tol, at_lo = lo + tol;
         /* Pass 1: the runs of >= min_run samples establish that an extreme is
          * the channel's saturation level. */
         int established[3] = {0, 0, 0}; /* by kind: 1 at max, 2 at min */
@@ -65,8 +72,8 @@ shimmy_status ingest_check_clipping(const ingest_recording *rec, ingest_channel 
         size_t start = 0;
         for (size_t i = 0; i <= n; i++) {
             int k = 0;
-            if (i < n && isfinite(x[i]))
-                k = x[i] >= hi - tol ? 1 : x[i] <= lo + tol ? 2 : 0;
+            if (i < n && fabs(x[i]) <= DBL_MAX)
+                k = x[i] >= at_hi ? 1 : x[i] <= at_lo ? 2 : 0;
             if (k == kind)
                 continue;
             if (kind != 0 && i - start >= p->min_run) {
@@ -79,10 +86,10 @@ shimmy_status ingest_check_clipping(const ingest_recording *rec, ingest_channel 
         /* Pass 2: at an established saturation level every sample is clipped,
          * also a run shorter than min_run (a peak that just reached the level:
          * its true value is unknown, >= the level). */
-        for (size_t i = 0; i < n; i++) {
+        for (size_t i = 0; i < n && (established[1] || established[2]); i++) {
             int k = 0;
-            if (isfinite(x[i]))
-                k = x[i] >= hi - tol ? 1 : x[i] <= lo + tol ? 2 : 0;
+            if (fabs(x[i]) <= DBL_MAX)
+                k = x[i] >= at_hi ? 1 : x[i] <= at_lo ? 2 : 0;
             if (k != 0 && established[k]) {
                 if (r.n_samples == 0)
                     r.first_index = i;

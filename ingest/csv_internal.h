@@ -188,6 +188,12 @@ typedef struct ingest_csv_tuning {
 
 void ingest_csv_tuning_default(ingest_csv_tuning *tune);
 
+/* An array of n doubles that free and realloc accept, on transparent huge
+ * pages from 2 MiB up where the system offers them (a column, or a scratch
+ * array of intervals: 8 MB in 4 KiB pages is 2000 page faults). NULL when
+ * out of memory. */
+double *ingest_csv_alloc_doubles(size_t n);
+
 /* The data rows of a file, one array per column. */
 typedef struct ingest_csv_data {
     size_t n_rows;

@@ -354,7 +354,7 @@ static shimmy_status merge(chunk *cks, size_t n, ingest_csv_data *data)
  * touching 72 MB in 4 KiB pages costs 18000 page faults (a sixth of the
  * parse of a 1e6-row file; the earlier limit of 8 MiB missed exactly the
  * 8 MB columns of 1e6 rows). */
-static double *alloc_column(size_t n)
+double *ingest_csv_alloc_doubles(size_t n)
 {
     size_t bytes = n * sizeof(double);
 #if defined(MADV_HUGEPAGE)
@@ -382,7 +382,7 @@ static shimmy_status allocate(ingest_csv_data *data, size_t n_cols, size_t total
         data->text_line == NULL || data->mixed == NULL)
         return SHIMMY_ERR_NOMEM;
     for (size_t c = 0; c < n_cols; c++)
-        if ((data->values[c] = alloc_column(total > 0 ? total : 1)) == NULL)
+        if ((data->values[c] = ingest_csv_alloc_doubles(total > 0 ? total : 1)) == NULL)
             return SHIMMY_ERR_NOMEM;
     return SHIMMY_OK;
 }

@@ -156,7 +156,7 @@ static double median_interval(const double *t, size_t n)
     if (n < 2)
         return NAN;
     size_t m = n - 1;
-    double *d = malloc(m * sizeof *d);
+    double *d = ingest_csv_alloc_doubles(m);
     if (d == NULL)
         return NAN;
     for (size_t i = 0; i < m; i++)

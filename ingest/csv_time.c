@@ -3,6 +3,7 @@
 #include "ingest/csv_internal.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 #include <strings.h>
 
@@ -140,10 +141,13 @@ static int printed_decimals(double x, int *sig)
         if (m > 9007199254740992.0)
             return -1;
         if (m / p10[d] == a) {
+            /* m is an integer below 2^53: its digits counted exactly in
+             * integer arithmetic (no fmod and division per digit) */
+            uint64_t u = (uint64_t)m;
+            while (d == 0 && u >= 10 && u % 10 == 0)
+                u /= 10; /* 1000: one significant digit */
             int s = 0;
-            while (m >= 1.0 && fmod(m, 10.0) == 0.0 && d == 0)
-                m /= 10.0; /* 1000: one significant digit */
-            for (; m >= 1.0; m = floor(m / 10.0))
+            while (s < 18 && (double)u >= p10[s])
                 s++;
             *sig = s;
             return d;

@@ -37,6 +37,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <time.h>
 
 /* An interval longer than this many median intervals is a gap. */
@@ -150,13 +151,33 @@ static shimmy_status fill_gaps(ingest_recording *rec, size_t b, const segment *s
     return SHIMMY_OK;
 }
 
+/* Scratch for n doubles (freed with free): from 2 MiB up aligned to and
+ * advised onto transparent huge pages where the system offers them, so that
+ * the intervals of a 1e6-sample time column cost a few page faults, not
+ * 2000 (as the CSV reader's columns, csv_parse.c). */
+static double *scratch_doubles(size_t n)
+{
+    size_t bytes = (n > 0 ? n : 1) * sizeof(double);
+#if defined(MADV_HUGEPAGE)
+    const size_t huge = (size_t)2 << 20;
+    if (bytes >= huge) {
+        void *p = NULL;
+        if (posix_memalign(&p, huge, bytes) != 0)
+            return NULL;
+        madvise(p, bytes, MADV_HUGEPAGE); /* advice only: failure is harmless */
+        return p;
+    }
+#endif
+    return malloc(bytes);
+}
+
 /* The segments of t at its gaps; *n_seg of them in *out (owned). */
 static shimmy_status find_segments(const ingest_timebase *tb, segment **out, size_t *n_seg,
                                    char *err, size_t errlen)
 {
     const double *t = tb->t_s;
     size_t n = tb->n, m = n - 1;
-    double *d = malloc(m * sizeof *d);
+    double *d = scratch_doubles(m);
     if (d == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     for (size_t i = 0; i < m; i++)
