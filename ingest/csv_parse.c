@@ -349,11 +349,12 @@ static shimmy_status merge(chunk *cks, size_t n, ingest_csv_data *data)
 /* ------------------------------------------------------------ driver -- */
 
 /* A column array (malloc-compatible: free and realloc work on it). Ones of
- * at least one huge page are aligned to 2 MiB and marked for transparent
- * huge pages where the system offers them: each row is written once, and
- * touching 72 MB in 4 KiB pages costs 18000 page faults (a sixth of the
- * parse of a 1e6-row file; the earlier limit of 8 MiB missed exactly the
- * 8 MB columns of 1e6 rows). */
+ * at least one huge page are aligned to 2 MiB, rounded up to whole huge
+ * pages (at most 2 MiB more, which a 4 KiB tail would touch nearly as much)
+ * and marked for transparent huge pages where the system offers them: each
+ * row is written once, and touching 72 MB in 4 KiB pages costs 18000 page
+ * faults (a sixth of the parse of a 1e6-row file; the earlier limit of
+ * 8 MiB missed exactly the 8 MB columns of 1e6 rows). */
 double *ingest_csv_alloc_doubles(size_t n)
 {
     size_t bytes = n * sizeof(double);
@@ -361,6 +362,7 @@ double *ingest_csv_alloc_doubles(size_t n)
     const size_t huge = (size_t)2 << 20;
     if (bytes >= huge) {
         void *p = NULL;
+        bytes = (bytes + huge - 1) / huge * huge;
         if (posix_memalign(&p, huge, bytes) != 0)
             return NULL;
         madvise(p, bytes, MADV_HUGEPAGE); /* advice only: failure is harmless */

@@ -151,10 +151,10 @@ static shimmy_status fill_gaps(ingest_recording *rec, size_t b, const segment *s
     return SHIMMY_OK;
 }
 
-/* Scratch for n doubles (freed with free): from 2 MiB up aligned to and
- * advised onto transparent huge pages where the system offers them, so that
- * the intervals of a 1e6-sample time column cost a few page faults, not
- * 2000 (as the CSV reader's columns, csv_parse.c). */
+/* Scratch for n doubles (freed with free): from 2 MiB up aligned to,
+ * rounded up to and advised onto transparent huge pages where the system
+ * offers them, so that the intervals of a 1e6-sample time column cost a few
+ * page faults, not 2000 (as the CSV reader's columns, csv_parse.c). */
 static double *scratch_doubles(size_t n)
 {
     size_t bytes = (n > 0 ? n : 1) * sizeof(double);
@@ -162,6 +162,7 @@ static double *scratch_doubles(size_t n)
     const size_t huge = (size_t)2 << 20;
     if (bytes >= huge) {
         void *p = NULL;
+        bytes = (bytes + huge - 1) / huge * huge;
         if (posix_memalign(&p, huge, bytes) != 0)
             return NULL;
         madvise(p, bytes, MADV_HUGEPAGE); /* advice only: failure is harmless */
