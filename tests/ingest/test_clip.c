@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "ingest/ingest.h"
+#include "ingest/survey.h"
 #include "tests/support/test_support.h"
 
 /* A recording with one uniform base of n samples at 100 Hz and one channel
@@ -255,6 +256,98 @@ static void uniform_base_has_no_gaps(void **state)
     assert_true(r.jitter == 0.0);
 }
 
+/* ingest_survey shares long recordings' channels out among threads: the
+ * statistics and flags must be bit for bit those of each channel computed
+ * alone, and an error must be that of the first failing channel. 3
+ * channels of 400000 samples (above the threshold of 2^20 in all): a
+ * saturated sine with NaN and infinities, signed zeros, a ramp. */
+#define NL 400000
+static void fill_long(ingest_recording *rec, int bad_bases)
+{
+    char err[SHIMMY_ERRLEN];
+    size_t tb;
+    ingest_recording_init(rec);
+    assert_int_equal(
+        ingest_recording_add_timebase(rec, NL, 1000.0, 0.0, NULL, "rate", &tb, err, sizeof err),
+        SHIMMY_OK);
+    static const char *const names[] = {"A", "B", "C"};
+    for (int c = 0; c < 3; c++) {
+        double *x = malloc(NL * sizeof *x);
+        assert_non_null(x);
+        for (size_t i = 0; i < NL; i++) {
+            double v = c == 0   ? sin(0.01 * (double)i)
+                       : c == 1 ? ((i % 3 == 0) ? -0.0 : (i % 3 == 1) ? 0.0 : 1e-300)
+                                : 1e3 + 1e-3 * (double)i;
+            if (c == 0)
+                v = v > 0.9 ? 0.9 : v;
+            if (c == 0 && i % 1000 == 7)
+                v = NAN;
+            if (c == 0 && i == 12345)
+                v = INFINITY;
+            x[i] = v;
+        }
+        assert_int_equal(ingest_recording_add_channel(rec, names[c], "V", x, tb, err, sizeof err),
+                         SHIMMY_OK);
+    }
+    if (bad_bases) { /* B and C on a base that does not exist */
+        rec->channels[1].timebase = 7;
+        rec->channels[2].timebase = 7;
+    }
+}
+
+static void survey_threads_match_channels_alone(void **state)
+{
+    (void)state;
+    ingest_recording a, b;
+    fill_long(&a, 0);
+    fill_long(&b, 0);
+    ingest_survey_result sa;
+    ingest_survey_init(&sa);
+    char err[SHIMMY_ERRLEN];
+    assert_int_equal(ingest_survey(&a, NULL, NULL, &sa, err, sizeof err), SHIMMY_OK);
+    ingest_time_result tr;
+    assert_int_equal(ingest_check_timebase(&b.timebases[0], NULL, &tr, err, sizeof err),
+                     SHIMMY_OK);
+    for (size_t c = 0; c < 3; c++) {
+        ingest_channel_stats one;
+        assert_int_equal(ingest_channel_stats_compute(&b, &b.channels[c], NULL, &tr, &one, err,
+                                                      sizeof err),
+                         SHIMMY_OK);
+        const ingest_channel_stats *p = &sa.stats[c];
+        assert_memory_equal(&p->mean, &one.mean, sizeof one.mean);
+        assert_memory_equal(&p->rms, &one.rms, sizeof one.rms);
+        assert_memory_equal(&p->clip.min, &one.clip.min, sizeof one.clip.min);
+        assert_memory_equal(&p->clip.max, &one.clip.max, sizeof one.clip.max);
+        assert_int_equal(p->nan_count, one.nan_count);
+        assert_int_equal(p->clip.n_runs, one.clip.n_runs);
+        assert_int_equal(p->clip.n_samples, one.clip.n_samples);
+        assert_memory_equal(a.channels[c].flags, b.channels[c].flags, NL);
+    }
+    /* known values: A has 400 NaN (one infinity is neither NaN nor counted),
+     * its clipped top at 0.9; B's extremes are -0.0 (first seen) and 1e-300 */
+    assert_int_equal(sa.stats[0].nan_count, NL / 1000);
+    assert_true(sa.stats[0].clip.max == 0.9 && sa.stats[0].clip.n_runs > 0);
+    assert_true(signbit(sa.stats[1].clip.min) && sa.stats[1].clip.max == 1e-300);
+    assert_true(sa.stats[2].clip.min == 1e3 && sa.stats[2].clip.n_runs == 0);
+    ingest_survey_release(&sa);
+    ingest_recording_release(&a);
+    ingest_recording_release(&b);
+}
+
+static void survey_threads_report_the_first_error(void **state)
+{
+    (void)state;
+    ingest_recording a;
+    fill_long(&a, 1);
+    ingest_survey_result sa;
+    ingest_survey_init(&sa);
+    char err[SHIMMY_ERRLEN];
+    assert_int_equal(ingest_survey(&a, NULL, NULL, &sa, err, sizeof err), SHIMMY_ERR_INVALID);
+    assert_non_null(strstr(err, "channel 'B'"));
+    ingest_survey_release(&sa);
+    ingest_recording_release(&a);
+}
+
 int test_ingest_clip(void)
 {
     const struct CMUnitTest tests[] = {
@@ -266,6 +359,8 @@ int test_ingest_clip(void)
         cmocka_unit_test(time_gaps_and_jitter),
         cmocka_unit_test(non_monotonic_time_is_an_error),
         cmocka_unit_test(uniform_base_has_no_gaps),
+        cmocka_unit_test(survey_threads_match_channels_alone),
+        cmocka_unit_test(survey_threads_report_the_first_error),
     };
     return cmocka_run_group_tests_name("ingest/clip", tests, NULL, NULL);
 }

@@ -134,6 +134,40 @@ static void random_printed_doubles_match_strtod(void **state)
     }
 }
 
+/* Millions of numbers as recordings hold them: a million random values
+ * each printed with %.9g (the bench files), %.17g (round-trip exports) and
+ * %.6f (fixed decimals), from sensor-like magnitudes (normal-ish values
+ * times 10^-6 .. 10^6) and from random bit patterns; 3 million strings,
+ * each bit-identical to strtod. */
+static void millions_of_logger_numbers_match_strtod(void **state)
+{
+    (void)state;
+    static const char *const formats[] = {"%.9g", "%.17g", "%.6f"};
+    char text[512];
+    size_t checked = 0;
+    for (int i = 0; i < 1000000; i++) {
+        uint64_t bits = next_u64();
+        double d;
+        if (i % 4 == 3) {
+            memcpy(&d, &bits, sizeof d);
+            if (!isfinite(d) || fabs(d) > 1e300)
+                d = (double)(int64_t)bits * 1e-12;
+        } else {
+            /* sum of uniforms: roughly normal, then a decade from 1e-6 to 1e6 */
+            double u = 0.0;
+            for (int k = 0; k < 4; k++)
+                u += (double)(next_u64() >> 11) / 9007199254740992.0;
+            d = (u - 2.0) * pow(10.0, (double)below(13) - 6.0);
+        }
+        for (size_t f = 0; f < sizeof formats / sizeof formats[0]; f++) {
+            snprintf(text, sizeof text, formats[f], d);
+            check_same_as_strtod(text);
+            checked++;
+        }
+    }
+    assert_int_equal(checked, 3000000);
+}
+
 /* Random digit strings: 1-25 digits, a point anywhere or none, leading zeros,
  * trailing zeros, exponents from -350 to 350: crosses every boundary of the
  * fast path (19 digits, 2^53, |e| = 22) and the subnormal and overflow
@@ -219,6 +253,7 @@ int test_ingest_csv_number(void)
         cmocka_unit_test(non_numbers_are_refused),
         cmocka_unit_test(decimal_comma_is_strtod_with_a_point),
         cmocka_unit_test(random_printed_doubles_match_strtod),
+        cmocka_unit_test(millions_of_logger_numbers_match_strtod),
         cmocka_unit_test(random_digit_strings_match_strtod),
         cmocka_unit_test(nan_tokens),
         cmocka_unit_test(utf8_check),
