@@ -17,6 +17,7 @@
 #define SHIMMY_INGEST_CSV_INTERNAL_H
 
 #include <csv.h>
+#include <stdatomic.h>
 #include <stddef.h>
 #include <sys/types.h>
 
@@ -262,7 +263,9 @@ typedef struct ingest_csv_chunk {
     int is_first;             /* starts at the first data row */
     int progress;             /* report progress (the calling thread) */
     size_t block;             /* bytes per read */
-    char *buf;                /* block bytes */
+    char *buf;                /* block bytes (the worker's, set before each pass) */
+    off_t total_bytes;        /* of all chunks together (progress) */
+    atomic_size_t *done_bytes; /* shared by the chunks of pass 2 (progress), or NULL */
     /* pass 1 */
     size_t n_lf, n_cr, n_crlf;
     int prev_cr;

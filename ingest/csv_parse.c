@@ -20,6 +20,7 @@
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,6 +31,10 @@ enum { COL_UNDECIDED = 0, COL_NUMERIC, COL_TEXT };
 
 #define TEXT_KEEP 48 /* bytes of a bad cell kept for the message */
 #define SHRINK_MIN_ROWS 4096 /* fewer unused rows than this stay allocated */
+#define MAX_WORKERS 64
+/* Chunks per worker when there are several workers (load balance; each
+ * still at least tune->min_chunk_bytes). */
+#define CHUNKS_PER_WORKER 4
 
 typedef struct ingest_csv_colstate {
     int state;
@@ -201,7 +206,6 @@ static void *parse_chunk(void *arg)
         ingest_csv_chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
         return NULL;
     }
-    off_t total = ck->end - ck->begin;
     for (off_t off = ck->begin; off < ck->end && ck->st == SHIMMY_OK;) {
         size_t want = ingest_csv_block_want(off, ck->end, ck->block);
         ssize_t got = ingest_csv_read_at(ck->fd, ck->buf, want, off);
@@ -213,34 +217,70 @@ static void *parse_chunk(void *arg)
         if (ingest_csv_lexer_feed(&ck->lx, ck->buf, (size_t)got, NULL) != SHIMMY_OK)
             ingest_csv_chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
         off += got;
-        if (ck->progress)
-            shimmy_progress("reading CSV", (double)(off - ck->begin) / (double)total);
+        if (ck->done_bytes != NULL) {
+            size_t done = atomic_fetch_add(ck->done_bytes, (size_t)got) + (size_t)got;
+            if (ck->progress)
+                shimmy_progress("reading CSV", (double)done / (double)ck->total_bytes);
+        }
     }
     if (ck->st == SHIMMY_OK && ingest_csv_lexer_finish(&ck->lx) != SHIMMY_OK)
         ingest_csv_chunk_fail(ck, SHIMMY_ERR_NOMEM, 0, "%s: out of memory", ck->path);
     ingest_csv_lexer_release(&ck->lx);
-    if (ck->progress)
-        shimmy_progress_done("reading CSV");
     return NULL;
 }
 
 /* ------------------------------------------------------------ workers -- */
 
-/* Runs fn on every chunk: chunk 0 in the calling thread, the others in
- * threads (or here, after chunk 0, when a thread cannot be started). */
-static void run_all(chunk *cks, size_t n, void *(*fn)(void *))
+/* The workers of a pass: each takes the next chunk not yet taken (in file
+ * order) until none is left, with its own block buffer. More chunks than
+ * workers balance the load when a core is busy with something else (a
+ * shared machine): a worker that is slowed down takes fewer chunks. */
+typedef struct pool {
+    chunk *cks;
+    size_t n;
+    atomic_size_t next;
+    void *(*fn)(void *);
+} pool;
+
+typedef struct pool_worker {
+    pool *p;
+    char *buf;
+    int main; /* the calling thread: reports progress */
+} pool_worker;
+
+static void *pool_run(void *arg)
 {
-    pthread_t tid[64];
-    int started[64] = {0};
-    for (size_t k = 1; k < n; k++)
-        started[k] = pthread_create(&tid[k], NULL, fn, &cks[k]) == 0;
-    fn(&cks[0]);
-    for (size_t k = 1; k < n; k++) {
+    pool_worker *w = arg;
+    for (;;) {
+        size_t i = atomic_fetch_add(&w->p->next, 1);
+        if (i >= w->p->n)
+            break;
+        chunk *ck = &w->p->cks[i];
+        ck->buf = w->buf;
+        ck->progress = w->main && ck->total_bytes > ((off_t)64 << 20);
+        w->p->fn(ck);
+    }
+    return NULL;
+}
+
+/* Runs fn on every chunk with n_workers workers: the calling thread and
+ * n_workers - 1 threads (a thread that cannot be started leaves its share
+ * to the others). */
+static void run_all(chunk *cks, size_t n, char **bufs, size_t n_workers, void *(*fn)(void *))
+{
+    pool p = {.cks = cks, .n = n, .fn = fn};
+    atomic_init(&p.next, 0);
+    pool_worker w[MAX_WORKERS];
+    pthread_t tid[MAX_WORKERS];
+    int started[MAX_WORKERS] = {0};
+    for (size_t k = 0; k < n_workers; k++)
+        w[k] = (pool_worker){.p = &p, .buf = bufs[k], .main = k == 0};
+    for (size_t k = 1; k < n_workers; k++)
+        started[k] = pthread_create(&tid[k], NULL, pool_run, &w[k]) == 0;
+    pool_run(&w[0]);
+    for (size_t k = 1; k < n_workers; k++)
         if (started[k])
             pthread_join(tid[k], NULL);
-        else
-            fn(&cks[k]);
-    }
 }
 
 /* Chunk boundaries: near equal byte ranges, each moved to the start of the
@@ -421,13 +461,13 @@ static size_t plan_rows(chunk *cks, size_t *n, const ingest_csv_layout *lay)
     return total;
 }
 
-static void free_chunks(chunk *cks, size_t n)
+static void free_chunks(chunk *cks, size_t n, char **bufs, size_t n_workers)
 {
-    for (size_t k = 0; k < n; k++) {
-        free(cks[k].buf);
+    for (size_t k = 0; k < n; k++)
         free(cks[k].cs);
-    }
     free(cks);
+    for (size_t k = 0; k < n_workers; k++)
+        free(bufs[k]);
 }
 
 void ingest_csv_tuning_default(ingest_csv_tuning *tune)
@@ -443,21 +483,29 @@ shimmy_status ingest_csv_parse_data(const char *path, int fd, off_t file_size,
 {
     memset(data, 0, sizeof *data);
     off_t begin = lay->data_offset, end = file_size > begin ? file_size : begin;
-    size_t n = threads < 1 ? 1 : threads > 64 ? 64 : (size_t)threads;
+    size_t workers = threads < 1 ? 1 : threads > MAX_WORKERS ? MAX_WORKERS : (size_t)threads;
+    size_t n = workers > 1 ? workers * CHUNKS_PER_WORKER : 1;
     while (n > 1 && (end - begin) / (off_t)n < tune->min_chunk_bytes)
         n--;
+    if (workers > n)
+        workers = n;
     size_t n_alloc = n;
+    char *bufs[MAX_WORKERS] = {NULL};
+    atomic_size_t done_bytes;
+    atomic_init(&done_bytes, 0);
     chunk *cks = calloc(n, sizeof *cks);
     if (cks == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
     shimmy_status st = SHIMMY_OK;
+    for (size_t k = 0; k < workers && st == SHIMMY_OK; k++)
+        if ((bufs[k] = malloc(tune->block_bytes)) == NULL)
+            st = SHIMMY_ERR_NOMEM;
     for (size_t k = 0; k < n && st == SHIMMY_OK; k++) {
         cks[k] = (chunk){.path = path, .fd = fd, .lay = lay, .is_first = k == 0,
-                         .progress = k == 0 && end - begin > ((off_t)64 << 20),
-                         .block = tune->block_bytes};
-        cks[k].buf = malloc(tune->block_bytes);
+                         .block = tune->block_bytes, .buf = bufs[0],
+                         .total_bytes = end - begin};
         cks[k].cs = calloc(lay->n_cols, sizeof *cks[k].cs);
-        if (cks[k].buf == NULL || cks[k].cs == NULL)
+        if (cks[k].cs == NULL)
             st = SHIMMY_ERR_NOMEM;
     }
     if (st == SHIMMY_OK && ingest_csv_split_chunks(cks, n, begin, end) != SHIMMY_OK)
@@ -466,7 +514,7 @@ shimmy_status ingest_csv_parse_data(const char *path, int fd, off_t file_size,
     else if (st != SHIMMY_OK)
         st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
     if (st == SHIMMY_OK) {
-        run_all(cks, n, ingest_csv_count_chunk);
+        run_all(cks, n, bufs, workers, ingest_csv_count_chunk);
         if (!first_error(cks, n, 0, err, errlen, &st)) {
             size_t total = plan_rows(cks, &n, lay);
             if (allocate(data, lay->n_cols, total) != SHIMMY_OK)
@@ -476,13 +524,19 @@ shimmy_status ingest_csv_parse_data(const char *path, int fd, off_t file_size,
         }
     }
     if (st == SHIMMY_OK) {
-        run_all(cks, n, parse_chunk);
-        data->threads = (int)n;
+        if (n < workers)
+            workers = n; /* one chunk: a quoted field spans a line end */
+        for (size_t k = 0; k < n; k++)
+            cks[k].done_bytes = &done_bytes;
+        run_all(cks, n, bufs, workers, parse_chunk);
+        if (end - begin > ((off_t)64 << 20))
+            shimmy_progress_done("reading CSV");
+        data->threads = (int)workers;
         if (!first_error(cks, n, lay->n_cols, err, errlen, &st) &&
             merge(cks, n, data) != SHIMMY_OK)
             st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
     }
-    free_chunks(cks, n_alloc);
+    free_chunks(cks, n_alloc, bufs, MAX_WORKERS);
     if (st != SHIMMY_OK)
         ingest_csv_data_release(data);
     return st;
