@@ -3,9 +3,12 @@
  * pass 1 are in csv_chunk.c).
  *
  * Two passes over the data, each split into byte ranges (chunks) that start
- * at line beginnings, one worker per chunk, each reading its range in blocks
- * (ingest_csv_tuning) with pread (memory stays bounded: the file is
- * never held whole):
+ * at line beginnings, CHUNKS_PER_WORKER per worker, which the workers take
+ * in turn from a shared counter (a worker slowed by other load on the
+ * machine takes fewer), each reading its range in blocks (ingest_csv_tuning)
+ * with pread into the worker's own buffer (memory stays bounded: the file
+ * is never held whole; pread costs a quarter of what mapping the file does
+ * on a machine where page-table changes are expensive):
  *   1. count: line ends per chunk (an upper bound of its rows, so that the
  *      column arrays are allocated once at their final size), and whether a
  *      quoted field spans a line end (then a split at a line beginning could
