@@ -71,6 +71,15 @@ shimmy_status ingest_check_clipping(const ingest_recording *rec, ingest_channel 
         int kind = 0; /* of the current run: 0 none, 1 at max, 2 at min */
         size_t start = 0;
         for (size_t i = 0; i <= n; i++) {
+            /* outside a run, four samples at a time while all four lie
+             * strictly between the levels (k = 0 each; NaN and the
+             * infinities fail the test and take the path below) */
+            if (kind == 0)
+                while (i + 4 <= n && ((x[i] < at_hi) & (x[i] > at_lo) & (x[i + 1] < at_hi) &
+                                      (x[i + 1] > at_lo) & (x[i + 2] < at_hi) &
+                                      (x[i + 2] > at_lo) & (x[i + 3] < at_hi) &
+                                      (x[i + 3] > at_lo)))
+                    i += 4;
             int k = 0;
             if (i < n && fabs(x[i]) <= DBL_MAX)
                 k = x[i] >= at_hi ? 1 : x[i] <= at_lo ? 2 : 0;
