@@ -9,7 +9,8 @@
 # pandas.read_csv on each file. The two run alternately, ROUNDS times each
 # (default 5); the best time of each counts (the machine may be shared: the
 # load average is printed before and after, and shimmy's CPU time, user +
-# system, which load changes less than wall time). Prints PASS/FAIL; exits 1
+# system, and pandas' process CPU time, which load changes less than wall
+# time). Prints PASS/FAIL; exits 1
 # if a target fails. Environment: SHIMMY, BUILD, PYTHON, ROUNDS.
 set -u
 BUILD=${BUILD:-build}
@@ -55,13 +56,14 @@ if p.returncode != 0:
 print("%.3f %.3f" % (dt, (e.children_user - c.children_user) + (e.children_system - c.children_system)))
 PY
 }
-pandas_time() { # FILE: seconds of pandas.read_csv alone (interpreter start excluded)
+pandas_time() { # FILE: "wall cpu" seconds of pandas.read_csv alone (interpreter start excluded)
     "$PYTHON" - "$1" <<'PY'
 import sys, time
 import pandas
 t = time.perf_counter()
+c = time.process_time()
 pandas.read_csv(sys.argv[1])
-print("%.3f" % (time.perf_counter() - t))
+print("%.3f %.3f" % (time.perf_counter() - t, time.process_time() - c))
 PY
 }
 
@@ -74,21 +76,25 @@ for f in "$a" "$b"; do
     best_s=""
     best_p=""
     best_c=""
+    best_q=""
     round=1
     while [ "$round" -le "$ROUNDS" ]; do
         sc=$(shimmy_time "$f") || { echo "FAIL: shimmy info $f failed"; exit 1; }
-        p=$(pandas_time "$f") || { echo "FAIL: pandas.read_csv $f failed"; exit 1; }
+        pc=$(pandas_time "$f") || { echo "FAIL: pandas.read_csv $f failed"; exit 1; }
         s=${sc% *}
         c=${sc#* }
-        echo "$(basename "$f") round $round: shimmy info ${s} s (whole process; CPU ${c} s), pandas.read_csv ${p} s"
+        p=${pc% *}
+        q=${pc#* }
+        echo "$(basename "$f") round $round: shimmy info ${s} s (whole process; CPU ${c} s), pandas.read_csv ${p} s (CPU ${q} s)"
         best_s=$(awk -v x="$s" -v y="$best_s" 'BEGIN { print (y == "" || x < y) ? x : y }')
         best_p=$(awk -v x="$p" -v y="$best_p" 'BEGIN { print (y == "" || x < y) ? x : y }')
         best_c=$(awk -v x="$c" -v y="$best_c" 'BEGIN { print (y == "" || x < y) ? x : y }')
+        best_q=$(awk -v x="$q" -v y="$best_q" 'BEGIN { print (y == "" || x < y) ? x : y }')
         round=$((round + 1))
     done
     ratio=$(awk -v s="$best_s" -v p="$best_p" 'BEGIN { printf "%.2f", p / s }')
     if awk -v r="$ratio" 'BEGIN { exit !(r >= 2.5) }'; then v=PASS; else v=FAIL; status=1; fi
-    echo "$v: $(basename "$f"): pandas.read_csv $best_p s / shimmy info $best_s s = ${ratio}x (target >= 2.5x; shimmy CPU $best_c s)"
+    echo "$v: $(basename "$f"): pandas.read_csv $best_p s / shimmy info $best_s s = ${ratio}x (target >= 2.5x); CPU: pandas $best_q s, shimmy $best_c s"
 done
 echo "bench_info: load average $(load) at the end"
 exit $status
