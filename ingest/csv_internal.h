@@ -17,6 +17,7 @@
 #define SHIMMY_INGEST_CSV_INTERNAL_H
 
 #include <csv.h>
+#include <stdatomic.h>
 #include <stddef.h>
 #include <sys/types.h>
 
@@ -197,6 +198,12 @@ typedef struct ingest_csv_tuning {
 
 void ingest_csv_tuning_default(ingest_csv_tuning *tune);
 
+/* An array of n doubles that free and realloc accept, on transparent huge
+ * pages from 2 MiB up where the system offers them (a column, or a scratch
+ * array of intervals: 8 MB in 4 KiB pages is 2000 page faults). NULL when
+ * out of memory. */
+double *ingest_csv_alloc_doubles(size_t n);
+
 /* The data rows of a file, one array per column. */
 typedef struct ingest_csv_data {
     size_t n_rows;
@@ -265,7 +272,9 @@ typedef struct ingest_csv_chunk {
     int is_first;             /* starts at the first data row */
     int progress;             /* report progress (the calling thread) */
     size_t block;             /* bytes per read */
-    char *buf;                /* block bytes */
+    char *buf;                /* block bytes (the worker's, set before each pass) */
+    off_t total_bytes;        /* of all chunks together (progress) */
+    atomic_size_t *done_bytes; /* shared by the chunks of pass 2 (progress), or NULL */
     /* pass 1 */
     size_t n_lf, n_cr, n_crlf;
     int prev_cr;
