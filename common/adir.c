@@ -178,11 +178,14 @@ static char *join(const char *a, const char *b)
 }
 
 /* mkdir -p of dir; 0 on success. */
+/* 0, or -1 with errno (ENOMEM when out of memory). */
 static int mkdir_all(const char *dir)
 {
     char *p = shimmy_strdup(dir);
-    if (p == NULL)
+    if (p == NULL) {
+        errno = ENOMEM;
         return -1;
+    }
     int bad = 0;
     for (char *c = p + 1; !bad; c++) {
         if (*c != '/' && *c != '\0')
@@ -257,16 +260,20 @@ static int is_stale(const char *dir, const char *after_tag)
     return kill((pid_t)pid, 0) != 0 && errno == ESRCH;
 }
 
-size_t shimmy_adir_clean_stale(const char *path)
+/* shimmy_adir_clean_stale; *nomem set to 1 when out of memory (what could
+ * not be looked at stays). */
+static size_t clean_stale(const char *path, int *nomem)
 {
     const char *base;
     char *parent = parent_of(path, &base);
     if (parent == NULL || base[0] == '\0') {
+        *nomem |= parent == NULL;
         free(parent);
         return 0;
     }
     size_t plen = strlen(base) + strlen(TMP_TAG) + 2;
     char *prefix = malloc(plen);
+    *nomem |= prefix == NULL;
     DIR *h = prefix ? opendir(parent) : NULL;
     size_t removed = 0;
     if (h != NULL) {
@@ -277,6 +284,7 @@ size_t shimmy_adir_clean_stale(const char *path)
             if (strncmp(e->d_name, prefix, pn) != 0)
                 continue;
             char *full = join(parent, e->d_name);
+            *nomem |= full == NULL;
             struct stat st;
             if (full != NULL && lstat(full, &st) == 0 && S_ISDIR(st.st_mode) &&
                 is_stale(full, e->d_name + pn)) {
@@ -290,6 +298,12 @@ size_t shimmy_adir_clean_stale(const char *path)
     free(prefix);
     free(parent);
     return removed;
+}
+
+size_t shimmy_adir_clean_stale(const char *path)
+{
+    int nomem = 0;
+    return clean_stale(path, &nomem);
 }
 
 /* ------------------------------------------------------------- API -- */
@@ -348,13 +362,21 @@ shimmy_status shimmy_adir_open(shimmy_adir *d, const char *path, int force, char
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
     }
     if (mkdir_all(parent) != 0) {
-        st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot create %s: %s", d->path,
-                         parent, strerror(errno));
+        st = errno == ENOMEM ? shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory",
+                                           d->path)
+                             : shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: cannot create %s: %s",
+                                           d->path, parent, strerror(errno));
         free(parent);
         close_dir(d);
         return st;
     }
-    shimmy_adir_clean_stale(d->path);
+    int nomem = 0;
+    clean_stale(d->path, &nomem);
+    if (nomem) {
+        free(parent);
+        close_dir(d);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    }
 
     size_t tn = strlen(parent) + strlen(base) + 64;
     char *tmp = malloc(tn);

@@ -293,13 +293,16 @@ shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear 
         ident_analysis_release(out);
         return st;
     }
-    if (p->checks)
-        ident_plaus_recording(rec, gear, &p->plaus, &out->plaus);
-    st = ident_motion_compute(rec, gear, &p->motion, &out->motion, err, errlen);
+    if (p->checks && ident_plaus_recording(rec, gear, &p->plaus, &out->plaus) != SHIMMY_OK)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    if (st == SHIMMY_OK)
+        st = ident_motion_compute(rec, gear, &p->motion, &out->motion, err, errlen);
     if (st == SHIMMY_OK)
         st = characterise(gear, p, rec->source_path, out, err, errlen);
+    if (st == SHIMMY_OK && p->checks &&
+        ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus) != SHIMMY_OK)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     if (st == SHIMMY_OK && p->checks) {
-        ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus);
         if (p->plaus.axis_sensitivity)
             st = ident_plaus_axis_run(rec, gear, p, out, err, errlen);
     }
@@ -326,8 +329,9 @@ shimmy_status ident_analysis_run_motion(const ingest_gear *gear,
     shimmy_status st = gear_checks(gear, p, out, err, errlen);
     if (st == SHIMMY_OK)
         st = characterise(gear, p, out->motion.file, out, err, errlen);
-    if (st == SHIMMY_OK && p->checks)
-        ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus);
+    if (st == SHIMMY_OK && p->checks &&
+        ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus) != SHIMMY_OK)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     return st;
 }
 

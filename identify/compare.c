@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/numeric.h"
 #include "dsp/dsp.h"
 #include "identify/compare.h"
 
@@ -378,13 +379,13 @@ static shimmy_status no_event(const ident_analysis *a, const char *who, char *er
     char quiet[96] = "";
     if (isfinite(r->max_amp_psi_quiet_rad))
         snprintf(quiet, sizeof quiet, "; the largest yaw amplitude found is %.3g deg",
-                 r->max_amp_psi_quiet_rad * 180.0 / M_PI);
+                 r->max_amp_psi_quiet_rad * SHIMMY_DEG_PER_RAD);
     return shimmy_errf(err, errlen, SHIMMY_ERR_NOT_FOUND,
                        "%s has no oscillation above the thresholds: yaw amplitude >= %.3g deg "
                        "and joint R^2 >= %.2f over at least %zu consecutive usable windows in "
                        "%g-%g Hz (%zu usable windows of %zu, %zu with the oscillation "
                        "present%s)",
-                       who, p->min_amp_psi_rad * 180.0 / M_PI, p->min_r2, p->min_event_windows,
+                       who, p->min_amp_psi_rad * SHIMMY_DEG_PER_RAD, p->min_r2, p->min_event_windows,
                        p->fit.band_lo_hz, p->fit.band_hi_hz, r->n_usable, r->n_windows,
                        r->n_present, quiet);
 }

@@ -98,11 +98,15 @@ void mo_note(ident_motion *m, const char *fmt, ...)
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
     char **nn = realloc(m->notes, (m->n_notes + 1) * sizeof *nn);
-    if (nn == NULL)
+    if (nn == NULL) {
+        m->notes_lost = 1;
         return;
+    }
     m->notes = nn;
     if ((nn[m->n_notes] = shimmy_strdup(buf)) != NULL)
         m->n_notes++;
+    else
+        m->notes_lost = 1;
 }
 
 static shimmy_status check_params(const ident_motion_params *p, char *err, size_t errlen)
@@ -625,6 +629,8 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
     st = operating(rec, gear, m, in.t0, fs, &named, err, errlen);
 
 done:
+    if (st == SHIMMY_OK && out->notes_lost)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     /* Who names the file: the gear file's faults say so themselves (layout,
      * radii); every other fault found here is in the recording's data. */
     if (st != SHIMMY_OK && !named && rec->source_path != NULL && rec->source_path[0])

@@ -219,6 +219,9 @@ typedef struct ident_motion {
                             the messages of later stages */
     size_t n_notes;
     char **notes;        /* sentences about what was assumed or repaired */
+    int notes_lost;      /* 1: a note could not be kept (out of memory); the
+                            computation or read then fails with
+                            SHIMMY_ERR_NOMEM */
 } ident_motion;
 
 void ident_motion_init(ident_motion *m);

@@ -669,6 +669,8 @@ shimmy_status ident_motion_read(const char *path, ident_motion *out, char *err, 
     ident_motion_release(out);
     shimmy_status st = looks_like_mat(path) ? read_mat(path, out, err, errlen)
                                             : read_csv(path, out, err, errlen);
+    if (st == SHIMMY_OK && out->notes_lost)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
     if (st == SHIMMY_OK && out->phi_rad == NULL)
         st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: incomplete motion", path);
     if (st != SHIMMY_OK)

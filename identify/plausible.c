@@ -311,17 +311,20 @@ static void highpass_mean(double *x, size_t n, size_t h, double *tmp)
     }
 }
 
-static void check_residual(const ingest_recording *rec, const ingest_gear *gear,
-                           const ident_plaus_params *p, ident_plaus *out)
+/* SHIMMY_ERR_NOMEM when out of memory; a layout that cannot be built is
+ * not checked (SHIMMY_OK). */
+static shimmy_status check_residual(const ingest_recording *rec, const ingest_gear *gear,
+                                    const ident_plaus_params *p, ident_plaus *out)
 {
     (void)p;
     ident_layout L;
     ident_layout_init(&L);
     char err[256];
-    if (ident_layout_from_gear(gear, IDENT_LAYOUT_ACCELERATION, NULL, &L, err, sizeof err) !=
-        SHIMMY_OK) {
+    shimmy_status lst =
+        ident_layout_from_gear(gear, IDENT_LAYOUT_ACCELERATION, NULL, &L, err, sizeof err);
+    if (lst != SHIMMY_OK) {
         ident_layout_release(&L);
-        return;
+        return lst == SHIMMY_ERR_NOMEM ? lst : SHIMMY_OK;
     }
     size_t ns = L.n_sensors, nu = L.n_solved;
     if (ns <= nu) {
@@ -330,11 +333,15 @@ static void check_residual(const ingest_recording *rec, const ingest_gear *gear,
             "reversed or misplaced accelerometer leaves no residual; see the axis "
             "sensitivity", ns, nu);
         ident_layout_release(&L);
-        return;
+        return SHIMMY_OK;
     }
     const ingest_channel **ch = calloc(ns, sizeof *ch);
+    if (ch == NULL) {
+        ident_layout_release(&L);
+        return SHIMMY_ERR_NOMEM;
+    }
     size_t n = 0;
-    int ok = ch != NULL;
+    int ok = 1;
     for (size_t i = 0; ok && i < ns; i++) {
         ch[i] = ingest_find_channel(rec, gear->channels[L.gear_channel[i]].name);
         ok = ch[i] != NULL && ch[i]->converted;
@@ -344,12 +351,11 @@ static void check_residual(const ingest_recording *rec, const ingest_gear *gear,
         }
     }
     if (!ok) {
-        if (ch != NULL)
-            add(out, IDENT_PLAUS_NOTE, "residual", "",
-                "residual not checked: the accelerometers are not on one time base");
+        add(out, IDENT_PLAUS_NOTE, "residual", "",
+            "residual not checked: the accelerometers are not on one time base");
         free(ch);
         ident_layout_release(&L);
-        return;
+        return SHIMMY_OK;
     }
     const ingest_timebase *tb = &rec->timebases[ch[0]->timebase];
     double rate = tb->rate_hz > 0 ? tb->rate_hz : 1.0;
@@ -357,8 +363,11 @@ static void check_residual(const ingest_recording *rec, const ingest_gear *gear,
     double *y = malloc(ns * n * sizeof *y), *tmp = malloc(n * sizeof *tmp);
     double *hsum = calloc(ns, sizeof *hsum), *rs = calloc(ns, sizeof *rs),
            *ys = calloc(ns, sizeof *ys);
-    if (y == NULL || tmp == NULL || hsum == NULL || rs == NULL || ys == NULL)
+    shimmy_status status = SHIMMY_OK;
+    if (y == NULL || tmp == NULL || hsum == NULL || rs == NULL || ys == NULL) {
+        status = SHIMMY_ERR_NOMEM;
         goto done;
+    }
     for (size_t i = 0; i < ns; i++) {
         for (size_t t = 0; t < n; t++) {
             double v = ch[i]->samples[t];
@@ -443,9 +452,10 @@ done:
     free(ys);
     free(ch);
     ident_layout_release(&L);
+    return status;
 }
 
-void ident_plaus_recording(const ingest_recording *rec, const ingest_gear *gear,
+shimmy_status ident_plaus_recording(const ingest_recording *rec, const ingest_gear *gear,
                            const ident_plaus_params *p, ident_plaus *out)
 {
     ident_plaus_params defaults;
@@ -453,7 +463,8 @@ void ident_plaus_recording(const ingest_recording *rec, const ingest_gear *gear,
         ident_plaus_params_init(&defaults);
         p = &defaults;
     }
-    check_residual(rec, gear, p, out);
+    if (check_residual(rec, gear, p, out) != SHIMMY_OK)
+        return SHIMMY_ERR_NOMEM;
     const ingest_gear_channel *gsc = first_of(gear, INGEST_ROLE_GROUND_SPEED);
     const ingest_channel *gs = gsc ? ingest_find_channel(rec, gsc->name) : NULL;
     if (gs == NULL || !gs->converted || !has_time(rec, gs)) {
@@ -461,25 +472,26 @@ void ident_plaus_recording(const ingest_recording *rec, const ingest_gear *gear,
             add(out, IDENT_PLAUS_NOTE, "wheel_speed", "",
                 "no ground_speed channel: the wheel speeds and the longitudinal "
                 "accelerometers are not checked against it");
-        return;
+        return SHIMMY_OK;
     }
     const ingest_timebase *tb = &rec->timebases[gs->timebase];
     double t0 = sample_time(rec, gs, 0), t1 = sample_time(rec, gs, tb->n - 1);
     if (!(t1 > t0) || !(p->bin_s > 0))
-        return;
+        return SHIMMY_OK;
     size_t nb = (size_t)floor((t1 - t0) / p->bin_s) + 1;
     double *v = malloc(4 * nb * sizeof *v);
     size_t *cnt = malloc(nb * sizeof *cnt);
     if (v == NULL || cnt == NULL) {
         free(v);
         free(cnt);
-        return;
+        return SHIMMY_ERR_NOMEM;
     }
     bin_means(rec, gs, t0, p->bin_s, nb, v, cnt);
     check_longitudinal(rec, gear, p, gs, t0, nb, v, v + nb, cnt, out);
     check_wheels(rec, gear, p, gs, t0, nb, v, v + nb, cnt, out);
     free(v);
     free(cnt);
+    return SHIMMY_OK;
 }
 
 /* ------------------------------------------------------------ roll bound -- */
@@ -498,8 +510,8 @@ static int unstable_side(const model_tyre_circle *c, double x, double y)
     return c->inside_is_unstable ? in : !in;
 }
 
-void ident_plaus_roll_bound(const ident_analysis *a, const ingest_gear *gear,
-                            const ident_plaus_params *p, ident_plaus *out)
+shimmy_status ident_plaus_roll_bound(const ident_analysis *a, const ingest_gear *gear,
+                                     const ident_plaus_params *p, ident_plaus *out)
 {
     ident_plaus_params defaults;
     if (p == NULL) {
@@ -509,7 +521,7 @@ void ident_plaus_roll_bound(const ident_analysis *a, const ingest_gear *gear,
     ident_plaus_roll *rb = &out->roll;
     memset(rb, 0, sizeof *rb);
     if (a->motion.settings.roll_observable || a->result.n_events == 0)
-        return;
+        return SHIMMY_OK;
     /* the decisive event: the first whose verdict is the recording's */
     size_t e = 0;
     for (size_t i = 0; i < a->result.n_events; i++)
@@ -519,15 +531,16 @@ void ident_plaus_roll_bound(const ident_analysis *a, const ingest_gear *gear,
         }
     const ident_char_event *ev = &a->result.events[e];
     if (!isfinite(ev->eta_m.median) || !isfinite(ev->xi_deg.median))
-        return;
+        return SHIMMY_OK;
     ident_layout L;
     ident_layout_init(&L);
     char err[256];
     ident_layout_kind kind =
         a->motion.settings.integrated ? IDENT_LAYOUT_ACCELERATION : IDENT_LAYOUT_DISPLACEMENT;
-    if (ident_layout_from_gear(gear, kind, NULL, &L, err, sizeof err) != SHIMMY_OK) {
+    shimmy_status lst = ident_layout_from_gear(gear, kind, NULL, &L, err, sizeof err);
+    if (lst != SHIMMY_OK) {
         ident_layout_release(&L);
-        return;
+        return lst == SHIMMY_ERR_NOMEM ? lst : SHIMMY_OK;
     }
     double cy = 0.0, cpsi = 0.0;
     for (size_t k = 0; k < L.n_solved; k++) {
@@ -547,13 +560,13 @@ void ident_plaus_roll_bound(const ident_analysis *a, const ingest_gear *gear,
     rb->c_y_m = cy;
     rb->c_psi = cpsi;
     rb->k_m = R - cy;
-    double eta = ev->eta_m.median, xi = ev->xi_deg.median * M_PI / 180.0;
+    double eta = ev->eta_m.median, xi = ev->xi_deg.median * SHIMMY_RAD_PER_DEG;
     double complex z = eta * cexp(I * xi);
     double complex g = z * cpsi + rb->k_m;
     rb->radius_m = p->roll_ratio * cabs(g);
     rb->eta_min_m = fmax(0.0, eta - rb->radius_m);
     rb->eta_max_m = eta + rb->radius_m;
-    double half = rb->radius_m < eta ? asin(rb->radius_m / eta) * 180.0 / M_PI : 180.0;
+    double half = rb->radius_m < eta ? asin(rb->radius_m / eta) * SHIMMY_DEG_PER_RAD : 180.0;
     rb->xi_min_deg = ev->xi_deg.median - half;
     rb->xi_max_deg = ev->xi_deg.median + half;
     rb->inside_fraction = NAN;
@@ -599,6 +612,7 @@ void ident_plaus_roll_bound(const ident_analysis *a, const ingest_gear *gear,
         "amplitude (any phase) would put event %zu's eta between %.3f and %.3f m and %s "
         "(the layout reads y_c %.3f m per rad of roll too low%s)%s",
         p->roll_ratio, e + 1, rb->eta_min_m, rb->eta_max_m, xis, rb->k_m, psis, more);
+    return SHIMMY_OK;
 }
 
 /* ------------------------------------------------------------------ JSON -- */

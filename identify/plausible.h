@@ -141,13 +141,17 @@ int ident_plaus_worst(const ident_plaus *pl);
 /* Position checks of the gear file's sensors (appended to out). */
 void ident_plaus_gear(const ingest_gear *gear, const ident_plaus_params *p, ident_plaus *out);
 /* Longitudinal, wheel-speed and residual checks against a recording
- * converted by ingest_gear_apply (appended to out). */
-void ident_plaus_recording(const ingest_recording *rec, const ingest_gear *gear,
-                           const ident_plaus_params *p, ident_plaus *out);
-/* The roll bound into out->roll (and a sentence), for an analysis done. */
+ * converted by ingest_gear_apply (appended to out). Returns
+ * SHIMMY_ERR_NOMEM when out of memory (the checks are then incomplete: the
+ * caller says "out of memory"), SHIMMY_OK otherwise (a check that does not
+ * apply says why in a note). */
+shimmy_status ident_plaus_recording(const ingest_recording *rec, const ingest_gear *gear,
+                                    const ident_plaus_params *p, ident_plaus *out);
+/* The roll bound into out->roll (and a sentence), for an analysis done.
+ * SHIMMY_ERR_NOMEM when out of memory, SHIMMY_OK otherwise. */
 struct ident_analysis;
-void ident_plaus_roll_bound(const struct ident_analysis *a, const ingest_gear *gear,
-                            const ident_plaus_params *p, ident_plaus *out);
+shimmy_status ident_plaus_roll_bound(const struct ident_analysis *a, const ingest_gear *gear,
+                                     const ident_plaus_params *p, ident_plaus *out);
 /* JSON of everything (new reference, caller owns; NULL when out of memory):
  * {"checks": [{level, check, channel, text}], "axis_sensitivity": [...],
  *  "roll_bound": {...} or null}. */

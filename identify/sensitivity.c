@@ -63,6 +63,7 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
     rp->checks = 0;
     rp->chr.tyre = a->params.tyre; /* the same a, sigma, t_p as the analysis */
     ident_analysis_init(re);
+    shimmy_status status = SHIMMY_OK;
     size_t changed = 0;
     for (size_t i = 0; i < gear->n_channels && out->n_axis < IDENT_PLAUS_MAX; i++) {
         ingest_gear_channel *gc = &copy.channels[i];
@@ -78,6 +79,11 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
         snprintf(ax->channel, sizeof ax->channel, "%s", gc->name);
         char e2[SHIMMY_ERRLEN];
         shimmy_status st = ident_analysis_run(rec, &copy, rp, re, e2, sizeof e2);
+        if (st == SHIMMY_ERR_NOMEM) {
+            out->n_axis = 0;
+            status = shimmy_errf(err, errlen, st, "%s", e2);
+            goto done;
+        }
         ax->ok = st == SHIMMY_OK;
         ax->eta_m = ax->xi_deg = NAN;
         if (ax->ok) {
@@ -118,7 +124,14 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
     }
     if (any_y) {
         char e2[SHIMMY_ERRLEN];
-        mx->ok = ident_analysis_run(rec, &copy, rp, re, e2, sizeof e2) == SHIMMY_OK;
+        shimmy_status st = ident_analysis_run(rec, &copy, rp, re, e2, sizeof e2);
+        if (st == SHIMMY_ERR_NOMEM) {
+            out->n_axis = 0;
+            memset(mx, 0, sizeof *mx);
+            status = shimmy_errf(err, errlen, st, "%s", e2);
+            goto done;
+        }
+        mx->ok = st == SHIMMY_OK;
         if (mx->ok) {
             mx->verdict = re->result.verdict;
             decisive(&re->result, &mx->eta_m, &mx->xi_deg);
@@ -142,7 +155,6 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
                      ident_verdict_name(a->result.verdict), nums);
         }
     }
-    memcpy(copy.channels, gear->channels, gear->n_channels * sizeof *copy.channels);
     if (changed == 0 && out->n_axis > 0 && out->n < IDENT_PLAUS_MAX) {
         ident_plaus_item *it = &out->items[out->n++];
         it->level = IDENT_PLAUS_NOTE;
@@ -153,9 +165,10 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
                  "(%zu re-runs, each with one axis reversed)",
                  ident_verdict_name(a->result.verdict), out->n_axis);
     }
+done:
     ident_analysis_release(re);
     free(re);
     free(rp);
     free(copy.channels);
-    return SHIMMY_OK;
+    return status;
 }

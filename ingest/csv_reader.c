@@ -150,15 +150,18 @@ static void list_columns(const ingest_csv_layout *lay, char *buf, size_t len)
 
 /* ---------------------------------------------------------- time base -- */
 
-/* Median of the n - 1 intervals of t (NaN when n < 2 or out of memory). */
-static double median_interval(const double *t, size_t n)
+/* Median of the n - 1 intervals of t (NaN when n < 2; *nomem set to 1 and
+ * NaN when out of memory). */
+static double median_interval(const double *t, size_t n, int *nomem)
 {
     if (n < 2)
         return NAN;
     size_t m = n - 1;
     double *d = malloc(m * sizeof *d);
-    if (d == NULL)
+    if (d == NULL) {
+        *nomem = 1;
         return NAN;
+    }
     for (size_t i = 0; i < m; i++)
         d[i] = t[i + 1] - t[i];
     double med = shimmy_median(d, m);
@@ -293,7 +296,10 @@ static shimmy_status time_from_column(csv_job *job, size_t tc, size_t *tb)
     shimmy_status st = time_to_seconds(job, tc, t, n, &tbv);
     if (st != SHIMMY_OK)
         return st;
-    double dt = median_interval(t, n), rate = 0.0;
+    int nomem = 0;
+    double dt = median_interval(t, n, &nomem), rate = 0.0;
+    if (nomem)
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOMEM, "out of memory");
     if (dt > 0.0 && isfinite(1.0 / dt))
         rate = 1.0 / dt;
     else if (n > 1)
@@ -472,7 +478,14 @@ static shimmy_status time_from_text(csv_job *job, size_t tc, size_t *tb)
         ingest_recording_note(job->rec, "time column '%s' passes midnight %zu time%s: a day "
                                         "added each time",
                               job->lay.names[tc], rollovers, rollovers == 1 ? "" : "s");
-    double dt = median_interval(t, n);
+    int nomem = 0;
+    double dt = median_interval(t, n, &nomem);
+    if (nomem) {
+        free(t);
+        clock_cells_release(&cc);
+        clock_cells_release(&dc);
+        return shimmy_errf(job->err, job->errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    }
     st = ingest_recording_add_timebase(job->rec, n, dt > 0.0 ? 1.0 / dt : 0.0, t[0], t,
                                        job->lay.names[tc], tb, job->err, job->errlen);
     if (st == SHIMMY_OK) {
@@ -869,8 +882,8 @@ static shimmy_status read_csv(const char *path, int fd, const ingest_read_option
         if (st == SHIMMY_OK)
             st = build_recording(&job);
         ingest_csv_data_release(&job.data);
-        ingest_csv_layout_release(&job.lay);
     }
+    ingest_csv_layout_release(&job.lay); /* also when mark_lenient failed */
     if (job.fd >= 0 && own_fd)
         close(job.fd);
     if (st != SHIMMY_OK)

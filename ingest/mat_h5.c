@@ -43,6 +43,7 @@ typedef struct h5r {
 typedef struct names {
     size_t n, cap;
     char **v;
+    int nomem; /* set when out of memory */
 } names;
 
 static herr_t add_name(hid_t g, const char *name, const H5L_info_t *info, void *op)
@@ -57,13 +58,17 @@ static herr_t add_name(hid_t g, const char *name, const H5L_info_t *info, void *
     if (ns->n == ns->cap) {
         size_t nc = ns->cap ? 2 * ns->cap : 16;
         char **nv = realloc(ns->v, nc * sizeof *nv);
-        if (nv == NULL)
+        if (nv == NULL) {
+            ns->nomem = 1;
             return -1;
+        }
         ns->v = nv;
         ns->cap = nc;
     }
-    if ((ns->v[ns->n] = shimmy_strdup(name)) == NULL)
+    if ((ns->v[ns->n] = shimmy_strdup(name)) == NULL) {
+        ns->nomem = 1;
         return -1;
+    }
     ns->n++;
     return 0;
 }
@@ -76,13 +81,15 @@ static void free_names(names *ns)
     memset(ns, 0, sizeof *ns);
 }
 
+/* 0, -1 when the group cannot be listed, -2 when out of memory. */
 static int list_links(hid_t g, names *ns)
 {
     hsize_t idx = 0;
     memset(ns, 0, sizeof *ns);
     if (H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, &idx, add_name, ns) < 0) {
+        int nomem = ns->nomem;
         free_names(ns);
-        return -1;
+        return nomem ? -2 : -1;
     }
     return 0;
 }
@@ -360,7 +367,12 @@ static matvar_t *read_group(h5r *r, hid_t g, const char *name, const char *cls, 
     if (depth >= MAX_H5_DEPTH)
         return placeholder(name, MAT_C_OPAQUE, 0, 2, one);
     names ns;
-    if (list_links(g, &ns) != 0) {
+    int listed = list_links(g, &ns);
+    if (listed == -2) {
+        *st = shimmy_errf(r->err, r->errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", r->path);
+        return NULL;
+    }
+    if (listed != 0) {
         *st = shimmy_errf(r->err, r->errlen, SHIMMY_ERR_FORMAT,
                           "%s: variable '%s': the HDF5 group cannot be listed", r->path, name);
         return NULL;
@@ -425,7 +437,13 @@ shimmy_status ingest_mat_h5_read(const char *path, uint64_t file_size,
     shimmy_status st = SHIMMY_OK;
     hid_t fid = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     names ns = {0};
-    if (fid < 0 || list_links(fid, &ns) != 0) {
+    int listed = fid >= 0 ? list_links(fid, &ns) : -1;
+    if (listed == -2) {
+        H5Fclose(fid);
+        H5Eset_auto2(H5E_DEFAULT, old_fn, old_data);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    }
+    if (listed != 0) {
         /* matio opens it again and reports what is wrong */
         if (fid >= 0)
             H5Fclose(fid);

@@ -107,14 +107,15 @@ static int inside(const h5c *c, uint64_t addr, uint64_t n)
     return addr != UNDEF && addr <= c->size - c->base && n <= c->size - c->base - addr;
 }
 
-/* Adds addr to the set of visited object headers; 0 when already there. */
+/* Adds addr to the set of visited object headers; 0 when already there, -1
+ * when out of memory. */
 static int first_visit(h5c *c, uint64_t addr)
 {
     if (c->seen_cap == 0 || 2 * (c->n_objects + 1) > c->seen_cap) {
         size_t ncap = c->seen_cap ? 2 * c->seen_cap : 256;
         uint64_t *ns = malloc(ncap * sizeof *ns);
         if (ns == NULL)
-            return 1; /* out of memory: visit again rather than fail */
+            return -1;
         for (size_t i = 0; i < ncap; i++)
             ns[i] = UNDEF;
         for (size_t i = 0; i < c->seen_cap; i++)
@@ -465,7 +466,10 @@ static shimmy_status check_object(h5c *c, uint64_t addr, int depth)
     if (addr == UNDEF || !inside(c, addr, 16))
         return bad(c, "object header address %llu is outside the file",
                    (unsigned long long)addr);
-    if (!first_visit(c, addr))
+    int first = first_visit(c, addr);
+    if (first < 0)
+        return shimmy_errf(c->err, c->errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", c->path);
+    if (!first)
         return SHIMMY_OK;
     if (c->n_objects > MAX_OBJECTS)
         return bad(c, "more than %d objects", MAX_OBJECTS);

@@ -329,6 +329,7 @@ shimmy_status ingest_read_mat(const char *path, const ingest_read_options *opt,
                               ingest_recording *rec, char *err, size_t errlen)
 {
     ingest_recording_release(rec);
+    ingest_mat_oom = 0;
     ingest_mat_file f;
     shimmy_status st = ingest_mat_file_read(path, &f, err, errlen);
     if (st != SHIMMY_OK)
@@ -344,6 +345,8 @@ shimmy_status ingest_read_mat(const char *path, const ingest_read_options *opt,
             top.items[top.n++] = (ingest_mat_item){.name = f.vars[i]->name, .var = f.vars[i]};
         st = read_scope(&r, &top);
     }
+    if (st == SHIMMY_OK && ingest_mat_oom)
+        st = ingest_mat_nomem(&r);
     char vars[512];
     if (st == SHIMMY_OK && opt != NULL && opt->time_name != NULL && !r.time_name_found) {
         describe_vars(&f, vars, sizeof vars);

@@ -233,13 +233,17 @@ static int char_data_ok(const matvar_t *v, size_t n)
 /* Text of `count` units starting at unit `start`, `stride` apart. 8-bit
  * units are copied as bytes (UTF-8 passes through); 16-bit units are
  * UTF-16 with surrogate pairs. */
+_Thread_local int ingest_mat_oom;
+
 static char *units_to_utf8(const matvar_t *v, size_t start, size_t stride, size_t count)
 {
     if (count > (SIZE_MAX - 1) / 4)
         return NULL;
     char *s = malloc(4 * count + 1);
-    if (s == NULL)
+    if (s == NULL) {
+        ingest_mat_oom = 1;
         return NULL;
+    }
     size_t len = 0;
     int wide = Mat_SizeOf(v->data_type) > 1;
     for (size_t k = 0; k < count; k++) {
@@ -313,8 +317,10 @@ int ingest_mat_string_list(const matvar_t *v, char ***list, size_t *n)
                 return 0;
         }
         char **l = calloc(count ? count : 1, sizeof *l);
-        if (l == NULL)
+        if (l == NULL) {
+            ingest_mat_oom = 1;
             return 0;
+        }
         for (size_t i = 0; i < count; i++) {
             matvar_t *c = Mat_VarGetCell((matvar_t *)v, (int)i);
             l[i] = c != NULL && c->class_type == MAT_C_CHAR ? ingest_mat_string(c)
@@ -332,8 +338,10 @@ int ingest_mat_string_list(const matvar_t *v, char ***list, size_t *n)
         return 0;
     size_t rows = v->dims[0], cols = v->dims[1];
     char **l = calloc(rows ? rows : 1, sizeof *l);
-    if (l == NULL)
+    if (l == NULL) {
+        ingest_mat_oom = 1;
         return 0;
+    }
     for (size_t r = 0; r < rows; r++) {
         l[r] = units_to_utf8(v, r, rows, cols);
         if (l[r] == NULL) {

@@ -221,7 +221,11 @@ static shimmy_status read_text(const char *path, const char *name, const char *e
     if (from == NULL) {
         size_t want = (off_t)ENCODING_HEAD < sb.st_size ? ENCODING_HEAD : (size_t)sb.st_size;
         unsigned char *h = malloc(want ? want : 1);
-        ssize_t got = h != NULL ? pread(fd, h, want, 0) : -1;
+        if (h == NULL) {
+            close(fd);
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        }
+        ssize_t got = pread(fd, h, want, 0);
         from = got > 0 ? detect_encoding(h, (size_t)got) : NULL;
         free(h);
     } else if (strcasecmp(from, "utf-8") == 0 || strcasecmp(from, "utf8") == 0)

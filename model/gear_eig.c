@@ -5,6 +5,7 @@
  * by root bracketing, the open-loop transfer function (eq. 2.29-2.38) and its
  * margins.
  */
+#include "common/numeric.h"
 #include "model/gear.h"
 
 #include <lapacke.h>
@@ -117,7 +118,7 @@ static shimmy_status modes_of(const model_gear_ss *p, int all, model_gear_mode *
             if (cabs(psi) > 1e-14 * (cabs(yc) + 1e-300)) {
                 double complex r = yc / psi;
                 m->eta_m = cabs(r);
-                double xi = carg(r) * 180.0 / M_PI;
+                double xi = carg(r) * SHIMMY_DEG_PER_RAD;
                 if (xi < 0)
                     xi += 360.0;
                 if (xi >= 360.0)
@@ -366,10 +367,10 @@ void model_margins_compute(const double *f_hz, const double complex *h, size_t n
     if (n < 2)
         return;
     /* unwrapped phase in degrees */
-    double prev = carg(h[0]) * 180 / M_PI, offs = 0;
+    double prev = carg(h[0]) * SHIMMY_DEG_PER_RAD, offs = 0;
     double ph0 = prev;
     for (size_t k = 1; k < n; k++) {
-        double raw = carg(h[k]) * 180 / M_PI;
+        double raw = carg(h[k]) * SHIMMY_DEG_PER_RAD;
         double d = raw - prev;
         if (d > 180)
             offs -= 360;

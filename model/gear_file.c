@@ -7,6 +7,7 @@
  * one key table: section, name, dimension, which model types use it, whether
  * it is required, its default and its valid range.
  */
+#include "common/numeric.h"
 #include "model/gear.h"
 #include "model/nonlinear.h"
 
@@ -123,7 +124,7 @@ static int find_section(const char *name)
 static double dim_scale(const model_gear *g, dim d)
 {
     if (d == D_ANGLE)
-        return M_PI / 180.0;
+        return SHIMMY_RAD_PER_DEG;
     if (isnan(g->ref_mass))
         return 1.0;
     const double m = g->ref_mass, L = g->ref_length, F = g->ref_force;

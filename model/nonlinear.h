@@ -149,7 +149,8 @@ int model_nonlinear_is_section(const char *section);
  * One key of an element section, for a model-file reader: returns SHIMMY_OK
  * when stored, SHIMMY_ERR_FORMAT / SHIMMY_ERR_INVALID with "path:line: [sec]
  * key: ..." for an unknown key, a duplicate, a bad number or a value out of
- * range (negative free-play among them). section must satisfy
+ * range (negative free-play among them); line 0 (a --set override, path its
+ * label) gives "path: [sec] key: ...". section must satisfy
  * model_nonlinear_is_section. The first key of a section marks it present;
  * header_line is the section header's line (for later messages).
  */

@@ -1,6 +1,7 @@
 /* nonlinear_read.c - the model-file sections of the non-linear elements
  * ([freeplay], [friction], [nonlinear_damper], [tyre_saturation]): keys,
  * ranges, required keys, eq. 1.1 conversion; a reader of these sections. */
+#include "common/numeric.h"
 #include "model/nonlinear.h"
 
 #include <errno.h>
@@ -38,7 +39,7 @@ typedef struct key_spec {
 
 #define OFF(field) offsetof(model_nonlinear, field)
 static const key_spec KEYS[] = {
-    {"freeplay", "half_gap", OFF(freeplay.half_gap_rad), R_POSITIVE, 1, M_PI / 180.0, 0,
+    {"freeplay", "half_gap", OFF(freeplay.half_gap_rad), R_POSITIVE, 1, SHIMMY_RAD_PER_DEG, 0,
      "deg"},
     {"friction", "moment", OFF(friction.moment_nm), R_POSITIVE, 1, 1.0, 1, "N m"},
     {"friction", "regularisation_rate", OFF(friction.regularisation_rps), R_POSITIVE, 0, 1.0,
@@ -129,6 +130,12 @@ shimmy_status model_nonlinear_key(model_nonlinear *nl, const char *path, unsigne
                                   const char *key, const char *value, char *err,
                                   size_t errlen)
 {
+    /* "file:line", or the --set label alone (line 0) */
+    char at[600];
+    if (line > 0)
+        snprintf(at, sizeof at, "%s:%u", path, line);
+    else
+        snprintf(at, sizeof at, "%s", path);
     const key_spec *k = NULL;
     for (size_t i = 0; i < N_KEYS; i++)
         if (strcmp(KEYS[i].section, section) == 0 && strcmp(KEYS[i].key, key) == 0)
@@ -137,14 +144,14 @@ shimmy_status model_nonlinear_key(model_nonlinear *nl, const char *path, unsigne
         char list[256];
         key_list(section, list, sizeof list);
         return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
-                           "%s:%u: unknown key '%s' in [%s] (expected %s)", path, line, key,
+                           "%s: unknown key '%s' in [%s] (expected %s)", at, key,
                            section, list);
     }
     model_nonlinear_section(nl, section, header_line);
     double *dst = slot(nl, k);
     if (!isnan(*dst))
         return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
-                           "%s:%u: [%s] %s: given twice", path, line, section, key);
+                           "%s: [%s] %s: given twice", at, section, key);
     char *end = NULL;
     errno = 0;
     double v = strtod(value, &end);
@@ -152,11 +159,11 @@ shimmy_status model_nonlinear_key(model_nonlinear *nl, const char *path, unsigne
         end++;
     if (end == value || end == NULL || *end != '\0' || errno == ERANGE || !isfinite(v))
         return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
-                           "%s:%u: [%s] %s: '%s' is not a number%s%s", path, line, section,
+                           "%s: [%s] %s: '%s' is not a number%s%s", at, section,
                            key, value, k->unit[0] ? " in " : "", k->unit);
     if (k->range == R_POSITIVE ? !(v > 0.0) : !(v >= 0.0))
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                           "%s:%u: [%s] %s: %s must be %s (got %g%s%s)", path, line, section,
+                           "%s: [%s] %s: %s must be %s (got %g%s%s)", at, section,
                            key, key, k->range == R_POSITIVE ? "> 0" : ">= 0", v,
                            k->unit[0] ? " " : "", k->unit);
     *dst = v * k->to_si;
@@ -308,14 +315,8 @@ static shimmy_status apply_override(model_nonlinear *nl, const char *text, char 
             *slot(nl, &KEYS[i]) = NAN;
     char label[160];
     snprintf(label, sizeof label, "--set %s.%s", sec, key);
-    shimmy_status st = model_nonlinear_key(nl, label, 0, 0, sec, key, eq + 1, err, errlen);
-    if (st != SHIMMY_OK) {
-        /* "--set s.k:0: [s] k: ..." reads better without the line */
-        char *colon = strstr(err, ":0: ");
-        if (colon != NULL)
-            memmove(colon + 1, colon + 3, strlen(colon + 3) + 1);
-    }
-    return st;
+    /* line 0: the messages name the label alone ("--set s.k: [s] k: ...") */
+    return model_nonlinear_key(nl, label, 0, 0, sec, key, eq + 1, err, errlen);
 }
 
 shimmy_status model_nonlinear_read(const char *path, const char *const *overrides,

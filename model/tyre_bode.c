@@ -5,6 +5,7 @@
  */
 #include <math.h>
 
+#include "common/numeric.h"
 #include "model/tyre.h"
 
 static const char *const bode_names[MODEL_TYRE_BODE_N] = {
@@ -40,7 +41,7 @@ shimmy_status model_tyre_bode(const model_tyre *t, const double *a_over_lambda,
         r[5] = (h[1] - q * h[3]) / cma;
         for (size_t j = 0; j < MODEL_TYRE_BODE_N; j++) {
             double m = cabs(r[j]);
-            double ph = m > 0 ? carg(r[j]) * 180.0 / M_PI : 0.0;
+            double ph = m > 0 ? carg(r[j]) * SHIMMY_DEG_PER_RAD : 0.0;
             if (i > 0) { /* unwrap along the points */
                 double prev = phase_deg[MODEL_TYRE_BODE_N * (i - 1) + j];
                 ph -= 360.0 * round((ph - prev) / 360.0);

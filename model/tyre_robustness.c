@@ -5,6 +5,7 @@
  */
 #include <math.h>
 
+#include "common/numeric.h"
 #include "model/tyre.h"
 
 void model_tyre_box_init(model_tyre_box *box)
@@ -88,7 +89,7 @@ shimmy_status model_tyre_assess(const model_tyre_params *p, double eta_over_a,
                            "point eta/a = %g, xi = %g deg, lambda/a = %g: need finite "
                            "values and lambda > 0", eta_over_a, xi_deg, lambda_over_a);
     const double lambda = lambda_over_a * p->a, eta = eta_over_a * p->a;
-    const double xi = xi_deg * M_PI / 180.0;
+    const double xi = xi_deg * SHIMMY_RAD_PER_DEG;
     for (int m = 0; m < MODEL_TYRE_N_MODELS; m++) {
         model_tyre t;
         shimmy_status st = model_tyre_bind(&t, (model_tyre_model)m, p, err, errlen);

@@ -655,6 +655,8 @@ static shimmy_status write_doc(const char *path, const doc_job *j, ra_arena *a, 
     if (st != SHIMMY_OK)
         return st;
     st = build(doc, a, j, err, errlen);
+    if (st != SHIMMY_OK && a->oom)
+        st = NOMEM(err, errlen); /* a text the arena could not hold, missing */
     if (st != SHIMMY_OK) {
         report_doc_destroy(doc);
         shimmy_err_prefix(err, errlen, "%s", path);

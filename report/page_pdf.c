@@ -193,6 +193,8 @@ static void flow(rp_pdf *d, PangoLayout *l, double x)
     int n = pango_layout_get_line_count(l);
     double *ltop = malloc((size_t)(n > 0 ? n : 1) * 2 * sizeof *ltop);
     double *lbot = ltop != NULL ? ltop + (n > 0 ? n : 1) : NULL;
+    if (ltop == NULL)
+        d->oom = 1; /* drawn without the widow rule; the document then fails */
     if (ltop != NULL) {
         PangoLayoutIter *pre = pango_layout_get_iter(l);
         int k = 0;

@@ -177,6 +177,8 @@ shimmy_status rp_run(const report_figure *fig, const rp_target *target, double w
 
     if (guard.failed)
         return shimmy_errf(err, errlen, SHIMMY_ERR_IO, "PLplot failed: %s", guard.msg);
+    if (draw_status == SHIMMY_OK && ctx.nomem)
+        draw_status = SHIMMY_ERR_NOMEM;
     if (draw_status != SHIMMY_OK)
         return shimmy_errf(err, errlen, draw_status, "drawing the figure: %s",
                            shimmy_status_str(draw_status));
@@ -196,6 +198,8 @@ void *rp_alloc(rp_ctx *c, size_t size)
     void *p = calloc(1, size > 0 ? size : 1);
     if (p != NULL)
         c->scratch[c->nscratch++] = p;
+    else
+        c->nomem = 1;
     return p;
 }
 

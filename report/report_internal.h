@@ -39,6 +39,8 @@ typedef struct rp_ctx {
     double ch_mm;       /* physical character height (font size) */
     void *scratch[RP_MAX_SCRATCH]; /* freed by rp_run, also after a PLplot failure */
     size_t nscratch;
+    int nomem;                     /* set by rp_alloc when calloc fails: the
+                                      figure then fails with SHIMMY_ERR_NOMEM */
 } rp_ctx;
 
 /* Where rp_run draws. */
