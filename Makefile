@@ -10,6 +10,7 @@
 #                   that the test starts and stops (deps-cluster installs Slurm, munge)
 #   make demo       deps, build, `shimmy analyse` of the bundled recording into out/demo
 #   make bench      the benchmarks, side by side with the reference tools
+#   make study      the study programs of tests/identify/study/ (identify/NOTES.md)
 #   make fuzz       libFuzzer targets of tests/fuzz/ (clang, ASan + UBSan), FUZZ_SECONDS each
 #   make clean
 #
@@ -71,7 +72,7 @@ CLUSTER_PACKAGES = slurm-wlm munge
 FUZZ_PACKAGES = clang libclang-rt-14-dev
 
 .PHONY: all deps deps-browser deps-cluster deps-fuzz check check-asan check-oom check-browser \
-        check-cluster demo bench fuzz fuzz-bins clean tests FORCE print-flags-stamp
+        check-cluster demo bench fuzz fuzz-bins clean tests study FORCE print-flags-stamp
 all: $(SHIMMY)
 
 # Rebuild everything when the flags that change the objects change. -Werror
@@ -138,7 +139,18 @@ $(BUILD)/tests/test_%: $$(call test_objs,$$*) $(BUILD)/tests/%_main.o $(TEST_SUP
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIBSHIMMY) -lcmocka $(ALL_LDLIBS)
 
-tests: $(SHIMMY) $(TEST_BINS)
+# Study programs (tests/identify/study/*.c, the measurements behind
+# identify/NOTES.md): built with every `make tests` so that they keep
+# compiling; tests/e2e/test_study.sh runs each once (smoke run). `make study`
+# builds them alone.
+STUDY_SRCS = $(wildcard tests/identify/study/*.c)
+STUDY_BINS = $(STUDY_SRCS:tests/identify/study/%.c=$(BUILD)/study/%)
+$(BUILD)/study/%: $(BUILD)/obj/tests/identify/study/%.o $(BUILD)/obj/tests/identify/motion_fixture.o \
+                  $(LIBSHIMMY)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIBSHIMMY) $(ALL_LDLIBS)
+study: $(STUDY_BINS)
+tests: $(SHIMMY) $(TEST_BINS) $(STUDY_BINS)
 
 # Benchmark programs: tests/bench/bench_<name>.c -> build/bench/bench_<name>.
 BENCH_SRCS = $(wildcard tests/bench/*.c)

@@ -23,12 +23,6 @@ static void set_default_mode(int fd)
 
 static char *temp_path(const char *path, shimmy_status *st, char *err, size_t errlen);
 
-char *shimmy_temp_path_for(const char *path, char *err, size_t errlen)
-{
-    shimmy_status st;
-    return temp_path(path, &st, err, errlen);
-}
-
 shimmy_status shimmy_temp_path(const char *path, char **out, char *err, size_t errlen)
 {
     shimmy_status st;

@@ -87,12 +87,10 @@ void shimmy_afile_abort(shimmy_afile *af);
 shimmy_status shimmy_afile_fail(shimmy_afile *af, char *err, size_t errlen);
 
 /* Creates a temporary path next to `path` (for libraries that write files by
- * name, such as matio or the plot driver): returns an owned string
+ * name, such as matio or the plot driver): *out is an owned string
  * "<dir>/.<base>.tmpXXXXXX" made unique with mkstemp (the empty file exists
- * afterwards), or NULL with err filled. Rename it with shimmy_rename_into. */
-char *shimmy_temp_path_for(const char *path, char *err, size_t errlen);
-/* The same with the status of a failure (SHIMMY_ERR_NOMEM or _IO); *out is
- * NULL then. */
+ * afterwards), or NULL with err filled and the status of the failure
+ * (SHIMMY_ERR_NOMEM or _IO). Rename it with shimmy_rename_into. */
 shimmy_status shimmy_temp_path(const char *path, char **out, char *err, size_t errlen);
 shimmy_status shimmy_rename_into(const char *tmp_path, const char *path,
                                  char *err, size_t errlen);

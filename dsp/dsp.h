@@ -134,7 +134,6 @@ shimmy_status dsp_sosfiltfilt_create(const double *sos, size_t nsec, size_t n_sa
 /* x, y: n_channels * n_samples, channel-major; y may equal x (in place). */
 void dsp_sosfiltfilt_execute(dsp_sosfiltfilt *h, const double *x, double *y);
 void dsp_sosfiltfilt_destroy(dsp_sosfiltfilt *h);
-size_t dsp_sosfiltfilt_get_padlen(const dsp_sosfiltfilt *h);
 size_t dsp_sosfiltfilt_get_threads(const dsp_sosfiltfilt *h);
 
 /* One channel, one call (creates and destroys a one-thread handle); default

@@ -263,7 +263,6 @@ void dsp_sosfiltfilt_execute(dsp_sosfiltfilt *h, const double *x, double *y)
     h->y = NULL;
 }
 
-size_t dsp_sosfiltfilt_get_padlen(const dsp_sosfiltfilt *h) { return h->padlen; }
 size_t dsp_sosfiltfilt_get_threads(const dsp_sosfiltfilt *h) { return dsp_pool_size(h->pool); }
 
 shimmy_status dsp_sosfiltfilt_once(const double *sos, size_t nsec, const double *x, size_t n,

@@ -14,7 +14,6 @@
 #include "identify/motion_internal.h"
 
 const int mo_comp_unknown[MO_NCOMP] = {IDENT_Y, IDENT_YAW, IDENT_ROLL};
-const char *const mo_comp_name[MO_NCOMP] = {"lateral", "yaw", "roll"};
 
 /* A projector diagonal this close to 1 means the unknown is estimable. */
 #define MO_ESTIMABLE_TOL 1e-9

@@ -13,7 +13,6 @@
 /* The three components the motion reports, and their unknowns. */
 enum { MO_LAT = 0, MO_YAW = 1, MO_ROLL = 2, MO_NCOMP = 3 };
 extern const int mo_comp_unknown[MO_NCOMP]; /* IDENT_Y, IDENT_YAW, IDENT_ROLL */
-extern const char *const mo_comp_name[MO_NCOMP]; /* "lateral", "yaw", "roll" */
 
 /* Appends a note to m (printf-style); out of memory drops it silently. */
 void mo_note(ident_motion *m, const char *fmt, ...) SHIMMY_PRINTF(2, 3);

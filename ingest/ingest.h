@@ -291,7 +291,7 @@ shimmy_status ingest_write_mat(const ingest_recording *rec, const char *path,
                                ingest_format version, char *err, size_t errlen);
 
 /*
- * Finishes a MAT-file that matio wrote to tmp_path (from shimmy_temp_path_for)
+ * Finishes a MAT-file that matio wrote to tmp_path (from shimmy_temp_path)
  * for path: matio 1.5 ignores failed writes (a full disk leaves a short file
  * and a success status), so the file is checked to read back structurally
  * complete (ingest_mat_check: every variable whole; for v7.3 the HDF5

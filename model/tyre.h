@@ -5,7 +5,7 @@
  * Contents, in this order (add new code to its division):
  *   1. conventions               slip, normalisation, energy, polar plane
  *   2. models and parameters     model_tyre_model, model_tyre_params, model_tyre_bind
- *   3. transfer functions        model_tyre_transfer, model_tyre_transfer_yaw
+ *   3. transfer functions        model_tyre_transfer
  *   4. energy and W = 0 circles  model_tyre_energy, model_tyre_circle_at
  *   5. robustness, assessment    model_tyre_box, model_tyre_robustness, model_tyre_assess
  *   6. Bode data                 model_tyre_bode, model_tyre_bode_name
@@ -160,10 +160,6 @@ shimmy_status model_tyre_bind(model_tyre *t, model_tyre_model id,
  * q = s/V (1/m, complex; q = j 2 pi / lambda on the imaginary axis). */
 void model_tyre_transfer(const model_tyre *t, double complex q, double complex h[4]);
 
-/* The pure-yaw transfer functions (eq. 4.13), normalised by C_f,alpha:
- * hpsi[0] = H_Fy,psi / C_f,alpha (1), hpsi[1] = H_Mz,psi / C_f,alpha (m). */
-void model_tyre_transfer_yaw(const model_tyre *t, double complex q,
-                             double complex hpsi[2]);
 
 /*
  * Energy per cycle W / (a_m^2 C_f,alpha) in metres, by the phasor method,

@@ -584,11 +584,3 @@ void model_tyre_transfer(const model_tyre *t, double complex q, double complex h
 {
     models[t->model].eval(t, q, h);
 }
-
-void model_tyre_transfer_yaw(const model_tyre *t, double complex q, double complex hpsi[2])
-{
-    double complex h[4];
-    model_tyre_transfer(t, q, h);
-    hpsi[0] = h[0] - q * h[2]; /* eq. 4.13 */
-    hpsi[1] = h[1] - q * h[3];
-}

@@ -726,6 +726,7 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
                 sb_add(&b, ", contact %zu at %.3f s", c + 2, L->t_contact_s[c + 1]);
         }
         kv(&k, "Landing", b.s ? ra_printf(a, "%s", b.s) : NULL);
+        a->oom |= b.oom;
         free(b.s);
     }
     if (a->oom)

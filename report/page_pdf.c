@@ -663,8 +663,11 @@ shimmy_status rp_pdf_finish(rp_pdf *d, char *err, size_t errlen)
     if (cs == CAIRO_STATUS_SUCCESS && d->oom)
         cs = CAIRO_STATUS_NO_MEMORY;
     if (cs != CAIRO_STATUS_SUCCESS || d->write_failed) {
-        st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: writing the PDF failed: %s",
-                         d->af.path, cairo_status_to_string(cs));
+        st = shimmy_errf(err, errlen,
+                         cs == CAIRO_STATUS_NO_MEMORY && !d->write_failed ? SHIMMY_ERR_NOMEM
+                                                                          : SHIMMY_ERR_IO,
+                         "%s: writing the PDF failed: %s", d->af.path,
+                         cairo_status_to_string(cs));
         shimmy_afile_abort(&d->af);
     } else {
         st = shimmy_afile_commit(&d->af, err, errlen);

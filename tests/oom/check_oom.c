@@ -295,13 +295,19 @@ static shimmy_status step_investigate(char *err, size_t errlen)
 }
 
 /* The report of the investigation into an output directory; a failure
- * leaves neither OUTDIR nor a temporary. */
+ * leaves neither OUTDIR nor a temporary. Coarser series and one event's
+ * figures keep a run short (the same code draws them). */
 static shimmy_status step_report(char *err, size_t errlen)
 {
+    report_analysis_params p;
+    report_analysis_params_init(&p);
+    p.plot_columns = 100;
+    p.max_event_figures = 1;
+    p.spec_overlap = 0.5;
     shimmy_adir d = {0};
     shimmy_status st = shimmy_adir_open(&d, out_path, 0, err, errlen);
     if (st == SHIMMY_OK)
-        st = report_investigation_write(&inv, NULL, NULL, &d, NULL, err, errlen);
+        st = report_investigation_write(&inv, NULL, &p, &d, NULL, err, errlen);
     if (st == SHIMMY_OK)
         st = shimmy_adir_commit(&d, err, errlen);
     else
@@ -540,8 +546,8 @@ PATH_TEST(identify,       "identify",                     step_identify,       2
 PATH_TEST(plausible,      "plausibility checks",          step_plausible,      24, 120)
 PATH_TEST(sensitivity,    "axis sensitivity re-runs",     step_sensitivity,    24, 40)
 PATH_TEST(investigate,    "investigation",                step_investigate,    8, 40)
-PATH_TEST(report,         "report (output directory)",    step_report,         3, 30)
-PATH_TEST(compare,        "compare (comparison, report)", step_compare,        3, 30)
+PATH_TEST(report,         "report (output directory)",    step_report,         3, 10)
+PATH_TEST(compare,        "compare (comparison, report)", step_compare,        3, 10)
 PATH_TEST(stability,      "stability (gear model)",       step_stability,      8, 60)
 PATH_TEST(simulate,       "simulate (scenario)",          step_simulate,       8, 60)
 PATH_TEST(simulate_model, "simulate (gear model)",        step_simulate_model, 8, 60)

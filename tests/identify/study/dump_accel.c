@@ -1,7 +1,8 @@
 /* dump_accel.c - study helper (not part of the test suite): the per-sample
  * solved lateral acceleration, yaw and roll accelerations of a scenario with the
  * full layout, the truth, and the raw lateral channel, as CSV on stdout, for
- * edge_padding.py. Usage: dump_accel SCENARIO [SEED [NOISE]]. */
+ * edge_padding.py. Built by `make study` (and `make tests`) as
+ * build/study/dump_accel. Usage: dump_accel SCENARIO [SEED [NOISE]]. */
 #include "testdata/testdata.h"
 #include "identify/identify.h"
 #include <stdio.h>

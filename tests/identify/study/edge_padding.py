@@ -6,11 +6,8 @@ the segment that ends at the first clipped sample, with several padding
 choices and corners; local amplitude and phase of y_axle against the truth in
 sliding one-period windows. Input made by dump_accel.c:
 
-  make build/libshimmy.a
-  cc -O2 -I. -D_DEFAULT_SOURCE tests/identify/study/dump_accel.c build/libshimmy.a \
-     $(pkg-config --libs fftw3 matio inih lapacke jansson) -lcsv -ludunits2 -lm -pthread \
-     -o build/dump_accel
-  build/dump_accel flight228 > build/flight228_accel.csv
+  make study
+  build/study/dump_accel flight228 > build/flight228_accel.csv
   /usr/bin/python3 tests/identify/study/edge_padding.py build/flight228_accel.csv
 """
 import sys

@@ -2,7 +2,7 @@
  * worst per-window (one period) amplitude and phase error of y_c and psi
  * against the truth as a function of the distance from the nearest lateral
  * segment edge, over seeds, through ident_motion_compute with unreliable_s = 0.
- * Build like dump_accel.c (add tests/identify/motion_fixture.c). Usage:
+ * Built by `make study` (and `make tests`) as build/study/motion_edges. Usage:
  * motion_edges FC NSEEDS CUT [AR_ORDER_S [FIT_S [start|end]]]: CUT > 0 cuts
  * every accelerometer for 0.01 s there (0: only the clip at 18 s). */
 #include "tests/identify/motion_fixture.h"
