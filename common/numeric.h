@@ -1,6 +1,7 @@
 /*
  * common/numeric.h - small numerics every part shares: the degree constants
- * and the selection and the median. (Linear algebra goes through LAPACKE where it is used.)
+ * and the selection and the median. (Eigenvalues and the pseudo-inverse:
+ * common/linalg.h.)
  */
 #ifndef SHIMMY_COMMON_NUMERIC_H
 #define SHIMMY_COMMON_NUMERIC_H

@@ -3,14 +3,13 @@
  * step 4): at each sample, least squares over the sensors whose reading is
  * valid, on the unknowns the full layout solves. Availability patterns are
  * few (a clipped or missing channel now and then), so the pseudo-inverse of
- * each pattern is made once, by SVD, and cached.
+ * each pattern is made once (shimmy_pinv, by SVD) and cached.
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <lapacke.h>
-
+#include "common/linalg.h"
 #include "identify/motion_internal.h"
 
 const int mo_comp_unknown[MO_NCOMP] = {IDENT_Y, IDENT_YAW, IDENT_ROLL};
@@ -33,8 +32,8 @@ typedef struct cache {
     double max_condition;
     size_t np, cap;
     pattern *p;
-    /* scratch for one SVD */
-    double *a, *u, *s, *vt, *superb;
+    /* scratch for one pattern: its rows of the design, their pseudo-inverse */
+    double *a, *pinv;
 } cache;
 
 static void cache_release(cache *c)
@@ -43,10 +42,7 @@ static void cache_release(cache *c)
         free(c->p[i].solve);
     free(c->p);
     free(c->a);
-    free(c->u);
-    free(c->s);
-    free(c->vt);
-    free(c->superb);
+    free(c->pinv);
 }
 
 /* Builds the pseudo-inverse of the available rows on the solved columns. */
@@ -70,19 +66,18 @@ static shimmy_status make_pattern(cache *c, uint64_t mask, pattern *pt, char *er
     for (size_t r = 0; r < m; r++)
         for (size_t j = 0; j < k; j++)
             c->a[r * k + j] = L->design[rows[r] * IDENT_N_UNKNOWNS + (size_t)L->solved[j]];
-    size_t q = m < k ? m : k;
-    lapack_int info = LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'S', 'S', (lapack_int)m,
-                                     (lapack_int)k, c->a, (lapack_int)k, c->s, c->u,
-                                     (lapack_int)q, c->vt, (lapack_int)k, c->superb);
-    if (info != 0)
-        return shimmy_errf(err, errlen, SHIMMY_ERR_NUMERIC,
-                           "kinematics: SVD failed (LAPACK info %d)", (int)info);
+    /* singular values below s_max / max_condition are dropped */
     size_t rank = 0;
-    while (rank < q && c->s[0] > 0.0 && c->s[rank] * c->max_condition > c->s[0])
-        rank++;
+    double cond = INFINITY;
+    shimmy_status st =
+        shimmy_pinv(c->a, m, k, c->max_condition, c->pinv, &rank, &cond, err, errlen);
+    if (st == SHIMMY_ERR_NUMERIC)
+        return shimmy_errf(err, errlen, st, "kinematics: SVD failed");
+    if (st != SHIMMY_OK)
+        return st;
     if (rank == 0)
         return SHIMMY_OK;
-    pt->condition = c->s[0] / c->s[rank - 1];
+    pt->condition = cond;
     for (int comp = 0; comp < MO_NCOMP; comp++) {
         size_t j = k;
         for (size_t jj = 0; jj < k; jj++)
@@ -90,20 +85,17 @@ static shimmy_status make_pattern(cache *c, uint64_t mask, pattern *pt, char *er
                 j = jj;
         if (j == k)
             continue; /* not solved by the layout: assumed zero, never measured */
-        /* Estimable iff e_j lies in the row space: (V_r V_r^T)_jj = 1. */
+        /* Estimable iff e_j lies in the row space: the projector onto it,
+         * A^+ A = V_r V_r^T, has (A^+ A)_jj = 1. */
         double pjj = 0.0;
-        for (size_t l = 0; l < rank; l++)
-            pjj += c->vt[l * k + j] * c->vt[l * k + j];
+        for (size_t r = 0; r < m; r++)
+            pjj += c->pinv[j * m + r] * c->a[r * k + j];
         if (!(fabs(pjj - 1.0) <= MO_ESTIMABLE_TOL))
             continue;
         pt->estimable[comp] = 1;
-        /* Row j of pinv = V_r S_r^-1 U_r^T, spread over the sensor indices. */
-        for (size_t r = 0; r < m; r++) {
-            double acc = 0.0;
-            for (size_t l = 0; l < rank; l++)
-                acc += c->vt[l * k + j] * c->u[r * q + l] / c->s[l];
-            pt->solve[(size_t)comp * ns + rows[r]] = acc;
-        }
+        /* Row j of the pseudo-inverse, spread over the sensor indices. */
+        for (size_t r = 0; r < m; r++)
+            pt->solve[(size_t)comp * ns + rows[r]] = c->pinv[j * m + r];
     }
     return SHIMMY_OK;
 }
@@ -151,11 +143,8 @@ shimmy_status mo_kin_solve(const ident_layout *L, const mo_input *in, double max
                            "kinematics: %zu sensors (1 to 64 are supported)", ns);
     cache c = {.L = L, .max_condition = max_condition};
     c.a = malloc(ns * k * sizeof *c.a);
-    c.u = malloc(ns * k * sizeof *c.u);
-    c.s = malloc(k * sizeof *c.s);
-    c.vt = malloc(k * k * sizeof *c.vt);
-    c.superb = malloc(k * sizeof *c.superb);
-    if (c.a == NULL || c.u == NULL || c.s == NULL || c.vt == NULL || c.superb == NULL) {
+    c.pinv = malloc(ns * k * sizeof *c.pinv);
+    if (c.a == NULL || c.pinv == NULL) {
         cache_release(&c);
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     }

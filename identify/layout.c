@@ -1,7 +1,8 @@
 /* layout.c - observability of the axle's rigid-body motion from a sensor
  * layout (identify/layout.h): the design matrix
  * [n, r x n] per sensor, the greedy choice of solvable unknowns, and the
- * least-squares solve matrix by SVD (LAPACKE dgesvd). */
+ * least-squares solve matrix (the pseudo-inverse, common/linalg.h). */
+#include "common/linalg.h"
 #include "identify/identify.h"
 
 #include <lapacke.h>
@@ -60,23 +61,24 @@ static void design_row(const ident_sensor *s, double row[IDENT_N_UNKNOWNS])
     row[5] = r[0] * n[1] - r[1] * n[0];
 }
 
-/*
- * SVD of the design columns `cols` (k of them): singular values into s
- * (descending), and, when u/vt are not NULL, U (n x k) and V^T (k x k).
- * work holds n * k doubles. Returns the LAPACK info (0 on success).
- */
-static int column_svd(const double *design, size_t n, const int *cols, size_t k,
-                      double *work, double *s, double *u, double *vt, double *superb)
+/* The design columns `cols` (k of them) as an n x k matrix into work. */
+static void columns_of(const double *design, size_t n, const int *cols, size_t k,
+                       double *work)
 {
     for (size_t i = 0; i < n; i++)
         for (size_t j = 0; j < k; j++)
             work[i * k + j] = design[i * IDENT_N_UNKNOWNS + (size_t)cols[j]];
+}
+
+/* Singular values of the design columns `cols` into s (descending); work
+ * holds n * k doubles. Returns the LAPACK info (0 on success). */
+static int column_svd(const double *design, size_t n, const int *cols, size_t k,
+                      double *work, double *s, double *superb)
+{
+    columns_of(design, n, cols, k, work);
     double dummy = 0.0;
-    char job = u != NULL ? 'S' : 'N';
-    return LAPACKE_dgesvd(LAPACK_ROW_MAJOR, job, job, (lapack_int)n, (lapack_int)k, work,
-                          (lapack_int)k, s, u != NULL ? u : &dummy,
-                          u != NULL ? (lapack_int)k : 1, vt != NULL ? vt : &dummy,
-                          vt != NULL ? (lapack_int)k : 1, superb);
+    return LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'N', 'N', (lapack_int)n, (lapack_int)k, work,
+                          (lapack_int)k, s, &dummy, 1, &dummy, 1, superb);
 }
 
 /* Condition number of the columns, +inf when rank deficient (or n < k). */
@@ -85,7 +87,7 @@ static double columns_condition(const double *design, size_t n, const int *cols,
 {
     if (n < k)
         return INFINITY;
-    if (column_svd(design, n, cols, k, work, s, NULL, NULL, superb) != 0)
+    if (column_svd(design, n, cols, k, work, s, superb) != 0)
         return INFINITY;
     if (!(s[k - 1] > 0.0))
         return INFINITY;
@@ -163,19 +165,17 @@ shimmy_status ident_layout_analyse(const ident_sensor *sensors, size_t n,
     size_t nn = n > 0 ? n : 1;
     double *design = malloc(nn * IDENT_N_UNKNOWNS * sizeof *design);
     double *work = malloc(nn * IDENT_N_UNKNOWNS * sizeof *work);
-    double *u = malloc(nn * IDENT_N_UNKNOWNS * sizeof *u);
     double *solve = malloc(nn * IDENT_N_UNKNOWNS * sizeof *solve);
-    if (design == NULL || work == NULL || u == NULL || solve == NULL) {
+    if (design == NULL || work == NULL || solve == NULL) {
         free(design);
         free(work);
-        free(u);
         free(solve);
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     }
     for (size_t i = 0; i < n; i++)
         design_row(&sensors[i], design + i * IDENT_N_UNKNOWNS);
 
-    double s[IDENT_N_UNKNOWNS], vt[IDENT_N_UNKNOWNS * IDENT_N_UNKNOWNS];
+    double s[IDENT_N_UNKNOWNS];
     double superb[IDENT_N_UNKNOWNS];
     int cols[IDENT_N_UNKNOWNS] = {IDENT_Y, IDENT_YAW};
     size_t k = 2;
@@ -197,23 +197,20 @@ shimmy_status ident_layout_analyse(const ident_sensor *sensors, size_t n,
             for (size_t j = 0; j < k; j++)
                 if (cols[j] == q)
                     sorted[m++] = q;
-        if (column_svd(design, n, sorted, k, work, s, u, vt, superb) != 0)
+        /* the least-squares solve: the pseudo-inverse of the chosen columns
+         * (their condition is within max_condition: every value is kept) */
+        columns_of(design, n, sorted, k, work);
+        double cond = INFINITY;
+        st = shimmy_pinv(work, n, k, INFINITY, solve, NULL, &cond, err, errlen);
+        if (st == SHIMMY_ERR_NUMERIC)
             st = shimmy_errf(err, errlen, SHIMMY_ERR_NUMERIC, "layout: SVD failed");
-        else {
-            /* pinv = V S^-1 U^T: solve[a][i] = sum_l vt[l][a] u[i][l] / s[l]. */
-            for (size_t a = 0; a < k; a++)
-                for (size_t i = 0; i < n; i++) {
-                    double acc = 0.0;
-                    for (size_t l = 0; l < k; l++)
-                        acc += vt[l * k + a] * u[i * k + l] / s[l];
-                    solve[a * n + i] = acc;
-                }
+        if (st == SHIMMY_OK) {
             out->kind = kind;
             out->n_sensors = n;
             out->design = design;
             out->solve = solve;
             out->n_solved = k;
-            out->condition = s[0] / s[k - 1];
+            out->condition = cond;
             for (size_t j = 0; j < k; j++) {
                 out->solved[j] = sorted[j];
                 out->is_solved[sorted[j]] = 1;
@@ -223,7 +220,6 @@ shimmy_status ident_layout_analyse(const ident_sensor *sensors, size_t n,
     }
     free(design);
     free(work);
-    free(u);
     free(solve);
     return st;
 }

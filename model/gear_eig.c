@@ -5,6 +5,7 @@
  * by root bracketing, the open-loop transfer function (eq. 2.29-2.38) and its
  * margins.
  */
+#include "common/linalg.h"
 #include "common/numeric.h"
 #include "model/gear.h"
 
@@ -20,29 +21,7 @@ shimmy_status model_eig(const double *A, size_t n, double *re, double *im,
 {
     if (n == 0 || n > NMAX)
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "eigenvalues of %zu x %zu", n, n);
-    double a[NMAX * NMAX], vr[NMAX * NMAX];
-    memcpy(a, A, n * n * sizeof *a);
-    lapack_int info = LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', vecs ? 'V' : 'N', (lapack_int)n, a,
-                                    (lapack_int)n, re, im, NULL, 1, vr, (lapack_int)n);
-    if (info != 0)
-        return shimmy_errf(err, errlen, SHIMMY_ERR_NUMERIC,
-                           "eigenvalues: dgeev did not converge (info %d)", (int)info);
-    if (vecs != NULL) {
-        /* real eigenvector: column j; a pair j, j+1: v = vr_j +- i vr_{j+1} */
-        for (size_t j = 0; j < n; j++) {
-            if (im[j] == 0.0) {
-                for (size_t i = 0; i < n; i++)
-                    vecs[i * n + j] = vr[i * n + j];
-            } else if (j + 1 < n) {
-                for (size_t i = 0; i < n; i++) {
-                    vecs[i * n + j] = vr[i * n + j] + I * vr[i * n + j + 1];
-                    vecs[i * n + j + 1] = vr[i * n + j] - I * vr[i * n + j + 1];
-                }
-                j++;
-            }
-        }
-    }
-    return SHIMMY_OK;
+    return shimmy_eig(A, n, re, im, vecs, err, errlen);
 }
 
 double model_mac(const double complex *a, const double complex *b, size_t n)

@@ -606,8 +606,10 @@ static shimmy_status read_common(reader *r, const char *const *overrides, size_t
 {
     model_gear_release(g);
     g->path = shimmy_strdup(r->name);
+    if (g->path == NULL)
+        fail(r, SHIMMY_ERR_NOMEM, "%s: out of memory", r->name);
     r->section = -1;
-    int rc = ini_parse_stream(read_line, r, handler, r);
+    int rc = r->status ? 0 : ini_parse_stream(read_line, r, handler, r);
     if (!r->status && rc == -2)
         fail(r, SHIMMY_ERR_NOMEM, "out of memory");
     else if (!r->status && rc != 0)

@@ -1,10 +1,11 @@
 /* sim_linearise.c - the closed loop of the simulation linearised: the linear
  * yaw element, or every non-linear element replaced by its describing
  * function (thesis section 5.6, figure 5.27), and its eigenvalues. */
+#include "common/linalg.h"
 #include "model/simulate.h"
 #include "model/sim_internal.h"
 
-#include <lapacke.h>
+#include <complex.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,19 +40,11 @@ static void closed_loop(const sim_mats *m, double cpsi, const lin_gains *g, doub
     }
 }
 
-/* Eigenvalues (and right eigenvectors when vr != NULL) of the N x N matrix a
- * (destroyed). */
-static shimmy_status eig(double *a, size_t nn, double *wr, double *wi, double *vr, char *err,
-                         size_t errlen)
+/* Eigenvalues (and right eigenvectors when vc != NULL) of the N x N matrix a. */
+static shimmy_status eig(const double *a, size_t nn, double *wr, double *wi,
+                         double complex *vc, char *err, size_t errlen)
 {
-    double dummy;
-    lapack_int info = LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', vr != NULL ? 'V' : 'N',
-                                    (lapack_int)nn, a, (lapack_int)nn, wr, wi, &dummy, 1,
-                                    vr != NULL ? vr : &dummy, vr != NULL ? (lapack_int)nn : 1);
-    if (info != 0)
-        return shimmy_errf(err, errlen, SHIMMY_ERR_NUMERIC,
-                           "eigenvalues: LAPACK dgeev failed (info %d)", (int)info);
-    return SHIMMY_OK;
+    return shimmy_eig(a, nn, wr, wi, vc, err, errlen);
 }
 
 /* Index of the least damped oscillatory eigenvalue (Im > 0), or -1. */
@@ -111,12 +104,15 @@ shimmy_status model_sim_linearised(const model_sim_plant *plant, const model_non
     int freeplay = nl != NULL && nl->freeplay.present;
     int friction = nl != NULL && nl->friction.present;
     size_t nn = n + (damper ? 1 : 0);
-    double *acl = malloc((3 * nn * nn + 2 * nn) * sizeof *acl);
-    if (acl == NULL) {
+    double *acl = malloc((nn * nn + 2 * nn) * sizeof *acl);
+    double complex *vc = malloc(nn * nn * sizeof *vc);
+    if (acl == NULL || vc == NULL) {
+        free(acl);
+        free(vc);
         sim_mats_release(&m);
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     }
-    double *vr = acl + nn * nn, *wr = vr + nn * nn, *wi = wr + nn;
+    double *wr = acl + nn * nn, *wi = wr + nn;
     /* the linear loop's least damped mode starts the fixed point */
     lin_gains g = {1.0, plant->yaw_damping, 0.0, 1.0, 0};
     closed_loop(&m, plant->yaw_stiffness, &g, acl);
@@ -140,7 +136,7 @@ shimmy_status model_sim_linearised(const model_sim_plant *plant, const model_non
                      model_df_quadratic_damping(d->quadratic_damping, a_m, omega);
         }
         closed_loop(&m, plant->yaw_stiffness, &g, acl);
-        st = eig(acl, nn, wr, wi, vr, err, errlen);
+        st = eig(acl, nn, wr, wi, vc, err, errlen);
         if (st != SHIMMY_OK)
             break;
         k = least_damped(wr, wi, nn);
@@ -152,14 +148,14 @@ shimmy_status model_sim_linearised(const model_sim_plant *plant, const model_non
         double new_omega = wi[k];
         double na_dpsi = a_m, na_link = a_m;
         if (damper) {
-            /* mode shape: v = vr[:, k] + i vr[:, k+1] (dgeev's pair layout) */
+            /* mode shape: column k of vc (wi[k] > 0) */
             const double *c0 = m.c + MODEL_SIM_Y_DPSI * n;
             double dre = 0.0, dim = 0.0;
             for (size_t j = 0; j < n; j++) {
-                dre += c0[j] * vr[j * nn + (size_t)k];
-                dim += c0[j] * vr[j * nn + (size_t)k + 1];
+                dre += c0[j] * creal(vc[j * nn + (size_t)k]);
+                dim += c0[j] * cimag(vc[j * nn + (size_t)k]);
             }
-            double xre = vr[n * nn + (size_t)k], xim = vr[n * nn + (size_t)k + 1];
+            double xre = creal(vc[n * nn + (size_t)k]), xim = cimag(vc[n * nn + (size_t)k]);
             double xa = hypot(xre, xim);
             if (xa > 0.0) {
                 na_dpsi = a_m * hypot(dre, dim) / xa;
@@ -180,6 +176,7 @@ shimmy_status model_sim_linearised(const model_sim_plant *plant, const model_non
         *freq_hz = omega / (2.0 * M_PI);
     }
     free(acl);
+    free(vc);
     sim_mats_release(&m);
     return st;
 }

@@ -46,8 +46,10 @@ static shimmy_status fill_gear(const testdata_scenario *scn, ingest_gear *gear, 
         const testdata_sensor *s = &scn->sensors[k];
         ingest_gear_channel *c =
             ingest_gear_add_channel(gear, s->name, role_of(s->quantity), err, errlen);
-        if (c == NULL)
-            return SHIMMY_ERR_INVALID;
+        if (c == NULL) /* the names are unique and given: out of memory */
+            return ingest_gear_find(gear, s->name) != NULL || s->name[0] == '\0'
+                       ? SHIMMY_ERR_INVALID
+                       : SHIMMY_ERR_NOMEM;
         c->unit = shimmy_strdup(s->unit);
         if (c->unit == NULL)
             return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");

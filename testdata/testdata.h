@@ -330,7 +330,8 @@ shimmy_status testdata_truth_write(const testdata_scenario *scn, const char *rec
 
 /*
  * Writes RECORDING (format CSV, MAT_V5 or MAT_V73), RECORDING's name with the
- * extension replaced by ".gear" and by ".truth.json". Each written atomically.
+ * extension replaced by ".gear" and by ".truth.json". Each written atomically;
+ * on failure the ones this call wrote are removed again.
  */
 shimmy_status testdata_write(const testdata_scenario *scn, const char *path,
                              ingest_format format, char *err, size_t errlen);

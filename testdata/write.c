@@ -1,7 +1,10 @@
 /* write.c - writes a scenario's three files: the recording (CSV or MAT),
- * its gear file and its truth file, each atomically. */
+ * its gear file and its truth file, each atomically; when one fails, those
+ * this call already wrote are removed (no recording without its gear or
+ * truth file is left). */
 #include "testdata/testdata.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,11 +29,19 @@ shimmy_status testdata_write(const testdata_scenario *scn, const char *path,
     if (st == SHIMMY_OK)
         st = format == INGEST_FORMAT_CSV ? ingest_write_csv(&rec, path, err, errlen)
                                          : ingest_write_mat(&rec, path, format, err, errlen);
+    int written = st == SHIMMY_OK; /* files of this call in place */
     if (st == SHIMMY_OK)
         st = ingest_gear_write(&gear, gear_path, err, errlen);
+    written += st == SHIMMY_OK;
     if (st == SHIMMY_OK) {
         const char *slash = strrchr(path, '/');
         st = testdata_truth_write(scn, slash ? slash + 1 : path, truth_path, err, errlen);
+    }
+    if (st != SHIMMY_OK) {
+        if (written >= 2)
+            remove(gear_path);
+        if (written >= 1)
+            remove(path);
     }
     ingest_recording_release(&rec);
     ingest_gear_release(&gear);

@@ -60,8 +60,9 @@
 static char *dir;      /* temporary folder of the inputs */
 static char work[600]; /* where the paths write (must stay empty on failure) */
 static char csv_path[512], mat_path[512], m73_path[512], csv_gear[512], mat_gear[512],
-    m73_gear[512], out_path[700], out_file[700];
+    m73_gear[512], out_path[700], out_file[700], out_svg[700];
 static const char *model_path = "models/table_3_1.ini";
+static const char *model_nl_path = "models/table_3_1_freeplay.ini"; /* with an element */
 
 typedef shimmy_status (*step_fn)(char *err, size_t errlen);
 
@@ -405,7 +406,7 @@ static shimmy_status step_stability(char *err, size_t errlen)
             model_margins_compute(f, h, 32, &m);
     }
     if (st == SHIMMY_OK)
-        st = report_stability_speed(&s, vref, "speed (m/s)", "Frequency and damping", out_file,
+        st = report_stability_speed(&s, vref, "speed (m/s)", "Frequency and damping", out_svg,
                                     err, errlen);
     model_gear_sweep_release(&s);
     model_gear_release(&g);
@@ -436,9 +437,10 @@ static shimmy_status step_simulate_model(char *err, size_t errlen)
     model_sim_params p;
     model_sim_params_init(&p);
     p.duration_s = 0.5;
-    shimmy_status st = model_gear_read(model_path, NULL, 0, &g, err, errlen);
+    p.v0_mps = 100.0; /* V* (the model's reference speed), as `--speed 100` */
+    shimmy_status st = model_gear_read(model_nl_path, NULL, 0, &g, err, errlen);
     if (st == SHIMMY_OK)
-        st = model_nonlinear_read(model_path, NULL, 0, &nl, err, errlen);
+        st = model_nonlinear_read(model_nl_path, NULL, 0, &nl, err, errlen);
     if (st == SHIMMY_OK)
         st = model_sim_elements_for_gear(&g, &nl, err, errlen);
     model_sim_plant pl;
@@ -491,6 +493,7 @@ static int setup(void **state)
     snprintf(work, sizeof work, "%s/work", dir);
     snprintf(out_path, sizeof out_path, "%s/out", work);
     snprintf(out_file, sizeof out_file, "%s/out.csv", work);
+    snprintf(out_svg, sizeof out_svg, "%s/out.svg", work);
     write_input(&scn, csv_path, INGEST_FORMAT_CSV);
     write_input(&scn, mat_path, INGEST_FORMAT_MAT_V5);
     write_input(&scn, m73_path, INGEST_FORMAT_MAT_V73);
