@@ -205,10 +205,12 @@ check-asan: deps
 	  $(TEST_DIRS:%=build-asan/tests/test_%) build-asan/tests/check_oom
 
 # Fault injection (tests/oom/): the k-th allocation of shimmy's code fails,
-# by the linker's --wrap (only this program is linked so), walked over CSV
-# and MAT read, motion, identify and the analyse output under ASan: every
-# failure SHIMMY_ERR_NOMEM, no leak, no output. `make check-asan` runs it
-# with the suite; `make check-oom` alone.
+# by the linker's --wrap (only this program is linked so), walked under ASan
+# over CSV, MAT v5 and v7.3 read, motion, identify, the plausibility checks
+# and axis-sensitivity re-runs, the investigation, the report, compare,
+# stability and both simulations: every failure SHIMMY_ERR_NOMEM (asserted),
+# no leak (LeakSanitizer after each path), no output or temporary left.
+# `make check-asan` runs it with the suite; `make check-oom` alone.
 OOM_SRCS = $(wildcard tests/oom/*.c)
 OOM_BIN  = $(BUILD)/tests/check_oom
 $(OOM_BIN): $(OOM_SRCS:%.c=$(BUILD)/obj/%.o) $(TEST_SUPPORT_OBJS) $(LIBSHIMMY)
