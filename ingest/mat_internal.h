@@ -152,7 +152,7 @@ int ingest_mat_copy_doubles(const matvar_t *v, size_t start, size_t stride,
 shimmy_status ingest_mat_take_doubles(matvar_t *v, double **out, size_t *n,
                                       const char *where, char *err, size_t errlen);
 
-/* Set (per thread) when one of the string helpers below, or a helper of the
+/* Set (per thread) when one of the string functions below, or a function of the
  * channel builder that falls back on a cheaper answer, ran out of memory:
  * they return NULL or 0 as for "not a string", so ingest_read_mat clears it
  * before a file and fails with SHIMMY_ERR_NOMEM when it is set after. */

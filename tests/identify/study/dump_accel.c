@@ -1,4 +1,4 @@
-/* dump_accel.c - study helper (not part of the test suite): the per-sample
+/* dump_accel.c - study program (`make study`): the per-sample
  * solved lateral acceleration, yaw and roll accelerations of a scenario with the
  * full layout, the truth, and the raw lateral channel, as CSV on stdout, for
  * edge_padding.py. Built by `make study` (and `make tests`) as

@@ -1,4 +1,4 @@
-/* motion_edges.c - study helper (not part of the test suite): flight228,
+/* motion_edges.c - study program (`make study`): flight228,
  * worst per-window (one period) amplitude and phase error of y_c and psi
  * against the truth as a function of the distance from the nearest lateral
  * segment edge, over seeds, through ident_motion_compute with unreliable_s = 0.
