@@ -7,6 +7,7 @@
  * one key table: section, name, dimension, which model types use it, whether
  * it is required, its default and its valid range.
  */
+#include "common/numeric.h"
 #include "model/gear.h"
 #include "model/nonlinear.h"
 
@@ -123,7 +124,7 @@ static int find_section(const char *name)
 static double dim_scale(const model_gear *g, dim d)
 {
     if (d == D_ANGLE)
-        return M_PI / 180.0;
+        return SHIMMY_RAD_PER_DEG;
     if (isnan(g->ref_mass))
         return 1.0;
     const double m = g->ref_mass, L = g->ref_length, F = g->ref_force;
@@ -605,8 +606,10 @@ static shimmy_status read_common(reader *r, const char *const *overrides, size_t
 {
     model_gear_release(g);
     g->path = shimmy_strdup(r->name);
+    if (g->path == NULL)
+        fail(r, SHIMMY_ERR_NOMEM, "%s: out of memory", r->name);
     r->section = -1;
-    int rc = ini_parse_stream(read_line, r, handler, r);
+    int rc = r->status ? 0 : ini_parse_stream(read_line, r, handler, r);
     if (!r->status && rc == -2)
         fail(r, SHIMMY_ERR_NOMEM, "out of memory");
     else if (!r->status && rc != 0)

@@ -791,6 +791,7 @@ static shimmy_status build(report_doc *doc, ra_arena *a, const doc_job *j, size_
                 sb_add(&b, ", contact %zu at %.3f s", c + 2, L->t_contact_s[c + 1]);
         }
         kv(&k, "Landing", b.s ? ra_printf(a, "%s", b.s) : NULL);
+        a->oom |= b.oom;
         free(b.s);
     }
     if (a->oom)
@@ -906,6 +907,8 @@ static shimmy_status write_doc(const char *path, const doc_job *j, ra_arena *a, 
     if (st != SHIMMY_OK)
         return st;
     st = build(doc, a, j, done, err, errlen);
+    if (st != SHIMMY_OK && a->oom)
+        st = NOMEM(err, errlen); /* a text the arena could not hold, missing */
     if (st != SHIMMY_OK) {
         report_doc_destroy(doc);
         shimmy_err_prefix(err, errlen, "%s", path);

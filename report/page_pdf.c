@@ -193,6 +193,8 @@ static void flow(rp_pdf *d, PangoLayout *l, double x)
     int n = pango_layout_get_line_count(l);
     double *ltop = malloc((size_t)(n > 0 ? n : 1) * 2 * sizeof *ltop);
     double *lbot = ltop != NULL ? ltop + (n > 0 ? n : 1) : NULL;
+    if (ltop == NULL)
+        d->oom = 1; /* drawn without the widow rule; the document then fails */
     if (ltop != NULL) {
         PangoLayoutIter *pre = pango_layout_get_iter(l);
         int k = 0;
@@ -661,8 +663,11 @@ shimmy_status rp_pdf_finish(rp_pdf *d, char *err, size_t errlen)
     if (cs == CAIRO_STATUS_SUCCESS && d->oom)
         cs = CAIRO_STATUS_NO_MEMORY;
     if (cs != CAIRO_STATUS_SUCCESS || d->write_failed) {
-        st = shimmy_errf(err, errlen, SHIMMY_ERR_IO, "%s: writing the PDF failed: %s",
-                         d->af.path, cairo_status_to_string(cs));
+        st = shimmy_errf(err, errlen,
+                         cs == CAIRO_STATUS_NO_MEMORY && !d->write_failed ? SHIMMY_ERR_NOMEM
+                                                                          : SHIMMY_ERR_IO,
+                         "%s: writing the PDF failed: %s", d->af.path,
+                         cairo_status_to_string(cs));
         shimmy_afile_abort(&d->af);
     } else {
         st = shimmy_afile_commit(&d->af, err, errlen);
