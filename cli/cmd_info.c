@@ -118,7 +118,13 @@ static int gather(info_data *d, const char *gear_path)
         ident_plaus_params pp;
         ident_plaus_params_init(&pp);
         ident_plaus_gear(&d->gear, &pp, &d->plaus);
-        ident_plaus_recording(&d->rec, &d->gear, &pp, &d->plaus);
+        st = ident_plaus_recording(&d->rec, &d->gear, &pp, &d->plaus);
+        if (st != SHIMMY_OK) {
+            /* incomplete checks must not print as "validation: ok" */
+            shimmy_errf(err, sizeof err, st, "%s: out of memory in the plausibility checks",
+                        d->path);
+            goto fail;
+        }
         /* the same checks as identify and motion: the identification runs
          * (identify's settings, or the analysis options given), so
          * "validation: ok" means the analysis will */
@@ -131,6 +137,8 @@ static int gather(info_data *d, const char *gear_path)
                      ident_verdict_name(an.result.verdict));
         }
         ident_analysis_release(&an);
+        if (st == SHIMMY_ERR_NOMEM)
+            goto fail; /* not a refusal of the recording: the machine's limit */
         if (st != SHIMMY_OK) {
             snprintf(d->analysis_error, sizeof d->analysis_error, "%s", err);
             st = SHIMMY_OK;
