@@ -4,10 +4,13 @@
  * verdict (char_events.c, char_verdict.c).
  */
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "common/numeric.h"
 #include "dsp/dsp.h"
@@ -18,6 +21,7 @@ void ident_char_result_init(ident_char_result *r)
     memset(r, 0, sizeof *r);
     r->f_dom_hz = r->window_s = r->hop_s = NAN;
     r->max_amp_psi_quiet_rad = NAN;
+    r->gate_rms_psi_rad = r->max_amp_psi_gated_rad = NAN;
 }
 
 void ident_char_result_release(ident_char_result *r)
@@ -153,6 +157,37 @@ static void window_nan(ident_char_window *w)
     w->locked_harmonic = 0;
     w->locked_wheel = -1;
     w->event = -1;
+    w->rms_psi_rad = NAN;
+}
+
+/* RMS of x[0 .. n) about its mean, as ident_dsfit_execute normalises
+ * (NAN when a value is not finite). */
+static double rms_about_mean(const double *x, size_t n)
+{
+    double mean = 0;
+    for (size_t i = 0; i < n; i++)
+        mean += x[i];
+    mean /= (double)n;
+    double ss = 0;
+    for (size_t i = 0; i < n; i++) {
+        double d = x[i] - mean;
+        ss += d * d;
+    }
+    return isfinite(ss) ? sqrt(ss / (double)n) : NAN;
+}
+
+/* Step 1a: the window may hold an oscillation of the presence amplitude
+ * (always, with the gate off). */
+static int gate_open(ident_char_window *w, const ident_char_input *in,
+                     const ident_char_params *p)
+{
+    w->rms_psi_rad = rms_about_mean(in->psi + w->i0, w->n);
+    if (!(p->gate_factor > 0) || !(w->rms_psi_rad >= 0))
+        return 1;
+    if (M_SQRT2 * p->gate_factor * w->rms_psi_rad >= p->min_amp_psi_rad)
+        return 1;
+    w->gated = 1;
+    return 0;
 }
 
 /* Mean of the finite values of x[i0 .. i0 + n); NAN when none. */
@@ -248,10 +283,12 @@ static void fill_window(ident_char_window *w, const ident_char_input *in,
     w->reasons = reasons & ((1u << IDENT_CHAR_N_REASONS) - 1);
     w->usable = w->reasons == 0;
     if (!finite || (!w->usable && yaw_only_candidate(w, in))) {
-        if (yaw_only_candidate(w, in))
+        if (yaw_only_candidate(w, in) && gate_open(w, in, p))
             fit_yaw_only(w, in, p, fit);
         return;
     }
+    if (!gate_open(w, in, p))
+        return; /* too little yaw energy for a present oscillation */
     ident_dsfit_result fr;
     ident_dsfit_execute(fit, in->y_c + i0, in->psi + i0, &fr);
     w->fit_ok = fr.ok;
@@ -363,6 +400,132 @@ static void event_peaks(ident_char_result *r, const ident_char_input *in,
     }
 }
 
+/* Step 2 over all windows, on p->threads threads. Each window is computed
+ * on its own (its fitter's buffers are overwritten, never carried over),
+ * so the result does not depend on which thread took it. */
+typedef struct fit_job {
+    const ident_char_input *in;
+    const ident_char_params *p;
+    const model_tyre *tyres; /* MODEL_TYRE_N_MODELS, bound at p->tyre */
+    ident_char_result *out;
+    ident_dsfit **fits;      /* one per thread */
+    atomic_size_t next;      /* next window to take */
+    atomic_size_t done;
+    pthread_mutex_t mu;
+    size_t err_k;            /* window of the first error (nw: none) */
+    shimmy_status st;
+    char err[SHIMMY_ERRLEN];
+} fit_job;
+
+typedef struct fit_arg {
+    fit_job *job;
+    size_t t;
+} fit_arg;
+
+static void fit_run(fit_job *job, size_t t)
+{
+    const ident_char_input *in = job->in;
+    ident_char_result *out = job->out;
+    const size_t nw = out->n_windows;
+    model_tyre tyres[MODEL_TYRE_N_MODELS];
+    memcpy(tyres, job->tyres, sizeof tyres);
+    for (;;) {
+        size_t k = atomic_fetch_add(&job->next, 1);
+        if (k >= nw)
+            break;
+        ident_char_window *w = &out->windows[k];
+        window_nan(w);
+        w->i0 = k * out->hop_n;
+        w->n = out->window_n;
+        if (in->a_m != NULL) {
+            char e[SHIMMY_ERRLEN];
+            shimmy_status st = window_tyres(in, job->p, w, tyres, e, sizeof e);
+            if (st != SHIMMY_OK) {
+                pthread_mutex_lock(&job->mu);
+                if (k < job->err_k) {
+                    job->err_k = k;
+                    job->st = st;
+                    snprintf(job->err, sizeof job->err, "%s", e);
+                }
+                pthread_mutex_unlock(&job->mu);
+                continue;
+            }
+        }
+        fill_window(w, in, job->p, job->fits[t], tyres);
+        size_t d = atomic_fetch_add(&job->done, 1) + 1;
+        if (t == 0 && d % 64 == 0)
+            shimmy_progress("characteristics", (double)d / (double)nw);
+    }
+}
+
+static void *fit_thread(void *arg)
+{
+    fit_arg *a = arg;
+    fit_run(a->job, a->t);
+    return NULL;
+}
+
+static size_t fit_threads(const ident_char_params *p, size_t nw)
+{
+    size_t nt = p->threads;
+    if (nt == 0) {
+        long c = sysconf(_SC_NPROCESSORS_ONLN);
+        nt = c > 0 ? (size_t)c : 1;
+    }
+    size_t most = nw / 16 + 1; /* a thread's start costs about one fit */
+    return nt < most ? nt : most;
+}
+
+static shimmy_status fit_windows(const ident_char_input *in, const ident_char_params *p,
+                                 const model_tyre *tyres, ident_char_result *out,
+                                 char *err, size_t errlen)
+{
+    size_t nt = fit_threads(p, out->n_windows);
+    fit_job job;
+    memset(&job, 0, sizeof job);
+    job.in = in;
+    job.p = p;
+    job.tyres = tyres;
+    job.out = out;
+    job.err_k = out->n_windows;
+    atomic_init(&job.next, 0);
+    atomic_init(&job.done, 0);
+    job.fits = calloc(nt, sizeof *job.fits);
+    fit_arg *args = calloc(nt, sizeof *args);
+    pthread_t *tid = calloc(nt, sizeof *tid);
+    shimmy_status st = SHIMMY_OK;
+    if (job.fits == NULL || args == NULL || tid == NULL)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    /* FFTW plans are made here, on one thread */
+    for (size_t t = 0; t < nt && st == SHIMMY_OK; t++)
+        st = ident_dsfit_create(out->window_n, in->rate_hz, &p->fit, &job.fits[t], err,
+                                errlen);
+    if (st == SHIMMY_OK) {
+        pthread_mutex_init(&job.mu, NULL);
+        size_t started = 0;
+        for (size_t t = 1; t < nt; t++) {
+            args[t].job = &job;
+            args[t].t = t;
+            if (pthread_create(&tid[t], NULL, fit_thread, &args[t]) != 0)
+                break; /* the threads started (and this one) do the rest */
+            started = t;
+        }
+        fit_run(&job, 0);
+        for (size_t t = 1; t <= started; t++)
+            pthread_join(tid[t], NULL);
+        pthread_mutex_destroy(&job.mu);
+        shimmy_progress_done("characteristics");
+        if (job.st != SHIMMY_OK)
+            st = shimmy_errf(err, errlen, job.st, "%s", job.err);
+    }
+    for (size_t t = 0; job.fits != NULL && t < nt; t++)
+        ident_dsfit_destroy(job.fits[t]);
+    free(job.fits);
+    free(args);
+    free(tid);
+    return st;
+}
+
 shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_params *p,
                                  ident_char_result *out, char *err, size_t errlen)
 {
@@ -423,32 +586,28 @@ shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_pa
     for (int m = 0; m < MODEL_TYRE_N_MODELS; m++)
         if ((st = model_tyre_bind(&tyres[m], (model_tyre_model)m, &p->tyre, err, errlen)))
             return st;
-    ident_dsfit *fit = NULL;
-    if ((st = ident_dsfit_create(wn, in->rate_hz, &p->fit, &fit, err, errlen)))
-        return st;
     size_t nw = (in->n - wn) / hn + 1;
     out->windows = calloc(nw, sizeof *out->windows);
-    if (out->windows == NULL) {
-        ident_dsfit_destroy(fit);
+    if (out->windows == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-    }
     out->n_windows = nw;
-    for (size_t k = 0; k < nw; k++) {
-        ident_char_window *w = &out->windows[k];
-        window_nan(w);
-        w->i0 = k * hn;
-        w->n = wn;
-        if (in->a_m != NULL && (st = window_tyres(in, p, w, tyres, err, errlen))) {
-            ident_dsfit_destroy(fit);
-            ident_char_result_release(out);
-            return st;
-        }
-        fill_window(w, in, p, fit, tyres);
-        if (k % 64 == 0)
-            shimmy_progress("characteristics", (double)k / (double)nw);
+    if ((st = fit_windows(in, p, tyres, out, err, errlen))) {
+        ident_char_result_release(out);
+        return st;
     }
-    shimmy_progress_done("characteristics");
-    ident_dsfit_destroy(fit);
+    out->gate_rms_psi_rad =
+        p->gate_factor > 0 ? p->min_amp_psi_rad / (M_SQRT2 * p->gate_factor) : NAN;
+    for (size_t k = 0; k < nw; k++) {
+        const ident_char_window *w = &out->windows[k];
+        if (!w->gated)
+            continue;
+        out->n_gated++;
+        if (w->usable) {
+            double b = M_SQRT2 * p->gate_factor * w->rms_psi_rad;
+            out->max_amp_psi_gated_rad =
+                isnan(out->max_amp_psi_gated_rad) ? b : fmax(out->max_amp_psi_gated_rad, b);
+        }
+    }
     for (size_t k = 0; k < nw; k++) {
         const ident_char_window *w = &out->windows[k];
         if (w->usable)

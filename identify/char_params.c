@@ -54,6 +54,9 @@ const shimmy_param ident_char_params_table[] = {
         "forced: fraction of the windows with wheel speed that are locked"),
     ROW("wheel_min_hz", "Hz", DOUBLE, wheel_min_hz, 0, INFINITY, 0, 0,
         "a wheel turning slower is not used for the forced check"),
+    ROW("gate_factor", "", DOUBLE, gate_factor, 0, 1000, 0, 0,
+        "spectral gate: a window is fitted only when sqrt(2) x this x its yaw RMS "
+        "reaches min_amp_psi (0: fit every window)"),
 };
 const size_t ident_char_params_table_n =
     sizeof ident_char_params_table / sizeof ident_char_params_table[0];
@@ -85,6 +88,8 @@ void ident_char_params_init(ident_char_params *p)
     model_tyre_params_init(&p->tyre, NAN, NAN, NAN);
     model_tyre_box_init(&p->box);
     p->sigma_follows_a = p->t_p_follows_a = 1; /* tyre load */
+    p->gate_factor = 4.0; /* identify/NOTES.md, "Spectral gate" */
+    p->threads = 0;
 }
 
 /* tyre load: the tyre parameters at half contact length a (m, > 0). */

@@ -199,7 +199,7 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
         return SHIMMY_OK;
     }
     if (r->n_events == 0) {
-        char margin[160];
+        char margin[224];
         if (isfinite(r->max_amp_psi_quiet_rad))
             snprintf(margin, sizeof margin,
                      "the largest yaw amplitude of a converged fit outside events is "
@@ -208,6 +208,12 @@ shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int h
         else
             snprintf(margin, sizeof margin,
                      "no fit outside events converged to a frequency in the band");
+        if (isfinite(r->max_amp_psi_gated_rad)) {
+            size_t used = strlen(margin);
+            snprintf(margin + used, sizeof margin - used,
+                     " (%zu windows gated: amplitude < %.3g deg)", r->n_gated,
+                     r->max_amp_psi_gated_rad * SHIMMY_DEG_PER_RAD);
+        }
         decided(r, IDENT_RULE_NO_OSCILLATION);
         char_reason_add(r->reasons, &r->n_reasons,
                         "verdict none: no oscillation above the thresholds: %zu of %zu "

@@ -37,6 +37,25 @@
  *    (default 5-40 Hz), of the Welch spectrum of yaw plus lateral motion,
  *    each normalised by its RMS, over the usable samples; window_s / hop_s
  *    set the lengths in seconds instead.
+ * 1a. Spectral gate. A window is fitted only when it can hold an
+ *    oscillation of the presence amplitude: its yaw RMS about the mean,
+ *    sigma_psi, satisfies sqrt(2) K sigma_psi >= min_amp_psi_rad (K =
+ *    gate_factor, default 4; 0 fits every window). The motion is high-passed
+ *    below the band (2.5 Hz), so sigma_psi^2 bounds the yaw energy in the
+ *    band (Parseval); a fitted sinusoid of amplitude A at t_mid with any
+ *    growth g has a mean square >= A^2 / 2 over the window (Jensen:
+ *    mean e^{2 g tau} >= 1), and a least-squares fit cannot put more than
+ *    the signal's energy into its model, so A <= sqrt(2) sigma_psi /
+ *    sqrt(1 - rho^2), rho the coherence of the sinusoid with the trend
+ *    terms; K = 4 allows rho up to 0.97 (measured over the scenarios and
+ *    flight228 with the gate off: A / (sqrt(2) sigma_psi) <= 1.13, see
+ *    identify/NOTES.md). A gated window cannot be present, so events,
+ *    their numbers and the verdicts are those of fitting every window;
+ *    only the gated windows' fit columns are empty and the quiet margin
+ *    (max_amp_psi_quiet_rad) is taken over the fitted windows, with the
+ *    gated ones' bound beside it (max_amp_psi_gated_rad).
+ *    Fits run on `threads` threads, each window on its own, so the results
+ *    are those of one thread bit for bit.
  * 2. Fit (ident_dsfit). In each window y_c and psi are fitted jointly as
  *      x_k(t) = A_k e^{g tau} sin(2 pi f tau + phi_k) + c_k + d_k tau + e_k tau^2,
  *      tau = t - t_mid,
@@ -245,6 +264,12 @@ typedef struct ident_char_params {
      * tyre.a) when sigma_follows_a (t_p_follows_a) is 1, else stays in m.
      * Default 1 (the thesis gives both as multiples of a). */
     int sigma_follows_a, t_p_follows_a;
+    /* cost: the spectral gate (step 2a) and the fit threads. gate_factor
+     * K >= 0 (0: fit every window), default 4; threads: windows fitted on
+     * this many threads, 0 = one per CPU (default); the results do not
+     * depend on it (not a settings row). */
+    double gate_factor;
+    size_t threads;
 } ident_char_params;
 void ident_char_params_init(ident_char_params *p);
 
@@ -295,6 +320,12 @@ typedef struct ident_char_window {
     long event;               /* index into events, -1 none */
     int yaw_only;             /* fitted on psi alone (lateral invalid here):
                                  f, growth, yaw amplitude; no eta, xi, W */
+    int gated;                /* not fitted: the spectral gate found too
+                                 little yaw energy for an oscillation of
+                                 min_amp_psi_rad (fit fields NAN, fit_ok 0,
+                                 present 0) */
+    double rms_psi_rad;       /* yaw RMS about its mean over the window (rad;
+                                 NAN when psi is not finite throughout) */
 } ident_char_window;
 
 /* Median, range and standard error of a quantity over an event. */
@@ -346,6 +377,15 @@ typedef struct ident_char_result {
                                      converged in the band (NAN: none): the
                                      margin to min_amp_psi_rad */
     size_t n_wheels;            /* wheel-speed signals given */
+    /* spectral gate (step 2a) */
+    double gate_rms_psi_rad;    /* windows with a yaw RMS below this were not
+                                   fitted: min_amp_psi_rad / (sqrt(2) K); NAN
+                                   when the gate is off */
+    size_t n_gated;             /* windows not fitted by the gate */
+    double max_amp_psi_gated_rad; /* bound on the yaw amplitude of the gated
+                                     usable windows: sqrt(2) K times their
+                                     largest yaw RMS (< min_amp_psi_rad; NAN:
+                                     none gated) */
     ident_verdict verdict;
     ident_verdict_rule rule;    /* what decided verdict */
     size_t rule_reason;         /* reasons[rule_reason] states it */

@@ -39,6 +39,7 @@ static void windows_and_events_use_their_own_a(void **state)
         ident_char_params_init(&p);
         model_tyre_params_init(&p.tyre, 0.085, 3 * 0.085, 0.5 * 0.085);
         p.sigma_follows_a = p.t_p_follows_a = follows;
+        p.gate_factor = 0; /* every window fitted: each checked at its own a */
         c.in.a_m = a;
         ident_char_result r;
         ident_char_result_init(&r);
