@@ -39,6 +39,9 @@ const shimmy_param ident_motion_params_table[] = {
         "tapered outer part of the extension (at most ar_extend_s)"),
     ROW("plateau_fraction", "", DOUBLE, plateau_fraction, 0, 1, 0,
         "plateau check: beyond this fraction of the largest deviation (0: off)"),
+    ROW("piece_s", "s", DOUBLE, piece_s, 0, INFINITY, 0,
+        "a longer segment is integrated in pieces of this length with overlap "
+        "(0: whole segments)"),
 };
 const size_t ident_motion_params_table_n =
     sizeof ident_motion_params_table / sizeof ident_motion_params_table[0];
@@ -56,6 +59,7 @@ void ident_motion_params_init(ident_motion_params *p)
     p->ar_extend_s = 1.0;
     p->ar_taper_s = 0.5;
     p->plateau_fraction = 0.5;
+    p->piece_s = 120.0;
     ident_layout_params_init(&p->layout);
     ingest_clip_params_init(&p->clip);
     p->threads = 0;
@@ -168,6 +172,97 @@ typedef struct useg {
     unsigned mask;
 } useg;
 
+size_t ident_motion_overlap_n(const ident_motion_params *p, double fs)
+{
+    /* the slowest pole of the Butterworth high-pass of order N at fc decays
+     * as exp(-2 pi fc sin(pi / (2 N)) t); ln(1e12) of it */
+    double sigma = 2.0 * M_PI * p->highpass_hz * sin(M_PI / (2.0 * p->highpass_order));
+    return (size_t)ceil(log(1e12) / sigma * fs);
+}
+
+/*
+ * Step 6 of a long segment in pieces (bounded working memory): the
+ * segment's linear trend is taken over the whole segment (as whole), then
+ * each piece [c0, c1) is integrated over [c0 - overlap, c1 + overlap] (cut
+ * at the segment's ends) with the AR padding at both ends of that span and
+ * only [c0, c1) kept. At the segment's own ends the input is that of the
+ * whole segment, so the padding is the same; at a cut inside the segment
+ * the high-pass transient has decayed to 1e-12 over the overlap. A piece's
+ * output is written after the next piece has read its input (the overlap
+ * reaches back into the previous piece, and comp is overwritten in place).
+ */
+static shimmy_status integrate_pieces(double *comp[MO_NCOMP], const useg *u, size_t piece,
+                                      size_t overlap, dsp_arpad *pad, size_t ext,
+                                      const dsp_dblint_params *dp, double fs,
+                                      size_t threads, int *fallbacks, char *err,
+                                      size_t errlen)
+{
+    const size_t len = u->len;
+    size_t nch = 0;
+    int chan[MO_NCOMP];
+    for (int c = 0; c < MO_NCOMP; c++)
+        if ((u->mask >> c) & 1u)
+            chan[nch++] = c;
+    /* the whole segment's line, as dsp_detrend_apply computes it */
+    double mean[MO_NCOMP], slope[MO_NCOMP], tc = 0.5 * (double)(len - 1);
+    for (size_t q = 0; q < nch; q++) {
+        const double *x = comp[chan[q]] + u->start;
+        double m = 0, stt = 0, sty = 0;
+        for (size_t i = 0; i < len; i++)
+            m += x[i];
+        m /= (double)len;
+        for (size_t i = 0; i < len; i++) {
+            double t = (double)i - tc;
+            stt += t * t;
+            sty += t * (x[i] - m);
+        }
+        mean[q] = m;
+        slope[q] = sty / stt;
+    }
+    size_t span_max = piece + 2 * overlap, Nmax = span_max + 2 * ext;
+    double *buf = malloc(2 * nch * Nmax * sizeof *buf);
+    double *seg = malloc(span_max * sizeof *seg);
+    double *prev = malloc(nch * piece * sizeof *prev);
+    shimmy_status st = SHIMMY_OK;
+    if (buf == NULL || seg == NULL || prev == NULL)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    size_t prev_c0 = 0, prev_n = 0;
+    for (size_t c0 = 0; c0 < len && st == SHIMMY_OK; c0 += piece) {
+        size_t c1 = c0 + piece < len ? c0 + piece : len;
+        size_t e0 = c0 > overlap ? c0 - overlap : 0;
+        size_t e1 = c1 + overlap < len ? c1 + overlap : len;
+        size_t ne = e1 - e0, N = ne + 2 * ext;
+        for (size_t q = 0; q < nch; q++) {
+            const double *x = comp[chan[q]] + u->start;
+            for (size_t i = e0; i < e1; i++)
+                seg[i - e0] = x[i] - (mean[q] + slope[q] * ((double)i - tc));
+            *fallbacks += dsp_arpad_execute(pad, seg, ne, buf + q * N);
+        }
+        /* the previous piece's output, now that its input is no longer read */
+        for (size_t q = 0; q < nch; q++)
+            memcpy(comp[chan[q]] + u->start + prev_c0, prev + q * piece,
+                   prev_n * sizeof *prev);
+        dsp_dblint *h = NULL;
+        st = dsp_dblint_create(dp, fs, N, nch, threads, &h, err, errlen);
+        if (st == SHIMMY_OK) {
+            double *disp = buf + nch * N;
+            dsp_dblint_execute(h, buf, NULL, disp);
+            for (size_t q = 0; q < nch; q++)
+                memcpy(prev + q * piece, disp + q * N + ext + (c0 - e0),
+                       (c1 - c0) * sizeof *prev);
+            prev_c0 = c0;
+            prev_n = c1 - c0;
+        }
+        dsp_dblint_destroy(h);
+    }
+    for (size_t q = 0; q < nch && st == SHIMMY_OK; q++)
+        memcpy(comp[chan[q]] + u->start + prev_c0, prev + q * piece, prev_n * sizeof *prev);
+    free(buf);
+    free(seg);
+    free(prev);
+    return st;
+}
+
 /* Double integration of every segment (identify/motion.h step 6). comp[c] holds
  * accelerations on the segments on entry, displacements on return. */
 static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP],
@@ -218,7 +313,14 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
     dp.settle_periods = 0.0;
     size_t L = ap.ext_n;
     int fallbacks = 0;
+    size_t piece = p->piece_s > 0 ? (size_t)llround(p->piece_s * fs) : 0;
+    size_t overlap = ident_motion_overlap_n(p, fs);
     for (size_t k = 0; k < nu && st == SHIMMY_OK; k++) {
+        if (piece > 0 && u[k].len > piece + 2 * overlap) {
+            st = integrate_pieces(comp, &u[k], piece, overlap, pad, L, &dp, fs, p->threads,
+                                  &fallbacks, err, errlen);
+            continue;
+        }
         size_t nch = 0, N = u[k].len + 2 * L;
         for (int c = 0; c < MO_NCOMP; c++)
             nch += (u[k].mask >> c) & 1u;

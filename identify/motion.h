@@ -76,7 +76,13 @@
  *     dsp_dblint (zero-
  *     phase Butterworth high-pass order p->highpass_order at
  *     p->highpass_hz, trapezoid, high-pass, trapezoid, high-pass; no taper,
- *     no further detrend), and the padding cut off. The first and last
+ *     no further detrend), and the padding cut off. A segment longer than
+ *     p->piece_s plus twice the overlap is integrated in pieces of
+ *     p->piece_s, each over ident_motion_overlap_n samples more on both
+ *     sides (AR-padded there too), the segment's linear trend and its end
+ *     padding as for the whole, so that the working memory is that of a
+ *     piece: the result equals the whole segment's within 1e-10 of the
+ *     largest value (tests/identify/test_motion_pieces.c). The first and last
  *     p->unreliable_s of every segment are marked unreliable. No gain
  *     correction (dsp_dblint_gain) is applied: it is exact only for a
  *     steady sinusoid, and in the band the chain is within 1.2 % of the
@@ -140,7 +146,18 @@ typedef struct ident_motion_params {
     ident_layout_params layout; /* defaults of ident_layout_params_init */
     ingest_clip_params clip;    /* defaults of ingest_clip_params_init */
     size_t threads;         /* filter threads, 0 = one per CPU */
+    double piece_s;         /* working memory: a segment longer than piece_s
+                               plus twice the overlap is integrated in pieces
+                               of piece_s (s), each over an overlap of
+                               ident_motion_overlap_n samples on both sides,
+                               the segment's trend and end padding as whole;
+                               >= 0, 0 = whole segments; default 120 */
 } ident_motion_params;
+
+/* The overlap of the pieces (samples at fs): the decay of the slowest pole
+ * of the high-pass, 2 pi highpass_hz sin(pi / (2 highpass_order)) (1/s), to
+ * 1e-12: ln(1e12) / that; 4.6 s at the defaults (2.5 Hz, order 4). */
+size_t ident_motion_overlap_n(const ident_motion_params *p, double fs);
 
 void ident_motion_params_init(ident_motion_params *p);
 

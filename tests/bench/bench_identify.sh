@@ -6,8 +6,12 @@
 # kinematic least squares, AR padding and sosfiltfilt double integration,
 # the same windows, the same joint damped-sinusoid fit by
 # scipy.optimize.least_squares, straight-tangent W by eq. 2.22), side by
-# side in one run, both timed from the file's reading on, median of RUNS runs.
-# Target (issue 6): at least 5x faster.
+# side in one run, both timed from the file's reading on: the least wall time
+# of RUNS runs (the machine may be shared: the minimum is the run least
+# disturbed; the load average is printed beside), and the least CPU time
+# (user + system, all threads) of a run as a load-independent figure.
+# Target (issue 17): at least 15x faster in wall time (issue 6: 5x; 8x
+# before the spectral gate and the fit threads).
 #
 # That the reference does the same work is checked in the same run: the same
 # number of windows as the tool's summary, and, on the windows of the event,
@@ -19,7 +23,7 @@ set -u
 BUILD=${BUILD:-build}
 SHIMMY=${SHIMMY:-$BUILD/shimmy}
 PYTHON=${PYTHON:-/usr/bin/python3}
-RUNS=${RUNS:-3}
+RUNS=${RUNS:-5}
 dir=$BUILD/bench
 rec=$dir/identify_bench.csv
 gear=$dir/identify_bench.gear
@@ -34,23 +38,28 @@ if [ ! -f "$rec" ] || [ ! -f "$gear" ]; then
 fi
 cat "$rec" >/dev/null # into the page cache, for both alike
 
-# shimmy: RUNS runs, median wall time (the run writes the table and summary)
+# shimmy: RUNS runs, least wall and CPU time (the run writes the table and summary)
 shimmy_times=""
+shimmy_cpu=""
 i=0
 while [ "$i" -lt "$RUNS" ]; do
-    t0=$(date +%s.%N)
-    "$SHIMMY" identify "$rec" --gear "$gear" -o "$dir/identify_bench.char.csv" \
+    /usr/bin/time -f "%e %U %S" -o "$dir/identify_bench.time" \
+        "$SHIMMY" identify "$rec" --gear "$gear" -o "$dir/identify_bench.char.csv" \
         --json "$dir/identify_bench.json" >"$dir/identify_bench.out" 2>&1 ||
         { echo "FAIL: shimmy identify did not run"; cat "$dir/identify_bench.out"; exit 1; }
-    t1=$(date +%s.%N)
-    shimmy_times="$shimmy_times $(echo "$t0 $t1" | awk '{printf "%.6f", $2 - $1}')"
+    set -- $(tail -1 "$dir/identify_bench.time")
+    shimmy_times="$shimmy_times $1"
+    shimmy_cpu="$shimmy_cpu $(echo "$2 $3" | awk '{printf "%.2f", $1 + $2}')"
     i=$((i + 1))
 done
-c_s=$(echo "$shimmy_times" | tr ' ' '\n' | grep . | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}')
+minof() { echo "$1" | tr ' ' '\n' | grep . | sort -g | head -1; }
+c_s=$(minof "$shimmy_times")
+c_cpu=$(minof "$shimmy_cpu")
 
 py_line=$("$PYTHON" tests/bench/reference_pipeline.py "$rec" "$gear" --runs "$RUNS" \
     --out "$dir/identify_bench.ref.csv") || { echo "FAIL: the reference pipeline failed"; exit 1; }
-py_s=$(echo "$py_line" | awk '{print $1}')
+py_s=$(echo "$py_line" | awk '{print $3}')
+py_cpu=$(echo "$py_line" | awk '{print $4}')
 py_windows=$(echo "$py_line" | awk '{print $2}')
 
 # the same work: windows, fit results on the event, verdict
@@ -71,15 +80,19 @@ print("%s %d %d %.1e %s" % ("yes" if ok else "no", nw, ev.sum(), worst, summ["ve
 PY
 ) || same="no ? ? ? ?"
 set -- $same
-echo "shimmy identify, 60 s x 2048 Hz x 8 channels (CSV $(du -m "$rec" | cut -f1) MB), median of $RUNS runs:"
-echo "  shimmy identify:         $c_s s (runs:$shimmy_times)"
-echo "  NumPy/SciPy reference:   $py_s s"
-echo "  same work: $2 windows each; on the $3 event windows max relative difference" \
+gated=$("$PYTHON" -c 'import json, sys; print(json.load(open(sys.argv[1]))["windows"].get("gated", 0))' \
+    "$dir/identify_bench.json")
+echo "shimmy identify, 60 s x 2048 Hz x 8 channels (CSV $(du -m "$rec" | cut -f1) MB), least of $RUNS runs" \
+     "(load average $(cut -d' ' -f1-3 /proc/loadavg), $(getconf _NPROCESSORS_ONLN) CPUs):"
+echo "  shimmy identify:         $c_s s wall, $c_cpu s CPU (wall:$shimmy_times; CPU:$shimmy_cpu)"
+echo "  NumPy/SciPy reference:   $py_s s wall, $py_cpu s CPU"
+echo "  same work: $2 windows each ($gated of them not fitted by shimmy's spectral gate: no" \
+     "oscillation possible); on the $3 event windows max relative difference" \
      "of f, g, eta, xi, W: $4; verdict $5"
-awk -v c="$c_s" -v p="$py_s" -v same="$1" 'BEGIN {
+awk -v c="$c_s" -v p="$py_s" -v cc="$c_cpu" -v pc="$py_cpu" -v same="$1" 'BEGIN {
     r = p / c
-    printf "  speed-up: %.1fx (target >= 5x)\n", r
+    printf "  speed-up: %.1fx wall (target >= 15x), %.1fx CPU\n", r, pc / cc
     if (same != "yes") { print "FAIL (the reference did not do the same work)"; exit 1 }
-    if (r >= 5) { print "PASS"; exit 0 }
+    if (r >= 15) { print "PASS"; exit 0 }
     print "FAIL"; exit 1
 }'

@@ -4,7 +4,12 @@
  * 2 wheel speeds, ground speed, strut deflection: the strut pressure is
  * left out), with its gear and truth files beside it:
  *
- *   gen_identify OUT.csv|OUT.mat
+ *   gen_identify OUT.csv|OUT.mat [DURATION_S]
+ *
+ * DURATION_S (default 60) longer than 60 s makes a long record (the memory
+ * benchmark's one hour): the braking ends around 55 s (the deceleration
+ * falls to 0 there, 20 m/s from then on: a long roll-out and taxi) and the
+ * rest is the scenario's quiet motion and noise.
  *
  * Changes to the scenario: v_td 70 m/s braking at 0.9 m/s^2 (18 m/s at
  * 60 s); the event moved to 29.4-34.0 s (interior 30.0-32.5 s, t_ref 30 s,
@@ -14,6 +19,7 @@
  * Noise, bias, drift, runway bumps and the aircraft's lateral motion as in
  * the scenario. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "ingest/ingest.h"
@@ -23,8 +29,17 @@ int main(int argc, char **argv);
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        fprintf(stderr, "usage: gen_identify OUT.csv|OUT.mat\n");
+    double duration = 60.0;
+    if (argc == 3) {
+        char *end = NULL;
+        duration = strtod(argv[2], &end);
+        if (end == argv[2] || *end != '\0' || !(duration >= 60.0 && duration <= 86400.0)) {
+            fprintf(stderr, "gen_identify: duration '%s': need 60 to 86400 s\n", argv[2]);
+            return 2;
+        }
+    }
+    if (argc != 2 && argc != 3) {
+        fprintf(stderr, "usage: gen_identify OUT.csv|OUT.mat [DURATION_S]\n");
         return 2;
     }
     char err[SHIMMY_ERRLEN];
@@ -37,9 +52,14 @@ int main(int argc, char **argv)
                     "8 channels, event at 29.4-34.0 s, no dropouts";
     s.rate_hz = 2048.0;
     s.t_start_s = 0.0;
-    s.t_end_s = 60.0;
+    s.t_end_s = duration;
     s.speed.v_td_mps = 70.0;
     s.speed.d1_mps2 = s.speed.d2_mps2 = 0.9;
+    if (duration > 60.0) { /* braking ends: 0.9 m/s^2 down to 0 around 55 s */
+        s.speed.d2_mps2 = 0.0;
+        s.speed.t_b_s = 55.0;
+        s.speed.tau_b_s = 1.0;
+    }
     const double shift = 25.0;
     testdata_wave *y = &s.event.yaw;
     y->t_ref_s += shift;

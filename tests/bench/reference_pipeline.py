@@ -29,7 +29,9 @@ Each run, timed from the file's reading on:
     closed form eq. 2.22 with a, sigma, t_p of the gear file.
 The recording must be one gap-free segment (the benchmark's is): the
 reference does not split at dropouts as the tool does.
-Prints "SECONDS WINDOWS" (median of the runs, windows per run); --out writes
+Prints "SECONDS WINDOWS MIN_SECONDS MIN_CPU_SECONDS" (median and minimum of
+the runs' wall times, windows per run, the least CPU time of a run: user +
+system of the process, every thread); --out writes
 the last run's windows (t_mid_s, f_hz, growth_per_s, eta_m, xi_deg, v_mps,
 lambda_m, W_straight_tangent) for comparison with the tool's table.
 """
@@ -242,16 +244,17 @@ def main(argv):
     rec, gear = argv[1], argv[2]
     runs = int(argv[argv.index("--runs") + 1]) if "--runs" in argv else 1
     out = argv[argv.index("--out") + 1] if "--out" in argv else None
-    times = []
+    times, cpu = [], []
     for _ in range(runs):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         res = run(rec, gear)
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     if out:
         np.savetxt(out, res, delimiter=",", comments="",
                    header="t_mid_s,f_hz,growth_per_s,eta_m,xi_deg,v_mps,lambda_m,"
                           "W_straight_tangent")
-    print("%.6f %d" % (statistics.median(times), len(res)))
+    print("%.6f %d %.6f %.6f" % (statistics.median(times), len(res), min(times), min(cpu)))
 
 
 if __name__ == "__main__":
