@@ -314,11 +314,12 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
     size_t L = ap.ext_n;
     int fallbacks = 0;
     size_t piece = p->piece_s > 0 ? (size_t)llround(p->piece_s * fs) : 0;
-    size_t overlap = ident_motion_overlap_n(p, fs);
+    size_t overlap = ident_motion_overlap_n(p, fs), n_pieced = 0;
     for (size_t k = 0; k < nu && st == SHIMMY_OK; k++) {
         if (piece > 0 && u[k].len > piece + 2 * overlap) {
             st = integrate_pieces(comp, &u[k], piece, overlap, pad, L, &dp, fs, p->threads,
                                   &fallbacks, err, errlen);
+            n_pieced++;
             continue;
         }
         size_t nch = 0, N = u[k].len + 2 * L;
@@ -358,6 +359,12 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
         free(buf);
         free(seg);
     }
+    if (n_pieced > 0)
+        mo_note(m, "%zu segment(s) longer than %g s integrated in pieces of %g s with an "
+                   "overlap of %.3g s (piece_s; the high-pass transient of a cut decays to "
+                   "1e-12 over it)",
+                n_pieced, p->piece_s + 2.0 * (double)overlap / fs, p->piece_s,
+                (double)overlap / fs);
     if (fallbacks > 0)
         mo_note(m, "%d segment end(s): the AR prediction was not finite and zeros were used "
                    "(edges there are less accurate than the unreliable margin assumes)",
@@ -626,6 +633,10 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
 
     mo_kin_stats ks;
     st = mo_kin_solve(&L, &in, p->layout.max_condition, comp, &ks, err, errlen);
+    /* the sensors' readings are not needed any more: the working memory of
+     * what follows is the components' */
+    double t0_in = in.t0;
+    mo_input_release(&in);
     if (st != SHIMMY_OK)
         goto done;
     set->n_patterns = ks.n_patterns;
@@ -724,7 +735,13 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
     note_invalid(m, IDENT_MOTION_YAW, "yaw (psi)");
     if (roll)
         note_invalid(m, IDENT_MOTION_ROLL, "roll (phi)");
-    st = operating(rec, gear, m, in.t0, fs, &named, err, errlen);
+    for (int c = 0; c < MO_NCOMP; c++) { /* done with: before the operating data */
+        free(comp[c]);
+        free(rel[c]);
+        comp[c] = NULL;
+        rel[c] = NULL;
+    }
+    st = operating(rec, gear, m, t0_in, fs, &named, err, errlen);
 
 done:
     /* Who names the file: the gear file's faults say so themselves (layout,
