@@ -1,6 +1,9 @@
 /* main.c - the shimmy command: a table of subcommands. */
 #include <stdio.h>
 #include <string.h>
+#ifdef __GLIBC__ /* defined by the headers above */
+#include <malloc.h>
+#endif
 
 #include "cli/cli.h"
 
@@ -27,8 +30,26 @@ static void print_help(FILE *out)
                  "Exit status: 0 success, 1 input or processing error, 2 usage error.\n");
 }
 
+/* The allocator settings of the whole process, set here and not in the
+ * library: a library must not change how its caller's process allocates.
+ * An analysis allocates and frees its motion arrays (n doubles each) again
+ * for every axis-sensitivity re-run; glibc hands arrays above its mmap
+ * threshold back to the kernel on free and trims the heap's top, so each
+ * re-run faulted its pages in afresh (a quarter of the CPU time of
+ * `shimmy identify` on the 60 s bench record). Arrays up to 32 MiB come
+ * from the heap and the heap is kept (glibc only; the peak is unchanged,
+ * memory freed stays with the process, which runs one command and ends). */
+static void malloc_settings(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+#endif
+}
+
 int main(int argc, char **argv)
 {
+    malloc_settings();
     if (argc < 2) {
         print_help(stderr);
         return CLI_EXIT_USAGE;

@@ -2,11 +2,7 @@
  * characteristics and verdict, with the tyre parameters from the gear file
  * (identify/analysis.h). */
 #include <jansson.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 #include <math.h>
-#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -268,32 +264,10 @@ static shimmy_status gear_checks(const ingest_gear *gear, const ident_analysis_p
     return SHIMMY_OK;
 }
 
-/* The motion's arrays (n doubles each) are allocated and freed again by
- * every run, and the axis sensitivity runs the analysis once per sensor:
- * glibc hands arrays above its mmap threshold back to the kernel on free
- * and trims the heap's top, so each run faulted its pages in afresh (a
- * quarter of the CPU time of `shimmy identify` on the 60 s bench record).
- * Arrays up to 32 MiB come from the heap and the heap is kept (glibc only;
- * the peak is unchanged, memory freed stays with the process). */
-static void malloc_settings(void)
-{
-#ifdef __GLIBC__
-    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
-    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
-#endif
-}
-
-static void keep_freed_memory(void)
-{
-    static pthread_once_t once = PTHREAD_ONCE_INIT;
-    pthread_once(&once, malloc_settings);
-}
-
 shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear *gear,
                                  const ident_analysis_params *p, ident_analysis *out,
                                  char *err, size_t errlen)
 {
-    keep_freed_memory();
     ident_analysis_params defaults;
     if (p == NULL) {
         ident_analysis_params_init(&defaults);
