@@ -268,11 +268,25 @@ shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear 
                                  const ident_analysis_params *p, ident_analysis *out,
                                  char *err, size_t errlen)
 {
+    return ident_analysis_run_reuse(rec, gear, p, NULL, out, err, errlen);
+}
+
+shimmy_status ident_analysis_run_reuse(const ingest_recording *rec, const ingest_gear *gear,
+                                       const ident_analysis_params *p,
+                                       ident_motion_reuse *reuse, ident_analysis *out,
+                                       char *err, size_t errlen)
+{
     ident_analysis_params defaults;
     if (p == NULL) {
         ident_analysis_params_init(&defaults);
         p = &defaults;
     }
+    /* the axis-sensitivity re-runs: what a sensor's axis does not change is
+     * computed once, by this motion (borrowed by the reuse until the end) */
+    ident_motion_reuse own;
+    ident_motion_reuse_init(&own);
+    if (reuse == NULL && p->checks && p->plaus.axis_sensitivity && p->plaus.axis_reuse)
+        reuse = &own;
     ident_analysis_release(out);
     out->params = p->chr;
     /* Without a speed source the motion could be computed, but neither the
@@ -295,14 +309,16 @@ shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear 
     }
     if (p->checks)
         ident_plaus_recording(rec, gear, &p->plaus, &out->plaus);
-    st = ident_motion_compute(rec, gear, &p->motion, &out->motion, err, errlen);
+    st = ident_motion_compute_reuse(rec, gear, &p->motion, reuse, &out->motion, err, errlen);
     if (st == SHIMMY_OK)
         st = characterise(gear, p, rec->source_path, out, err, errlen);
     if (st == SHIMMY_OK && p->checks) {
         ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus);
         if (p->plaus.axis_sensitivity)
-            st = ident_plaus_axis_run(rec, gear, p, out, err, errlen);
+            st = ident_plaus_axis_run(rec, gear, p, out, reuse == &own ? &own : NULL, err,
+                                      errlen);
     }
+    ident_motion_reuse_release(&own);
     if (st != SHIMMY_OK)
         ident_analysis_release(out);
     return st;

@@ -87,6 +87,17 @@ shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear 
                                  char *err, size_t errlen);
 
 /*
+ * ident_analysis_run with the motion computed by ident_motion_compute_reuse
+ * (the same result): reuse may be NULL. With p->checks, p->plaus.axis_sensitivity
+ * and p->plaus.axis_reuse, ident_analysis_run fills one for its axis-
+ * sensitivity re-runs, which pass it here (checks off).
+ */
+shimmy_status ident_analysis_run_reuse(const ingest_recording *rec, const ingest_gear *gear,
+                                       const ident_analysis_params *p,
+                                       ident_motion_reuse *reuse, ident_analysis *out,
+                                       char *err, size_t errlen);
+
+/*
  * The characteristics of a motion already in out->motion (read from a motion
  * file with ident_motion_read into out->motion); sets from_motion_file.
  */

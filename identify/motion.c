@@ -525,9 +525,92 @@ static void describe_sensors(const ident_layout *L, const ingest_gear *gear, cha
                                  gear->channels[L->gear_channel[s]].name);
 }
 
+void ident_motion_reuse_init(ident_motion_reuse *r) { memset(r, 0, sizeof *r); }
+
+void ident_motion_reuse_release(ident_motion_reuse *r)
+{
+    if (r == NULL)
+        return;
+    free(r->gear_channel);
+    if (r->input != NULL)
+        mo_input_release(r->input);
+    free(r->input);
+    ident_motion_reuse_init(r);
+}
+
+/* The same recording and layout sensors as the reuse's first call. */
+static int reuse_matches(const ident_motion_reuse *r, const ingest_recording *rec,
+                         const ident_layout *L)
+{
+    return r != NULL && r->filled && r->rec == rec && r->n_sensors == L->n_sensors &&
+           (L->n_sensors == 0 ||
+            memcmp(r->gear_channel, L->gear_channel, L->n_sensors * sizeof *L->gear_channel) ==
+                0);
+}
+
+/* src's notes [a, b) appended to m, in order. */
+static void replay_notes(ident_motion *m, const ident_motion *src, const size_t ab[2])
+{
+    for (size_t i = ab[0]; i < ab[1] && i < src->n_notes; i++)
+        mo_note(m, "%s", src->notes[i]);
+}
+
+/* Step 3's settings and notes as src's (the readings taken from the reuse). */
+static void input_from(ident_motion *m, const ident_motion_reuse *r)
+{
+    const ident_motion_settings *ss = &r->src->settings;
+    ident_motion_settings *set = &m->settings;
+    memcpy(set->time_base, ss->time_base, sizeof set->time_base);
+    set->time_origin = ss->time_origin;
+    set->time_origin_s = ss->time_origin_s;
+    memcpy(set->resampling, ss->resampling, sizeof set->resampling);
+    replay_notes(m, r->src, r->build_notes);
+}
+
+/* Step 8 as src has it: the operating data do not depend on the layout
+ * sensors (m->v_mps allocated, n samples as src's). */
+static shimmy_status operating_from(ident_motion *m, const ident_motion_reuse *r, char *err,
+                                    size_t errlen)
+{
+    const ident_motion *src = r->src;
+    size_t n = m->n;
+    memcpy(m->v_mps, src->v_mps, n * sizeof *m->v_mps);
+    for (size_t k = 0; k < src->n_wheels; k++) {
+        m->wheel_hz[k] = malloc(n * sizeof *m->wheel_hz[k]);
+        if (m->wheel_hz[k] == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        memcpy(m->wheel_hz[k], src->wheel_hz[k], n * sizeof *m->wheel_hz[k]);
+        m->n_wheels = k + 1;
+    }
+    double **dst[2] = {&m->strut_m, &m->strut_pa};
+    const double *from[2] = {src->strut_m, src->strut_pa};
+    for (int k = 0; k < 2; k++) {
+        if (from[k] == NULL)
+            continue;
+        *dst[k] = malloc(n * sizeof **dst[k]);
+        if (*dst[k] == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        memcpy(*dst[k], from[k], n * sizeof **dst[k]);
+    }
+    memcpy(m->settings.speed, src->settings.speed, sizeof m->settings.speed);
+    memcpy(m->settings.wheels, src->settings.wheels, sizeof m->settings.wheels);
+    memcpy(m->settings.strut, src->settings.strut, sizeof m->settings.strut);
+    replay_notes(m, src, r->operating_notes);
+    return SHIMMY_OK;
+}
+
 shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gear *gear,
                                    const ident_motion_params *p, ident_motion *out,
                                    char *err, size_t errlen)
+{
+    return ident_motion_compute_reuse(rec, gear, p, NULL, out, err, errlen);
+}
+
+shimmy_status ident_motion_compute_reuse(const ingest_recording *rec,
+                                         const ingest_gear *gear,
+                                         const ident_motion_params *p,
+                                         ident_motion_reuse *r, ident_motion *out,
+                                         char *err, size_t errlen)
 {
     ident_motion_release(out);
     ident_motion_params def;
@@ -551,6 +634,7 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
         dsp_gaps_init(&g[c]);
 
     int named = 0; /* 1: the message names its file (the gear file) */
+    int reuse = 0, fill = 0; /* ident_motion_reuse: take from it, fill it */
     st = choose_layout(gear, p, &L, m, err, errlen);
     if (st != SHIMMY_OK) {
         named = 1; /* ident_layout_from_gear names the gear file */
@@ -597,11 +681,41 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
         mo_note(m, "displacement and angle channels: taken as they are (no integration, no "
                    "high-pass; --highpass does not apply)");
 
-    st = mo_input_build(rec, gear, &L, p, &in, m, err, errlen);
-    if (st != SHIMMY_OK)
-        goto done;
-    size_t n = in.n;
-    double fs = in.fs;
+    /* the readings on the common grid: from the reuse, or built (and kept
+     * by the reuse's first call) */
+    reuse = reuse_matches(r, rec, &L);
+    fill = r != NULL && !r->filled;
+    const mo_input *inp = &in;
+    size_t note0 = m->n_notes;
+    if (reuse && r->input != NULL) {
+        inp = r->input;
+        input_from(m, r);
+    } else {
+        st = mo_input_build(rec, gear, &L, p, &in, m, err, errlen);
+        if (st != SHIMMY_OK)
+            goto done;
+    }
+    if (fill) {
+        r->rec = rec;
+        r->n_sensors = L.n_sensors;
+        r->build_notes[0] = note0;
+        r->build_notes[1] = m->n_notes;
+        r->gear_channel = malloc((L.n_sensors ? L.n_sensors : 1) * sizeof *r->gear_channel);
+        if (r->gear_channel == NULL) {
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+        memcpy(r->gear_channel, L.gear_channel, L.n_sensors * sizeof *L.gear_channel);
+        /* kept unless large (then every re-run builds them again) */
+        if (in.n * in.ns * (sizeof *in.x + 1) <= IDENT_MOTION_REUSE_MAX_BYTES &&
+            (r->input = malloc(sizeof in)) != NULL) {
+            memcpy(r->input, &in, sizeof in);
+            mo_input_init(&in);
+            inp = r->input;
+        }
+    }
+    size_t n = inp->n;
+    double fs = inp->fs;
     if (integrated && !(p->highpass_hz < fs / 2)) {
         st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                          "motion: high-pass %g Hz must be below half the rate (%g Hz)",
@@ -629,13 +743,13 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
         goto done;
     }
     for (size_t i = 0; i < n; i++)
-        m->t_s[i] = in.t0 + (double)i / fs;
+        m->t_s[i] = inp->t0 + (double)i / fs;
 
     mo_kin_stats ks;
-    st = mo_kin_solve(&L, &in, p->layout.max_condition, comp, &ks, err, errlen);
-    /* the sensors' readings are not needed any more: the working memory of
-     * what follows is the components' */
-    double t0_in = in.t0;
+    st = mo_kin_solve(&L, inp, p->layout.max_condition, comp, &ks, err, errlen);
+    /* the sensors' readings are not needed any more (unless the reuse keeps
+     * them): the working memory of what follows is the components' */
+    double t0_in = inp->t0;
     mo_input_release(&in);
     if (st != SHIMMY_OK)
         goto done;
@@ -741,9 +855,21 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
         comp[c] = NULL;
         rel[c] = NULL;
     }
-    st = operating(rec, gear, m, t0_in, fs, &named, err, errlen);
+    note0 = m->n_notes;
+    if (reuse && r->src->n == n && r->src->rate_hz == fs && r->src->t_s[0] == m->t_s[0])
+        st = operating_from(m, r, err, errlen);
+    else
+        st = operating(rec, gear, m, t0_in, fs, &named, err, errlen);
+    if (fill && st == SHIMMY_OK) {
+        r->operating_notes[0] = note0;
+        r->operating_notes[1] = m->n_notes;
+        r->src = out;
+        r->filled = 1;
+    }
 
 done:
+    if (fill && st != SHIMMY_OK)
+        ident_motion_reuse_release(r);
     /* Who names the file: the gear file's faults say so themselves (layout,
      * radii); every other fault found here is in the recording's data. */
     if (st != SHIMMY_OK && !named && rec->source_path != NULL && rec->source_path[0])

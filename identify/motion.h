@@ -256,6 +256,44 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
                                    char *err, size_t errlen);
 
 /*
+ * Re-runs of the pipeline on the same recording with the same parameters
+ * where only the layout sensors' axes or positions differ (the axis
+ * sensitivity, identify/plausible.h): what does not depend on them is
+ * computed once. The first ident_motion_compute_reuse call with an empty
+ * ident_motion_reuse computes as ident_motion_compute and keeps the
+ * sensors' readings on the common grid (steps 2-3) and a reference to
+ * *out for the operating data (step 8); later calls take them from there
+ * when the recording and the set of layout sensors are the same, else
+ * they compute everything (never a different result). Every call's result
+ * is bit for bit that of ident_motion_compute.
+ * Ownership: the reuse holds the readings (n x sensors x 9 bytes; not kept
+ * above IDENT_MOTION_REUSE_MAX_BYTES, where every call rebuilds them) and
+ * borrows the first call's *out: that motion must stay unchanged until
+ * ident_motion_reuse_release. r == NULL: ident_motion_compute.
+ */
+#define IDENT_MOTION_REUSE_MAX_BYTES ((size_t)256 * 1024 * 1024)
+typedef struct ident_motion_reuse {
+    int filled;                         /* 1: the fields below are set */
+    const ingest_recording *rec;        /* the recording of the first call */
+    size_t n_sensors;
+    size_t *gear_channel;               /* n_sensors: the layout's sensors */
+    void *input;                        /* the readings (motion.c), NULL
+                                           when not kept */
+    const ident_motion *src;            /* the first call's motion (borrowed) */
+    size_t build_notes[2];              /* src->notes[a, b) of steps 2-3 */
+    size_t operating_notes[2];          /* src->notes[a, b) of step 8 */
+} ident_motion_reuse;
+
+void ident_motion_reuse_init(ident_motion_reuse *r);
+void ident_motion_reuse_release(ident_motion_reuse *r);
+
+shimmy_status ident_motion_compute_reuse(const ingest_recording *rec,
+                                         const ingest_gear *gear,
+                                         const ident_motion_params *p,
+                                         ident_motion_reuse *r, ident_motion *out,
+                                         char *err, size_t errlen);
+
+/*
  * Motion file, chosen by the extension: ".mat" MAT v5, anything else (and
  * "-" = stdout) CSV. Columns (CSV) / variables (MAT): time_s, y_axle_m,
  * y_c_m, psi_deg, phi_deg (NaN when unobservable), v_mps,

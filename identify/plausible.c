@@ -26,6 +26,7 @@ void ident_plaus_params_init(ident_plaus_params *p)
     p->residual_tol = 0.25;
     p->roll_ratio = 0.5;
     p->axis_sensitivity = 1;
+    p->axis_reuse = 1;
 }
 
 void ident_plaus_init(ident_plaus *pl)

@@ -84,6 +84,10 @@ typedef struct ident_plaus_params {
     double residual_tol;     /* relative residual warned about; default 0.25 */
     double roll_ratio;       /* plausible roll per yaw amplitude; default 0.5 */
     int axis_sensitivity;    /* 1: re-run with each axis reversed (default) */
+    int axis_reuse;          /* 1: the re-runs take the readings on the common
+                                grid and the operating data from the analysis
+                                (ident_motion_reuse: the same results, bit for
+                                bit; default); 0: each re-run computes them */
 } ident_plaus_params;
 
 void ident_plaus_params_init(ident_plaus_params *p);
@@ -154,10 +158,14 @@ void ident_plaus_roll_bound(const struct ident_analysis *a, const ingest_gear *g
 struct json_t *ident_plaus_json(const ident_plaus *pl);
 /* The axis sensitivity of an analysis a done by ident_analysis_run with
  * (rec, gear, p): fills a->plaus.axis and appends a sentence per changed
- * verdict (or one saying none changed). Fails only when out of memory. */
+ * verdict (or one saying none changed). reuse: filled by a's motion
+ * (ident_motion_compute_reuse), taken by every re-run; NULL or not filled:
+ * each re-run computes everything. Fails only when out of memory. */
 struct ident_analysis_params;
+struct ident_motion_reuse;
 shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gear *gear,
                                    const struct ident_analysis_params *p,
-                                   struct ident_analysis *a, char *err, size_t errlen);
+                                   struct ident_analysis *a, struct ident_motion_reuse *reuse,
+                                   char *err, size_t errlen);
 
 #endif /* SHIMMY_IDENTIFY_PLAUSIBLE_H */

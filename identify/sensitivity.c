@@ -43,8 +43,10 @@ static void decisive(const ident_char_result *r, double *eta, double *xi)
  * array has one axis negated. */
 shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gear *gear,
                                    const ident_analysis_params *p, ident_analysis *a,
-                                   char *err, size_t errlen)
+                                   ident_motion_reuse *reuse, char *err, size_t errlen)
 {
+    if (reuse != NULL && !reuse->filled)
+        reuse = NULL; /* a re-run must not fill it: its motion is released by the next */
     ident_plaus *out = &a->plaus;
     out->n_axis = 0;
     int integrated = a->motion.settings.integrated;
@@ -77,7 +79,7 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
         memset(ax, 0, sizeof *ax);
         snprintf(ax->channel, sizeof ax->channel, "%s", gc->name);
         char e2[SHIMMY_ERRLEN];
-        shimmy_status st = ident_analysis_run(rec, &copy, rp, re, e2, sizeof e2);
+        shimmy_status st = ident_analysis_run_reuse(rec, &copy, rp, reuse, re, e2, sizeof e2);
         ax->ok = st == SHIMMY_OK;
         ax->eta_m = ax->xi_deg = NAN;
         if (ax->ok) {
@@ -118,7 +120,7 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
     }
     if (any_y) {
         char e2[SHIMMY_ERRLEN];
-        mx->ok = ident_analysis_run(rec, &copy, rp, re, e2, sizeof e2) == SHIMMY_OK;
+        mx->ok = ident_analysis_run_reuse(rec, &copy, rp, reuse, re, e2, sizeof e2) == SHIMMY_OK;
         if (mx->ok) {
             mx->verdict = re->result.verdict;
             decisive(&re->result, &mx->eta_m, &mx->xi_deg);
