@@ -267,11 +267,12 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
  * they compute everything (never a different result). Every call's result
  * is bit for bit that of ident_motion_compute.
  * Ownership: the reuse holds the readings (n x sensors x 9 bytes; not kept
- * above IDENT_MOTION_REUSE_MAX_BYTES, where every call rebuilds them) and
+ * above IDENT_MOTION_REUSE_MAX_BYTES, where every call rebuilds them: the
+ * readings kept beside a long record's motions would raise its peak) and
  * borrows the first call's *out: that motion must stay unchanged until
  * ident_motion_reuse_release. r == NULL: ident_motion_compute.
  */
-#define IDENT_MOTION_REUSE_MAX_BYTES ((size_t)256 * 1024 * 1024)
+#define IDENT_MOTION_REUSE_MAX_BYTES ((size_t)64 * 1024 * 1024)
 typedef struct ident_motion_reuse {
     int filled;                         /* 1: the fields below are set */
     const ingest_recording *rec;        /* the recording of the first call */
