@@ -39,6 +39,9 @@ const shimmy_param ident_motion_params_table[] = {
         "tapered outer part of the extension (at most ar_extend_s)"),
     ROW("plateau_fraction", "", DOUBLE, plateau_fraction, 0, 1, 0,
         "plateau check: beyond this fraction of the largest deviation (0: off)"),
+    ROW("piece_s", "s", DOUBLE, piece_s, 0, INFINITY, 0,
+        "a longer segment is integrated in pieces of this length with overlap "
+        "(0: whole segments)"),
 };
 const size_t ident_motion_params_table_n =
     sizeof ident_motion_params_table / sizeof ident_motion_params_table[0];
@@ -56,6 +59,7 @@ void ident_motion_params_init(ident_motion_params *p)
     p->ar_extend_s = 1.0;
     p->ar_taper_s = 0.5;
     p->plateau_fraction = 0.5;
+    p->piece_s = 120.0;
     ident_layout_params_init(&p->layout);
     ingest_clip_params_init(&p->clip);
     p->threads = 0;
@@ -172,6 +176,97 @@ typedef struct useg {
     unsigned mask;
 } useg;
 
+size_t ident_motion_overlap_n(const ident_motion_params *p, double fs)
+{
+    /* the slowest pole of the Butterworth high-pass of order N at fc decays
+     * as exp(-2 pi fc sin(pi / (2 N)) t); ln(1e12) of it */
+    double sigma = 2.0 * M_PI * p->highpass_hz * sin(M_PI / (2.0 * p->highpass_order));
+    return (size_t)ceil(log(1e12) / sigma * fs);
+}
+
+/*
+ * Step 6 of a long segment in pieces (bounded working memory): the
+ * segment's linear trend is taken over the whole segment (as whole), then
+ * each piece [c0, c1) is integrated over [c0 - overlap, c1 + overlap] (cut
+ * at the segment's ends) with the AR padding at both ends of that span and
+ * only [c0, c1) kept. At the segment's own ends the input is that of the
+ * whole segment, so the padding is the same; at a cut inside the segment
+ * the high-pass transient has decayed to 1e-12 over the overlap. A piece's
+ * output is written after the next piece has read its input (the overlap
+ * reaches back into the previous piece, and comp is overwritten in place).
+ */
+static shimmy_status integrate_pieces(double *comp[MO_NCOMP], const useg *u, size_t piece,
+                                      size_t overlap, dsp_arpad *pad, size_t ext,
+                                      const dsp_dblint_params *dp, double fs,
+                                      size_t threads, int *fallbacks, char *err,
+                                      size_t errlen)
+{
+    const size_t len = u->len;
+    size_t nch = 0;
+    int chan[MO_NCOMP];
+    for (int c = 0; c < MO_NCOMP; c++)
+        if ((u->mask >> c) & 1u)
+            chan[nch++] = c;
+    /* the whole segment's line, as dsp_detrend_apply computes it */
+    double mean[MO_NCOMP], slope[MO_NCOMP], tc = 0.5 * (double)(len - 1);
+    for (size_t q = 0; q < nch; q++) {
+        const double *x = comp[chan[q]] + u->start;
+        double m = 0, stt = 0, sty = 0;
+        for (size_t i = 0; i < len; i++)
+            m += x[i];
+        m /= (double)len;
+        for (size_t i = 0; i < len; i++) {
+            double t = (double)i - tc;
+            stt += t * t;
+            sty += t * (x[i] - m);
+        }
+        mean[q] = m;
+        slope[q] = sty / stt;
+    }
+    size_t span_max = piece + 2 * overlap, Nmax = span_max + 2 * ext;
+    double *buf = malloc(2 * nch * Nmax * sizeof *buf);
+    double *seg = malloc(span_max * sizeof *seg);
+    double *prev = malloc(nch * piece * sizeof *prev);
+    shimmy_status st = SHIMMY_OK;
+    if (buf == NULL || seg == NULL || prev == NULL)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    size_t prev_c0 = 0, prev_n = 0;
+    for (size_t c0 = 0; c0 < len && st == SHIMMY_OK; c0 += piece) {
+        size_t c1 = c0 + piece < len ? c0 + piece : len;
+        size_t e0 = c0 > overlap ? c0 - overlap : 0;
+        size_t e1 = c1 + overlap < len ? c1 + overlap : len;
+        size_t ne = e1 - e0, N = ne + 2 * ext;
+        for (size_t q = 0; q < nch; q++) {
+            const double *x = comp[chan[q]] + u->start;
+            for (size_t i = e0; i < e1; i++)
+                seg[i - e0] = x[i] - (mean[q] + slope[q] * ((double)i - tc));
+            *fallbacks += dsp_arpad_execute(pad, seg, ne, buf + q * N);
+        }
+        /* the previous piece's output, now that its input is no longer read */
+        for (size_t q = 0; q < nch; q++)
+            memcpy(comp[chan[q]] + u->start + prev_c0, prev + q * piece,
+                   prev_n * sizeof *prev);
+        dsp_dblint *h = NULL;
+        st = dsp_dblint_create(dp, fs, N, nch, threads, &h, err, errlen);
+        if (st == SHIMMY_OK) {
+            double *disp = buf + nch * N;
+            dsp_dblint_execute(h, buf, NULL, disp);
+            for (size_t q = 0; q < nch; q++)
+                memcpy(prev + q * piece, disp + q * N + ext + (c0 - e0),
+                       (c1 - c0) * sizeof *prev);
+            prev_c0 = c0;
+            prev_n = c1 - c0;
+        }
+        dsp_dblint_destroy(h);
+    }
+    for (size_t q = 0; q < nch && st == SHIMMY_OK; q++)
+        memcpy(comp[chan[q]] + u->start + prev_c0, prev + q * piece, prev_n * sizeof *prev);
+    free(buf);
+    free(seg);
+    free(prev);
+    return st;
+}
+
 /* Double integration of every segment (identify/motion.h step 6). comp[c] holds
  * accelerations on the segments on entry, displacements on return. */
 static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP],
@@ -222,7 +317,15 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
     dp.settle_periods = 0.0;
     size_t L = ap.ext_n;
     int fallbacks = 0;
+    size_t piece = p->piece_s > 0 ? (size_t)llround(p->piece_s * fs) : 0;
+    size_t overlap = ident_motion_overlap_n(p, fs), n_pieced = 0;
     for (size_t k = 0; k < nu && st == SHIMMY_OK; k++) {
+        if (piece > 0 && u[k].len > piece + 2 * overlap) {
+            st = integrate_pieces(comp, &u[k], piece, overlap, pad, L, &dp, fs, p->threads,
+                                  &fallbacks, err, errlen);
+            n_pieced++;
+            continue;
+        }
         size_t nch = 0, N = u[k].len + 2 * L;
         for (int c = 0; c < MO_NCOMP; c++)
             nch += (u[k].mask >> c) & 1u;
@@ -260,6 +363,12 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
         free(buf);
         free(seg);
     }
+    if (n_pieced > 0)
+        mo_note(m, "%zu segment(s) longer than %g s integrated in pieces of %g s with an "
+                   "overlap of %.3g s (piece_s; the high-pass transient of a cut decays to "
+                   "1e-12 over it)",
+                n_pieced, p->piece_s + 2.0 * (double)overlap / fs, p->piece_s,
+                (double)overlap / fs);
     if (fallbacks > 0)
         mo_note(m, "%d segment end(s): the AR prediction was not finite and zeros were used "
                    "(edges there are less accurate than the unreliable margin assumes)",
@@ -420,9 +529,92 @@ static void describe_sensors(const ident_layout *L, const ingest_gear *gear, cha
                                  gear->channels[L->gear_channel[s]].name);
 }
 
+void ident_motion_reuse_init(ident_motion_reuse *r) { memset(r, 0, sizeof *r); }
+
+void ident_motion_reuse_release(ident_motion_reuse *r)
+{
+    if (r == NULL)
+        return;
+    free(r->gear_channel);
+    if (r->input != NULL)
+        mo_input_release(r->input);
+    free(r->input);
+    ident_motion_reuse_init(r);
+}
+
+/* The same recording and layout sensors as the reuse's first call. */
+static int reuse_matches(const ident_motion_reuse *r, const ingest_recording *rec,
+                         const ident_layout *L)
+{
+    return r != NULL && r->filled && r->rec == rec && r->n_sensors == L->n_sensors &&
+           (L->n_sensors == 0 ||
+            memcmp(r->gear_channel, L->gear_channel, L->n_sensors * sizeof *L->gear_channel) ==
+                0);
+}
+
+/* src's notes [a, b) appended to m, in order. */
+static void replay_notes(ident_motion *m, const ident_motion *src, const size_t ab[2])
+{
+    for (size_t i = ab[0]; i < ab[1] && i < src->n_notes; i++)
+        mo_note(m, "%s", src->notes[i]);
+}
+
+/* Step 3's settings and notes as src's (the readings taken from the reuse). */
+static void input_from(ident_motion *m, const ident_motion_reuse *r)
+{
+    const ident_motion_settings *ss = &r->src->settings;
+    ident_motion_settings *set = &m->settings;
+    memcpy(set->time_base, ss->time_base, sizeof set->time_base);
+    set->time_origin = ss->time_origin;
+    set->time_origin_s = ss->time_origin_s;
+    memcpy(set->resampling, ss->resampling, sizeof set->resampling);
+    replay_notes(m, r->src, r->build_notes);
+}
+
+/* Step 8 as src has it: the operating data do not depend on the layout
+ * sensors (m->v_mps allocated, n samples as src's). */
+static shimmy_status operating_from(ident_motion *m, const ident_motion_reuse *r, char *err,
+                                    size_t errlen)
+{
+    const ident_motion *src = r->src;
+    size_t n = m->n;
+    memcpy(m->v_mps, src->v_mps, n * sizeof *m->v_mps);
+    for (size_t k = 0; k < src->n_wheels; k++) {
+        m->wheel_hz[k] = malloc(n * sizeof *m->wheel_hz[k]);
+        if (m->wheel_hz[k] == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        memcpy(m->wheel_hz[k], src->wheel_hz[k], n * sizeof *m->wheel_hz[k]);
+        m->n_wheels = k + 1;
+    }
+    double **dst[2] = {&m->strut_m, &m->strut_pa};
+    const double *from[2] = {src->strut_m, src->strut_pa};
+    for (int k = 0; k < 2; k++) {
+        if (from[k] == NULL)
+            continue;
+        *dst[k] = malloc(n * sizeof **dst[k]);
+        if (*dst[k] == NULL)
+            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        memcpy(*dst[k], from[k], n * sizeof **dst[k]);
+    }
+    memcpy(m->settings.speed, src->settings.speed, sizeof m->settings.speed);
+    memcpy(m->settings.wheels, src->settings.wheels, sizeof m->settings.wheels);
+    memcpy(m->settings.strut, src->settings.strut, sizeof m->settings.strut);
+    replay_notes(m, src, r->operating_notes);
+    return SHIMMY_OK;
+}
+
 shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gear *gear,
                                    const ident_motion_params *p, ident_motion *out,
                                    char *err, size_t errlen)
+{
+    return ident_motion_compute_reuse(rec, gear, p, NULL, out, err, errlen);
+}
+
+shimmy_status ident_motion_compute_reuse(const ingest_recording *rec,
+                                         const ingest_gear *gear,
+                                         const ident_motion_params *p,
+                                         ident_motion_reuse *r, ident_motion *out,
+                                         char *err, size_t errlen)
 {
     ident_motion_release(out);
     ident_motion_params def;
@@ -446,6 +638,7 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
         dsp_gaps_init(&g[c]);
 
     int named = 0; /* 1: the message names its file (the gear file) */
+    int reuse = 0, fill = 0; /* ident_motion_reuse: take from it, fill it */
     st = choose_layout(gear, p, &L, m, err, errlen);
     if (st != SHIMMY_OK) {
         named = 1; /* ident_layout_from_gear names the gear file */
@@ -492,11 +685,41 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
         mo_note(m, "displacement and angle channels: taken as they are (no integration, no "
                    "high-pass; --highpass does not apply)");
 
-    st = mo_input_build(rec, gear, &L, p, &in, m, err, errlen);
-    if (st != SHIMMY_OK)
-        goto done;
-    size_t n = in.n;
-    double fs = in.fs;
+    /* the readings on the common grid: from the reuse, or built (and kept
+     * by the reuse's first call) */
+    reuse = reuse_matches(r, rec, &L);
+    fill = r != NULL && !r->filled;
+    const mo_input *inp = &in;
+    size_t note0 = m->n_notes;
+    if (reuse && r->input != NULL) {
+        inp = r->input;
+        input_from(m, r);
+    } else {
+        st = mo_input_build(rec, gear, &L, p, &in, m, err, errlen);
+        if (st != SHIMMY_OK)
+            goto done;
+    }
+    if (fill) {
+        r->rec = rec;
+        r->n_sensors = L.n_sensors;
+        r->build_notes[0] = note0;
+        r->build_notes[1] = m->n_notes;
+        r->gear_channel = malloc((L.n_sensors ? L.n_sensors : 1) * sizeof *r->gear_channel);
+        if (r->gear_channel == NULL) {
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+        memcpy(r->gear_channel, L.gear_channel, L.n_sensors * sizeof *L.gear_channel);
+        /* kept unless large (then every re-run builds them again) */
+        if (in.n * in.ns * (sizeof *in.x + 1) <= IDENT_MOTION_REUSE_MAX_BYTES &&
+            (r->input = malloc(sizeof in)) != NULL) {
+            memcpy(r->input, &in, sizeof in);
+            mo_input_init(&in);
+            inp = r->input;
+        }
+    }
+    size_t n = inp->n;
+    double fs = inp->fs;
     if (integrated && !(p->highpass_hz < fs / 2)) {
         st = shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                          "motion: high-pass %g Hz must be below half the rate (%g Hz)",
@@ -524,10 +747,14 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
         goto done;
     }
     for (size_t i = 0; i < n; i++)
-        m->t_s[i] = in.t0 + (double)i / fs;
+        m->t_s[i] = inp->t0 + (double)i / fs;
 
     mo_kin_stats ks;
-    st = mo_kin_solve(&L, &in, p->layout.max_condition, comp, &ks, err, errlen);
+    st = mo_kin_solve(&L, inp, p->layout.max_condition, comp, &ks, err, errlen);
+    /* the sensors' readings are not needed any more (unless the reuse keeps
+     * them): the working memory of what follows is the components' */
+    double t0_in = inp->t0;
+    mo_input_release(&in);
     if (st != SHIMMY_OK)
         goto done;
     set->n_patterns = ks.n_patterns;
@@ -626,11 +853,29 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
     note_invalid(m, IDENT_MOTION_YAW, "yaw (psi)");
     if (roll)
         note_invalid(m, IDENT_MOTION_ROLL, "roll (phi)");
-    st = operating(rec, gear, m, in.t0, fs, &named, err, errlen);
+    for (int c = 0; c < MO_NCOMP; c++) { /* done with: before the operating data */
+        free(comp[c]);
+        free(rel[c]);
+        comp[c] = NULL;
+        rel[c] = NULL;
+    }
+    note0 = m->n_notes;
+    if (reuse && r->src->n == n && r->src->rate_hz == fs && r->src->t_s[0] == m->t_s[0])
+        st = operating_from(m, r, err, errlen);
+    else
+        st = operating(rec, gear, m, t0_in, fs, &named, err, errlen);
+    if (fill && st == SHIMMY_OK) {
+        r->operating_notes[0] = note0;
+        r->operating_notes[1] = m->n_notes;
+        r->src = out;
+        r->filled = 1;
+    }
 
 done:
     if (st == SHIMMY_OK && out->notes_lost)
         st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    if (fill && st != SHIMMY_OK)
+        ident_motion_reuse_release(r);
     /* Who names the file: the gear file's faults say so themselves (layout,
      * radii); every other fault found here is in the recording's data. */
     if (st != SHIMMY_OK && !named && rec->source_path != NULL && rec->source_path[0])
