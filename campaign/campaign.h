@@ -5,8 +5,8 @@
  * GNU parallel and Slurm job arrays, and the campaign tables and page
  * (DESIGN.md section 12).
  *
- * Layers: cli -> campaign -> report -> identify. This library forks; it must
- * be called from a single-threaded process (the command layer).
+ * Layers: cli -> campaign -> report -> identify, model. This library forks;
+ * it must be called from a single-threaded process (the command layer).
  *
  * Campaign directory (CAMPAIGN_DIR):
  *   campaign.csv          one row per manifest entry (written by the merge)
@@ -15,10 +15,14 @@
  *   entries/ID/           one folder per entry, renamed into place whole:
  *     entry.json          status, message, content hashes, settings, cost
  *     log.txt             everything the worker printed
- *     summary.json        the analysis summary (ok entries)
+ *     summary.json        the investigation's summary (ok entries;
+ *                         ident_investigation_summary_json), with
+ *                         "prediction" when the entry has a model file:
+ *                         the model's modes at each event's median speed
  *     characteristics.csv the window table (ok entries)
- *     report/             the full investigation report (--report), as
- *                         `shimmy analyse` writes its OUTDIR
+ *     report/             the full investigation report (--report) of the
+ *                         same investigation, as `shimmy analyse` writes
+ *                         its OUTDIR (report_investigation_write)
  *   entries/.ID.tmpXXXXXX a folder being built (removed when stale)
  *
  * Ownership: structs documented "caller-owned" use _init/_release.
@@ -83,12 +87,11 @@ typedef struct campaign_params {
     unsigned shard_n;       /* number of shards, >= 1 (1 = the whole manifest);
                                entry i (0-based, manifest order) is in shard i % n */
     int report;             /* non-zero: the full investigation report per
-                               entry in entries/ID/report (the worker, after
-                               the summary, runs `SELF analyse`) */
+                               entry in entries/ID/report (written by the
+                               worker from its investigation) */
     int retry_errors;       /* non-zero: entries that failed are run again even
                                when their inputs are unchanged */
     int progress;           /* non-zero: progress line on stderr */
-    const char *self_exe;   /* the shimmy binary (needed with report) */
     /* Called by campaign_screen in the screening process (progress, failed
      * entries); NULL = silent. */
     void (*notify)(const struct campaign_progress *pr, void *ctx);
@@ -103,8 +106,9 @@ void campaign_params_init(campaign_params *p);
 shimmy_status campaign_params_check(const campaign_params *p, char *err, size_t errlen);
 
 /*
- * The settings text that enters an entry's key: version, reference model,
- * high-pass corner, report flag. Written into buf (n >= 256).
+ * The settings text that enters an entry's key: version, layout of the
+ * results, reference model, high-pass corner, report flag. Written into buf
+ * (n >= 256).
  */
 void campaign_settings_text(const campaign_params *p, char *buf, size_t n);
 

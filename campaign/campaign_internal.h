@@ -25,14 +25,17 @@ char *campaign_slurp(const char *path, size_t *len);
 void campaign_csv_cell(FILE *fp, const char *s);
 
 /*
- * The worker, in the forked child: analyses entry e into the existing
- * folder tmp (summary.json, characteristics.csv; with p->report the whole
- * report, by exec of p->self_exe analyse). stdout and stderr already go to
- * tmp/log.txt. Never returns: exits 0 on success, 1 with the message in
- * tmp/error.txt on failure.
+ * The worker, in the forked child: investigates entry e (ident_investigate,
+ * single-threaded) into the existing folder tmp: summary.json (with the
+ * model's "prediction" when e has a model), characteristics.csv, and with
+ * p->report the investigation's report in tmp/report
+ * (report_investigation_write). k: the entry's content hashes (the
+ * summary's provenance). stdout and stderr already go to tmp/log.txt. Never
+ * returns: exits 0 on success, 1 with the message in tmp/error.txt on
+ * failure.
  */
-void campaign_worker_run(const campaign_entry *e, const char *tmp, const campaign_params *p)
-    __attribute__((noreturn));
+void campaign_worker_run(const campaign_entry *e, const campaign_key *k, const char *tmp,
+                         const campaign_params *p) __attribute__((noreturn));
 
 /* The stored entry.json of dir/entries/ID (new reference) or NULL. */
 struct json_t *campaign_entry_load(const char *dir, const char *id);

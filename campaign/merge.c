@@ -20,6 +20,13 @@ static const char *const events_csv_cols[] = {
     "a_m",       "eta_m",   "eta_over_a",   "xi_deg",        "growth_per_s",
     "damping_ratio", "w_over_a", "robustness", "verdict"};
 #define N_EVENTS_CSV_COLS (sizeof events_csv_cols / sizeof events_csv_cols[0])
+/* The gear model's prediction at the event's median speed (summary.json
+ * "prediction", an entry with a model file), last in both tables; empty
+ * without a model or for an event without a speed. */
+static const char *const predicted_cols[] = {"predicted_stable", "predicted_f_hz",
+                                             "predicted_damping_ratio",
+                                             "predicted_max_real_per_s"};
+#define N_PREDICTED_COLS (sizeof predicted_cols / sizeof predicted_cols[0])
 
 /* Verdicts in the order of their weight (identify's rule). */
 static const char *const verdicts[] = {"shimmy", "other", "forced", "damped", "none"};
@@ -35,6 +42,8 @@ typedef struct row {
     const char *reference;  /* reference model of the summary */
     int report;             /* the entry has report/report.html */
     json_t *decisive; /* borrowed from summary, or NULL */
+    size_t decisive_k;      /* its index in the events */
+    const json_t *predicted; /* "prediction" "events" of the summary, or NULL */
 } row;
 
 static double num(const json_t *o, const char *key)
@@ -57,6 +66,35 @@ static void put_num(FILE *fp, double v)
     char b[40];
     if (isfinite(v))
         fputs(shimmy_format_double(b, sizeof b, v), fp);
+}
+
+/* The prediction of event k (0-based) of row r, NULL when none. */
+static const json_t *event_prediction(const row *r, size_t k)
+{
+    size_t i;
+    const json_t *p;
+    json_array_foreach(r->predicted, i, p)
+    {
+        const json_t *ev = json_object_get(p, "event");
+        if (json_is_integer(ev) && json_integer_value(ev) == (json_int_t)k + 1)
+            return p;
+    }
+    return NULL;
+}
+
+/* The predicted_* cells, each after a comma (empty cells for NULL). */
+static void put_prediction(FILE *fp, const json_t *p)
+{
+    const json_t *st = json_object_get(p, "stable");
+    fputc(',', fp);
+    if (json_is_boolean(st))
+        fputs(json_is_true(st) ? "yes" : "no", fp);
+    fputc(',', fp);
+    put_num(fp, num(p, "freq_hz"));
+    fputc(',', fp);
+    put_num(fp, num(p, "damping_ratio"));
+    fputc(',', fp);
+    put_num(fp, num(p, "max_real_per_s"));
 }
 
 static void load_row(row *r, const campaign_entry *e, const char *dir, const char *settings,
@@ -127,9 +165,11 @@ static void load_row(row *r, const campaign_entry *e, const char *dir, const cha
         const char *v = json_string_value(json_object_get(ev, "verdict"));
         if (r->verdict && v && strcmp(v, r->verdict) == 0) {
             r->decisive = (json_t *)ev;
+            r->decisive_k = i;
             break;
         }
     }
+    r->predicted = json_object_get(json_object_get(r->summary, "prediction"), "events");
 }
 
 static shimmy_status write_campaign_csv(const row *rows, size_t n, const char *dir, char *err,
@@ -146,6 +186,8 @@ static shimmy_status write_campaign_csv(const row *rows, size_t n, const char *d
     fputs("id,recording,status,error,verdict,events", fp);
     for (size_t c = 0; c < N_EVENT_COLS; c++)
         fprintf(fp, ",%s", event_cols[c]);
+    for (size_t c = 0; c < N_PREDICTED_COLS; c++)
+        fprintf(fp, ",%s", predicted_cols[c]);
     fputc('\n', fp);
     for (size_t i = 0; i < n; i++) {
         const row *r = &rows[i];
@@ -165,6 +207,7 @@ static shimmy_status write_campaign_csv(const row *rows, size_t n, const char *d
             if (r->decisive)
                 put_num(fp, event_value(r->decisive, event_cols[c], r->reference));
         }
+        put_prediction(fp, r->decisive ? event_prediction(r, r->decisive_k) : NULL);
         fputc('\n', fp);
     }
     return shimmy_afile_commit(&af, err, errlen);
@@ -184,6 +227,8 @@ static shimmy_status write_events_csv(const row *rows, size_t n, const char *dir
     fputs("id,event,reference_model", fp);
     for (size_t c = 0; c < N_EVENTS_CSV_COLS; c++)
         fprintf(fp, ",%s", events_csv_cols[c]);
+    for (size_t c = 0; c < N_PREDICTED_COLS; c++)
+        fprintf(fp, ",%s", predicted_cols[c]);
     fputc('\n', fp);
     for (size_t i = 0; i < n; i++) {
         const row *r = &rows[i];
@@ -203,6 +248,7 @@ static shimmy_status write_events_csv(const row *rows, size_t n, const char *dir
                 else
                     put_num(fp, event_value(ev, events_csv_cols[c], r->reference));
             }
+            put_prediction(fp, event_prediction(r, k));
             fputc('\n', fp);
         }
     }
@@ -444,7 +490,8 @@ static shimmy_status write_index(const row *rows, size_t n, const char *dir,
     static const char *const head[] = {"id",        "status", "verdict", "events",
                                        "speed (m/s)", "f (Hz)", "λ/a",   "η/a",
                                        "ξ (deg)",   "growth (1/s)", "margin W/a",
-                                       "robustness", "message"};
+                                       "robustness", "model",  "model f (Hz)",
+                                       "model damping (%)", "message"};
     fputs("<table id=\"campaign\"><thead><tr>", fp);
     for (size_t c = 0; c < sizeof head / sizeof head[0]; c++) {
         fputs("<th onclick=\"sortBy(this)\" title=\"sort\">", fp);
@@ -477,6 +524,16 @@ static shimmy_status write_index(const row *rows, size_t n, const char *dir,
                                            "w_over_a", "robustness"};
         for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++)
             cell_num(fp, ev ? event_value(ev, cols[c], r->reference) : NAN);
+        /* the gear model at the decisive event's speed */
+        const json_t *pe = ev ? event_prediction(r, r->decisive_k) : NULL;
+        const json_t *pst = json_object_get(pe, "stable");
+        if (json_is_boolean(pst))
+            fprintf(fp, "<td class=\"%s\">%s</td>", json_is_true(pst) ? "v-damped" : "v-shimmy",
+                    json_is_true(pst) ? "stable" : "unstable");
+        else
+            fputs("<td></td>", fp);
+        cell_num(fp, num(pe, "freq_hz"));
+        cell_num(fp, 100.0 * num(pe, "damping_ratio"));
         fputs("<td>", fp);
         html_text(fp, r->error);
         fprintf(fp, " <a href=\"entries/");
@@ -485,7 +542,11 @@ static shimmy_status write_index(const row *rows, size_t n, const char *dir,
     }
     fputs("</tbody></table>\n<p>Speed, frequency, λ/a, η/a, ξ, growth, margin (W/a of the "
           "reference model: &gt; 0 unstable) and robustness are those of the decisive "
-          "event (the first whose verdict is the recording's).</p>\n</body></html>\n",
+          "event (the first whose verdict is the recording's). Model: the linear "
+          "stability of the entry's gear model (manifest column model) at that event's "
+          "median speed (unstable: an eigenvalue with a positive real part), with the "
+          "frequency and damping ratio of its least damped oscillatory mode.</p>\n"
+          "</body></html>\n",
           fp);
     free(svg);
     return shimmy_afile_commit(&af, err, errlen);

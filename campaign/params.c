@@ -43,16 +43,15 @@ shimmy_status campaign_params_check(const campaign_params *p, char *err, size_t 
         return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
                            "shard %u/%u: expected K/N with 0 <= K < N", p->shard_k,
                            p->shard_n);
-    if (p->report && (p->self_exe == NULL || p->self_exe[0] == '\0'))
-        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID,
-                           "report: the path of the shimmy binary is unknown");
     return SHIMMY_OK;
 }
 
 void campaign_settings_text(const campaign_params *p, char *buf, size_t n)
 {
     const ident_analysis_params *a = &p->analysis;
-    snprintf(buf, n, "shimmy %s; reference %s; highpass %.17g Hz; report %s", SHIMMY_VERSION,
-             model_tyre_model_name(a->chr.reference), a->motion.highpass_hz,
+    /* "results 2": the entry is one investigation with the model's
+     * prediction (results of an earlier layout are recomputed) */
+    snprintf(buf, n, "shimmy %s; results 2; reference %s; highpass %.17g Hz; report %s",
+             SHIMMY_VERSION, model_tyre_model_name(a->chr.reference), a->motion.highpass_hz,
              p->report ? "yes" : "no");
 }

@@ -54,8 +54,8 @@ typedef struct slot {
     int timed_out;
 } slot;
 
-static void child(const campaign_entry *e, const char *tmp, const campaign_params *p,
-                  const sigset_t *old_mask, pid_t parent)
+static void child(const campaign_entry *e, const campaign_key *k, const char *tmp,
+                  const campaign_params *p, const sigset_t *old_mask, pid_t parent)
 {
     setpgid(0, 0);
     /* the worker dies with the screen (Ctrl-C, SIGKILL, a lost job) */
@@ -89,7 +89,7 @@ static void child(const campaign_entry *e, const char *tmp, const campaign_param
         if (setrlimit(RLIMIT_AS, &as) != 0)
             fprintf(stderr, "shimmy: cannot set the memory limit: %s\n", strerror(errno));
     }
-    campaign_worker_run(e, tmp, p);
+    campaign_worker_run(e, k, tmp, p);
 }
 
 /* The last line of log that starts with "shimmy: " (without it), else the
@@ -423,7 +423,7 @@ shimmy_status campaign_screen(const campaign_manifest *m, const char *dir,
                 break;
             }
             if (pid == 0)
-                child(e, tmp, p, &old_mask, self);
+                child(e, &keys[s], tmp, p, &old_mask, self);
             setpgid(pid, pid);
             *sl = (slot){.pid = pid, .entry = i, .key = s, .tmp = tmp, .t0 = now_s()};
             running++;

@@ -23,16 +23,19 @@ static void print_help(void)
         "Usage: shimmy screen MANIFEST.csv -o CAMPAIGN_DIR [-j N] [--shard K/N] [--merge]\n"
         "                     [--report] [options]\n"
         "Screens every landing of a campaign: each manifest entry (CSV columns\n"
-        "id,recording,gear[,model], paths relative to the manifest) is analysed as\n"
-        "`shimmy identify` does (with --report as `shimmy analyse`) in its own worker\n"
-        "process, so a crash, a hang or running out of memory is that entry's error.\n"
+        "id,recording,gear[,model], paths relative to the manifest) is investigated\n"
+        "as `shimmy analyse` does, in its own single-threaded worker process, so a\n"
+        "crash, a hang or running out of memory is that entry's error. With a model\n"
+        "file, its linear stability at each event's speed joins the results.\n"
         "Results are stored per entry and reused while the content (SHA-256) of its\n"
         "recording, gear and model files and the settings are unchanged: an\n"
         "interrupted screen goes on where it stopped when run again.\n\n"
         "CAMPAIGN_DIR receives:\n"
         "  campaign.csv   one row per entry: status ok|error, message, verdict, events,\n"
         "                 the decisive event's t_start_s,f_hz,v_mps,lambda_m,eta_m,xi_deg,\n"
-        "                 growth_per_s,w_over_a,robustness\n"
+        "                 growth_per_s,w_over_a,robustness; with a model its\n"
+        "                 predicted_stable,predicted_f_hz,predicted_damping_ratio,\n"
+        "                 predicted_max_real_per_s at that event's speed\n"
         "  events.csv     one row per event of every entry\n"
         "  index.html     the campaign page: sortable table, every event on one\n"
         "                 stability-circle plot coloured by verdict, links per entry\n"
@@ -216,12 +219,6 @@ int cli_cmd_screen(int argc, char **argv)
     if (rc >= 0)
         return rc;
     char err[SHIMMY_ERRLEN];
-    char self[PATH_MAX];
-    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    if (n > 0) {
-        self[n] = '\0';
-        a.p.self_exe = self;
-    }
     note_ctx nc = {.tty = isatty(2)};
     a.p.notify = on_progress;
     a.p.notify_ctx = &nc;

@@ -272,7 +272,8 @@ static void screen_failures_are_results(void **state)
     assert_non_null(csv);
     assert_non_null(strstr(csv, "id,recording,status,error,verdict,events,t_start_s,f_hz,"
                                 "v_mps,lambda_m,eta_m,xi_deg,growth_per_s,w_over_a,"
-                                "robustness\n"));
+                                "robustness,predicted_stable,predicted_f_hz,"
+                                "predicted_damping_ratio,predicted_max_real_per_s\n"));
     assert_non_null(strstr(csv, "\nmissing,nothere.csv,error,"));
     if (strstr(csv, "\ncrash,r.csv,error,the worker crashed: signal 11") == NULL)
         fail_msg("campaign.csv:\n%s", csv);

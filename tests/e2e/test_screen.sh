@@ -4,7 +4,9 @@
 # MAT, a CSV of text, a gear file naming a missing channel, a missing file, a
 # worker that crashes and one that hangs, by the worker's test hook); resume
 # by content hash; SIGKILL and restart; shards run separately and under GNU
-# parallel, merged; the campaign page; usage and manifest errors.
+# parallel, merged; the campaign page; the manifest's model column (the gear
+# model's stability at each event's speed against `shimmy stability`); an
+# entry's report against `shimmy analyse`; usage and manifest errors.
 . "$(dirname "$0")/lib.sh"
 T=$E2E_TMP
 # wall-clock limit of the hanging entry (generous for a busy or sanitised build)
@@ -212,11 +214,99 @@ else
     fail "GNU parallel: 'parallel' is not installed (make deps installs it)"
 fi
 
+# ------------------------------------------------- the model column --
+# Without --report the manifest's model gives the gear model's stability at
+# each event's median speed. Oracle: `shimmy stability MODEL --speed V` at the
+# speed events.csv states. table_3_1 is stable there (threshold V* = 149);
+# fast.ini is table_3_1 with R_ref = 0.25 m (F_ref 125 N keeps eq. 1.1), the
+# same gear at a quarter of the speed, so unstable at the events' speeds.
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+MODEL=$ROOT/models/table_3_1.ini
+sed -e 's/^reference_length = 1$/reference_length = 0.25/' \
+    -e 's/^reference_force = 500$/reference_force = 125/' "$MODEL" > "$D/fast.ini"
+printf '[model]\ntype = twin_wheel_gear\nspeed_of_light = 3\n' > "$D/bad.ini"
+P=$T/predict.csv
+{
+    echo "id,recording,gear,model"
+    echo "shimmy,data/shimmy.csv,data/shimmy.gear,$MODEL"
+    echo "damped,data/damped.csv,data/damped.gear,data/fast.ini"
+    echo "flight228,data/flight228.csv,data/flight228.gear,"
+    echo "quiet,data/quiet.csv,data/quiet.gear,data/fast.ini"
+    echo "badmodel,data/shimmy.csv,data/shimmy.gear,data/bad.ini"
+} > "$P"
+run_shimmy screen "$P" -o "$T/CP" -j 2
+[ "$rc" -eq 1 ] && grep -q '^badmodel,.*,error,.*bad\.ini:3: .*speed_of_light' "$T/CP/campaign.csv" \
+    && ok "model column: an unreadable model file is its entry's error (file:line)" \
+    || { fail "model column: bad model (status $rc)"; grep '^badmodel' "$T/CP/campaign.csv"; }
+"$PYTHON" - "$T/CP" "$SHIMMY" "$MODEL" "$D/fast.ini" <<'EOF'
+import csv, json, subprocess, sys
+d, shimmy, slow, fast = sys.argv[1:5]
+camp = {r["id"]: r for r in csv.DictReader(open(d + "/campaign.csv"))}
+evs = list(csv.DictReader(open(d + "/events.csv")))
+pcols = ["predicted_stable", "predicted_f_hz", "predicted_damping_ratio",
+         "predicted_max_real_per_s"]
+bad = []
+def close(a, b):
+    return a != "" and abs(float(a) - b) <= 1e-9 * max(1.0, abs(b))
+# the oracle: the least damped oscillatory mode and the largest real part
+def stability(model, v_star):
+    out = subprocess.run([shimmy, "stability", model, "--speed", repr(v_star), "-o", "-"],
+                         capture_output=True, text=True, check=True).stdout
+    rows = list(csv.DictReader(out.splitlines()))
+    osc = [r for r in rows if float(r["imag_rad_per_s"]) > 0]
+    least = min(osc, key=lambda r: float(r["damping_ratio"]))
+    return (max(float(r["real_per_s"]) for r in rows), float(least["freq_hz"]),
+            float(least["damping_ratio"]))
+checked = 0
+for e in evs:
+    i = e["id"]
+    if i == "flight228":
+        if any(e[c] for c in pcols):
+            bad.append("%s: predicted columns without a model" % i)
+        continue
+    model, scale = (slow, 1.0) if i == "shimmy" else (fast, 0.25)
+    mx, f, z = stability(model, float(e["v_mps"]) / scale)
+    checked += 1
+    if not (close(e["predicted_f_hz"], f) and close(e["predicted_damping_ratio"], z)
+            and close(e["predicted_max_real_per_s"], mx)
+            and e["predicted_stable"] == ("no" if mx > 0 else "yes")):
+        bad.append("%s event %s: %s, stability says max_re %g, f %g, damping %g"
+                   % (i, e["event"], [e[c] for c in pcols], mx, f, z))
+if checked < 2:
+    bad.append("%d events with a model checked, expected >= 2" % checked)
+for i, st in (("shimmy", "yes"), ("damped", "no")):
+    r = camp[i]
+    ev = [e for e in evs if e["id"] == i and e["f_hz"] == r["f_hz"]]
+    if r["predicted_stable"] != st or not ev or any(r[c] != ev[0][c] for c in pcols):
+        bad.append("%s: campaign.csv %s (expected %s, the decisive event's)"
+                   % (i, [r[c] for c in pcols], st))
+q = camp["quiet"]
+if q["status"] != "ok" or q["verdict"] != "none" or any(q[c] for c in pcols):
+    bad.append("quiet: no event, so no prediction: %s" % [q[c] for c in pcols])
+if any(camp["flight228"][c] for c in pcols):
+    bad.append("flight228: predicted columns without a model")
+s = json.load(open(d + "/entries/damped/summary.json"))
+p = s.get("prediction", {})
+if p.get("model") != "data/fast.ini" or len(p.get("events", [])) != len(s["events"]) \
+        or p["events"][0]["stable"] is not False or not p["events"][0]["modes"]:
+    bad.append("damped: summary.json prediction %s" % p.get("model"))
+if "prediction" in json.load(open(d + "/entries/flight228/summary.json")):
+    bad.append("flight228: a prediction without a model")
+for b in bad:
+    print("    " + b)
+sys.exit(1 if bad else 0)
+EOF
+[ $? -eq 0 ] && ok "model column: predicted_* in campaign.csv, events.csv and summary.json equal shimmy stability at each event's speed" \
+    || fail "model column: predicted columns"
+grep -q '>model f (Hz)</th>' "$T/CP/index.html" && grep -q '>unstable</td>' "$T/CP/index.html" \
+    && grep -q '>stable</td>' "$T/CP/index.html" \
+    && ok "model column: index.html shows the model's stability per entry" \
+    || fail "model column: index.html"
+
 # ----------------------------------------------------------- --report --
 R=$T/report.csv
-MODEL=$(cd "$(dirname "$0")/../.." && pwd)/models/table_3_1.ini
-printf 'id,recording,gear,model\nshimmy,data/shimmy.csv,data/shimmy.gear,%s\n' "$MODEL" > "$R"
-run_shimmy screen "$R" -o "$T/CR" --report -j 1
+printf 'id,recording,gear,model\nshimmy,data/shimmy.csv,data/shimmy.gear,%s\ndamped,data/damped.csv,data/damped.gear,data/fast.ini\n' "$MODEL" > "$R"
+run_shimmy screen "$R" -o "$T/CR" --report -j 2
 [ "$rc" -eq 0 ] && [ -s "$T/CR/entries/shimmy/report/report.html" ] && [ -s "$T/CR/entries/shimmy/report/report.pdf" ] \
     && [ -s "$T/CR/entries/shimmy/summary.json" ] \
     && grep -q 'href="entries/shimmy/report/report.html"' "$T/CR/index.html" \
@@ -224,6 +314,35 @@ run_shimmy screen "$R" -o "$T/CR" --report -j 1
     && grep -qi 'predicted against measured' "$T/CR/entries/shimmy/report/report.html" \
     && ok "--report: the investigation report per entry (with the model column's gear model), linked from index.html" \
     || { fail "--report (status $rc)"; tail -3 "$T/err"; }
+# the entry's report is what `shimmy analyse` writes for the same inputs, and
+# the entry's summary comes from the same investigation
+"$SHIMMY" analyse "$D/damped.csv" --gear "$D/damped.gear" --model "$D/fast.ini" -o "$T/A" >/dev/null 2>&1 \
+    || fail "analyse damped"
+"$PYTHON" - "$T/A/summary.json" "$T/CR/entries/damped/report/summary.json" \
+    "$T/CR/entries/damped/summary.json" <<'EOF'
+import json, sys
+a, r, s = (json.load(open(f)) for f in sys.argv[1:4])
+bad = []
+if not (a["verdict"] == r["verdict"] == s["verdict"] == "damped" and a["events"]):
+    bad.append("verdicts %s / %s / %s" % (a["verdict"], r["verdict"], s["verdict"]))
+if a["events"] != r["events"] or r["events"] != s["events"]:
+    bad.append("events differ")
+if a["windows"] != r["windows"] or a["landing"] != r["landing"]:
+    bad.append("windows or landing differ")
+if r["report"]["figures"] != a["report"]["figures"]:
+    bad.append("figures %s against %s" % (r["report"]["figures"], a["report"]["figures"]))
+if r["provenance"]["recording_sha256"] != a["provenance"]["recording_sha256"]:
+    bad.append("recording hash")
+for b in bad:
+    print("    " + b)
+sys.exit(1 if bad else 0)
+EOF
+[ $? -eq 0 ] && ok "--report: the entry's report has the verdict and events of shimmy analyse, and its summary is the same investigation" \
+    || fail "--report: entry report against shimmy analyse"
+grep -q "Predicted against measured" "$T/CR/entries/damped/report/report.html" \
+    && ! ls -a "$T/CR/entries/damped" | grep -q '\.tmp' \
+    && ok "--report: the model's table in the report, no temporary left in the entry" \
+    || fail "--report: report contents"
 
 # ------------------------------------------------- out of memory hook --
 printf 'id,recording,gear\noom,data/shimmy.csv,data/shimmy.gear\n' > "$T/oom.csv"
