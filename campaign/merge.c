@@ -150,9 +150,27 @@ static void load_row(row *r, const campaign_entry *e, const char *dir, const cha
         free(d);
         free(f);
     }
-    /* the per-window table is the bulk of a summary and not needed here:
-     * the merge's memory grows by the events of the campaign only */
-    json_object_del(r->summary, "windows");
+    /* the merge needs the verdict, the events, the characteristics
+     * settings (reference model, tyre) and the prediction: the rest of a
+     * summary (windows, plausibility, landing, motion settings, notes) is
+     * dropped, so the merge's memory grows by the events of the campaign */
+    static const char *const keep[] = {"verdict", "events", "settings", "prediction"};
+    const char *key;
+    json_t *val, *tmp;
+    json_object_foreach_safe(r->summary, tmp, key, val)
+    {
+        size_t k = 0;
+        while (k < sizeof keep / sizeof keep[0] && strcmp(key, keep[k]) != 0)
+            k++;
+        if (k == sizeof keep / sizeof keep[0])
+            json_object_del(r->summary, key);
+    }
+    json_t *set = json_object_get(r->summary, "settings");
+    json_object_foreach_safe(set, tmp, key, val)
+    {
+        if (strcmp(key, "characteristics") != 0)
+            json_object_del(set, key);
+    }
     r->verdict = json_string_value(json_object_get(r->summary, "verdict"));
     r->reference = json_string_value(json_object_get(
         json_object_get(json_object_get(r->summary, "settings"), "characteristics"),
