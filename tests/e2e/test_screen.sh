@@ -302,6 +302,13 @@ grep -q '>model f (Hz)</th>' "$T/CP/index.html" && grep -q '>unstable</td>' "$T/
     && grep -q '>stable</td>' "$T/CP/index.html" \
     && ok "model column: index.html shows the model's stability per entry" \
     || fail "model column: index.html"
+# the model file's content is in the key: changing it recomputes the two
+# entries that name it, nothing else
+echo "# changed" >> "$D/fast.ini"
+run_shimmy screen "$P" -o "$T/CP" -j 2
+grep -q "(2 run now, 3 unchanged" "$T/out" \
+    && ok "model column: a changed model file recomputes only the entries that name it" \
+    || { fail "model column: changed model file"; cat "$T/out"; }
 
 # ----------------------------------------------------------- --report --
 R=$T/report.csv
