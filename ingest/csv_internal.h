@@ -124,6 +124,9 @@ typedef struct ingest_csv_layout {
     off_t data_offset;       /* byte offset of the first data row in the file */
     size_t data_line;        /* 1-based line of the first data row */
     size_t n_meta;           /* metadata lines above the header (kept as notes) */
+    int head_short;          /* set with the error when the header or the table
+                              * does not end within the head read: the reader
+                              * then reads a longer head (no message matching) */
     int need_more;           /* only narrow lines up to the end of the head: the
                                 table may start beyond it */
     double meta_rate_hz;     /* a sample rate given there, 0 when none */

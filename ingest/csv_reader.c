@@ -886,7 +886,7 @@ static shimmy_status read_csv(const char *path, int fd, const ingest_read_option
         free(head);
         head = NULL;
         if (st != SHIMMY_ERR_FORMAT || (off_t)n >= job.size || limit >= INGEST_CSV_HEAD_MAX ||
-            strstr(err, "within the first") == NULL)
+            !job.lay.head_short)
             break;
         ingest_recording_release(rec); /* the notes of the shorter head */
     }

@@ -742,12 +742,13 @@ static shimmy_status read_header(const char *path, const unsigned char *s, size_
                          "%s:%zu: header field %zu: byte 0x%02X is not UTF-8 (Latin-1 or "
                          "Windows-1252 text?): save the file as UTF-8",
                          path, h->bad_line, h->bad_col, h->bad_byte);
-    else if (h->rows == 0 || (h->rows == 1 && !whole))
+    else if (h->rows == 0 || (h->rows == 1 && !whole)) {
+        lay->head_short = 1;
         st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
                          "%s:%zu: %s row does not end within the first %zu bytes", path,
                          h->rows == 0 ? lay->header_line : line_after_header,
                          h->rows == 0 ? "the header" : "the second", n);
-    else
+    } else
         st = build_columns(path, h, rec, lay, err, errlen);
     if (st == SHIMMY_OK) {
         lay->data_offset = (off_t)(lay->units_row ? after_units : after_header);
@@ -826,11 +827,13 @@ shimmy_status ingest_csv_sniff(const char *path, const unsigned char *head, size
         lay->n_comments--; /* that line is the header */
     } else if (!given_skip)
         pos = skip_metadata(head, n, pos, lay, &line, rec);
-    if (lay->need_more && !whole)
+    if (lay->need_more && !whole) {
+        lay->head_short = 1;
         return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
                            "%s:%zu: no table (a header and rows with the same number of "
                            "fields) within the first %zu bytes",
                            path, line, n);
+    }
     lay->header_line = line;
     lay->delim = opt != NULL && opt->delimiter != 0 ? (unsigned char)opt->delimiter
                                                    : choose_delimiter(head, n, pos, lay->term);
