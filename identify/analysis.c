@@ -247,6 +247,19 @@ static shimmy_status tyre_from_gear(const ingest_gear *gear, ident_analysis *out
                           "thesis section 6.1 assumes", t->t_p);
         }
     }
+    /* Who names the file: a, sigma and t_p come from the gear file (or the
+     * section 6.1 defaults built on its a), so a set the tyre models refuse
+     * is the gear file's fault, said here rather than later under the
+     * recording's name (ident_char_analyse binds the same models). */
+    for (int k = 0; k < MODEL_TYRE_N_MODELS; k++) {
+        model_tyre probe;
+        st = model_tyre_bind(&probe, (model_tyre_model)k, t, err, errlen);
+        if (st != SHIMMY_OK) {
+            if (strcmp(out->a_source, "parameters") != 0)
+                shimmy_err_prefix(err, errlen, "%s", gname);
+            return st;
+        }
+    }
     return SHIMMY_OK;
 }
 
