@@ -13,6 +13,7 @@
 #include "cli/cli.h"
 #include "identify/identify.h"
 #include "report/report.h"
+#include "common/numeric.h"
 
 #define CMD "circles"
 #define MAX_LIST 64
@@ -293,7 +294,7 @@ static shimmy_status write_points(FILE *fp, const circles_job *job, char *err, s
         for (int l = 0; l < job->n_lambda; l++)
             for (int m = 0; m < job->n_models; m++) {
                 const model_tyre *t = &job->tyres[m];
-                double xi = job->xi_deg[i] * M_PI / 180.0, frac;
+                double xi = job->xi_deg[i] * SHIMMY_RAD_PER_DEG, frac;
                 double w = model_tyre_energy(t, job->lambda[l], job->eta[i], xi);
                 shimmy_status st = model_tyre_robustness(t->model, &job->p, &box,
                                                          job->lambda[l], job->eta[i], xi,

@@ -10,6 +10,7 @@
 #include "identify/identify.h"
 #include "ingest/survey.h"
 #include "report/report.h"
+#include "common/numeric.h"
 
 #define CMD "identify"
 
@@ -95,7 +96,7 @@ static void print_verdicts(const ident_char_result *r, const ident_motion_settin
                ev->f_hz.median, ev->lambda_m.median, ev->lambda_over_a.median,
                ev->eta_m.median, ev->xi_deg.median, ev->growth_per_s);
         if (isfinite(ev->peak_psi_rad)) {
-            printf("  peak yaw %.2f deg at %.2f s", ev->peak_psi_rad * 180.0 / M_PI,
+            printf("  peak yaw %.2f deg at %.2f s", ev->peak_psi_rad * SHIMMY_DEG_PER_RAD,
                    ev->t_peak_psi_s);
             if (isfinite(ev->peak_y_c_m))
                 printf("; peak y_c %.1f mm at %.2f s", 1e3 * ev->peak_y_c_m, ev->t_peak_y_c_s);

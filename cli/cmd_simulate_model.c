@@ -10,6 +10,7 @@
 #include "model/gear.h"
 #include "model/nonlinear.h"
 #include "model/simulate.h"
+#include "common/numeric.h"
 
 #define CMD "simulate"
 #define MAX_SET 64
@@ -98,7 +99,7 @@ static int parse_disturbance(const char *text, model_sim_params *p)
         if (cli_parse_double(v, &deg) != 0)
             return -1;
         p->disturbance = MODEL_SIM_DIST_YAW;
-        p->disturbance_value = deg * M_PI / 180.0;
+        p->disturbance_value = deg * SHIMMY_RAD_PER_DEG;
         return 0;
     }
     if (kn == 16 && strncmp(text, "lateral_velocity", 16) == 0) {
@@ -206,7 +207,7 @@ static int run(const opts *o)
     if (o->out == NULL)
         return cli_usage_error(CMD, "expected -o RECORDING.csv|.mat");
     p.disturbance = MODEL_SIM_DIST_YAW;
-    p.disturbance_value = 0.1 * M_PI / 180.0;
+    p.disturbance_value = 0.1 * SHIMMY_RAD_PER_DEG;
     if (o->disturbance != NULL && parse_disturbance(o->disturbance, &p) != 0)
         return cli_usage_error(CMD,
                                "--disturbance: '%s': expected yaw=DEG, lateral_velocity=M/S "

@@ -13,6 +13,7 @@
 #include "model/gear.h"
 #include "model/nonlinear.h"
 #include "report/report_stability.h"
+#include "common/numeric.h"
 
 #define CMD "stability"
 #define MAX_SET 64
@@ -290,7 +291,7 @@ static int run_nyquist(const model_gear *g, double v, double fmax, const char *o
             put_num(af.fp, creal(h[k]), 0);
             put_num(af.fp, cimag(h[k]), 0);
             put_num(af.fp, cabs(h[k]), 0);
-            put_num(af.fp, carg(h[k]) * 180 / M_PI, 1);
+            put_num(af.fp, carg(h[k]) * SHIMMY_DEG_PER_RAD, 1);
         }
         st = shimmy_afile_commit(&af, err, sizeof err);
     } else {

@@ -13,6 +13,7 @@
 #include "model/nonlinear.h"
 #include "model/simulate.h"
 #include "report/report.h"
+#include "common/numeric.h"
 
 #define CMD "stability"
 
@@ -39,7 +40,7 @@ static shimmy_status draw(const double *zeta, const double *freq, size_t n, doub
         {"frequency (Hz)", NULL, &cf, 1, NULL, 0, NAN, NAN, NAN, NAN}};
     report_vmarker mk[2];
     size_t nmk = 0;
-    const double deg = M_PI / 180.0;
+    const double deg = SHIMMY_RAD_PER_DEG;
     if (!isnan(lc->a_stable))
         mk[nmk++] = (report_vmarker){lc->a_stable / deg, "limit cycle"};
     if (!isnan(lc->a_unstable))
@@ -99,7 +100,7 @@ int cli_stability_amplitude(const model_gear *g, const char *const *set, size_t 
         if (zeta == NULL || freq == NULL)
             st = shimmy_errf(err, sizeof err, SHIMMY_ERR_NOMEM, "out of memory");
     }
-    const double deg = M_PI / 180.0;
+    const double deg = SHIMMY_RAD_PER_DEG;
     if (st == SHIMMY_OK)
         st = model_sim_limit_cycle(&pl, &nl, v_mps, a0 * deg, a1 * deg, n, zeta, freq, &lc, err,
                                    sizeof err);

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "identify/char_internal.h"
+#include "common/numeric.h"
 
 #define ROW(key, unit, type, field, lo, hi, flags, scale, help)                       \
     {key, unit, SHIMMY_P_##type, offsetof(ident_char_params, field), lo, hi, flags, scale, \
@@ -34,7 +35,7 @@ const shimmy_param ident_char_params_table[] = {
         "Welch segment length for the dominant frequency"),
     ROW("v_min_mps", "m/s", DOUBLE, v_min_mps, 0, INFINITY, OPEN_LO, 0,
         "lowest usable mean ground speed of a window"),
-    ROW("min_amp_psi_deg", "deg", DOUBLE, min_amp_psi_rad, 0, INFINITY, 0, M_PI / 180.0,
+    ROW("min_amp_psi_deg", "deg", DOUBLE, min_amp_psi_rad, 0, INFINITY, 0, SHIMMY_RAD_PER_DEG,
         "oscillation present: yaw amplitude at least this"),
     ROW("min_r2", "", DOUBLE, min_r2, 0, 1, 0, 0,
         "oscillation present: joint fit quality R^2 at least this"),
@@ -74,7 +75,7 @@ void ident_char_params_init(ident_char_params *p)
     p->v_min_mps = 2.0;
     /* Noise of the reconstructed yaw in the quiet scenario stays below
      * 0.01 deg; real events start at 0.15 deg or more. */
-    p->min_amp_psi_rad = 0.05 * M_PI / 180.0;
+    p->min_amp_psi_rad = 0.05 * SHIMMY_RAD_PER_DEG;
     p->min_r2 = 0.8;
     p->min_event_windows = 3;
     p->growth_min_windows = 5;

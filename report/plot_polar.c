@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include <plplot.h>
+#include "common/numeric.h"
 
 #define NSEG 240             /* polygon segments per circle */
 #define MAX_TEXT 2000        /* bytes of the box text */
@@ -171,7 +172,7 @@ static void draw_inset(const report_polar *p, rp_ctx *c, double *cx, double *cy,
     double plo = INFINITY, phi = -INFINITY, qlo = INFINITY, qhi = -INFINITY;
     size_t n = 0;
     for (size_t i = 0; i < p->npoints; i++) {
-        double e = p->eta_over_a[i], xi = p->xi_deg[i] * pi / 180.0;
+        double e = p->eta_over_a[i], xi = p->xi_deg[i] * SHIMMY_RAD_PER_DEG;
         if (!(isfinite(e) && isfinite(xi)))
             continue;
         double x = e * cos(xi), y = e * sin(xi);
@@ -223,7 +224,7 @@ static void draw_inset(const report_polar *p, rp_ctx *c, double *cx, double *cy,
     rp_colormap(REPORT_CMAP_VIRIDIS);
     rp_charsize(c, 0.8);
     for (size_t i = 0; i < p->npoints; i++) {
-        double e = p->eta_over_a[i], xi = p->xi_deg[i] * pi / 180.0;
+        double e = p->eta_over_a[i], xi = p->xi_deg[i] * SHIMMY_RAD_PER_DEG;
         if (!(isfinite(e) && isfinite(xi)))
             continue;
         PLFLT x = e * cos(xi), y = e * sin(xi);
@@ -268,7 +269,7 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
     double tmin = 0.0, tmax = 0.0;
     size_t nt = 0;
     for (size_t i = 0; i < p->npoints; i++) {
-        double e = p->eta_over_a[i], xi = p->xi_deg[i] * pi / 180.0;
+        double e = p->eta_over_a[i], xi = p->xi_deg[i] * SHIMMY_RAD_PER_DEG;
         if (!(isfinite(e) && isfinite(xi)))
             continue;
         xlo = fmin(xlo, e * cos(xi));
@@ -284,7 +285,7 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
         }
     }
     for (size_t i = 0; i < p->npoints2; i++) {
-        double e = p->eta2_over_a[i], xi = p->xi2_deg[i] * pi / 180.0;
+        double e = p->eta2_over_a[i], xi = p->xi2_deg[i] * SHIMMY_RAD_PER_DEG;
         if (!(isfinite(e) && isfinite(xi)))
             continue;
         xlo = fmin(xlo, e * cos(xi));
@@ -364,7 +365,7 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
     /* ring labels along the longest visible ray of eight candidates */
     double best_th = 0.0, best_len = -1.0;
     for (int k = 0; k < 8; k++) {
-        double th = (45.0 * k + 22.5) * pi / 180.0;
+        double th = (45.0 * k + 22.5) * SHIMMY_RAD_PER_DEG;
         double len = ray_length(th, xlo, xhi, ylo, yhi);
         if (len > best_len + 1e-9) {
             best_len = len;
@@ -432,7 +433,7 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
         if (px == NULL || py == NULL)
             return SHIMMY_ERR_NOMEM;
         for (size_t i = 0; i < p->npoints; i++) {
-            double e = p->eta_over_a[i], xi = p->xi_deg[i] * pi / 180.0;
+            double e = p->eta_over_a[i], xi = p->xi_deg[i] * SHIMMY_RAD_PER_DEG;
             px[i] = e * cos(xi);
             py[i] = e * sin(xi);
         }
@@ -472,7 +473,7 @@ shimmy_status rp_draw_polar(const report_polar *p, rp_ctx *c)
         if (px == NULL || py == NULL)
             return SHIMMY_ERR_NOMEM;
         for (size_t i = 0; i < p->npoints2; i++) {
-            double e = p->eta2_over_a[i], xi = p->xi2_deg[i] * pi / 180.0;
+            double e = p->eta2_over_a[i], xi = p->xi2_deg[i] * SHIMMY_RAD_PER_DEG;
             px[i] = e * cos(xi);
             py[i] = e * sin(xi);
         }

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "report/report.h"
+#include "common/numeric.h"
 
 #define MAX_MODES MODEL_GEAR_MAX_N
 
@@ -206,8 +207,8 @@ shimmy_status report_stability_nyquist(const double *f_hz, const double complex 
     }
     double *ux = x + n, *uy = y + n;
     for (int k = 0; k < 361; k++) {
-        ux[k] = cos(k * M_PI / 180);
-        uy[k] = sin(k * M_PI / 180);
+        ux[k] = cos(k * SHIMMY_RAD_PER_DEG);
+        uy[k] = sin(k * SHIMMY_RAD_PER_DEG);
     }
     static const double mx[1] = {-1.0}, my[1] = {0.0};
     char lab[160];

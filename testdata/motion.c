@@ -5,6 +5,7 @@
 #include "testdata/td_internal.h"
 
 #include <math.h>
+#include "common/numeric.h"
 
 void td_smoothstep(double u, double *s, double *ds, double *dds)
 {
@@ -133,7 +134,7 @@ void testdata_motion_eval(const testdata_scenario *scn, double t, testdata_motio
     m->psi = m->phi = m->y_c = m->y_axle = m->x_axle = m->y_aircraft = zero;
     const testdata_event *ev = &scn->event;
     if (ev->present) {
-        const double deg = M_PI / 180.0;
+        const double deg = SHIMMY_RAD_PER_DEG;
         testdata_wave_eval(&ev->yaw, t, 0.0, 1.0, &m->psi);
         testdata_wave_eval(&ev->yaw, t, ev->xi_deg * deg, ev->eta_m, &m->y_c);
         if (ev->roll_ratio != 0.0)
