@@ -91,6 +91,22 @@ void cli_show_band(const void *at, char *buf, size_t len);
 struct ident_analysis_params;
 int cli_check_analysis(const char *cmd, const struct ident_analysis_params *p);
 
+/*
+ * The RECORDING argument of a command that reads one through --gear GEAR
+ * (gear_path, NULL when not given); given: the argument, NULL when absent;
+ * what: its name in the messages ("RECORDING", "MEASURED"). When GEAR's
+ * [recording] files = lists the parts, they are the recording: without an
+ * argument *out is the first part (its path, in buf of len), and an argument
+ * that is not one of the parts is a usage error naming both. Without
+ * files = (or without --gear) the argument is required. A gear file that
+ * cannot be read is left to the load when an argument is given. Returns -1
+ * with *out set, else the exit code after the message.
+ */
+int cli_recording_arg(const char *cmd, const char *what, const char *gear_path,
+                      const char *given, char *buf, size_t len, const char **out);
+/* 1 when the gear file (NULL: none) reads and lists [recording] files =. */
+int cli_gear_lists_parts(const char *gear_path);
+
 /* The plausibility findings of an analysis on fp (issue 13): every warning
  * and error as "warning: TEXT", then the axis-sensitivity sentences of
  * changed verdicts and the roll bound as "check: TEXT". */

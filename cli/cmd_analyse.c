@@ -20,6 +20,7 @@
 
 typedef struct analyse_args {
     const char *input, *gear, *out, *model;
+    char input_buf[4096]; /* the first part, when the parts are the recording */
     int force;
     double range[2]; /* --from, --to (s), NAN: open */
     cli_provenance pv; /* command line, input hashes */
@@ -45,6 +46,8 @@ static void print_help(FILE *out, const cli_spec *s, const void *args)
 {
     fprintf(out,
             "Usage: shimmy analyse RECORDING --gear GEAR -o OUTDIR [--force] [options]\n"
+            "RECORDING may be left out when GEAR lists the parts of the recording\n"
+            "([recording] files =): they are the recording; one given must be a part.\n"
             "Runs the whole investigation of a landing recording (CSV or MAT): axle motion\n"
             "from the accelerometers (thesis section 6.1), shimmy characteristics per window,\n"
             "events, the energy judgement with the W = 0 circles of the tyre models\n"
@@ -76,12 +79,13 @@ static int parse_args(int argc, char **argv, analyse_args *a)
     int rc = cli_parse(&spec, argc, argv, a, &pos);
     if (rc >= 0)
         return rc;
-    if (pos.n_pos == 0)
-        return cli_usage_error(CMD, "expected one RECORDING");
     if (pos.n_pos > 1)
         return cli_usage_error(CMD, "expected one RECORDING, got '%s' and '%s'", pos.pos[0],
                                pos.pos[1]);
-    a->input = pos.pos[0];
+    rc = cli_recording_arg(CMD, "RECORDING", a->gear, pos.n_pos > 0 ? pos.pos[0] : NULL,
+                           a->input_buf, sizeof a->input_buf, &a->input);
+    if (rc >= 0)
+        return rc;
     if (a->gear == NULL)
         return cli_usage_error(CMD, "--gear GEAR is required (channels and tyre parameters)");
     if (a->out == NULL)

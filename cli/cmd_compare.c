@@ -27,6 +27,7 @@
 
 typedef struct compare_args {
     const char *measured, *simulated, *gear, *sim_gear, *out;
+    char measured_buf[4096]; /* the first part, when the parts are the recording */
     int force;
     ident_analysis_params p;
     ident_compare_params cp;
@@ -54,6 +55,8 @@ static void print_help(FILE *out, const cli_spec *s, const void *args)
     fprintf(out,
         "Usage: shimmy compare MEASURED SIMULATED --gear GEAR [--sim-gear GEAR] -o OUTDIR\n"
         "                      [--shift S] [--force] [--reference MODEL] [--highpass HZ]\n"
+        "MEASURED may be left out when GEAR lists the parts of the recording\n"
+        "([recording] files =): they are the recording; one given must be a part.\n"
         "Compares a measured landing with a simulation of it (thesis section 6.2): both\n"
         "go through the same motion and characteristics stages, each with its own gear\n"
         "file; MEASURED and SIMULATED are recordings (CSV, MAT) or motion files written by\n"
@@ -91,11 +94,20 @@ static int parse_args(int argc, char **argv, compare_args *a)
     int rc = cli_parse(&spec, argc, argv, a, &pos);
     if (rc >= 0)
         return rc;
-    if (pos.n_pos != 2)
+    /* MEASURED may be left out when --gear lists the parts of the recording */
+    int parts = pos.n_pos == 1 && cli_gear_lists_parts(a->gear);
+    if (pos.n_pos != 2 && !parts)
         return cli_usage_error(CMD, "expected MEASURED and SIMULATED (got %zu input%s)",
                                pos.n_pos, pos.n_pos == 1 ? "" : "s");
-    a->measured = pos.pos[0];
-    a->simulated = pos.pos[1];
+    a->simulated = pos.pos[pos.n_pos - 1];
+    if (a->gear != NULL) {
+        rc = cli_recording_arg(CMD, "MEASURED", a->gear, parts ? NULL : pos.pos[0],
+                               a->measured_buf, sizeof a->measured_buf, &a->measured);
+        if (rc >= 0)
+            return rc;
+    } else {
+        a->measured = pos.pos[0];
+    }
     if (a->gear == NULL)
         return cli_usage_error(CMD, "--gear GEAR is required (the measurement's gear file)");
     if (a->sim_gear == NULL)

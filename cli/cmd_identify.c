@@ -15,6 +15,7 @@
 
 typedef struct identify_args {
     const char *input, *gear, *out, *json;
+    char input_buf[4096]; /* the first part, when the parts are the recording */
     ident_analysis_params p;
     double range[2]; /* --from, --to (s), NAN: open */
 } identify_args;
@@ -33,6 +34,8 @@ static void print_help(FILE *out, const cli_spec *s, const void *args)
     fprintf(out,
             "Usage: shimmy identify RECORDING|MOTION --gear GEAR -o CHARACTERISTICS.csv\n"
             "                       [--json SUMMARY.json] [options]\n"
+            "RECORDING may be left out when GEAR lists the parts of the recording\n"
+            "([recording] files =): they are the recording; one given must be a part.\n"
             "Measures the shimmy characteristics of the axle motion (thesis section 6.1,\n"
             "figure 6.11) in windows of a few cycles: frequency, ground speed, wavelength,\n"
             "amplitude ratio eta, phase xi, growth rate; groups windows into events; judges\n"
@@ -63,12 +66,14 @@ static int parse_args(int argc, char **argv, identify_args *a)
     int rc = cli_parse(&spec, argc, argv, a, &pos);
     if (rc >= 0)
         return rc;
-    if (pos.n_pos == 0)
-        return cli_usage_error(CMD, "expected one RECORDING or MOTION file");
     if (pos.n_pos > 1)
         return cli_usage_error(CMD, "expected one input, got '%s' and '%s'", pos.pos[0],
                                pos.pos[1]);
-    a->input = pos.pos[0];
+    rc = cli_recording_arg(CMD, "RECORDING or MOTION file", a->gear,
+                           pos.n_pos > 0 ? pos.pos[0] : NULL, a->input_buf,
+                           sizeof a->input_buf, &a->input);
+    if (rc >= 0)
+        return rc;
     if (a->gear == NULL)
         return cli_usage_error(CMD, "--gear GEAR is required (channels and tyre "
                                     "parameters)");

@@ -47,6 +47,8 @@ static void usage(FILE *out, const cli_spec *s, const void *args)
     fprintf(out,
             "Usage: shimmy info RECORDING [--gear GEAR [-o LAYOUT.svg|.png|.pdf] [analysis "
             "options]] [--json]\n"
+            "RECORDING may be left out when GEAR lists the parts of the recording\n"
+            "([recording] files =): they are the recording; one given must be a part.\n"
             "Lists the channels of a recording (CSV or MAT): unit, samples, rate,\n"
             "duration, min, max, mean, RMS, NaN count, suspected clipping (runs of at\n"
             "least %zu samples stuck at the channel's extreme) and time gaps (intervals\n"
@@ -370,8 +372,11 @@ int cli_cmd_info(int argc, char **argv)
                 given = 1;
         }
     ident_analysis_params analysis = a.p;
-    if (path == NULL)
-        return cli_usage_error("info", "expected one RECORDING");
+    char path_buf[4096];
+    prc = cli_recording_arg("info", "RECORDING", gear_path, path, path_buf, sizeof path_buf,
+                            &path);
+    if (prc >= 0)
+        return prc;
     if (layout_path != NULL && gear_path == NULL)
         return cli_usage_error("info", "-o LAYOUT needs --gear GEAR (the layout figure shows "
                                        "the gear file's sensors)");

@@ -41,6 +41,8 @@ static void print_help(FILE *out, const cli_spec *s, const void *args)
     fprintf(out,
             "Usage: shimmy motion RECORDING --gear GEAR -o MOTION.csv|.mat [--highpass HZ]\n"
             "                     [--from T] [--to T]\n"
+            "RECORDING may be left out when GEAR lists the parts of the recording\n"
+            "([recording] files =): they are the recording; one given must be a part.\n"
             "Computes the motion of the wheel axle from the recording's sensors: lateral\n"
             "displacement of the axle centre and of the tyre contact centre, yaw and roll\n"
             "(NaN when the sensors cannot observe it), ground speed and strut deflection.\n"
@@ -78,8 +80,11 @@ int cli_cmd_motion(int argc, char **argv)
     if (pos.n_pos > 1)
         return cli_usage_error("motion", "expected one RECORDING, got '%s' and '%s'",
                                rec_path, pos.pos[1]);
-    if (rec_path == NULL)
-        return cli_usage_error("motion", "expected one RECORDING");
+    char rec_buf[4096];
+    rc = cli_recording_arg("motion", "RECORDING", gear_path, rec_path, rec_buf, sizeof rec_buf,
+                           &rec_path);
+    if (rc >= 0)
+        return rc;
     if (gear_path == NULL)
         return cli_usage_error("motion", "--gear GEAR is required (it says which channel "
                                          "is which sensor)");

@@ -171,6 +171,74 @@ void cli_print_plausibility(FILE *fp, const ident_plaus *pl)
     }
 }
 
+int cli_recording_arg(const char *cmd, const char *what, const char *gear_path,
+                      const char *given, char *buf, size_t len, const char **out)
+{
+    *out = given;
+    if (gear_path == NULL)
+        return given != NULL ? -1 : cli_usage_error(cmd, "expected one %s", what);
+    char err[SHIMMY_ERRLEN];
+    ingest_gear gear;
+    ingest_gear_init(&gear);
+    shimmy_status st = ingest_gear_read(gear_path, &gear, err, sizeof err);
+    if (st != SHIMMY_OK) {
+        if (given != NULL)
+            return -1; /* the load reports the gear file's error */
+        cli_error("%s", err);
+        return cli_exit_for(st);
+    }
+    int rc = -1;
+    if (gear.n_files == 0) {
+        if (given == NULL)
+            rc = cli_usage_error(cmd,
+                                 "expected one %s (%s has no [recording] files = naming "
+                                 "the parts of the recording)",
+                                 what, gear_path);
+    } else if (given == NULL) {
+        char *p = ingest_gear_part_path(&gear, 0);
+        if (p == NULL || strlen(p) >= len) {
+            cli_error("%s", p == NULL ? "out of memory" : "the first part's path is too long");
+            rc = CLI_EXIT_ERROR;
+        } else {
+            memcpy(buf, p, strlen(p) + 1);
+            *out = buf;
+        }
+        free(p);
+    } else {
+        long k = strcmp(given, "-") == 0 ? -1 : ingest_gear_part_find(&gear, given);
+        if (k == -2) {
+            cli_error("out of memory");
+            rc = CLI_EXIT_ERROR;
+        } else if (k < 0) {
+            char parts[512];
+            size_t used = 0;
+            parts[0] = '\0';
+            for (size_t i = 0; i < gear.n_files && used < sizeof parts; i++)
+                used += (size_t)snprintf(parts + used, sizeof parts - used, "%s%s",
+                                         i ? " " : "", gear.files[i]);
+            rc = cli_usage_error(cmd,
+                                 "%s '%s' is not one of the parts of the recording that %s:%u "
+                                 "lists ([recording] files = %s): give one of them, or no "
+                                 "%s (the parts are the recording)",
+                                 what, given, gear_path, gear.files_line, parts, what);
+        }
+    }
+    ingest_gear_release(&gear);
+    return rc;
+}
+
+int cli_gear_lists_parts(const char *gear_path)
+{
+    if (gear_path == NULL)
+        return 0;
+    char err[SHIMMY_ERRLEN];
+    ingest_gear gear;
+    ingest_gear_init(&gear);
+    int n = ingest_gear_read(gear_path, &gear, err, sizeof err) == SHIMMY_OK && gear.n_files > 0;
+    ingest_gear_release(&gear);
+    return n;
+}
+
 /* Appends one argument, single-quoted when it holds anything a shell would
  * split or expand. */
 static void append_arg(char *buf, size_t cap, size_t *len, const char *arg)

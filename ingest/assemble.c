@@ -60,6 +60,25 @@ static int same_file(const char *a, const char *b)
            sa.st_ino == sb.st_ino;
 }
 
+char *ingest_gear_part_path(const ingest_gear *gear, size_t i)
+{
+    return i < gear->n_files ? resolve(gear->path, gear->files[i]) : NULL;
+}
+
+long ingest_gear_part_find(const ingest_gear *gear, const char *path)
+{
+    for (size_t i = 0; i < gear->n_files; i++) {
+        char *p = ingest_gear_part_path(gear, i);
+        if (p == NULL)
+            return -2;
+        int same = same_file(path, p);
+        free(p);
+        if (same)
+            return (long)i;
+    }
+    return -1;
+}
+
 /* The recording's channel names, ", "-separated, into buf. */
 static void name_list(const ingest_recording *rec, char *buf, size_t len)
 {

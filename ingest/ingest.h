@@ -508,6 +508,16 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
 shimmy_status ingest_read_recording(const char *rec_path, const ingest_gear *gear,
                                     ingest_recording *rec, char *err, size_t errlen);
 
+/* Part i (< n_files) of [recording] files as a path: resolved against the
+ * gear file's folder, as ingest_read_recording reads it (owned by the
+ * caller; NULL when out of memory or i is out of range). */
+char *ingest_gear_part_path(const ingest_gear *gear, size_t i);
+
+/* The index of the part of [recording] files that path names (the same
+ * name after resolving, or the same file), -1 when it is none of them (or
+ * the gear file has no files =), -2 when out of memory. */
+long ingest_gear_part_find(const ingest_gear *gear, const char *path);
+
 /* One line on a part: "p2.csv (csv, 7680 samples, 1024 Hz, 17.5 to 25 s)",
  * and for `file =` parts the channels taken from it. */
 void ingest_part_describe(const ingest_part *part, char *buf, size_t len);

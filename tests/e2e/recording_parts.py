@@ -23,7 +23,8 @@ also the event speed V within 0.1 %). At the first rate the refusals are
 checked by their messages: parts at different rates, overlapping parts,
 parts out of order, a part without a channel, a channel's file whose times
 do not overlap the recording's, a channel's file faster than the recording,
-a recording argument that is not one of the parts. Also at the first rate:
+a recording argument that is not one of the parts (a usage error naming
+both). Also at the first rate:
 a marker column (0, TD, GEAR_UP) across Unix-time parts: the labels are
 events of the recording with their times and wall clock (summary
 recording_events, info --json events), and analyse's event line and the
@@ -315,8 +316,9 @@ def main():
                       r"mc_%d\.csv: no channel 'ACC_WO_X' \(.*p1_%d\.csv has it" % (rate, rate))
         check_refused(os.path.join(W, mp), files_gear([a, b]),
                       L + "a recording that is not one of the parts", "parts_notlisted_%d" % rate,
-                      r"\[recording\] files lists the parts of the recording, but .*main_%d\.csv "
-                      r"\(the recording given\) is not one of them" % rate)
+                      r"RECORDING or MOTION file '.*main_%d\.csv' is not one of the parts of "
+                      r"the recording that .*parts_notlisted_%d\.gear:[0-9]+ lists "
+                      r"\(\[recording\] files = p1_%d\.csv p2_%d\.csv\)" % (rate, rate, rate, rate))
         far = "far_%d.csv" % rate
         slow_file(os.path.join(W, far), t, cols, rate, shift_s=100.0)
         check_refused(os.path.join(W, mp), side_gear(far),
