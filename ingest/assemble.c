@@ -709,6 +709,8 @@ shimmy_status ingest_read_recording(const char *rec_path, const ingest_gear *gea
             st = side_file(rec, gear, &opt, path, gc->file, err, errlen);
         free(path);
     }
+    if (st == SHIMMY_OK && rec->notes_lost)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     if (st != SHIMMY_OK)
         ingest_recording_release(rec);
     if (paths != NULL)

@@ -141,6 +141,11 @@ typedef struct ingest_recording {
     char **notes;             /* things the reader skipped or repaired, one
                                  sentence each ("column 'Status' is text:
                                  skipped"); owned */
+    int notes_lost;           /* 1 when a note could not be stored (out of
+                                 memory): ingest_read, ingest_read_recording
+                                 and ingest_load then fail with
+                                 SHIMMY_ERR_NOMEM (a reading must not look
+                                 cleaner than it was) */
     size_t n_events;          /* labels of marker columns, in time order */
     ingest_event *events;     /* owned array */
     size_t n_parts;           /* files it was assembled from (0: one file,
@@ -175,7 +180,8 @@ shimmy_status ingest_recording_add_channel(ingest_recording *rec, const char *na
                                            size_t timebase, char *err,
                                            size_t errlen);
 
-/* Appends a note (printf-style). Out of memory drops the note silently. */
+/* Appends a note (printf-style). Out of memory sets rec->notes_lost (the
+ * readers and ingest_load then fail with SHIMMY_ERR_NOMEM). */
 void ingest_recording_note(ingest_recording *rec, const char *fmt, ...)
     SHIMMY_PRINTF(2, 3);
 

@@ -294,6 +294,8 @@ shimmy_status ingest_read(const char *path, const ingest_read_options *opt,
         st = ingest_check_time_unit(rec, err, errlen);
     if (st == SHIMMY_OK && rate > 0.0)
         st = ingest_apply_rate(rec, rate, o.start_s, err, errlen);
+    if (st == SHIMMY_OK && rec->notes_lost)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     if (st != SHIMMY_OK) {
         shimmy_err_prefix(err, errlen, "%s", name);
         ingest_recording_release(rec);

@@ -133,12 +133,16 @@ void ingest_recording_note(ingest_recording *rec, const char *fmt, ...)
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
     char **notes = realloc(rec->notes, (rec->n_notes + 1) * sizeof *notes);
-    if (notes == NULL)
+    if (notes == NULL) {
+        rec->notes_lost = 1;
         return;
+    }
     rec->notes = notes;
     char *copy = shimmy_strdup(buf);
     if (copy != NULL)
         notes[rec->n_notes++] = copy;
+    else
+        rec->notes_lost = 1;
 }
 
 shimmy_status ingest_recording_add_event(ingest_recording *rec, const char *label, size_t len,

@@ -25,6 +25,8 @@ shimmy_status ingest_load(const char *rec_path, const char *gear_path, ingest_ge
     st = ingest_read_recording(rec_path, gear_path != NULL ? gear : NULL, rec, err, errlen);
     if (st == SHIMMY_OK && gear_path != NULL)
         st = ingest_gear_apply(gear, rec, err, errlen);
+    if (st == SHIMMY_OK && rec->notes_lost) /* e.g. a note of the gear file's conversion */
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     return st;
 }
 
