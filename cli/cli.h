@@ -123,10 +123,10 @@ shimmy_status cli_provenance_hash(cli_provenance *pv, const char *recording,
                                   const char *gear, char *err, size_t errlen);
 /* Adds "provenance" (command_line, version, build_commit, recording_sha256,
  * gear_sha256) and "case" (the gear file's [case] keys given, {} when none)
- * to a summary object. */
+ * to a summary object. Returns 0, or -1 when out of memory. */
 struct json_t;
-void cli_provenance_json(struct json_t *root, const cli_provenance *pv,
-                         const ingest_gear *gear);
+int cli_provenance_json(struct json_t *root, const cli_provenance *pv,
+                        const ingest_gear *gear);
 
 /* The subcommands (each in its own cmd_*.c). */
 int cli_cmd_info(int argc, char **argv);

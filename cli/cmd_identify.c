@@ -122,7 +122,10 @@ static shimmy_status write_json(const ident_analysis *an, const identify_args *a
     json_t *root = ident_analysis_summary_json(an, a->input, a->gear);
     if (root == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-    cli_provenance_json(root, pv, gear);
+    if (cli_provenance_json(root, pv, gear) != 0) {
+        json_decref(root);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    }
     shimmy_status st = report_write_json(root, a->json, err, errlen);
     json_decref(root);
     return st;

@@ -277,7 +277,7 @@ shimmy_status cli_provenance_hash(cli_provenance *pv, const char *recording,
     return st;
 }
 
-void cli_provenance_json(json_t *root, const cli_provenance *pv, const ingest_gear *gear)
+int cli_provenance_json(json_t *root, const cli_provenance *pv, const ingest_gear *gear)
 {
-    ident_provenance_json(root, pv, gear);
+    return ident_provenance_json(root, pv, gear);
 }

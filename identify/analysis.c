@@ -402,21 +402,22 @@ shimmy_status ident_analysis_run_file_range(const char *input, const char *gear_
 json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_path,
                                     const char *gear_path)
 {
+    int bad = 0;
     json_t *root = ident_char_summary_json(&a->result, &a->params);
     if (root == NULL)
         return NULL;
-    json_object_set_new(root, "recording", json_string(input_path ? input_path : ""));
-    json_object_set_new(root, "input_kind",
-                        json_string(a->from_motion_file ? "motion" : "recording"));
-    json_object_set_new(root, "gear", json_string(gear_path ? gear_path : ""));
+    bad |= json_object_set_new(root, "recording", json_string(input_path ? input_path : ""));
+    bad |= json_object_set_new(root, "input_kind",
+                               json_string(a->from_motion_file ? "motion" : "recording"));
+    bad |= json_object_set_new(root, "gear", json_string(gear_path ? gear_path : ""));
     json_t *notes = json_array();
     for (size_t i = 0; i < a->n_notes; i++)
-        json_array_append_new(notes, json_string(a->notes[i]));
-    json_object_set_new(root, "notes", notes);
-    json_object_set_new(root, "plausibility", ident_plaus_json(&a->plaus));
+        bad |= json_array_append_new(notes, json_string(a->notes[i]));
+    bad |= json_object_set_new(root, "notes", notes);
+    bad |= json_object_set_new(root, "plausibility", ident_plaus_json(&a->plaus));
     json_t *settings = json_object_get(root, "settings");
     if (settings != NULL)
-        json_object_set_new(settings, "motion", ident_motion_settings_json(&a->motion));
+        bad |= json_object_set_new(settings, "motion", ident_motion_settings_json(&a->motion));
     /* absolute times keep their origin: each event's wall-clock times */
     json_t *events = json_object_get(root, "events");
     const ident_motion_settings *ms = &a->motion.settings;
@@ -430,22 +431,27 @@ json_t *ident_analysis_summary_json(const ident_analysis *a, const char *input_p
         char c0[64], c1[64];
         ingest_timebase_clock(&tb, a->result.events[e].t_start_s, c0, sizeof c0);
         ingest_timebase_clock(&tb, a->result.events[e].t_end_s, c1, sizeof c1);
-        json_object_set_new(json_array_get(events, e), "t_start_clock", json_string(c0));
-        json_object_set_new(json_array_get(events, e), "t_end_clock", json_string(c1));
+        bad |=
+            json_object_set_new(json_array_get(events, e), "t_start_clock", json_string(c0));
+        bad |= json_object_set_new(json_array_get(events, e), "t_end_clock", json_string(c1));
     }
     /* the recording's own events: marker labels with their times */
     json_t *marks = json_array();
     for (size_t i = 0; i < a->n_marks; i++) {
         const ident_mark *m = &a->marks[i];
-        json_array_append_new(marks, json_pack("{s:s, s:s, s:f, s:o}", "label", m->label,
-                                               "source", m->source, "t_s", m->t_s, "t_clock",
-                                               m->clock[0] ? json_string(m->clock)
-                                                           : json_null()));
+        bad |= json_array_append_new(
+            marks,
+            json_pack("{s:s, s:s, s:f, s:o}", "label", m->label, "source", m->source, "t_s",
+                      m->t_s, "t_clock", m->clock[0] ? json_string(m->clock) : json_null()));
     }
-    json_object_set_new(root, "recording_events", marks);
+    bad |= json_object_set_new(root, "recording_events", marks);
     /* tyre load: where a came from */
     json_t *tyre = json_object_get(json_object_get(settings, "characteristics"), "tyre");
     if (tyre != NULL)
-        json_object_set_new(tyre, "a_source", json_string(a->a_source));
+        bad |= json_object_set_new(tyre, "a_source", json_string(a->a_source));
+    if (bad) {
+        json_decref(root);
+        return NULL;
+    }
     return root;
 }

@@ -53,23 +53,25 @@ shimmy_status ident_investigate(const char *rec_path, const char *gear_path,
     return ident_investigate_range(rec_path, gear_path, NAN, NAN, p, out, err, errlen);
 }
 
-void ident_provenance_json(json_t *root, const shimmy_provenance *pv, const ingest_gear *gear)
+int ident_provenance_json(json_t *root, const shimmy_provenance *pv, const ingest_gear *gear)
 {
     json_t *o = json_object();
-    json_object_set_new(o, "command_line", json_string(pv->command_line));
-    json_object_set_new(o, "version", json_string(SHIMMY_VERSION));
-    json_object_set_new(o, "build_commit", json_string(shimmy_build_commit()));
-    json_object_set_new(o, "recording_sha256", pv->recording_sha256[0]
-                                                   ? json_string(pv->recording_sha256)
-                                                   : json_null());
-    json_object_set_new(o, "gear_sha256",
-                        pv->gear_sha256[0] ? json_string(pv->gear_sha256) : json_null());
-    json_object_set_new(root, "provenance", o);
+    int bad = json_object_set_new(o, "command_line", json_string(pv->command_line));
+    bad |= json_object_set_new(o, "version", json_string(SHIMMY_VERSION));
+    bad |= json_object_set_new(o, "build_commit", json_string(shimmy_build_commit()));
+    bad |= json_object_set_new(o, "recording_sha256",
+                               pv->recording_sha256[0] ? json_string(pv->recording_sha256)
+                                                       : json_null());
+    bad |= json_object_set_new(
+        o, "gear_sha256", pv->gear_sha256[0] ? json_string(pv->gear_sha256) : json_null());
+    bad |= json_object_set_new(root, "provenance", o);
     json_t *c = json_object();
     for (int k = 0; gear != NULL && k < INGEST_CASE_N_KEYS; k++)
         if (gear->case_info[k] != NULL)
-            json_object_set_new(c, ingest_case_key_name(k), json_string(gear->case_info[k]));
-    json_object_set_new(root, "case", c);
+            bad |= json_object_set_new(c, ingest_case_key_name(k),
+                                       json_string(gear->case_info[k]));
+    bad |= json_object_set_new(root, "case", c);
+    return bad ? -1 : 0;
 }
 
 shimmy_status ident_investigate_range(const char *rec_path, const char *gear_path,
@@ -167,6 +169,9 @@ json_t *ident_investigation_summary_json(const ident_investigation *inv)
         json_decref(root);
         return NULL;
     }
-    ident_provenance_json(root, &inv->provenance, &inv->gear);
+    if (ident_provenance_json(root, &inv->provenance, &inv->gear) != 0) {
+        json_decref(root);
+        return NULL;
+    }
     return root;
 }

@@ -66,9 +66,10 @@ shimmy_status ident_investigate_range(const char *rec_path, const char *gear_pat
 
 /* Adds "provenance" (command_line, version, build_commit, recording_sha256,
  * gear_sha256; null for a hash not taken) and "case" (the gear file's
- * [case] keys given, {} when none) to a summary object. */
-void ident_provenance_json(struct json_t *root, const shimmy_provenance *pv,
-                           const ingest_gear *gear);
+ * [case] keys given, {} when none) to a summary object. Returns 0, or -1
+ * when out of memory (a key may then be missing: drop root). */
+int ident_provenance_json(struct json_t *root, const shimmy_provenance *pv,
+                          const ingest_gear *gear);
 
 /*
  * The summary of DESIGN.md section 7 (tests/schema/summary.schema.json):

@@ -682,6 +682,7 @@ shimmy_status ident_motion_read(const char *path, ident_motion *out, char *err, 
 
 json_t *ident_motion_settings_json(const ident_motion *m)
 {
+    int bad = 0;
     json_t *o = json_object();
     if (o == NULL)
         return NULL;
@@ -693,12 +694,16 @@ json_t *ident_motion_settings_json(const ident_motion *m)
             double x = key_number(&m->settings, &keys[k]);
             v = isfinite(x) ? json_real(x) : json_null();
         }
-        json_object_set_new(o, keys[k].key, v);
+        bad |= json_object_set_new(o, keys[k].key, v);
     }
     json_t *notes = json_array();
     for (size_t i = 0; i < m->n_notes; i++)
-        json_array_append_new(notes, json_string(m->notes[i]));
-    json_object_set_new(o, "notes", notes);
+        bad |= json_array_append_new(notes, json_string(m->notes[i]));
+    bad |= json_object_set_new(o, "notes", notes);
+    if (bad) {
+        json_decref(o);
+        return NULL;
+    }
     return o;
 }
 

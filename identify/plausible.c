@@ -624,6 +624,7 @@ static json_t *num(double v)
 
 json_t *ident_plaus_json(const ident_plaus *pl)
 {
+    int bad = 0;
     json_t *root = json_object();
     json_t *checks = json_array();
     json_t *axes = json_array();
@@ -635,52 +636,56 @@ json_t *ident_plaus_json(const ident_plaus *pl)
     }
     for (size_t i = 0; i < pl->n; i++) {
         const ident_plaus_item *it = &pl->items[i];
-        json_array_append_new(checks,
-                              json_pack("{s:s, s:s, s:s, s:s}", "level",
-                                        ident_plaus_level_name(it->level), "check", it->check,
-                                        "channel", it->channel, "text", it->text));
+        bad |= json_array_append_new(checks, json_pack("{s:s, s:s, s:s, s:s}", "level",
+                                                       ident_plaus_level_name(it->level),
+                                                       "check", it->check, "channel",
+                                                       it->channel, "text", it->text));
     }
     for (size_t i = 0; i < pl->n_axis; i++) {
         const ident_plaus_axis *ax = &pl->axis[i];
         json_t *o = json_object();
-        json_object_set_new(o, "channel", json_string(ax->channel));
-        json_object_set_new(o, "verdict",
-                            ax->ok ? json_string(ident_verdict_name(ax->verdict)) : json_null());
-        json_object_set_new(o, "eta_m", num(ax->eta_m));
-        json_object_set_new(o, "xi_deg", num(ax->xi_deg));
-        json_object_set_new(o, "changed", json_boolean(ax->changed));
-        json_array_append_new(axes, o);
+        bad |= json_object_set_new(o, "channel", json_string(ax->channel));
+        bad |= json_object_set_new(
+            o, "verdict", ax->ok ? json_string(ident_verdict_name(ax->verdict)) : json_null());
+        bad |= json_object_set_new(o, "eta_m", num(ax->eta_m));
+        bad |= json_object_set_new(o, "xi_deg", num(ax->xi_deg));
+        bad |= json_object_set_new(o, "changed", json_boolean(ax->changed));
+        bad |= json_array_append_new(axes, o);
     }
-    json_object_set_new(root, "checks", checks);
-    json_object_set_new(root, "axis_sensitivity", axes);
+    bad |= json_object_set_new(root, "checks", checks);
+    bad |= json_object_set_new(root, "axis_sensitivity", axes);
     const ident_plaus_axis *mx = &pl->mirror_y;
     if (mx->ok) {
         json_t *o = json_object();
-        json_object_set_new(o, "verdict", json_string(ident_verdict_name(mx->verdict)));
-        json_object_set_new(o, "eta_m", num(mx->eta_m));
-        json_object_set_new(o, "xi_deg", num(mx->xi_deg));
-        json_object_set_new(o, "changed", json_boolean(mx->changed));
-        json_object_set_new(root, "y_mirrored", o);
+        bad |= json_object_set_new(o, "verdict", json_string(ident_verdict_name(mx->verdict)));
+        bad |= json_object_set_new(o, "eta_m", num(mx->eta_m));
+        bad |= json_object_set_new(o, "xi_deg", num(mx->xi_deg));
+        bad |= json_object_set_new(o, "changed", json_boolean(mx->changed));
+        bad |= json_object_set_new(root, "y_mirrored", o);
     } else {
-        json_object_set_new(root, "y_mirrored", json_null());
+        bad |= json_object_set_new(root, "y_mirrored", json_null());
     }
     const ident_plaus_roll *rb = &pl->roll;
     if (rb->computed) {
         json_t *o = json_object();
-        json_object_set_new(o, "event", json_integer((json_int_t)rb->event + 1));
-        json_object_set_new(o, "roll_per_yaw", num(rb->ratio));
-        json_object_set_new(o, "c_y_m", num(rb->c_y_m));
-        json_object_set_new(o, "c_psi", num(rb->c_psi));
-        json_object_set_new(o, "y_c_error_m_per_rad", num(rb->k_m));
-        json_object_set_new(o, "eta_min_m", num(rb->eta_min_m));
-        json_object_set_new(o, "eta_max_m", num(rb->eta_max_m));
-        json_object_set_new(o, "xi_min_deg", num(rb->xi_min_deg));
-        json_object_set_new(o, "xi_max_deg", num(rb->xi_max_deg));
-        json_object_set_new(o, "unstable_fraction", num(rb->inside_fraction));
-        json_object_set_new(o, "roll_per_yaw_to_cross", num(rb->ratio_to_cross));
-        json_object_set_new(root, "roll_bound", o);
+        bad |= json_object_set_new(o, "event", json_integer((json_int_t)rb->event + 1));
+        bad |= json_object_set_new(o, "roll_per_yaw", num(rb->ratio));
+        bad |= json_object_set_new(o, "c_y_m", num(rb->c_y_m));
+        bad |= json_object_set_new(o, "c_psi", num(rb->c_psi));
+        bad |= json_object_set_new(o, "y_c_error_m_per_rad", num(rb->k_m));
+        bad |= json_object_set_new(o, "eta_min_m", num(rb->eta_min_m));
+        bad |= json_object_set_new(o, "eta_max_m", num(rb->eta_max_m));
+        bad |= json_object_set_new(o, "xi_min_deg", num(rb->xi_min_deg));
+        bad |= json_object_set_new(o, "xi_max_deg", num(rb->xi_max_deg));
+        bad |= json_object_set_new(o, "unstable_fraction", num(rb->inside_fraction));
+        bad |= json_object_set_new(o, "roll_per_yaw_to_cross", num(rb->ratio_to_cross));
+        bad |= json_object_set_new(root, "roll_bound", o);
     } else {
-        json_object_set_new(root, "roll_bound", json_null());
+        bad |= json_object_set_new(root, "roll_bound", json_null());
+    }
+    if (bad) {
+        json_decref(root);
+        return NULL;
     }
     return root;
 }

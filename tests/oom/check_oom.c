@@ -6,7 +6,10 @@
  * sensitivity re-runs, the investigation, the report into an output
  * directory, the comparison of two analyses with its report, the gear
  * model's stability (sweep, threshold, open loop, figure) and the two
- * simulations (synthetic scenario; gear model with its elements).
+ * simulations (synthetic scenario; gear model with its elements); and the
+ * JSON summaries of identify (with the provenance) and of the
+ * investigation, with jansson's own allocations failing in turn too
+ * (json_set_alloc_funcs; the paths marked json in the table).
  *
  * Which k: a clean run counts the allocations of the path (total) and hashes
  * the innermost `depth` frames of the call stack of each (its site: with the
@@ -107,11 +110,13 @@ static int selected(const char *what)
     return only == NULL || only[0] == '\0' || strstr(what, only) != NULL;
 }
 
-/* Walks fn (see the file comment). */
-static void walk(const char *what, step_fn fn, int depth, long even)
+/* Walks fn (see the file comment); json: jansson's allocations are walked
+ * too (failalloc_json). */
+static void walk(const char *what, step_fn fn, int depth, long even, int json)
 {
     if (!selected(what))
         skip();
+    failalloc_json(json);
     char err[SHIMMY_ERRLEN];
     failalloc_record(depth);
     failalloc_after(-1);
@@ -191,6 +196,7 @@ static void walk(const char *what, step_fn fn, int depth, long even)
            what, total, n_sites, depth,
            all ? "every k" : "first k of each site + evenly spaced", runs, nomem,
            missed ? " (some k not reached)" : "");
+    failalloc_json(0);
     assert_int_equal(bad, 0);
     assert_int_equal(nomem, runs);
 #if defined(__SANITIZE_ADDRESS__)
@@ -272,6 +278,36 @@ static shimmy_status step_plausible(char *err, size_t errlen)
             st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
         json_decref(j);
     }
+    return st;
+}
+
+/* `shimmy identify --json`: the summary of the analysis with its
+ * provenance, written to a file. */
+static shimmy_status step_summary(char *err, size_t errlen)
+{
+    shimmy_provenance pv;
+    memset(&pv, 0, sizeof pv);
+    snprintf(pv.command_line, sizeof pv.command_line, "shimmy identify r.csv --gear r.gear");
+    json_t *root = ident_analysis_summary_json(&an, csv_path, csv_gear);
+    if (root != NULL && ident_provenance_json(root, &pv, &gear) != 0) {
+        json_decref(root);
+        root = NULL;
+    }
+    if (root == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    shimmy_status st = report_write_json(root, out_file, err, errlen);
+    json_decref(root);
+    return st;
+}
+
+/* The summary of the investigation (summary.json of `shimmy analyse`). */
+static shimmy_status step_inv_summary(char *err, size_t errlen)
+{
+    json_t *root = ident_investigation_summary_json(&inv);
+    if (root == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    shimmy_status st = report_write_json(root, out_file, err, errlen);
+    json_decref(root);
     return st;
 }
 
@@ -534,34 +570,39 @@ static int teardown(void **state)
     return 0;
 }
 
-#define PATH_TEST(name, what, fn, depth, even) \
-    static void name(void **state)              \
-    {                                           \
-        (void)state;                            \
-        walk(what, fn, depth, even);            \
+#define PATH_TEST(name, what, fn, depth, even, json) \
+    static void name(void **state)                    \
+    {                                                 \
+        (void)state;                                  \
+        walk(what, fn, depth, even, json);            \
     }
-/*        test            name                            path                 depth even */
-PATH_TEST(csv_read,       "CSV read",                     step_csv,            24, 120)
-PATH_TEST(mat_read,       "MAT v5 read",                  step_mat,            24, 120)
-PATH_TEST(mat73_read,     "MAT v7.3 read",                step_mat73,          24, 120)
-PATH_TEST(motion,         "motion",                       step_motion,         24, 120)
-PATH_TEST(identify,       "identify",                     step_identify,       24, 120)
-PATH_TEST(plausible,      "plausibility checks",          step_plausible,      24, 120)
-PATH_TEST(sensitivity,    "axis sensitivity re-runs",     step_sensitivity,    24, 40)
-PATH_TEST(investigate,    "investigation",                step_investigate,    8, 40)
-PATH_TEST(report,         "report (output directory)",    step_report,         3, 10)
-PATH_TEST(compare,        "compare (comparison, report)", step_compare,        3, 10)
-PATH_TEST(stability,      "stability (gear model)",       step_stability,      8, 60)
-PATH_TEST(simulate,       "simulate (scenario)",          step_simulate,       8, 60)
-PATH_TEST(simulate_model, "simulate (gear model)",        step_simulate_model, 8, 60)
+/* json 1: jansson's allocations are walked too (the builders of the JSON
+ * files; the others' JSON is not walked yet) */
+/*        test            name                            path                 depth even json */
+PATH_TEST(csv_read,       "CSV read",                     step_csv,            24, 120, 0)
+PATH_TEST(mat_read,       "MAT v5 read",                  step_mat,            24, 120, 0)
+PATH_TEST(mat73_read,     "MAT v7.3 read",                step_mat73,          24, 120, 0)
+PATH_TEST(motion,         "motion",                       step_motion,         24, 120, 0)
+PATH_TEST(identify,       "identify",                     step_identify,       24, 120, 0)
+PATH_TEST(summary,        "identify summary (JSON)",      step_summary,        24, 120, 1)
+PATH_TEST(plausible,      "plausibility checks",          step_plausible,      24, 120, 1)
+PATH_TEST(sensitivity,    "axis sensitivity re-runs",     step_sensitivity,    24, 40,  0)
+PATH_TEST(investigate,    "investigation",                step_investigate,    8, 40,   0)
+PATH_TEST(inv_summary,    "investigation summary (JSON)", step_inv_summary,    24, 120, 1)
+PATH_TEST(report,         "report (output directory)",    step_report,         3, 10,   0)
+PATH_TEST(compare,        "compare (comparison, report)", step_compare,        3, 10,   0)
+PATH_TEST(stability,      "stability (gear model)",       step_stability,      8, 60,   0)
+PATH_TEST(simulate,       "simulate (scenario)",          step_simulate,       8, 60,   0)
+PATH_TEST(simulate_model, "simulate (gear model)",        step_simulate_model, 8, 60,   0)
 
 int test_oom(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(csv_read),    cmocka_unit_test(mat_read),
         cmocka_unit_test(mat73_read),  cmocka_unit_test(motion),
-        cmocka_unit_test(identify),    cmocka_unit_test(plausible),
-        cmocka_unit_test(sensitivity), cmocka_unit_test(investigate),
+        cmocka_unit_test(identify),    cmocka_unit_test(summary),
+        cmocka_unit_test(plausible),   cmocka_unit_test(sensitivity),
+        cmocka_unit_test(investigate), cmocka_unit_test(inv_summary),
         cmocka_unit_test(report),      cmocka_unit_test(compare),
         cmocka_unit_test(stability),   cmocka_unit_test(simulate),
         cmocka_unit_test(simulate_model),
@@ -572,5 +613,7 @@ int test_oom(void)
 int main(void);
 int main(void)
 {
+    /* jansson allocates through the wrapper (counted in the json paths) */
+    json_set_alloc_funcs(failalloc_json_malloc, free);
     return test_oom() != 0;
 }

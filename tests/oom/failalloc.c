@@ -3,13 +3,16 @@
  * -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc, so the library is the one
  * every other program uses. Allocations inside other libraries (libc's own,
  * matio, jansson, FFTW, PLplot) are not counted: they are not shimmy's
- * branches.
+ * branches; except jansson's in the paths that tests/oom/check_oom.c routes
+ * through failalloc_json_malloc (json_set_alloc_funcs), since shimmy builds
+ * its summaries with it.
  *
  * Sites: while recording (failalloc_record), every allocation's call stack
  * (the return addresses above the wrapper, at most `depth` of them, up to
  * FA_DEPTH) is hashed, so that a walk can fail each distinct site (with the
  * whole stack, the same malloc line reached through a different caller is
  * another site) at least once. */
+#include <errno.h>
 #include <execinfo.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -131,17 +134,41 @@ static int fail_now(void)
     return 0;
 }
 
+static int json_counted; /* failalloc_json: jansson's allocations counted */
+
+void failalloc_json(int on)
+{
+    json_counted = on;
+}
+
+void *failalloc_json_malloc(size_t n)
+{
+    return json_counted ? __wrap_malloc(n) : __real_malloc(n);
+}
+
 void *__wrap_malloc(size_t n)
 {
-    return fail_now() ? NULL : __real_malloc(n);
+    if (fail_now()) {
+        errno = ENOMEM; /* as the C library's allocator */
+        return NULL;
+    }
+    return __real_malloc(n);
 }
 
 void *__wrap_calloc(size_t n, size_t size)
 {
-    return fail_now() ? NULL : __real_calloc(n, size);
+    if (fail_now()) {
+        errno = ENOMEM; /* as the C library's allocator */
+        return NULL;
+    }
+    return __real_calloc(n, size);
 }
 
 void *__wrap_realloc(void *p, size_t n)
 {
-    return fail_now() ? NULL : __real_realloc(p, n);
+    if (fail_now()) {
+        errno = ENOMEM; /* as the C library's allocator */
+        return NULL;
+    }
+    return __real_realloc(p, n);
 }

@@ -3,6 +3,7 @@
 #ifndef SHIMMY_FAILALLOC_H
 #define SHIMMY_FAILALLOC_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 /* The allocation after n more succeed fails (n = 0: the next one); -1:
@@ -20,5 +21,11 @@ void failalloc_trace(int on);
 void failalloc_record(int depth);
 /* The call-stack hash of allocation k of the last recorded run (0: none). */
 uint64_t failalloc_site(long k);
+
+/* jansson's allocator (json_set_alloc_funcs(failalloc_json_malloc, free)):
+ * with failalloc_json(1) its allocations count and fail as shimmy's own do
+ * (the JSON builders of the summaries are walked); with 0 they pass by. */
+void failalloc_json(int on);
+void *failalloc_json_malloc(size_t n);
 
 #endif
