@@ -211,8 +211,9 @@ check-asan: deps
 # by the linker's --wrap (only this program is linked so), walked under ASan
 # over CSV, MAT v5 and v7.3 read, motion, identify and its JSON summary, the
 # plausibility checks and axis-sensitivity re-runs, the investigation and its
-# JSON summary, the report, compare, stability and both simulations (jansson's
-# allocations too in the JSON paths and the plausibility checks): every
+# JSON summary, the report, compare and comparison.json, stability and both
+# simulations (jansson's allocations too in the JSON paths, the plausibility
+# checks and compare): every
 # failure SHIMMY_ERR_NOMEM (asserted),
 # no leak (LeakSanitizer after each path), no output or temporary left.
 # `make check-asan` runs it with the suite; `make check-oom` alone.

@@ -120,12 +120,14 @@ static json_t *num(double v)
     return isfinite(v) ? json_real(v) : json_null();
 }
 
-static void set_diff(json_t *o, const char *key, ident_diff d)
+/* Returns non-zero when a key could not be set (out of memory). */
+static int set_diff(json_t *o, const char *key, ident_diff d)
 {
     char k2[64];
-    json_object_set_new(o, key, num(d.value));
+    int bad = json_object_set_new(o, key, num(d.value));
     snprintf(k2, sizeof k2, "%s_stderr", key);
-    json_object_set_new(o, k2, num(d.se));
+    bad |= json_object_set_new(o, k2, num(d.se));
+    return bad;
 }
 
 static json_t *diff_json(const ident_compare_diff *d)
@@ -133,13 +135,17 @@ static json_t *diff_json(const ident_compare_diff *d)
     json_t *o = json_object();
     if (o == NULL)
         return NULL;
-    set_diff(o, "f_hz", d->f_hz);
-    set_diff(o, "f_pct", d->f_pct);
-    set_diff(o, "lambda_pct", d->lambda_pct);
-    set_diff(o, "eta_pct", d->eta_pct);
-    set_diff(o, "xi_deg", d->xi_deg);
-    set_diff(o, "growth_per_s", d->growth_per_s);
-    set_diff(o, "damping_ratio", d->damping_ratio);
+    int bad = set_diff(o, "f_hz", d->f_hz);
+    bad |= set_diff(o, "f_pct", d->f_pct);
+    bad |= set_diff(o, "lambda_pct", d->lambda_pct);
+    bad |= set_diff(o, "eta_pct", d->eta_pct);
+    bad |= set_diff(o, "xi_deg", d->xi_deg);
+    bad |= set_diff(o, "growth_per_s", d->growth_per_s);
+    bad |= set_diff(o, "damping_ratio", d->damping_ratio);
+    if (bad) {
+        json_decref(o);
+        return NULL;
+    }
     return o;
 }
 
@@ -175,14 +181,16 @@ json_t *ident_compare_json(const ident_comparison *c, const ident_analysis *meas
         json_decref(pairs);
         return NULL;
     }
+    int bad = 0;
     json_t *evm = json_object_get(sm, "events"), *evs = json_object_get(ss, "events");
-    json_object_set_new(root, "version", json_string(SHIMMY_VERSION));
-    json_object_set_new(root, "measured", side_json(measured, measured_path, measured_gear));
-    json_object_set_new(root, "simulated",
-                        side_json(simulated, simulated_path, simulated_gear));
-    json_object_set_new(root, "shift_s", num(c->shift_s));
+    bad |= json_object_set_new(root, "version", json_string(SHIMMY_VERSION));
+    bad |= json_object_set_new(root, "measured",
+                               side_json(measured, measured_path, measured_gear));
+    bad |= json_object_set_new(root, "simulated",
+                               side_json(simulated, simulated_path, simulated_gear));
+    bad |= json_object_set_new(root, "shift_s", num(c->shift_s));
     const ident_compare_alignment *al = &c->align;
-    json_object_set_new(
+    bad |= json_object_set_new(
         root, "alignment",
         json_pack("{s:s, s:o, s:o, s:o, s:o, s:b, s:I, s:I}", "method",
                   al->automatic ? "yaw-envelope onset, refined by envelope cross-correlation"
@@ -193,7 +201,7 @@ json_t *ident_compare_json(const ident_comparison *c, const ident_analysis *meas
                   al->at_search_edge, "main_measured_event", (json_int_t)al->main_measured + 1,
                   "main_simulated_event", (json_int_t)al->main_simulated + 1));
     const ident_compare_params *p = &c->params;
-    json_object_set_new(
+    bad |= json_object_set_new(
         root, "settings",
         json_pack("{s:o, s:f, s:f, s:f, s:f, s:f, s:I, s:f, s:f, s:f, s:{s:f, s:I, s:I, "
                   "s:f, s:s}}",
@@ -212,36 +220,45 @@ json_t *ident_compare_json(const ident_comparison *c, const ident_analysis *meas
         if (o == NULL || wins == NULL) {
             json_decref(o);
             json_decref(wins);
-            continue;
+            bad = 1;
+            break;
         }
-        json_object_set(o, "measured", json_array_get(evm, pr->measured));
-        json_object_set(o, "simulated", json_array_get(evs, pr->simulated));
-        json_object_set_new(o, "measured_event", json_integer((json_int_t)pr->measured + 1));
-        json_object_set_new(o, "simulated_event", json_integer((json_int_t)pr->simulated + 1));
-        json_object_set_new(o, "t_overlap_s", json_pack("[o, o]", num(pr->t0_s), num(pr->t1_s)));
-        json_object_set_new(o, "difference", diff_json(&pr->d));
-        json_object_set_new(o, "metrics",
-                            json_pack("{s:o, s:o}", "y_c", sg_json(&pr->y_c), "psi",
-                                      sg_json(&pr->psi)));
+        bad |= json_object_set(o, "measured", json_array_get(evm, pr->measured));
+        bad |= json_object_set(o, "simulated", json_array_get(evs, pr->simulated));
+        bad |= json_object_set_new(o, "measured_event",
+                                   json_integer((json_int_t)pr->measured + 1));
+        bad |= json_object_set_new(o, "simulated_event",
+                                   json_integer((json_int_t)pr->simulated + 1));
+        bad |= json_object_set_new(o, "t_overlap_s",
+                                   json_pack("[o, o]", num(pr->t0_s), num(pr->t1_s)));
+        bad |= json_object_set_new(o, "difference", diff_json(&pr->d));
+        bad |= json_object_set_new(
+            o, "metrics",
+            json_pack("{s:o, s:o}", "y_c", sg_json(&pr->y_c), "psi", sg_json(&pr->psi)));
         for (size_t w = 0; w < pr->n_windows; w++) {
             const ident_compare_window *cw = &c->windows[pr->first_window + w];
             json_t *wo = json_pack("{s:o, s:o, s:I, s:I}", "t_mid_s", num(cw->t_mid_s),
                                    "t_mid_sim_s", num(cw->t_mid_sim_s), "measured_window",
                                    (json_int_t)cw->measured + 1, "simulated_window",
                                    (json_int_t)cw->simulated + 1);
+            bad |= wo == NULL;
             if (wo != NULL) {
-                json_object_set_new(wo, "difference", diff_json(&cw->d));
-                json_array_append_new(wins, wo);
+                bad |= json_object_set_new(wo, "difference", diff_json(&cw->d));
+                bad |= json_array_append_new(wins, wo);
             }
         }
-        json_object_set_new(o, "windows", wins);
-        json_array_append_new(pairs, o);
+        bad |= json_object_set_new(o, "windows", wins);
+        bad |= json_array_append_new(pairs, o);
     }
-    json_object_set_new(root, "pairs", pairs);
+    bad |= json_object_set_new(root, "pairs", pairs);
     ident_compare_summary(c, measured, simulated, summary, sizeof summary);
-    json_object_set_new(root, "summary", json_string(summary));
+    bad |= json_object_set_new(root, "summary", json_string(summary));
     json_decref(sm);
     json_decref(ss);
+    if (bad) { /* never a comparison.json without some of its keys */
+        json_decref(root);
+        return NULL;
+    }
     return root;
 }
 

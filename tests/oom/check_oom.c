@@ -7,8 +7,8 @@
  * directory, the comparison of two analyses with its report, the gear
  * model's stability (sweep, threshold, open loop, figure) and the two
  * simulations (synthetic scenario; gear model with its elements); and the
- * JSON summaries of identify (with the provenance) and of the
- * investigation, with jansson's own allocations failing in turn too
+ * JSON summaries of identify (with the provenance), of the investigation
+ * and of the comparison, with jansson's own allocations failing in turn too
  * (json_set_alloc_funcs; the paths marked json in the table).
  *
  * Which k: a clean run counts the allocations of the path (total) and hashes
@@ -413,6 +413,26 @@ static shimmy_status step_compare(char *err, size_t errlen)
     return st;
 }
 
+/* comparison.json alone (the JSON of the path above, walked with every
+ * frame of the stack so that each of its keys fails). */
+static shimmy_status step_compare_json(char *err, size_t errlen)
+{
+    ident_compare_params cp;
+    ident_compare_params_init(&cp);
+    ident_comparison c;
+    ident_comparison_init(&c);
+    shimmy_status st = ident_compare(&an, &man, &cp, &c, NULL, err, errlen);
+    if (st == SHIMMY_OK) {
+        json_t *root =
+            ident_compare_json(&c, &an, &man, csv_path, csv_gear, mat_path, mat_gear);
+        st = root != NULL ? report_write_json(root, out_file, err, errlen)
+                          : shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        json_decref(root);
+    }
+    ident_comparison_release(&c);
+    return st;
+}
+
 /* `shimmy stability`: the model file, a speed sweep of the modes, the
  * threshold, the open loop and its margins, the figure. */
 static shimmy_status step_stability(char *err, size_t errlen)
@@ -590,7 +610,8 @@ PATH_TEST(sensitivity,    "axis sensitivity re-runs",     step_sensitivity,    2
 PATH_TEST(investigate,    "investigation",                step_investigate,    8, 40,   0)
 PATH_TEST(inv_summary,    "investigation summary (JSON)", step_inv_summary,    24, 120, 1)
 PATH_TEST(report,         "report (output directory)",    step_report,         3, 10,   0)
-PATH_TEST(compare,        "compare (comparison, report)", step_compare,        3, 10,   0)
+PATH_TEST(compare,        "compare (comparison, report)", step_compare,        3, 10,   1)
+PATH_TEST(compare_json,   "comparison JSON",              step_compare_json,   24, 120, 1)
 PATH_TEST(stability,      "stability (gear model)",       step_stability,      8, 60,   0)
 PATH_TEST(simulate,       "simulate (scenario)",          step_simulate,       8, 60,   0)
 PATH_TEST(simulate_model, "simulate (gear model)",        step_simulate_model, 8, 60,   0)
@@ -604,6 +625,7 @@ int test_oom(void)
         cmocka_unit_test(plausible),   cmocka_unit_test(sensitivity),
         cmocka_unit_test(investigate), cmocka_unit_test(inv_summary),
         cmocka_unit_test(report),      cmocka_unit_test(compare),
+        cmocka_unit_test(compare_json),
         cmocka_unit_test(stability),   cmocka_unit_test(simulate),
         cmocka_unit_test(simulate_model),
     };
