@@ -76,7 +76,13 @@
  *     dsp_dblint (zero-
  *     phase Butterworth high-pass order p->highpass_order at
  *     p->highpass_hz, trapezoid, high-pass, trapezoid, high-pass; no taper,
- *     no further detrend), and the padding cut off. The first and last
+ *     no further detrend), and the padding cut off. A segment longer than
+ *     p->piece_s plus twice the overlap is integrated in pieces of
+ *     p->piece_s, each over ident_motion_overlap_n samples more on both
+ *     sides (AR-padded there too), the segment's linear trend and its end
+ *     padding as for the whole, so that the working memory is that of a
+ *     piece: the result equals the whole segment's within 1e-10 of the
+ *     largest value (tests/identify/test_motion_pieces.c). The first and last
  *     p->unreliable_s of every segment are marked unreliable. No gain
  *     correction (dsp_dblint_gain) is applied: it is exact only for a
  *     steady sinusoid, and in the band the chain is within 1.2 % of the
@@ -140,7 +146,18 @@ typedef struct ident_motion_params {
     ident_layout_params layout; /* defaults of ident_layout_params_init */
     ingest_clip_params clip;    /* defaults of ingest_clip_params_init */
     size_t threads;         /* filter threads, 0 = one per CPU */
+    double piece_s;         /* working memory: a segment longer than piece_s
+                               plus twice the overlap is integrated in pieces
+                               of piece_s (s), each over an overlap of
+                               ident_motion_overlap_n samples on both sides,
+                               the segment's trend and end padding as whole;
+                               >= 0, 0 = whole segments; default 120 */
 } ident_motion_params;
+
+/* The overlap of the pieces (samples at fs): the decay of the slowest pole
+ * of the high-pass, 2 pi highpass_hz sin(pi / (2 highpass_order)) (1/s), to
+ * 1e-12: ln(1e12) / that; 4.6 s at the defaults (2.5 Hz, order 4). */
+size_t ident_motion_overlap_n(const ident_motion_params *p, double fs);
 
 void ident_motion_params_init(ident_motion_params *p);
 
@@ -240,6 +257,45 @@ void ident_motion_release(ident_motion *m);
 shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gear *gear,
                                    const ident_motion_params *p, ident_motion *out,
                                    char *err, size_t errlen);
+
+/*
+ * Re-runs of the pipeline on the same recording with the same parameters
+ * where only the layout sensors' axes or positions differ (the axis
+ * sensitivity, identify/plausible.h): what does not depend on them is
+ * computed once. The first ident_motion_compute_reuse call with an empty
+ * ident_motion_reuse computes as ident_motion_compute and keeps the
+ * sensors' readings on the common grid (steps 2-3) and a reference to
+ * *out for the operating data (step 8); later calls take them from there
+ * when the recording and the set of layout sensors are the same, else
+ * they compute everything (never a different result). Every call's result
+ * is bit for bit that of ident_motion_compute.
+ * Ownership: the reuse holds the readings (n x sensors x 9 bytes; not kept
+ * above IDENT_MOTION_REUSE_MAX_BYTES, where every call rebuilds them: the
+ * readings kept beside a long record's motions would raise its peak) and
+ * borrows the first call's *out: that motion must stay unchanged until
+ * ident_motion_reuse_release. r == NULL: ident_motion_compute.
+ */
+#define IDENT_MOTION_REUSE_MAX_BYTES ((size_t)64 * 1024 * 1024)
+typedef struct ident_motion_reuse {
+    int filled;                         /* 1: the fields below are set */
+    const ingest_recording *rec;        /* the recording of the first call */
+    size_t n_sensors;
+    size_t *gear_channel;               /* n_sensors: the layout's sensors */
+    void *input;                        /* the readings (motion.c), NULL
+                                           when not kept */
+    const ident_motion *src;            /* the first call's motion (borrowed) */
+    size_t build_notes[2];              /* src->notes[a, b) of steps 2-3 */
+    size_t operating_notes[2];          /* src->notes[a, b) of step 8 */
+} ident_motion_reuse;
+
+void ident_motion_reuse_init(ident_motion_reuse *r);
+void ident_motion_reuse_release(ident_motion_reuse *r);
+
+shimmy_status ident_motion_compute_reuse(const ingest_recording *rec,
+                                         const ingest_gear *gear,
+                                         const ident_motion_params *p,
+                                         ident_motion_reuse *r, ident_motion *out,
+                                         char *err, size_t errlen);
 
 /*
  * Motion file, chosen by the extension: ".mat" MAT v5, anything else (and
