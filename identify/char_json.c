@@ -196,12 +196,13 @@ json_t *ident_char_summary_json(const ident_char_result *r, const ident_char_par
                   num(r->max_amp_psi_quiet_rad * SHIMMY_DEG_PER_RAD)));
     /* the spectral gate: its threshold, what it skipped and their bound */
     json_t *wj = json_object_get(root, "windows");
+    bad |= wj == NULL;
     if (wj != NULL) {
-        json_object_set_new(wj, "gated", json_integer((json_int_t)r->n_gated));
-        json_object_set_new(wj, "gate_rms_psi_deg",
-                            num(r->gate_rms_psi_rad * SHIMMY_DEG_PER_RAD));
-        json_object_set_new(wj, "max_amp_psi_gated_deg",
-                            num(r->max_amp_psi_gated_rad * SHIMMY_DEG_PER_RAD));
+        bad |= json_object_set_new(wj, "gated", json_integer((json_int_t)r->n_gated));
+        bad |= json_object_set_new(wj, "gate_rms_psi_deg",
+                                   num(r->gate_rms_psi_rad * SHIMMY_DEG_PER_RAD));
+        bad |= json_object_set_new(wj, "max_amp_psi_gated_deg",
+                                   num(r->max_amp_psi_gated_rad * SHIMMY_DEG_PER_RAD));
     }
     json_t *events = json_array();
     for (size_t i = 0; i < r->n_events; i++)

@@ -316,7 +316,8 @@ static shimmy_status step_inv_summary(char *err, size_t errlen)
 static shimmy_status step_sensitivity(char *err, size_t errlen)
 {
     ident_plaus saved = an.plaus;
-    shimmy_status st = ident_plaus_axis_run(&rec, &gear, &checked, &an, err, errlen);
+    /* reuse NULL: each re-run computes everything */
+    shimmy_status st = ident_plaus_axis_run(&rec, &gear, &checked, &an, NULL, err, errlen);
     an.plaus = saved;
     return st;
 }
