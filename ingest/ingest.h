@@ -141,6 +141,11 @@ typedef struct ingest_recording {
     char **notes;             /* things the reader skipped or repaired, one
                                  sentence each ("column 'Status' is text:
                                  skipped"); owned */
+    int notes_lost;           /* 1 when a note could not be stored (out of
+                                 memory): ingest_read, ingest_read_recording
+                                 and ingest_load then fail with
+                                 SHIMMY_ERR_NOMEM (a reading must not look
+                                 cleaner than it was) */
     size_t n_events;          /* labels of marker columns, in time order */
     ingest_event *events;     /* owned array */
     size_t n_parts;           /* files it was assembled from (0: one file,
@@ -175,7 +180,8 @@ shimmy_status ingest_recording_add_channel(ingest_recording *rec, const char *na
                                            size_t timebase, char *err,
                                            size_t errlen);
 
-/* Appends a note (printf-style). Out of memory drops the note silently. */
+/* Appends a note (printf-style). Out of memory sets rec->notes_lost (the
+ * readers and ingest_load then fail with SHIMMY_ERR_NOMEM). */
 void ingest_recording_note(ingest_recording *rec, const char *fmt, ...)
     SHIMMY_PRINTF(2, 3);
 
@@ -507,6 +513,16 @@ shimmy_status ingest_gear_write(const ingest_gear *gear, const char *path,
  */
 shimmy_status ingest_read_recording(const char *rec_path, const ingest_gear *gear,
                                     ingest_recording *rec, char *err, size_t errlen);
+
+/* Part i (< n_files) of [recording] files as a path: resolved against the
+ * gear file's folder, as ingest_read_recording reads it (owned by the
+ * caller; NULL when out of memory or i is out of range). */
+char *ingest_gear_part_path(const ingest_gear *gear, size_t i);
+
+/* The index of the part of [recording] files that path names (the same
+ * name after resolving, or the same file), -1 when it is none of them (or
+ * the gear file has no files =), -2 when out of memory. */
+long ingest_gear_part_find(const ingest_gear *gear, const char *path);
 
 /* One line on a part: "p2.csv (csv, 7680 samples, 1024 Hz, 17.5 to 25 s)",
  * and for `file =` parts the channels taken from it. */
