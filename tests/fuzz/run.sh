@@ -40,9 +40,14 @@ for t in "$@"; do
     seed "$t"
     mkdir -p "$BUILD/artifacts/$t"
     echo "== fuzz_$t for ${SECONDS_EACH} s"
+    # The MAT target: full (slow) stacks at each allocation, so the
+    # suppression of matio's leak in HDF5's conversion code (tests/lsan.supp)
+    # can see the frame; HDF5 is built without frame pointers.
+    unwind=""
+    [ "$t" = mat ] && unwind="fast_unwind_on_malloc=0"
     # MAT seeds are up to 1.3 MB: -max_len bounds what mutation creates, not
     # what the seeds hold (longer seeds are read truncated).
-    if ! "$bin" -max_total_time="$SECONDS_EACH" -timeout=20 -rss_limit_mb=2048 \
+    if ! ASAN_OPTIONS="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}$unwind" "$bin" -max_total_time="$SECONDS_EACH" -timeout=20 -rss_limit_mb=2048 \
            -max_len=65536 -print_final_stats=1 \
            -artifact_prefix="$BUILD/artifacts/$t/" ${FUZZ_ARGS:-} "$BUILD/corpus/$t" \
            2>"$BUILD/fuzz_$t.log"; then
