@@ -202,7 +202,7 @@ check: deps
 check-asan: deps
 	$(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" WERROR=-Werror \
 	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" tests build-asan/tests/check_oom
-	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  SHIMMY=build-asan/shimmy BUILD=build-asan PYTHON=$(PYTHON) sh tests/run.sh \
 	  $(TEST_DIRS:%=build-asan/tests/test_%) build-asan/tests/check_oom
@@ -226,7 +226,7 @@ $(OOM_BIN): $(OOM_SRCS:%.c=$(BUILD)/obj/%.o) $(TEST_SUPPORT_OBJS) $(LIBSHIMMY)
 check-oom: deps
 	$(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" WERROR=-Werror \
 	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" build-asan/tests/check_oom
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  build-asan/tests/check_oom
 

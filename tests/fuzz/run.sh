@@ -42,9 +42,12 @@ for t in "$@"; do
     echo "== fuzz_$t for ${SECONDS_EACH} s"
     # The MAT target: full (slow) stacks at each allocation, so the
     # suppression of matio's leak in HDF5's conversion code (tests/lsan.supp)
-    # can see the frame; HDF5 is built without frame pointers.
+    # can see the frame (HDF5 is built without frame pointers); and malloc
+    # returns NULL for a size beyond ASan's limit, as it does in the release
+    # build, since matio sizes some allocations from the file's claims and
+    # handles NULL (tests/data/fuzz/mat/v73-struct-huge-alloc-in-matio.mat).
     unwind=""
-    [ "$t" = mat ] && unwind="fast_unwind_on_malloc=0"
+    [ "$t" = mat ] && unwind="fast_unwind_on_malloc=0:allocator_may_return_null=1"
     # MAT seeds are up to 1.3 MB: -max_len bounds what mutation creates, not
     # what the seeds hold (longer seeds are read truncated).
     if ! ASAN_OPTIONS="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}$unwind" "$bin" -max_total_time="$SECONDS_EACH" -timeout=20 -rss_limit_mb=2048 \
