@@ -157,20 +157,6 @@ static char *join(const char *a, const char *b)
     return s;
 }
 
-static void comparison_date(char *buf, size_t len)
-{
-    const char *e = getenv("SOURCE_DATE_EPOCH");
-    time_t t = time(NULL);
-    if (e != NULL && e[0] != '\0') {
-        char *end = NULL;
-        long long v = strtoll(e, &end, 10);
-        if (end != e && *end == '\0' && v >= 0)
-            t = (time_t)v;
-    }
-    struct tm tm;
-    if (gmtime_r(&t, &tm) == NULL || strftime(buf, len, "%Y-%m-%d %H:%M UTC", &tm) == 0)
-        snprintf(buf, len, "unknown");
-}
 
 static void progress(const char *what, double fraction)
 {
@@ -190,7 +176,7 @@ static shimmy_status write_outputs(const compare_args *a, const side *m, const s
         st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     else {
         char date[64];
-        comparison_date(date, sizeof date);
+        shimmy_result_date(date, sizeof date);
         json_object_set_new(root, "comparison_date", json_string(date));
         st = report_write_json(root, p, err, errlen);
     }
@@ -205,7 +191,7 @@ static shimmy_status write_outputs(const compare_args *a, const side *m, const s
     if (st != SHIMMY_OK)
         return st;
     char date[64];
-    comparison_date(date, sizeof date);
+    shimmy_result_date(date, sizeof date);
     static const char *const files[] = {"comparison.json", "differences.csv"};
     report_comparison in = {
         .measured_path = a->measured,

@@ -138,9 +138,20 @@ typedef struct shimmy_provenance {
     char gear_sha256[65];
 } shimmy_provenance;
 
+/* A block of `bytes` for a large array, freed with free(): from 2 MiB up
+ * aligned to, rounded up to and advised onto transparent huge pages where
+ * the system offers them, so that first-touch page faults of a 1e6-sample
+ * column are a few thousand, not 20000 (common/numeric.c). NULL when out of
+ * memory; bytes 0 is taken as 1. */
+void *shimmy_alloc_large(size_t bytes);
+
 /* Provenance (common/provenance.c). The build's commit (`git describe
  * --always --dirty` at build time), "unknown" when not built from git. */
 const char *shimmy_build_commit(void);
+/* The date of a result, "YYYY-MM-DD HH:MM UTC" into buf ("unknown" when it
+ * cannot be formatted): now, or SOURCE_DATE_EPOCH when set (the
+ * reproducible-builds convention, so tests and rebuilt reports agree). */
+void shimmy_result_date(char *buf, size_t len);
 /* SHA-256 of a file's bytes as 64 lowercase hex digits (what `sha256sum`
  * prints), by Nettle. Errors: SHIMMY_ERR_IO with the path. */
 #define SHIMMY_SHA256_HEX 65

@@ -1,5 +1,29 @@
-/* numeric.c - the shared selection and median (common/numeric.h). */
+/* numeric.c - the shared selection and median (common/numeric.h), and the
+ * allocation of large arrays on huge pages (common.h). */
 #include "common/numeric.h"
+
+#include <stdlib.h>
+#include <sys/mman.h>
+
+#include "common/common.h"
+
+void *shimmy_alloc_large(size_t bytes)
+{
+    if (bytes == 0)
+        bytes = 1;
+#if defined(MADV_HUGEPAGE)
+    const size_t huge = (size_t)2 << 20;
+    if (bytes >= huge) {
+        void *p = NULL;
+        bytes = (bytes + huge - 1) / huge * huge;
+        if (posix_memalign(&p, huge, bytes) != 0)
+            return NULL;
+        (void)madvise(p, bytes, MADV_HUGEPAGE); /* advice only: failure is harmless */
+        return p;
+    }
+#endif
+    return malloc(bytes);
+}
 
 /* The k-th smallest of v[0..n) (0-based, k < n), partially reordering v:
  * Hoare's selection with a median-of-three pivot, O(n) on average (a full

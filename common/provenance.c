@@ -3,7 +3,9 @@
 #include <errno.h>
 #include <nettle/sha2.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "common/common.h"
 
@@ -46,4 +48,19 @@ shimmy_status shimmy_sha256_file(const char *path, char hex[SHIMMY_SHA256_HEX], 
     }
     hex[2 * SHA256_DIGEST_SIZE] = '\0';
     return SHIMMY_OK;
+}
+
+void shimmy_result_date(char *buf, size_t len)
+{
+    const char *e = getenv("SOURCE_DATE_EPOCH");
+    time_t t = time(NULL);
+    if (e != NULL && e[0] != '\0') {
+        char *end = NULL;
+        long long v = strtoll(e, &end, 10);
+        if (end != e && *end == '\0' && v >= 0)
+            t = (time_t)v;
+    }
+    struct tm tm;
+    if (gmtime_r(&t, &tm) == NULL || strftime(buf, len, "%Y-%m-%d %H:%M UTC", &tm) == 0)
+        snprintf(buf, len, "unknown");
 }

@@ -30,21 +30,6 @@ void ident_investigation_release(ident_investigation *inv)
     ident_investigation_init(inv);
 }
 
-static void analysis_date(char *buf, size_t len)
-{
-    /* SOURCE_DATE_EPOCH (reproducible builds' convention) fixes the date. */
-    const char *e = getenv("SOURCE_DATE_EPOCH");
-    time_t t = time(NULL);
-    if (e != NULL && e[0] != '\0') {
-        char *end = NULL;
-        long long v = strtoll(e, &end, 10);
-        if (end != e && *end == '\0' && v >= 0)
-            t = (time_t)v;
-    }
-    struct tm tm;
-    if (gmtime_r(&t, &tm) == NULL || strftime(buf, len, "%Y-%m-%d %H:%M UTC", &tm) == 0)
-        snprintf(buf, len, "unknown");
-}
 
 shimmy_status ident_investigate(const char *rec_path, const char *gear_path,
                                 const ident_analysis_params *p, ident_investigation *out,
@@ -80,7 +65,7 @@ shimmy_status ident_investigate_range(const char *rec_path, const char *gear_pat
                                       ident_investigation *out, char *err, size_t errlen)
 {
     ident_investigation_release(out);
-    analysis_date(out->date, sizeof out->date);
+    shimmy_result_date(out->date, sizeof out->date);
     out->recording_path = shimmy_strdup(rec_path);
     out->gear_path = shimmy_strdup(gear_path);
     if (out->recording_path == NULL || out->gear_path == NULL)

@@ -27,7 +27,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
 enum { COL_UNDECIDED = 0, COL_NUMERIC, COL_TEXT };
@@ -400,19 +399,7 @@ static shimmy_status merge(chunk *cks, size_t n, ingest_csv_data *data)
  * 8 MiB missed exactly the 8 MB columns of 1e6 rows). */
 double *ingest_csv_alloc_doubles(size_t n)
 {
-    size_t bytes = n * sizeof(double);
-#if defined(MADV_HUGEPAGE)
-    const size_t huge = (size_t)2 << 20;
-    if (bytes >= huge) {
-        void *p = NULL;
-        bytes = (bytes + huge - 1) / huge * huge;
-        if (posix_memalign(&p, huge, bytes) != 0)
-            return NULL;
-        madvise(p, bytes, MADV_HUGEPAGE); /* advice only: failure is harmless */
-        return p;
-    }
-#endif
-    return malloc(bytes);
+    return shimmy_alloc_large(n * sizeof(double));
 }
 
 static shimmy_status allocate(ingest_csv_data *data, size_t n_cols, size_t total)

@@ -8,7 +8,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 
 /*
@@ -100,22 +99,11 @@ void ingest_mat_file_release(ingest_mat_file *f)
  * transparent huge pages: on Linux, first-touch page faults otherwise cost
  * more than reading the data (about 0.4 s for 144 MB in 4 KiB pages). */
 #define BIG_ARRAY_BYTES ((size_t)4 << 20)
-#define HUGE_PAGE_BYTES ((size_t)2 << 20)
 
 /* A buffer for matio data, freed with free() (as Mat_VarFree does). */
 static void *alloc_data(size_t bytes)
 {
-#ifdef MADV_HUGEPAGE
-    if (bytes >= BIG_ARRAY_BYTES) {
-        size_t rounded = (bytes + HUGE_PAGE_BYTES - 1) & ~(HUGE_PAGE_BYTES - 1);
-        void *p = NULL;
-        if (posix_memalign(&p, HUGE_PAGE_BYTES, rounded) != 0)
-            return NULL;
-        (void)madvise(p, rounded, MADV_HUGEPAGE); /* advice only: may be refused */
-        return p;
-    }
-#endif
-    return malloc(bytes ? bytes : 1);
+    return bytes >= BIG_ARRAY_BYTES ? shimmy_alloc_large(bytes) : malloc(bytes ? bytes : 1);
 }
 
 static shimmy_status append(ingest_mat_file *f, size_t *cap, matvar_t *v, const char *path,

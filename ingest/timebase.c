@@ -37,7 +37,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 #include <time.h>
 
 /* An interval longer than this many median intervals is a gap. */
@@ -151,25 +150,11 @@ static shimmy_status fill_gaps(ingest_recording *rec, size_t b, const segment *s
     return SHIMMY_OK;
 }
 
-/* Scratch for n doubles (freed with free): from 2 MiB up aligned to,
- * rounded up to and advised onto transparent huge pages where the system
- * offers them, so that the intervals of a 1e6-sample time column cost a few
- * page faults, not 2000 (as the CSV reader's columns, csv_parse.c). */
+/* Scratch for n doubles (freed with free), on huge pages when large (as
+ * the CSV reader's columns: shimmy_alloc_large). */
 static double *scratch_doubles(size_t n)
 {
-    size_t bytes = (n > 0 ? n : 1) * sizeof(double);
-#if defined(MADV_HUGEPAGE)
-    const size_t huge = (size_t)2 << 20;
-    if (bytes >= huge) {
-        void *p = NULL;
-        bytes = (bytes + huge - 1) / huge * huge;
-        if (posix_memalign(&p, huge, bytes) != 0)
-            return NULL;
-        madvise(p, bytes, MADV_HUGEPAGE); /* advice only: failure is harmless */
-        return p;
-    }
-#endif
-    return malloc(bytes);
+    return shimmy_alloc_large((n > 0 ? n : 1) * sizeof(double));
 }
 
 /* The segments of t at its gaps; *n_seg of them in *out (owned). */
