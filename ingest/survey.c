@@ -40,6 +40,36 @@ shimmy_status ingest_load_range(const char *rec_path, const char *gear_path, dou
     return st;
 }
 
+shimmy_status ingest_probe_span(const char *rec_path, const char *gear_path, ingest_span *out,
+                                char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    ingest_gear gear;
+    ingest_recording rec;
+    ingest_gear_init(&gear);
+    ingest_recording_init(&rec);
+    shimmy_status st = ingest_load(rec_path, gear_path, &gear, &rec, err, errlen);
+    if (st == SHIMMY_OK && rec.n_timebases == 0)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: no samples", rec_path);
+    if (st == SHIMMY_OK) {
+        size_t best = 0;
+        for (size_t b = 1; b < rec.n_timebases; b++)
+            if (rec.timebases[b].n > rec.timebases[best].n)
+                best = b;
+        const ingest_timebase *tb = &rec.timebases[best];
+        out->n_samples = tb->n;
+        out->rate_hz = tb->rate_hz;
+        out->t_first_s = tb->n > 0 ? (tb->t_s ? tb->t_s[0] : tb->t0_s) : NAN;
+        out->t_last_s = tb->n == 0 ? NAN
+                        : tb->t_s ? tb->t_s[tb->n - 1]
+                        : tb->rate_hz > 0 ? tb->t0_s + (double)(tb->n - 1) / tb->rate_hz
+                                          : (double)(tb->n - 1);
+    }
+    ingest_recording_release(&rec);
+    ingest_gear_release(&gear);
+    return st;
+}
+
 void ingest_survey_init(ingest_survey_result *s)
 {
     memset(s, 0, sizeof *s);

@@ -34,6 +34,24 @@ shimmy_status ingest_load_range(const char *rec_path, const char *gear_path, dou
                                 double to_s, ingest_gear *gear, ingest_recording *rec,
                                 char *err, size_t errlen);
 
+/* What a recording spans, known before its channels are read (the plan of
+ * a segmented analysis): the time base with the most samples. */
+typedef struct ingest_span {
+    double t_first_s, t_last_s; /* times of its first and last sample (s) */
+    double rate_hz;             /* its nominal rate (Hz), 0 when indexed */
+    size_t n_samples;           /* its sample count */
+} ingest_span;
+
+/*
+ * The span of the recording that ingest_load(rec_path, gear_path) would
+ * load, in the times ingest_load gives them (the gear file's time channel
+ * or rate applied). Reads as little of the file as its format allows
+ * (where it cannot, it loads the recording and releases it). Errors are
+ * those of ingest_load.
+ */
+shimmy_status ingest_probe_span(const char *rec_path, const char *gear_path, ingest_span *out,
+                                char *err, size_t errlen);
+
 /* The survey of a recording: one time result per time base, one statistics
  * record per channel (arrays owned). */
 typedef struct ingest_survey_result {
