@@ -91,9 +91,19 @@ static double rate_from_times(const double *t, size_t n)
     return med > 0.0 && isfinite(med) ? 1.0 / med : 0.0;
 }
 
+static shimmy_status get_base_range(ingest_mat_reader *r, const ingest_mat_base_req *q,
+                                    size_t n, const ingest_mat_base_key **key);
+
 static shimmy_status get_base(ingest_mat_reader *r, const ingest_mat_base_req *q, size_t n,
                               size_t *index)
 {
+    if (r->req != NULL) {
+        const ingest_mat_base_key *key;
+        shimmy_status st = get_base_range(r, q, n, &key);
+        if (st == SHIMMY_OK)
+            *index = key->index;
+        return st;
+    }
     double rate = q->time ? 0.0 : q->rate, start = q->time ? 0.0 : q->start;
     for (size_t i = 0; i < r->n_bases; i++) {
         const ingest_mat_base_key *b = &r->bases[i];
@@ -137,6 +147,146 @@ static shimmy_status get_base(ingest_mat_reader *r, const ingest_mat_base_req *q
     }
     r->bases[r->n_bases++] = (ingest_mat_base_key){
         .time = q->time, .rate = rate, .start = start, .n = n, .index = *index};
+    return SHIMMY_OK;
+}
+
+/* A range reading cannot go on: the caller reads the file whole. */
+static shimmy_status fall_back(ingest_mat_reader *r, const char *why)
+{
+    r->req->fallback = 1;
+    return shimmy_errf(r->err, r->errlen, SHIMMY_ERR_UNSUPPORTED, "%s: read whole: %s",
+                       r->path, why);
+}
+
+/* Moves the notes of tmp to the range request (for after the reader's). */
+static shimmy_status stash_notes(ingest_mat_reader *r, ingest_recording *tmp)
+{
+    ingest_range_req *q = r->req;
+    if (tmp->n_notes == 0)
+        return SHIMMY_OK;
+    char **nn = realloc(q->notes, (q->n_notes + tmp->n_notes) * sizeof *nn);
+    if (nn == NULL)
+        return ingest_mat_nomem(r);
+    q->notes = nn;
+    for (size_t i = 0; i < tmp->n_notes; i++)
+        q->notes[q->n_notes++] = tmp->notes[i];
+    tmp->n_notes = 0;
+    return SHIMMY_OK;
+}
+
+/*
+ * The base of a range reading (range_internal.h): built as the whole
+ * reading builds it, an explicit time vector regularised here (on a
+ * recording of its own, whose notes wait in r->req), then restricted to the
+ * rows of the range (or, probing, to the first 2 rows). A base the whole
+ * reading would change after the reader (gaps filled, jitter kept) or whose
+ * range would fail falls back.
+ */
+static shimmy_status get_base_range(ingest_mat_reader *r, const ingest_mat_base_req *q,
+                                    size_t n, const ingest_mat_base_key **key)
+{
+    double rate = q->time ? 0.0 : q->rate, start = q->time ? 0.0 : q->start;
+    for (size_t i = 0; i < r->n_bases; i++) {
+        const ingest_mat_base_key *b = &r->bases[i];
+        if (b->time == q->time && b->rate == rate && b->start == start && b->n == n) {
+            *key = b;
+            return SHIMMY_OK;
+        }
+    }
+    ingest_mat_base_key *nb = realloc(r->bases, (r->n_bases + 1) * sizeof *nb);
+    if (nb == NULL)
+        return ingest_mat_nomem(r);
+    r->bases = nb;
+    ingest_range_req *req = r->req;
+    ingest_range_base *sp = realloc(req->spans, (req->n_spans + 1) * sizeof *sp);
+    if (sp == NULL)
+        return ingest_mat_nomem(r);
+    req->spans = sp;
+    /* the base as the whole reading leaves it */
+    ingest_recording tmp;
+    ingest_recording_init(&tmp);
+    shimmy_status st;
+    if (q->time != NULL) {
+        double *t = NULL;
+        size_t nt = 0;
+        st = ingest_mat_take_doubles(q->time, &t, &nt, r->path, r->err, r->errlen);
+        if (st != SHIMMY_OK)
+            return fall_back(r, "the time vector is not numeric");
+        for (size_t i = 0; i < nt; i++)
+            if (!isfinite(t[i])) {
+                free(t);
+                return fall_back(r, "a time is not finite"); /* the whole reading names the sample */
+            }
+        st = ingest_recording_add_timebase(&tmp, nt, rate_from_times(t, nt), nt ? t[0] : 0.0,
+                                           t, q->time_name, NULL, r->err, r->errlen);
+        if (st == SHIMMY_OK)
+            st = ingest_timebase_regularise(&tmp, 0, r->err, r->errlen);
+    } else {
+        st = ingest_recording_add_timebase(&tmp, n, rate > 0.0 ? rate : 0.0,
+                                           rate > 0.0 ? start : 0.0, NULL,
+                                           rate > 0.0 ? q->rate_source : "index", NULL,
+                                           r->err, r->errlen);
+    }
+    if (st != SHIMMY_OK || tmp.notes_lost) {
+        ingest_recording_release(&tmp);
+        return fall_back(r, "regularising fails");
+    }
+    ingest_timebase *tb = &tmp.timebases[0];
+    ingest_range_base whole = {.n = tb->n, .rate_hz = tb->rate_hz, .t_first_s = NAN,
+                               .t_last_s = NAN};
+    if (tb->n > 0) {
+        whole.t_first_s = tb->t_s ? tb->t_s[0] : tb->t0_s;
+        whole.t_last_s = tb->t_s ? tb->t_s[tb->n - 1]
+                         : tb->rate_hz > 0 ? tb->t0_s + (double)(tb->n - 1) / tb->rate_hz
+                                           : (double)(tb->n - 1);
+    }
+    size_t w0 = 0, w1 = n < 2 ? n : 2;
+    if (!req->probe) {
+        /* rows of the file are samples of the base: no rows inserted, no
+         * explicit times kept, a time to crop by */
+        if (tb->t_s != NULL || tb->n != n || !(tb->rate_hz > 0.0)) {
+            ingest_recording_release(&tmp);
+            return fall_back(r, "explicit times kept, gaps filled or no time");
+        }
+        ingest_range_indices(n, tb->rate_hz, tb->t0_s, req->lo, req->hi, &w0, &w1);
+        if (w1 - w0 < 2) { /* the crop's error, with the whole span */
+            ingest_recording_release(&tmp);
+            return fall_back(r, "the range leaves fewer than 2 samples");
+        }
+    }
+    size_t index;
+    char *src = tb->source;
+    tb->source = NULL;
+    st = ingest_recording_add_timebase(r->rec, w1 - w0, tb->rate_hz,
+                                       tb->rate_hz > 0.0
+                                           ? tb->t0_s + (double)w0 / tb->rate_hz
+                                           : tb->t0_s,
+                                       NULL, src, &index, r->err, r->errlen);
+    free(src);
+    if (st == SHIMMY_OK) {
+        /* the judging fields of the regularised base (those of a rate are
+         * the zeros add_timebase gives both) */
+        ingest_timebase *out = &r->rec->timebases[index];
+        ingest_timebase keep = *out;
+        *out = *tb;
+        out->n = keep.n;
+        out->t0_s = keep.t0_s;
+        out->t_s = NULL;
+        out->source = keep.source;
+        free(tb->t_s); /* probing: jittered times (the span has them) */
+        tb->t_s = NULL;
+        st = stash_notes(r, &tmp);
+    }
+    ingest_recording_release(&tmp);
+    if (st != SHIMMY_OK) {
+        shimmy_err_prefix(r->err, r->errlen, "%s", r->path);
+        return st;
+    }
+    req->spans[req->n_spans++] = whole;
+    r->bases[r->n_bases] = (ingest_mat_base_key){
+        .time = q->time, .rate = rate, .start = start, .n = n, .index = index,
+        .w0 = w0, .wn = w1 - w0};
+    *key = &r->bases[r->n_bases++];
     return SHIMMY_OK;
 }
 
@@ -228,15 +378,10 @@ static int name_insert(ingest_mat_reader *r, size_t index)
     return 0;
 }
 
-static shimmy_status add_channel(ingest_mat_reader *r, const char *name, const char *unit,
-                                 double *samples, const ingest_mat_base_req *q, size_t n)
+/* Adds channel name (samples owned, also on failure) on base `base`. */
+static shimmy_status add_on_base(ingest_mat_reader *r, const char *name, const char *unit,
+                                 double *samples, const ingest_mat_base_req *q, size_t base)
 {
-    size_t base;
-    shimmy_status st = get_base(r, q, n, &base);
-    if (st != SHIMMY_OK) {
-        free(samples);
-        return st;
-    }
     if (q->time == NULL && !(q->rate > 0.0) && !r->index_noted) {
         r->index_noted = 1;
         ingest_recording_note(r->rec, "no time vector or rate for '%s' (and others "
@@ -249,13 +394,55 @@ static shimmy_status add_channel(ingest_mat_reader *r, const char *name, const c
     if (strcmp(unique, name) != 0)
         ingest_recording_note(r->rec, "channel name '%s' occurs twice: renamed '%s'", name,
                               unique);
-    st = ingest_recording_add_channel(r->rec, unique, unit, samples, base, r->err,
-                                      r->errlen);
+    shimmy_status st = ingest_recording_add_channel(r->rec, unique, unit, samples, base,
+                                                    r->err, r->errlen);
     if (st != SHIMMY_OK)
         shimmy_err_prefix(r->err, r->errlen, "%s", r->path);
     else if (name_insert(r, r->rec->n_channels - 1) != 0)
         return ingest_mat_nomem(r);
     return st;
+}
+
+static shimmy_status add_channel(ingest_mat_reader *r, const char *name, const char *unit,
+                                 double *samples, const ingest_mat_base_req *q, size_t n)
+{
+    size_t base;
+    shimmy_status st = get_base(r, q, n, &base);
+    if (st != SHIMMY_OK) {
+        free(samples);
+        return st;
+    }
+    return add_on_base(r, name, unit, samples, q, base);
+}
+
+/*
+ * Range reading: the channel of elements start + i * stride (i < n) of v on
+ * the base of q, only its rows of the range (the base's window), read from
+ * the file when v is lazy, else copied from v's data.
+ */
+static shimmy_status range_channel(ingest_mat_reader *r, const char *name, const char *unit,
+                                   const ingest_mat_base_req *q, size_t n, matvar_t *v,
+                                   size_t start, size_t stride)
+{
+    const ingest_mat_base_key *key;
+    shimmy_status st = get_base_range(r, q, n, &key);
+    if (st != SHIMMY_OK)
+        return st;
+    size_t base = key->index, w0 = key->w0, wn = key->wn;
+    double *x = malloc((wn ? wn : 1) * sizeof *x);
+    if (x == NULL)
+        return ingest_mat_nomem(r);
+    if (wn > 0 && ingest_mat_is_lazy(v))
+        st = ingest_mat_read_rows(r->file, v, start + w0 * stride, stride, wn, x, r->path,
+                                  r->err, r->errlen);
+    else if (wn > 0 && ingest_mat_copy_doubles(v, start + w0 * stride, stride, wn, x) != 0)
+        st = shimmy_errf(r->err, r->errlen, SHIMMY_ERR_FORMAT, "%s: '%s' has unreadable data",
+                         r->path, name);
+    if (st != SHIMMY_OK) {
+        free(x);
+        return fall_back(r, "a channel cannot be read by rows");
+    }
+    return add_on_base(r, name, unit, x, q, base);
 }
 
 /* Unit of channel `name` (index k of the names list, or SIZE_MAX) in s. */
@@ -294,12 +481,20 @@ shimmy_status ingest_mat_vector_channel(ingest_mat_reader *r, ingest_mat_scope *
         s->orphans++;
         return SHIMMY_OK;
     }
+    char *owned;
+    const char *unit;
+    shimmy_status st;
+    if (r->req != NULL) {
+        unit = scope_unit(s, it->name, SIZE_MAX, &owned);
+        st = range_channel(r, it->name, unit, &q, n, it->var, 0, 1);
+        free(owned);
+        return st;
+    }
     double *x;
-    shimmy_status st = ingest_mat_take_doubles(it->var, &x, &n, r->path, r->err, r->errlen);
+    st = ingest_mat_take_doubles(it->var, &x, &n, r->path, r->err, r->errlen);
     if (st != SHIMMY_OK)
         return st;
-    char *owned;
-    const char *unit = scope_unit(s, it->name, SIZE_MAX, &owned);
+    unit = scope_unit(s, it->name, SIZE_MAX, &owned);
     st = add_channel(r, it->name, unit, x, &q, n);
     free(owned);
     return st;
@@ -354,7 +549,21 @@ shimmy_status ingest_mat_matrix_channels(ingest_mat_reader *r, ingest_mat_scope 
         ingest_recording_note(r->rec, "matrix '%s' (%zux%zu) has no channel names: "
                               "channels named %s_1 to %s_%zu", path, rows, cols, base,
                               base, nch);
-    for (size_t k = 0; k < nch; k++) {
+    for (size_t k = 0; k < nch && r->req != NULL; k++) {
+        char name[320];
+        if (named && s->names[k][0] != '\0')
+            snprintf(name, sizeof name, "%s%s", s->names[k], suffix);
+        else
+            snprintf(name, sizeof name, "%s_%zu%s", base, k + 1, suffix);
+        char *owned;
+        const char *unit = scope_unit(s, name, named ? k : SIZE_MAX, &owned);
+        shimmy_status st = range_channel(r, name, unit, &q, n, m, by_rows ? k : k * rows,
+                                         by_rows ? rows : 1);
+        free(owned);
+        if (st != SHIMMY_OK)
+            return st;
+    }
+    for (size_t k = 0; k < nch && r->req == NULL; k++) {
         double *x = malloc((n ? n : 1) * sizeof *x);
         if (x == NULL)
             return ingest_mat_nomem(r);
@@ -509,8 +718,11 @@ shimmy_status ingest_mat_struct_channel(ingest_mat_reader *r, ingest_mat_scope *
     char *owned = NULL;
     const char *unit_text = unit ? unit : scope_unit(s, it->name, SIZE_MAX, &owned);
     double *x;
-    shimmy_status st = ingest_mat_take_doubles(data, &x, &n, r->path, r->err, r->errlen);
-    if (st == SHIMMY_OK)
+    shimmy_status st;
+    if (r->req != NULL)
+        st = range_channel(r, name, unit_text, &q, n, data, 0, 1);
+    else if ((st = ingest_mat_take_doubles(data, &x, &n, r->path, r->err, r->errlen)) ==
+             SHIMMY_OK)
         st = add_channel(r, name, unit_text, x, &q, n);
     free(unit);
     free(owned);

@@ -92,7 +92,37 @@ void ingest_mat_file_release(ingest_mat_file *f)
     for (size_t i = 0; i < f->n; i++)
         Mat_VarFree(f->vars[i]);
     free(f->vars);
+    if (f->mat != NULL)
+        Mat_Close(f->mat);
     memset(f, 0, sizeof *f);
+}
+
+/* The data pointer of a variable whose data is still in the file
+ * (ingest_mat_file_open_lazy): never read through, only compared. */
+static double lazy_marker;
+
+int ingest_mat_is_lazy(const matvar_t *v)
+{
+    return v != NULL && v->data == (void *)&lazy_marker;
+}
+
+/* The matio type of the elements of a numeric class (what
+ * Mat_VarReadDataLinear writes), MAT_T_UNKNOWN for others. */
+enum matio_types ingest_mat_class_data_type(enum matio_classes c)
+{
+    switch (c) {
+    case MAT_C_DOUBLE: return MAT_T_DOUBLE;
+    case MAT_C_SINGLE: return MAT_T_SINGLE;
+    case MAT_C_INT8: return MAT_T_INT8;
+    case MAT_C_UINT8: return MAT_T_UINT8;
+    case MAT_C_INT16: return MAT_T_INT16;
+    case MAT_C_UINT16: return MAT_T_UINT16;
+    case MAT_C_INT32: return MAT_T_INT32;
+    case MAT_C_UINT32: return MAT_T_UINT32;
+    case MAT_C_INT64: return MAT_T_INT64;
+    case MAT_C_UINT64: return MAT_T_UINT64;
+    default: return MAT_T_UNKNOWN;
+    }
 }
 
 /* Arrays of at least this many bytes are read into buffers advised for
@@ -243,6 +273,61 @@ static shimmy_status read_numeric(mat_t *mat, matvar_t *v, const char *path, cha
     return SHIMMY_OK;
 }
 
+/* A variable whose data a lazy opening leaves in the file: a real numeric
+ * matrix or vector of at least 2 elements that is not the time. */
+static int lazy_candidate(const matvar_t *v, const ingest_mat_lazy *lazy)
+{
+    size_t n = ingest_mat_numel(v);
+    if (!numeric_info(v) || v->rank != 2 || n < 2 || n > INT32_MAX || v->isComplex ||
+        ingest_mat_class_data_type(v->class_type) == MAT_T_UNKNOWN)
+        return 0;
+    if (lazy->time_name != NULL)
+        return strcmp(v->name, lazy->time_name) != 0;
+    return lazy->rate_given || !ingest_mat_is_time_key(v->name);
+}
+
+shimmy_status ingest_mat_read_rows(ingest_mat_file *f, matvar_t *v, size_t start,
+                                   size_t stride, size_t count, double *out,
+                                   const char *path, char *err, size_t errlen)
+{
+    size_t n = ingest_mat_numel(v);
+    if (!ingest_mat_is_lazy(v) || f->mat == NULL || stride == 0 || count == 0 ||
+        start >= n || (count - 1) > (n - 1 - start) / stride || n > INT32_MAX)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_INVALID, "%s: variable '%s': bad rows",
+                           path, v->name);
+    size_t size = Mat_SizeOfClass(v->class_type);
+    int dbl = v->class_type == MAT_C_DOUBLE;
+    void *buf = dbl ? (void *)out : malloc(count * size);
+    if (buf == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: variable '%s': out of memory",
+                           path, v->name);
+    ingest_mat_log_begin();
+    int rc = Mat_VarReadDataLinear(f->mat, v, buf, (int)start, (int)stride, (int)count);
+    const char *msg = ingest_mat_log_message(0);
+    /* matio may have set data_type to the file's storage type: the buffer
+     * holds the class's type */
+    v->data_type = ingest_mat_class_data_type(v->class_type);
+    shimmy_status st = SHIMMY_OK;
+    if (rc != 0 || msg != NULL)
+        st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: variable '%s': %s", path,
+                         v->name, msg ? msg : "cannot read the data");
+    if (st == SHIMMY_OK && !dbl) {
+        /* the conversion of a whole reading (ingest_mat_copy_doubles) */
+        matvar_t w = *v;
+        size_t dims[2] = {count, 1};
+        w.data = buf;
+        w.dims = dims;
+        w.rank = 2;
+        w.nbytes = count * size;
+        if (ingest_mat_copy_doubles(&w, 0, 1, count, out) != 0)
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT,
+                             "%s: variable '%s' has unreadable data", path, v->name);
+    }
+    if (!dbl)
+        free(buf);
+    return st;
+}
+
 /* Every variable with Mat_VarReadNext, one after the other. */
 static shimmy_status read_sequential(mat_t *mat, ingest_mat_file *f, size_t *seen,
                                      const char *path, char *err, size_t errlen)
@@ -272,7 +357,8 @@ static shimmy_status read_sequential(mat_t *mat, ingest_mat_file *f, size_t *see
  * as reading by name would then find the wrong variable.
  */
 static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *seen,
-                                     int *used, const char *path, char *err, size_t errlen)
+                                     int *used, const ingest_mat_lazy *lazy,
+                                     const char *path, char *err, size_t errlen)
 {
     size_t cap = 0;
     *used = 0;
@@ -294,7 +380,7 @@ static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *see
         for (size_t j = 0; j < i; j++)
             repeated |= strcmp(f->vars[i]->name, f->vars[j]->name) == 0;
     }
-    if (st != SHIMMY_OK || !big || repeated) {
+    if (st != SHIMMY_OK || (!big && lazy == NULL) || repeated) {
         for (size_t i = 0; i < f->n; i++)
             Mat_VarFree(f->vars[i]);
         f->n = 0;
@@ -303,6 +389,14 @@ static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *see
     *used = 1;
     for (size_t i = 0; i < f->n && st == SHIMMY_OK; i++) {
         matvar_t *v = f->vars[i];
+        if (lazy != NULL && lazy_candidate(v, lazy)) {
+            v->data = &lazy_marker; /* read later, by rows (ingest_mat_read_rows) */
+            v->mem_conserve = 1;    /* Mat_VarFree leaves the marker */
+            v->data_type = ingest_mat_class_data_type(v->class_type);
+            v->data_size = (int)Mat_SizeOfClass(v->class_type);
+            v->nbytes = ingest_mat_numel(v) * (size_t)v->data_size;
+            continue;
+        }
         if (numeric_info(v) && ingest_mat_numel(v) <= INT32_MAX) {
             st = read_numeric(mat, v, path, err, errlen);
             continue;
@@ -323,8 +417,8 @@ static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *see
     return st;
 }
 
-shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *err,
-                                   size_t errlen)
+static shimmy_status file_read(const char *path, ingest_mat_file *f,
+                               const ingest_mat_lazy *lazy, char *err, size_t errlen)
 {
     memset(f, 0, sizeof *f);
     ingest_mat_info info;
@@ -354,7 +448,7 @@ shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *e
     f->info = info; /* f->info.opaque is released below: nothing after needs it */
     size_t seen = 0;
     int used = 0;
-    st = read_by_headers(mat, f, &seen, &used, path, err, errlen);
+    st = read_by_headers(mat, f, &seen, &used, lazy, path, err, errlen);
     if (st == SHIMMY_OK && !used) {
         seen = 0;
         if (Mat_Rewind(mat) != 0)
@@ -369,9 +463,25 @@ shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *e
                          "%s: matio read %zu of %zu variables%s%s", path, seen, info.n_vars,
                          msg ? ": " : "", msg ? msg : "");
     }
-    Mat_Close(mat);
+    if (lazy != NULL && used && st == SHIMMY_OK)
+        f->mat = mat; /* the lazy variables are read from it */
+    else
+        Mat_Close(mat);
     ingest_mat_info_release(&f->info);
     if (st != SHIMMY_OK)
         ingest_mat_file_release(f);
     return st;
+}
+
+shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *err,
+                                   size_t errlen)
+{
+    return file_read(path, f, NULL, err, errlen);
+}
+
+shimmy_status ingest_mat_file_open_lazy(const char *path, ingest_mat_file *f,
+                                        const ingest_mat_lazy *lazy, char *err,
+                                        size_t errlen)
+{
+    return file_read(path, f, lazy, err, errlen);
 }

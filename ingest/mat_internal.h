@@ -92,6 +92,8 @@ typedef struct ingest_mat_file {
     size_t n;
     matvar_t **vars; /* owned (Mat_VarFree); names are never NULL or empty:
                         unnamed subsystem data is dropped */
+    mat_t *mat;      /* open while lazy variables remain (ingest_mat_file_open_lazy),
+                        else NULL; closed by ingest_mat_file_release */
 } ingest_mat_file;
 
 /* Checks (ingest_mat_check) and reads all variables. matio's log messages
@@ -100,6 +102,39 @@ typedef struct ingest_mat_file {
 shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *err,
                                    size_t errlen);
 void ingest_mat_file_release(ingest_mat_file *f);
+
+/* Which variables a lazy opening leaves in the file. */
+typedef struct ingest_mat_lazy {
+    const char *time_name; /* the gear file's time variable (read whole), or NULL */
+    int rate_given;        /* 1: the gear file gives a rate: no name is the time */
+} ingest_mat_lazy;
+
+/*
+ * As ingest_mat_file_read, but the data of every top-level real numeric
+ * vector or matrix of at least 2 elements that is not the time (a variable
+ * named like rule 1 of mat_reader.c, or lazy->time_name) stays in the file:
+ * such a variable is "lazy" (ingest_mat_is_lazy: it counts as numeric, its
+ * data pointer is a marker never to be read through) and its elements are
+ * read with ingest_mat_read_rows while f is open. Files matio cannot read by
+ * headers (repeated names, the HDF5 reader of mat_h5.c) are read whole:
+ * then no variable is lazy.
+ */
+shimmy_status ingest_mat_file_open_lazy(const char *path, ingest_mat_file *f,
+                                        const ingest_mat_lazy *lazy, char *err,
+                                        size_t errlen);
+int ingest_mat_is_lazy(const matvar_t *v);
+
+/* Elements start + k * stride (k < count, column-major) of lazy variable v
+ * of f, converted to double as ingest_mat_copy_doubles converts a whole
+ * reading; matio reads only those (v5 compressed: it inflates up to the
+ * last of them, keeping none of the rest; v7.3: an HDF5 element
+ * selection). Errors name path and the variable. */
+shimmy_status ingest_mat_read_rows(ingest_mat_file *f, matvar_t *v, size_t start,
+                                   size_t stride, size_t count, double *out,
+                                   const char *path, char *err, size_t errlen);
+
+/* The matio type of a numeric class's elements (MAT_T_UNKNOWN for others). */
+enum matio_types ingest_mat_class_data_type(enum matio_classes c);
 
 /*
  * matio reports problems through a process-wide log function. These route

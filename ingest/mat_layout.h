@@ -7,6 +7,7 @@
 #define SHIMMY_INGEST_MAT_LAYOUT_H
 
 #include "ingest/mat_internal.h"
+#include "ingest/range_internal.h"
 
 /* Names (compared without regard to case) of rules 1, 3, 4 and 5;
  * NULL-terminated. */
@@ -53,6 +54,7 @@ typedef struct ingest_mat_base_key {
     double rate, start;   /* uniform when rate > 0; index when both NULL/0 */
     size_t n;
     size_t index;
+    size_t w0, wn;        /* range reading: the rows of the file kept */
 } ingest_mat_base_key;
 
 typedef struct ingest_mat_reader {
@@ -69,6 +71,8 @@ typedef struct ingest_mat_reader {
     size_t *name_slots; /* open-addressing index of rec's channel names:
                            channel index + 1, 0 = free (owned) */
     size_t name_cap;    /* slots, a power of two > 2 x channels */
+    ingest_range_req *req;  /* range reading (range_internal.h), or NULL: whole */
+    ingest_mat_file *file;  /* the file, for its lazy variables (range reading) */
 } ingest_mat_reader;
 
 /* The base a channel of n samples goes on: an explicit time vector, a

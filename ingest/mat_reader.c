@@ -325,16 +325,26 @@ static shimmy_status set_detail(ingest_mat_reader *r, const ingest_mat_info *inf
     return SHIMMY_OK;
 }
 
-shimmy_status ingest_read_mat(const char *path, const ingest_read_options *opt,
-                              ingest_recording *rec, char *err, size_t errlen)
+/* ingest_read_mat, or with req its range reading (range_internal.h). */
+static shimmy_status read_mat(const char *path, const ingest_read_options *opt,
+                              ingest_range_req *req, ingest_recording *rec, char *err,
+                              size_t errlen)
 {
     ingest_recording_release(rec);
     ingest_mat_oom = 0;
     ingest_mat_file f;
-    shimmy_status st = ingest_mat_file_read(path, &f, err, errlen);
+    shimmy_status st;
+    if (req != NULL) {
+        ingest_mat_lazy lazy = {.time_name = opt ? opt->time_name : NULL,
+                                .rate_given = opt != NULL && opt->rate_hz > 0.0};
+        st = ingest_mat_file_open_lazy(path, &f, &lazy, err, errlen);
+    } else {
+        st = ingest_mat_file_read(path, &f, err, errlen);
+    }
     if (st != SHIMMY_OK)
         return st;
-    ingest_mat_reader r = {.rec = rec, .opt = opt, .path = path, .err = err, .errlen = errlen};
+    ingest_mat_reader r = {.rec = rec, .opt = opt, .path = path, .err = err, .errlen = errlen,
+                           .req = req, .file = &f};
     ingest_mat_scope top;
     memset(&top, 0, sizeof top);
     top.items = calloc(f.n ? f.n : 1, sizeof *top.items);
@@ -371,4 +381,28 @@ shimmy_status ingest_read_mat(const char *path, const ingest_read_options *opt,
     if (st != SHIMMY_OK)
         ingest_recording_release(rec);
     return st;
+}
+
+shimmy_status ingest_read_mat(const char *path, const ingest_read_options *opt,
+                              ingest_recording *rec, char *err, size_t errlen)
+{
+    return read_mat(path, opt, NULL, rec, err, errlen);
+}
+
+shimmy_status ingest_read_mat_range(const char *path, const ingest_read_options *opt,
+                                    ingest_range_req *req, ingest_recording *rec, char *err,
+                                    size_t errlen)
+{
+    char scratch[SHIMMY_ERRLEN];
+    shimmy_status st = read_mat(path, opt, req, rec, scratch, sizeof scratch);
+    if (st != SHIMMY_OK) {
+        /* whatever failed, the whole reading says it (or succeeds) */
+        (void)err;
+        (void)errlen;
+        req->fallback = 1;
+        ingest_recording_release(rec);
+        ingest_range_req_release(req);
+        req->fallback = 1;
+    }
+    return SHIMMY_OK;
 }

@@ -106,7 +106,7 @@ void ingest_mat_dims_str(const matvar_t *v, char *buf, size_t buflen)
 int ingest_mat_copy_doubles(const matvar_t *v, size_t start, size_t stride,
                             size_t count, double *out)
 {
-    if (!ingest_mat_is_numeric(v))
+    if (!ingest_mat_is_numeric(v) || ingest_mat_is_lazy(v))
         return -1;
     if (count == 0)
         return 0;
@@ -147,7 +147,7 @@ shimmy_status ingest_mat_take_doubles(matvar_t *v, double **out, size_t *n,
 {
     *out = NULL;
     *n = ingest_mat_numel(v);
-    if (!ingest_mat_is_numeric(v))
+    if (!ingest_mat_is_numeric(v) || ingest_mat_is_lazy(v))
         return shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: '%s' is not numeric", where,
                            v->name ? v->name : "?");
     if (*n == 0)

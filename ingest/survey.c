@@ -6,6 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "ingest/range_internal.h"
 #include "ingest/survey.h"
 
 /* Channel statistics run in parallel threads only from this many samples
@@ -30,14 +31,97 @@ shimmy_status ingest_load(const char *rec_path, const char *gear_path, ingest_ge
     return st;
 }
 
+/* The gear file's recording is one file, read as ingest_read reads it
+ * (no [recording] files, no channel with `file =`). */
+static int single_file(const ingest_gear *gear)
+{
+    if (gear == NULL)
+        return 1;
+    if (gear->n_files > 0)
+        return 0;
+    for (size_t i = 0; i < gear->n_channels; i++)
+        if (gear->channels[i].file != NULL)
+            return 0;
+    return 1;
+}
+
+/*
+ * The range reading of ingest_load (range_internal.h): the recording with
+ * only its rows of the range (req->probe: its first rows) when the reader
+ * can, applied as ingest_load applies it; *done = 0 (and rec, gear
+ * released) when it cannot, for the caller's whole reading.
+ */
+static shimmy_status load_by_range(const char *rec_path, const char *gear_path,
+                                   ingest_range_req *req, ingest_gear *gear,
+                                   ingest_recording *rec, int *done, char *err,
+                                   size_t errlen)
+{
+    *done = 0;
+    shimmy_status st = SHIMMY_OK;
+    if (gear_path != NULL) {
+        st = ingest_gear_read(gear_path, gear, err, errlen);
+        if (st != SHIMMY_OK)
+            return st;
+    }
+    if (!single_file(gear_path != NULL ? gear : NULL))
+        return SHIMMY_OK;
+    ingest_read_options opt;
+    ingest_read_options_init(&opt);
+    if (gear_path != NULL)
+        ingest_gear_read_options(gear, &opt);
+    st = ingest_read_range(rec_path, &opt, req, rec, err, errlen);
+    if (st != SHIMMY_OK || req->fallback)
+        return st;
+    if (gear_path != NULL) {
+        /* what it finds wrong the whole reading finds too: it says so */
+        char scratch[SHIMMY_ERRLEN];
+        if (ingest_gear_apply(gear, rec, scratch, sizeof scratch) != SHIMMY_OK) {
+            ingest_recording_release(rec);
+            return SHIMMY_OK;
+        }
+    }
+    if (rec->notes_lost) {
+        ingest_recording_release(rec);
+        return SHIMMY_OK;
+    }
+    *done = 1;
+    return SHIMMY_OK;
+}
+
 shimmy_status ingest_load_range(const char *rec_path, const char *gear_path, double from_s,
                                 double to_s, ingest_gear *gear, ingest_recording *rec,
                                 char *err, size_t errlen)
 {
+    double lo = isnan(from_s) ? -INFINITY : from_s, hi = isnan(to_s) ? INFINITY : to_s;
+    if (lo < hi && !(isinf(lo) && isinf(hi))) {
+        ingest_range_req req = {.lo = lo, .hi = hi};
+        int done = 0;
+        shimmy_status st =
+            load_by_range(rec_path, gear_path, &req, gear, rec, &done, err, errlen);
+        ingest_range_req_release(&req);
+        if (st != SHIMMY_OK)
+            return st;
+        if (done) /* every base holds the range: the crop drops the events outside it */
+            return ingest_recording_crop(rec, from_s, to_s, err, errlen);
+        ingest_recording_release(rec);
+        ingest_gear_release(gear);
+    }
     shimmy_status st = ingest_load(rec_path, gear_path, gear, rec, err, errlen);
     if (st == SHIMMY_OK && (!isnan(from_s) || !isnan(to_s)))
         st = ingest_recording_crop(rec, from_s, to_s, err, errlen);
     return st;
+}
+
+static void span_of(const ingest_range_base *b, size_t n, ingest_span *out)
+{
+    size_t best = 0;
+    for (size_t i = 1; i < n; i++)
+        if (b[i].n > b[best].n)
+            best = i;
+    out->n_samples = b[best].n;
+    out->rate_hz = b[best].rate_hz;
+    out->t_first_s = b[best].t_first_s;
+    out->t_last_s = b[best].t_last_s;
 }
 
 shimmy_status ingest_probe_span(const char *rec_path, const char *gear_path, ingest_span *out,
@@ -48,22 +132,42 @@ shimmy_status ingest_probe_span(const char *rec_path, const char *gear_path, ing
     ingest_recording rec;
     ingest_gear_init(&gear);
     ingest_recording_init(&rec);
-    shimmy_status st = ingest_load(rec_path, gear_path, &gear, &rec, err, errlen);
+    ingest_range_req req = {.lo = -INFINITY, .hi = INFINITY, .probe = 1};
+    int done = 0;
+    shimmy_status st = load_by_range(rec_path, gear_path, &req, &gear, &rec, &done, err, errlen);
+    if (st == SHIMMY_OK && done && req.n_spans == rec.n_timebases && req.n_spans > 0) {
+        span_of(req.spans, req.n_spans, out);
+        ingest_range_req_release(&req);
+        ingest_recording_release(&rec);
+        ingest_gear_release(&gear);
+        return SHIMMY_OK;
+    }
+    ingest_range_req_release(&req);
+    ingest_recording_release(&rec);
+    ingest_gear_release(&gear);
+    if (st != SHIMMY_OK)
+        return st;
+    /* the whole reading */
+    st = ingest_load(rec_path, gear_path, &gear, &rec, err, errlen);
     if (st == SHIMMY_OK && rec.n_timebases == 0)
         st = shimmy_errf(err, errlen, SHIMMY_ERR_FORMAT, "%s: no samples", rec_path);
     if (st == SHIMMY_OK) {
-        size_t best = 0;
-        for (size_t b = 1; b < rec.n_timebases; b++)
-            if (rec.timebases[b].n > rec.timebases[best].n)
-                best = b;
-        const ingest_timebase *tb = &rec.timebases[best];
-        out->n_samples = tb->n;
-        out->rate_hz = tb->rate_hz;
-        out->t_first_s = tb->n > 0 ? (tb->t_s ? tb->t_s[0] : tb->t0_s) : NAN;
-        out->t_last_s = tb->n == 0 ? NAN
-                        : tb->t_s ? tb->t_s[tb->n - 1]
-                        : tb->rate_hz > 0 ? tb->t0_s + (double)(tb->n - 1) / tb->rate_hz
-                                          : (double)(tb->n - 1);
+        ingest_range_base *b = calloc(rec.n_timebases, sizeof *b);
+        if (b == NULL)
+            st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        for (size_t i = 0; b != NULL && i < rec.n_timebases; i++) {
+            const ingest_timebase *tb = &rec.timebases[i];
+            b[i].n = tb->n;
+            b[i].rate_hz = tb->rate_hz;
+            b[i].t_first_s = tb->n > 0 ? (tb->t_s ? tb->t_s[0] : tb->t0_s) : NAN;
+            b[i].t_last_s = tb->n == 0 ? NAN
+                            : tb->t_s ? tb->t_s[tb->n - 1]
+                            : tb->rate_hz > 0 ? tb->t0_s + (double)(tb->n - 1) / tb->rate_hz
+                                              : (double)(tb->n - 1);
+        }
+        if (b != NULL)
+            span_of(b, rec.n_timebases, out);
+        free(b);
     }
     ingest_recording_release(&rec);
     ingest_gear_release(&gear);
