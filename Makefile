@@ -33,7 +33,22 @@ UDUNITS_LIBS  ?= -ludunits2
 
 WARN      = -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wvla -Wmissing-prototypes
 PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+# matio and HDF5 are linked from their static archives where they are installed
+# (Debian's libmatio-dev and libhdf5-dev ship them; MAT_STATIC=no links them
+# shared). The shared HDF5 needs about 35 more shared libraries (curl, TLS,
+# Kerberos, LDAP: its S3 file driver, which shimmy does not use), and loading
+# them was about half of every run's start-up (perf stat of `shimmy --version`:
+# 34 ms of CPU, of which 15 ms for matio and HDF5 alone; statically 4 ms).
+MAT_LIBDIR  := $(shell pkg-config --variable=libdir matio 2>/dev/null)
+HDF5_LIBDIR := $(patsubst -L%,%,$(filter -L%,$(shell pkg-config --libs matio 2>/dev/null)))
+MAT_ARCHIVES = $(MAT_LIBDIR)/libmatio.a $(firstword $(HDF5_LIBDIR) $(MAT_LIBDIR))/libhdf5.a
+MAT_STATIC ?= $(if $(filter 2,$(words $(wildcard $(MAT_ARCHIVES)))),yes,no)
+ifeq ($(MAT_STATIC),yes)
+PKG_LIBS   := $(shell pkg-config --libs $(filter-out matio,$(PKGS)) 2>/dev/null) \
+              $(MAT_ARCHIVES) -lsz -lz -ldl -lm
+else
 PKG_LIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null)
+endif
 ALL_CPPFLAGS = -I. -D_DEFAULT_SOURCE $(CPPFLAGS)
 ALL_CFLAGS   = $(OPT) $(WARN) $(WERROR) $(SAN) -pthread $(PKG_CFLAGS) $(CSV_CFLAGS) \
                $(UDUNITS_CFLAGS) $(CFLAGS)
