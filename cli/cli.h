@@ -121,6 +121,25 @@ void cli_provenance_command(int argc, char **argv, cli_provenance *out);
 /* The hashes. Errors: a file that cannot be read (SHIMMY_ERR_IO, path). */
 shimmy_status cli_provenance_hash(cli_provenance *pv, const char *recording,
                                   const char *gear, char *err, size_t errlen);
+/* The hashes on a thread of their own while the analysis runs (cli_provenance_
+ * hash_begin), collected by cli_provenance_hash_end, which must follow every
+ * begin (it joins the thread) and returns what cli_provenance_hash would
+ * have. Hashing a 20 MB recording is about 13 ms, done beside the analysis'
+ * serial stretches instead of after it; and the hash is of the file as it
+ * was when the analysis read it, not some time later. When no thread can
+ * be started, end hashes in the caller's thread. The strings must outlive
+ * the end call. */
+typedef struct cli_hash_task {
+    cli_provenance *pv;
+    const char *recording, *gear;
+    int started;             /* 1: the thread runs */
+    unsigned long thread;    /* its pthread_t (pthread.h stays out of cli.h) */
+    shimmy_status st;
+    char err[SHIMMY_ERRLEN];
+} cli_hash_task;
+void cli_provenance_hash_begin(cli_hash_task *t, cli_provenance *pv, const char *recording,
+                               const char *gear);
+shimmy_status cli_provenance_hash_end(cli_hash_task *t, char *err, size_t errlen);
 /* Adds "provenance" (command_line, version, build_commit, recording_sha256,
  * gear_sha256) and "case" (the gear file's [case] keys given, {} when none)
  * to a summary object. Returns 0, or -1 when out of memory. */

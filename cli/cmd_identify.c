@@ -154,12 +154,21 @@ int cli_cmd_identify(int argc, char **argv)
     ingest_gear_init(&gear);
     ingest_recording_init(&rec);
     ident_analysis_init(&an);
+    cli_hash_task hash; /* the summary's input hashes, beside the analysis */
+    if (a.json != NULL)
+        cli_provenance_hash_begin(&hash, &pv, a.input, a.gear);
     shimmy_status st = ident_analysis_run_file_range(a.input, a.gear, a.range[0], a.range[1],
                                                      &a.p, &gear, &rec, &an, err, sizeof err);
+    if (a.json != NULL) {
+        char herr[SHIMMY_ERRLEN];
+        shimmy_status hst = cli_provenance_hash_end(&hash, herr, sizeof herr);
+        if (st == SHIMMY_OK && hst != SHIMMY_OK) {
+            st = hst;
+            snprintf(err, sizeof err, "%s", herr);
+        }
+    }
     if (st == SHIMMY_OK)
         st = ident_char_write_csv(&an.result, a.out, err, sizeof err);
-    if (st == SHIMMY_OK && a.json != NULL)
-        st = cli_provenance_hash(&pv, a.input, a.gear, err, sizeof err);
     if (st == SHIMMY_OK && a.json != NULL)
         st = write_json(&an, &a, &pv, &gear, err, sizeof err);
     if (st == SHIMMY_OK && strcmp(a.out, "-") != 0 &&

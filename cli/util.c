@@ -3,6 +3,7 @@
 #include <errno.h>
 #include <jansson.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -275,6 +276,43 @@ shimmy_status cli_provenance_hash(cli_provenance *pv, const char *recording,
     if (st == SHIMMY_OK && gear != NULL && strcmp(gear, "-") != 0)
         st = shimmy_sha256_file(gear, pv->gear_sha256, err, errlen);
     return st;
+}
+
+static void *hash_thread(void *arg)
+{
+    cli_hash_task *t = arg;
+    t->st = cli_provenance_hash(t->pv, t->recording, t->gear, t->err, sizeof t->err);
+    return NULL;
+}
+
+void cli_provenance_hash_begin(cli_hash_task *t, cli_provenance *pv, const char *recording,
+                               const char *gear)
+{
+    memset(t, 0, sizeof *t);
+    t->pv = pv;
+    t->recording = recording;
+    t->gear = gear;
+    pthread_t tid;
+    _Static_assert(sizeof(pthread_t) <= sizeof t->thread, "pthread_t fits");
+    if (pthread_create(&tid, NULL, hash_thread, t) == 0) {
+        t->started = 1;
+        memcpy(&t->thread, &tid, sizeof tid);
+    }
+}
+
+shimmy_status cli_provenance_hash_end(cli_hash_task *t, char *err, size_t errlen)
+{
+    if (t->started) {
+        pthread_t tid;
+        memcpy(&tid, &t->thread, sizeof tid);
+        pthread_join(tid, NULL);
+        t->started = 0;
+    } else {
+        hash_thread(t);
+    }
+    if (t->st != SHIMMY_OK)
+        snprintf(err, errlen, "%s", t->err);
+    return t->st;
 }
 
 int cli_provenance_json(json_t *root, const cli_provenance *pv, const ingest_gear *gear)
