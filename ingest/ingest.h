@@ -222,6 +222,17 @@ size_t ingest_channel_length(const ingest_recording *rec, const ingest_channel *
  */
 shimmy_status ingest_timebase_regularise(ingest_recording *rec, size_t b, char *err,
                                          size_t errlen);
+/*
+ * The median of the n - 1 intervals t[i+1] - t[i] of n times: the
+ * ((n - 1) / 2)-th smallest (0-based), the value shimmy_select_kth gives on
+ * a copy of them (a zero's sign aside), found by radix selection on their
+ * bit patterns in 4 passes over t instead of a copy: a time base of N
+ * samples needs no second N doubles. The intervals must not be NaN (finite
+ * times). NAN when n < 2; *oom = 1 (and NAN) when the 512 KiB histogram
+ * cannot be allocated.
+ */
+double ingest_median_interval(const double *t, size_t n, int *oom);
+
 /* ingest_timebase_regularise on every base. */
 shimmy_status ingest_recording_regularise(ingest_recording *rec, char *err, size_t errlen);
 

@@ -79,15 +79,12 @@ static double rate_from_times(const double *t, size_t n)
 {
     if (n < 2)
         return 0.0;
-    double *d = malloc((n - 1) * sizeof *d);
-    if (d == NULL) {
+    int oom;
+    double med = ingest_median_interval(t, n, &oom);
+    if (oom) {
         ingest_mat_oom = 1; /* the reader fails with SHIMMY_ERR_NOMEM */
         return 0.0;
     }
-    for (size_t i = 0; i + 1 < n; i++)
-        d[i] = t[i + 1] - t[i];
-    double med = shimmy_select_kth(d, n - 1, (n - 1) / 2);
-    free(d);
     return med > 0.0 && isfinite(med) ? 1.0 / med : 0.0;
 }
 

@@ -150,11 +150,52 @@ static shimmy_status fill_gaps(ingest_recording *rec, size_t b, const segment *s
     return SHIMMY_OK;
 }
 
-/* Scratch for n doubles (freed with free), on huge pages when large (as
- * the CSV reader's columns: shimmy_alloc_large). */
-static double *scratch_doubles(size_t n)
+/* Orders doubles as unsigned integers (IEEE total order: -0 before +0). */
+static uint64_t order_key(double x)
 {
-    return shimmy_alloc_large((n > 0 ? n : 1) * sizeof(double));
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return (u >> 63) ? ~u : u | (UINT64_C(1) << 63);
+}
+
+static double from_order_key(uint64_t k)
+{
+    uint64_t u = (k >> 63) ? k & ~(UINT64_C(1) << 63) : ~k;
+    double x;
+    memcpy(&x, &u, sizeof x);
+    return x;
+}
+
+double ingest_median_interval(const double *t, size_t n, int *oom)
+{
+    *oom = 0;
+    if (n < 2)
+        return NAN;
+    size_t m = n - 1, k = m / 2;
+    size_t *hist = malloc(((size_t)1 << 16) * sizeof *hist);
+    if (hist == NULL) {
+        *oom = 1;
+        return NAN;
+    }
+    /* radix selection, 16 bits a pass from the top: the bucket holding the
+     * k-th key, then the k-th within it, the intervals computed anew each
+     * pass instead of kept */
+    uint64_t prefix = 0, mask = 0;
+    for (int shift = 48; shift >= 0; shift -= 16) {
+        memset(hist, 0, ((size_t)1 << 16) * sizeof *hist);
+        for (size_t i = 0; i < m; i++) {
+            uint64_t key = order_key(t[i + 1] - t[i]);
+            if ((key & mask) == prefix)
+                hist[(key >> shift) & 0xffff]++;
+        }
+        size_t b = 0;
+        while (hist[b] <= k)
+            k -= hist[b++];
+        prefix |= (uint64_t)b << shift;
+        mask |= UINT64_C(0xffff) << shift;
+    }
+    free(hist);
+    return from_order_key(prefix);
 }
 
 /* The segments of t at its gaps; *n_seg of them in *out (owned). */
@@ -163,13 +204,10 @@ static shimmy_status find_segments(const ingest_timebase *tb, segment **out, siz
 {
     const double *t = tb->t_s;
     size_t n = tb->n, m = n - 1;
-    double *d = scratch_doubles(m);
-    if (d == NULL)
+    int oom;
+    double med = ingest_median_interval(t, n, &oom);
+    if (oom)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-    for (size_t i = 0; i < m; i++)
-        d[i] = t[i + 1] - t[i];
-    double med = shimmy_select_kth(d, m, m / 2);
-    free(d);
     double res = resolution_at(tb, t[n - 1]);
     double limit = GAP_FACTOR * (med > res ? med : res) + res;
     size_t count = 1;

@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/numeric.h"
 #include "ingest/range_internal.h"
 #include "ingest/survey.h"
 #include "tests/support/test_support.h"
@@ -293,9 +294,57 @@ static void real_csv_files(void **state)
     assert_int_equal(check_folder("tests/data/csv"), 0);
 }
 
+/* ingest_median_interval (the regularising's median without a copy of the
+ * intervals) against shimmy_select_kth on a copy, on times as files hold
+ * them: uniform, rounded to few decimals (many equal intervals), with gaps,
+ * jittered, decreasing, of both signs and huge magnitudes. */
+static void median_interval_is_select_kth(void **state)
+{
+    (void)state;
+    unsigned long long x = 88172645463325252ULL;
+    int bad = 0;
+    for (int form = 0; form < 7; form++)
+        for (size_t n = 2; n < 3000; n = n * 3 + 1) {
+            double *t = malloc(n * sizeof *t), *d = malloc(n * sizeof *d);
+            assert_non_null(t);
+            assert_non_null(d);
+            for (size_t i = 0; i < n; i++) {
+                x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+                double u = (double)(x >> 11) / 9007199254740992.0; /* [0, 1) */
+                double ti = (double)i / 1024.0;
+                switch (form) {
+                case 0: t[i] = 10.0 + ti; break;
+                case 1: t[i] = round((1e4 + ti) * 1e4) / 1e4; break;
+                case 2: t[i] = ti + (i > n / 2 ? 3.0 : 0.0) + (i % 97 == 0 ? 0.5 : 0.0); break;
+                case 3: t[i] = ti + 1e-4 * (u - 0.5); break;
+                case 4: t[i] = -ti * (1.0 + u); break;
+                case 5: t[i] = (u - 0.5) * 1e300; break;
+                default: t[i] = i % 3 == 0 ? 0.0 : -0.0 + (double)(i / 5); break;
+                }
+            }
+            for (size_t i = 0; i + 1 < n; i++)
+                d[i] = t[i + 1] - t[i];
+            double want = shimmy_select_kth(d, n - 1, (n - 1) / 2);
+            int oom = 1;
+            double got = ingest_median_interval(t, n, &oom);
+            if (oom || !(got == want)) {
+                fprintf(stderr, "form %d n %zu: median interval %.17g, select_kth %.17g\n",
+                        form, n, got, want);
+                bad++;
+            }
+            free(t);
+            free(d);
+        }
+    assert_int_equal(bad, 0);
+    int oom = 0;
+    double one = 1.0;
+    assert_true(isnan(ingest_median_interval(&one, 1, &oom)) && !oom);
+}
+
 int test_ingest_load_range(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(median_interval_is_select_kth),
         cmocka_unit_test(flight_recordings),
         cmocka_unit_test(real_mat_files),
         cmocka_unit_test(real_csv_files),
