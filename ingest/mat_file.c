@@ -248,6 +248,37 @@ static int numeric_info(const matvar_t *v)
            v->rank >= 1;
 }
 
+/*
+ * Elements start + k * stride (k < count) of v into buf (v's class type).
+ * For v7.3 a run along one dimension of a matrix or vector is read as an
+ * HDF5 hyperslab (Mat_VarReadData): matio's linear reading of v7.3 selects
+ * the elements by a list of coordinates, 16 bytes per element beside the 8
+ * of the value (a 59 MB time vector took 118 MB more). Other versions, and
+ * other selections, read linearly (Mat_VarReadDataLinear).
+ */
+static int slab_read(mat_t *mat, matvar_t *v, void *buf, size_t start, size_t stride,
+                     size_t count)
+{
+    if (Mat_GetVersion(mat) == MAT_FT_MAT73 && v->rank == 2 && count > 0 &&
+        v->dims[0] > 0 && v->dims[0] <= INT32_MAX && v->dims[1] <= INT32_MAX) {
+        size_t d0 = v->dims[0], r = start % d0, c = start / d0;
+        int st[2] = {(int)r, (int)c}, sd[2] = {1, 1}, ed[2] = {0, 0};
+        if (stride == 1 && r + count <= d0) {
+            ed[0] = (int)count;
+            ed[1] = 1;
+        } else if (stride == d0 && c + count <= v->dims[1]) {
+            ed[0] = 1;
+            ed[1] = (int)count;
+        } else if (stride == 1 && r == 0 && count % d0 == 0 && c + count / d0 <= v->dims[1]) {
+            ed[0] = (int)d0; /* whole columns */
+            ed[1] = (int)(count / d0);
+        }
+        if (ed[0] > 0)
+            return Mat_VarReadData(mat, v, buf, st, sd, ed);
+    }
+    return Mat_VarReadDataLinear(mat, v, buf, (int)start, (int)stride, (int)count);
+}
+
 /* The data of numeric variable v (header read) into a buffer of ours. */
 static shimmy_status read_numeric(mat_t *mat, matvar_t *v, const char *path, char *err,
                                   size_t errlen)
@@ -259,7 +290,7 @@ static shimmy_status read_numeric(mat_t *mat, matvar_t *v, const char *path, cha
     if (buf == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: variable '%s': out of memory",
                            path, v->name);
-    int rc = Mat_VarReadDataLinear(mat, v, buf, 0, 1, (int)n);
+    int rc = slab_read(mat, v, buf, 0, 1, n);
     const char *msg = ingest_mat_log_message(0);
     if (rc != 0 || msg != NULL) {
         free(buf);
@@ -302,7 +333,7 @@ shimmy_status ingest_mat_read_rows(ingest_mat_file *f, matvar_t *v, size_t start
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: variable '%s': out of memory",
                            path, v->name);
     ingest_mat_log_begin();
-    int rc = Mat_VarReadDataLinear(f->mat, v, buf, (int)start, (int)stride, (int)count);
+    int rc = slab_read(f->mat, v, buf, start, stride, count);
     const char *msg = ingest_mat_log_message(0);
     /* matio may have set data_type to the file's storage type: the buffer
      * holds the class's type */

@@ -28,8 +28,24 @@
 shimmy_status ingest_load(const char *rec_path, const char *gear_path, ingest_gear *gear,
                           ingest_recording *rec, char *err, size_t errlen);
 
-/* As ingest_load, then crops the recording to [from_s, to_s] (s; NAN: open
- * end) with ingest_recording_crop when either end is given. */
+/*
+ * ingest_load, then ingest_recording_crop to [from_s, to_s] (s; NAN: open
+ * end) when either end is given: the result is exactly that, bit for bit
+ * (samples, time bases with their fitted rate, start, resolution and
+ * residual fields, notes, events, units and conversions), and so are the
+ * errors (a load error first, then from >= to, a range that leaves fewer
+ * than 2 samples of a time base, indexed samples). What is read is less
+ * where the format allows (range.c and README.md, "Reading a time range"):
+ * a MAT-file (v4, v5, v7 compressed, v7.3 as matio reads it) is read by
+ * rows: the time base is built over the whole file (a time vector read
+ * whole and regularised as ingest_load regularises it), then only the rows
+ * of the range of every channel variable are read, so memory is the time
+ * vector plus the range, not the record. Read whole and then cropped (the
+ * same result, the whole file's memory): CSV and text, standard input,
+ * v7.3 files of the HDF5 reader (h5py, hdf5storage), `[recording] files`
+ * and channels with `file =`, time bases that the regularising changes
+ * (gaps filled, jitter kept), and files with errors.
+ */
 shimmy_status ingest_load_range(const char *rec_path, const char *gear_path, double from_s,
                                 double to_s, ingest_gear *gear, ingest_recording *rec,
                                 char *err, size_t errlen);
@@ -45,9 +61,15 @@ typedef struct ingest_span {
 /*
  * The span of the recording that ingest_load(rec_path, gear_path) would
  * load, in the times ingest_load gives them (the gear file's time channel
- * or rate applied). Reads as little of the file as its format allows
- * (where it cannot, it loads the recording and releases it). Errors are
- * those of ingest_load.
+ * or rate applied, explicit times regularised): that of its time base with
+ * the most samples (the first of equals), exactly as computed from the
+ * loaded recording (t_last_s = t0 + (n - 1) / rate for a uniform base, the
+ * last time for kept explicit times, n - 1 for indexed samples). For a
+ * MAT-file read by rows (ingest_load_range) only the time vector and 2 rows
+ * of every channel are read (the gear file is applied to those, so a
+ * channel it names and the file lacks fails as in ingest_load); other files
+ * are loaded and released. Errors are those of ingest_load, and "no
+ * samples" for a recording without time bases.
  */
 shimmy_status ingest_probe_span(const char *rec_path, const char *gear_path, ingest_span *out,
                                 char *err, size_t errlen);
