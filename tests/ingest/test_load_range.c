@@ -22,6 +22,7 @@
 #include "common/numeric.h"
 #include "ingest/range_internal.h"
 #include "ingest/survey.h"
+#include "tests/ingest/test_mat_util.h"
 #include "tests/support/test_support.h"
 
 static int same_double(double a, double b)
@@ -220,7 +221,11 @@ static int read_by_rows(const char *rec_path, const char *gear_path)
         ingest_gear_read_options(&g, &opt);
     }
     ingest_span sp;
-    assert_int_equal(ingest_probe_span(rec_path, gear_path, &sp, err, sizeof err), SHIMMY_OK);
+    if (ingest_probe_span(rec_path, gear_path, &sp, err, sizeof err) != SHIMMY_OK) {
+        fprintf(stderr, "%s: %s\n", rec_path, err);
+        ingest_gear_release(&g);
+        return 0;
+    }
     double d = sp.t_last_s - sp.t_first_s;
     ingest_range_req req = {.lo = sp.t_first_s + 0.25 * d, .hi = sp.t_first_s + 0.5 * d};
     ingest_recording r;
@@ -230,6 +235,8 @@ static int read_by_rows(const char *rec_path, const char *gear_path)
     for (size_t b = 0; rows && b < r.n_timebases; b++)
         rows = r.timebases[b].t0_s >= req.lo && r.timebases[b].n > 0 &&
                r.timebases[b].n < sp.n_samples;
+    if (!rows)
+        fprintf(stderr, "%s: not read by rows\n", rec_path);
     ingest_range_req_release(&req);
     ingest_recording_release(&r);
     ingest_gear_release(&g);
@@ -341,11 +348,139 @@ static void median_interval_is_select_kth(void **state)
     assert_true(isnan(ingest_median_interval(&one, 1, &oom)) && !oom);
 }
 
+/* ------------------------------------------------ MAT layouts by rows -- */
+
+#define LN 600
+
+static double lsample(int channel, size_t i)
+{
+    return channel * 10.0 + sin(0.05 * (double)i * (channel + 1)) + 1e-3 * (double)(i % 7);
+}
+
+static matvar_t *lvec(const char *name, int channel, int row)
+{
+    double x[LN];
+    for (size_t i = 0; i < LN; i++)
+        x[i] = lsample(channel, i);
+    return row ? tmu_double(name, 1, LN, x) : tmu_double(name, LN, 1, x);
+}
+
+/* Times at 256 Hz from t0; form 1: a gap of 40 rows after row 300 (the
+ * regularising fills it); form 2: jitter of 20 % of an interval (kept). */
+static matvar_t *ltime(const char *name, double t0, int form)
+{
+    double t[LN];
+    for (size_t i = 0; i < LN; i++) {
+        t[i] = t0 + (double)(i + (form == 1 && i > 300 ? 40 : 0)) / 256.0;
+        if (form == 2)
+            t[i] += (i % 3 == 1 ? 0.2 : 0.0) / 256.0;
+    }
+    return tmu_double(name, LN, 1, t);
+}
+
+static matvar_t *lscalar(const char *name, double x)
+{
+    return tmu_double(name, 1, 1, &x);
+}
+
+/* Writes vars (freed) as v5 (numeric variables compressed or not) or v7.3.
+ * (matio 1.5 writes compressed cells and char matrices that its own reader
+ * and ingest_mat_check refuse: those stay uncompressed.) */
+static void lwrite(const char *path, int version, int compress, matvar_t **vars, size_t n)
+{
+    mat_t *mat = Mat_CreateVer(path, NULL, version == 73 ? MAT_FT_MAT73 : MAT_FT_MAT5);
+    assert_non_null(mat);
+    for (size_t i = 0; i < n; i++) {
+        assert_non_null(vars[i]);
+        int z = compress && vars[i]->class_type != MAT_C_CELL &&
+                vars[i]->class_type != MAT_C_CHAR;
+        assert_int_equal(Mat_VarWrite(mat, vars[i], z ? MAT_COMPRESSION_ZLIB
+                                                      : MAT_COMPRESSION_NONE),
+                         0);
+        Mat_VarFree(vars[i]);
+    }
+    assert_int_equal(Mat_Close(mat), 0);
+}
+
+/* Every layout of mat_reader.c's rules that holds channel vectors or
+ * matrices, as v5, v7 (compressed) and v7.3: by range equal to the whole
+ * load cropped, and read by rows; a time vector with a gap or with jitter
+ * (which the regularising changes) too, read whole. */
+static void mat_layouts_by_rows(void **state)
+{
+    (void)state;
+    char *dir = test_support_tmpdir();
+    int bad = 0;
+    static const int forms[][2] = {{5, 0}, {5, 1}, {73, 0}};
+    for (size_t f = 0; f < sizeof forms / sizeof forms[0]; f++) {
+        int ver = forms[f][0], z = forms[f][1];
+        char path[1024];
+        /* A: vectors, a time vector, int16 and single channels, a units struct */
+        short cnt[LN];
+        float psi[LN];
+        for (size_t i = 0; i < LN; i++) {
+            cnt[i] = (short)(i * 37 % 2000 - 1000);
+            psi[i] = (float)lsample(5, i);
+        }
+        const char *uf[] = {"ACC", "PSI"};
+        matvar_t *uv[] = {tmu_char(NULL, "g"), tmu_char(NULL, "rad")};
+        matvar_t *a[] = {ltime("time", 2.0, 0), lvec("ACC", 0, 0),
+                         tmu_typed("PSI", MAT_C_SINGLE, MAT_T_SINGLE, 1, LN, psi),
+                         tmu_typed("CNT", MAT_C_INT16, MAT_T_INT16, LN, 1, cnt),
+                         tmu_struct("units", uf, uv, 2), tmu_char("source", "test")};
+        snprintf(path, sizeof path, "%s/a%d%d.mat", dir, ver, z);
+        lwrite(path, ver, z, a, 6);
+        bad += check_file(path, NULL);
+        bad += !read_by_rows(path, NULL);
+        /* B: samples x channels with names; C: channels x samples with labels
+         * and a rate; D: no names, the time's length */
+        double m[3 * LN], mr[3 * LN];
+        for (size_t i = 0; i < LN; i++)
+            for (int c = 0; c < 3; c++) {
+                m[i + (size_t)c * LN] = lsample(c, i);
+                mr[(size_t)c + 3 * i] = lsample(c + 3, i);
+            }
+        const char *names[] = {"X", "Y Z", "W"}, *units[] = {"g", "m/s^2", "rpm"};
+        matvar_t *b[] = {ltime("t", -1.0, 0), tmu_double("data", LN, 3, m),
+                         tmu_cellstr("names", names, 3), tmu_cellstr("units", units, 3)};
+        snprintf(path, sizeof path, "%s/b%d%d.mat", dir, ver, z);
+        lwrite(path, ver, z, b, 4);
+        bad += check_file(path, NULL) + !read_by_rows(path, NULL);
+        const char *labels[] = {"P1", "P22", "P333"};
+        matvar_t *c[] = {tmu_double("X", 3, LN, mr), tmu_charmat("labels", labels, 3),
+                         lscalar("fs", 1000.0), lscalar("t0", -0.5)};
+        snprintf(path, sizeof path, "%s/c%d%d.mat", dir, ver, z);
+        lwrite(path, ver, z, c, 4);
+        bad += check_file(path, NULL) + !read_by_rows(path, NULL);
+        matvar_t *d[] = {tmu_double("M", LN, 3, m), ltime("time", 0.0, 0)};
+        snprintf(path, sizeof path, "%s/d%d%d.mat", dir, ver, z);
+        lwrite(path, ver, z, d, 2);
+        bad += check_file(path, NULL) + !read_by_rows(path, NULL);
+        /* E: one struct per channel (fields read whole, windows copied) */
+        const char *ef[] = {"data", "fs", "unit"};
+        matvar_t *ev[] = {lvec("data", 1, 0), lscalar("fs", 200.0), tmu_char("unit", "g")};
+        matvar_t *e[] = {tmu_struct("acc", ef, ev, 3), lvec("OTHER", 2, 1), lscalar("fs", 200.0)};
+        snprintf(path, sizeof path, "%s/e%d%d.mat", dir, ver, z);
+        lwrite(path, ver, z, e, 3);
+        bad += check_file(path, NULL) + !read_by_rows(path, NULL);
+        /* F, G: a gap, jitter: read whole, the same */
+        for (int form = 1; form <= 2; form++) {
+            matvar_t *g[] = {ltime("time", 5.0, form), lvec("A", 0, 0), lvec("B", 1, 1)};
+            snprintf(path, sizeof path, "%s/g%d%d%d.mat", dir, form, ver, z);
+            lwrite(path, ver, z, g, 3);
+            bad += check_file(path, NULL);
+        }
+    }
+    test_support_rmtree(dir);
+    assert_int_equal(bad, 0);
+}
+
 int test_ingest_load_range(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(median_interval_is_select_kth),
         cmocka_unit_test(flight_recordings),
+        cmocka_unit_test(mat_layouts_by_rows),
         cmocka_unit_test(real_mat_files),
         cmocka_unit_test(real_csv_files),
     };
