@@ -5,6 +5,7 @@
  * of each with /usr/bin/time -v:
  *
  *   bench_range_read REC GEAR|- whole|probe|range|crop [FROM_S:TO_S]
+ *   bench_range_read REC - v73 OUT.mat    (writes REC as MAT v7.3)
  *
  * range: ingest_load_range; crop: ingest_load then ingest_recording_crop
  * (what the range reading must equal). Prints the samples and channels
@@ -22,6 +23,18 @@ int main(int argc, char **argv);
 int main(int argc, char **argv)
 {
     const char *mode = argc >= 4 ? argv[3] : "";
+    if (argc == 5 && strcmp(mode, "v73") == 0) {
+        char e[SHIMMY_ERRLEN];
+        ingest_recording r;
+        ingest_recording_init(&r);
+        shimmy_status s = ingest_read(argv[1], NULL, &r, e, sizeof e);
+        if (s == SHIMMY_OK)
+            s = ingest_write_mat(&r, argv[4], INGEST_FORMAT_MAT_V73, e, sizeof e);
+        ingest_recording_release(&r);
+        if (s != SHIMMY_OK)
+            fprintf(stderr, "bench_range_read: %s\n", e);
+        return s == SHIMMY_OK ? 0 : 1;
+    }
     int ranged = strcmp(mode, "range") == 0 || strcmp(mode, "crop") == 0;
     if (argc != 4 + ranged ||
         (!ranged && strcmp(mode, "whole") != 0 && strcmp(mode, "probe") != 0)) {
