@@ -207,6 +207,8 @@ static shimmy_status get_base_range(ingest_mat_reader *r, const ingest_mat_base_
         double *t = NULL;
         size_t nt = 0;
         st = ingest_mat_take_doubles(q->time, &t, &nt, r->path, r->err, r->errlen);
+        if (st == SHIMMY_ERR_NOMEM)
+            return st;
         if (st != SHIMMY_OK)
             return fall_back(r, "the time vector is not numeric");
         for (size_t i = 0; i < nt; i++)
@@ -224,7 +226,11 @@ static shimmy_status get_base_range(ingest_mat_reader *r, const ingest_mat_base_
                                            rate > 0.0 ? q->rate_source : "index", NULL,
                                            r->err, r->errlen);
     }
-    if (st != SHIMMY_OK || tmp.notes_lost) {
+    if (st == SHIMMY_ERR_NOMEM || (st == SHIMMY_OK && tmp.notes_lost)) {
+        ingest_recording_release(&tmp);
+        return ingest_mat_nomem(r); /* not the whole reading: it needs more */
+    }
+    if (st != SHIMMY_OK) {
         ingest_recording_release(&tmp);
         return fall_back(r, "regularising fails");
     }
@@ -437,7 +443,7 @@ static shimmy_status range_channel(ingest_mat_reader *r, const char *name, const
                          r->path, name);
     if (st != SHIMMY_OK) {
         free(x);
-        return fall_back(r, "a channel cannot be read by rows");
+        return st == SHIMMY_ERR_NOMEM ? st : fall_back(r, "a channel cannot be read by rows");
     }
     return add_on_base(r, name, unit, x, q, base);
 }

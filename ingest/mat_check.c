@@ -27,11 +27,14 @@
 #include "ingest/mat_internal.h"
 
 #include <errno.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <time.h>
 #include <zlib.h>
 
 /* v5 element types (MAT-File Format, table 1-1). */
@@ -700,8 +703,133 @@ static shimmy_status check_v4(chk *c, FILE *fp, uint64_t size, int swap,
 
 /* ---------------------------------------------------------- entry -- */
 
+/* ------------------------------------------------- checked files -- */
+
+/*
+ * A compressed v5 file that passed the check is not checked again while it
+ * is the same file: a segmented analysis reads a long recording once per
+ * segment, and the check of a compressed file inflates every variable
+ * (5 s for the one-hour benchmark record). The same file: device, inode, size, modification and
+ * status-change times, and only a file whose status changed at least
+ * CHECKED_AGE_S before it was checked is kept. The status-change time
+ * cannot be set back (the kernel sets it to the present on every change of
+ * the file, including a changed modification time), and a file changed
+ * after being kept gets one at least CHECKED_AGE_S later: never the same,
+ * though file times have only the kernel tick's resolution (a file
+ * rewritten within a tick keeps its times, which is why a fresh file is
+ * not kept).
+ */
+#define CHECKED_FILES 4
+#define CHECKED_AGE_S 2
+
+typedef struct checked_file {
+    int used;
+    dev_t dev;
+    ino_t ino;
+    off_t size;
+    struct timespec mtime, ctime;
+    ingest_mat_info info; /* opaque owned */
+} checked_file;
+
+static checked_file checked[CHECKED_FILES];
+static size_t checked_next, checked_hits;
+static pthread_mutex_t checked_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static int same_time(const struct timespec *a, const struct timespec *b)
+{
+    return a->tv_sec == b->tv_sec && a->tv_nsec == b->tv_nsec;
+}
+
+static int same_file(const checked_file *k, const struct stat *sb)
+{
+    return k->used && k->dev == sb->st_dev && k->ino == sb->st_ino &&
+           k->size == sb->st_size && same_time(&k->mtime, &sb->st_mtim) &&
+           same_time(&k->ctime, &sb->st_ctim);
+}
+
+/* A copy of from into dst (opaque list duplicated); -1 out of memory. */
+static int copy_info(ingest_mat_info *dst, const ingest_mat_info *from)
+{
+    *dst = *from;
+    dst->opaque = NULL;
+    if (from->n_opaque == 0)
+        return 0;
+    dst->opaque = malloc(from->n_opaque * sizeof *dst->opaque);
+    if (dst->opaque == NULL) {
+        dst->n_opaque = 0;
+        return -1;
+    }
+    memcpy(dst->opaque, from->opaque, from->n_opaque * sizeof *dst->opaque);
+    return 0;
+}
+
+/* 1 (info filled) when path is a file kept as checked. */
+static int checked_before(const char *path, const struct stat *sb, ingest_mat_info *info)
+{
+    int hit = 0;
+    pthread_mutex_lock(&checked_lock);
+    for (size_t i = 0; i < CHECKED_FILES && !hit; i++)
+        if (same_file(&checked[i], sb))
+            hit = copy_info(info, &checked[i].info) == 0;
+    checked_hits += (size_t)hit;
+    pthread_mutex_unlock(&checked_lock);
+    (void)path;
+    return hit;
+}
+
+/* Keeps a file that passed the check, when it is old enough and did not
+ * change while it was checked (before: its status then). */
+static void keep_checked(const char *path, const struct stat *before, time_t started,
+                         const ingest_mat_info *info)
+{
+    struct stat sb;
+    if (info->format != INGEST_FORMAT_MAT_V5 || !info->compressed)
+        return; /* the check of the others is a walk of their structure */
+    if (stat(path, &sb) != 0 || sb.st_dev != before->st_dev || sb.st_ino != before->st_ino ||
+        sb.st_size != before->st_size || !same_time(&sb.st_mtim, &before->st_mtim) ||
+        !same_time(&sb.st_ctim, &before->st_ctim) ||
+        !(sb.st_ctim.tv_sec + CHECKED_AGE_S <= started))
+        return;
+    checked_file k = {.used = 1, .dev = sb.st_dev, .ino = sb.st_ino, .size = sb.st_size,
+                      .mtime = sb.st_mtim, .ctime = sb.st_ctim};
+    if (copy_info(&k.info, info) != 0)
+        return;
+    pthread_mutex_lock(&checked_lock);
+    checked_file *slot = &checked[checked_next];
+    checked_next = (checked_next + 1) % CHECKED_FILES;
+    free(slot->info.opaque);
+    *slot = k;
+    pthread_mutex_unlock(&checked_lock);
+}
+
+static shimmy_status check_file(const char *path, ingest_mat_info *info, char *err,
+                                size_t errlen);
+
+size_t ingest_mat_check_hits(void)
+{
+    pthread_mutex_lock(&checked_lock);
+    size_t n = checked_hits;
+    pthread_mutex_unlock(&checked_lock);
+    return n;
+}
+
 shimmy_status ingest_mat_check(const char *path, ingest_mat_info *info, char *err,
                                size_t errlen)
+{
+    memset(info, 0, sizeof *info);
+    struct stat sb;
+    time_t started = time(NULL);
+    int known = stat(path, &sb) == 0 && S_ISREG(sb.st_mode);
+    if (known && checked_before(path, &sb, info))
+        return SHIMMY_OK;
+    shimmy_status st = check_file(path, info, err, errlen);
+    if (st == SHIMMY_OK && known)
+        keep_checked(path, &sb, started, info);
+    return st;
+}
+
+static shimmy_status check_file(const char *path, ingest_mat_info *info, char *err,
+                                size_t errlen)
 {
     memset(info, 0, sizeof *info);
     chk c = {.path = path, .err = err, .errlen = errlen, .info = info};

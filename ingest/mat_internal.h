@@ -54,6 +54,14 @@ void ingest_mat_info_release(ingest_mat_info *info);
 shimmy_status ingest_mat_check(const char *path, ingest_mat_info *info, char *err,
                                size_t errlen);
 
+/* A compressed v5 file that passed the check is kept as checked (its info
+ * with it; the last 4 such files) and not checked again while it is the
+ * same file (device, inode, size, modification and status-change times;
+ * only a file whose status changed at least 2 s before its check is kept:
+ * file times have the kernel tick's resolution). The number of checks so
+ * answered, for the tests. */
+size_t ingest_mat_check_hits(void);
+
 /* ----------------------------------------------------- mat_hdf5.c -- */
 
 /*

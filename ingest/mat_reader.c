@@ -395,11 +395,13 @@ shimmy_status ingest_read_mat_range(const char *path, const ingest_read_options 
 {
     char scratch[SHIMMY_ERRLEN];
     shimmy_status st = read_mat(path, opt, req, rec, scratch, sizeof scratch);
+    if (st == SHIMMY_ERR_NOMEM) {
+        /* the whole reading needs more: out of memory is the answer */
+        ingest_range_req_release(req);
+        return shimmy_errf(err, errlen, st, "%s", scratch);
+    }
     if (st != SHIMMY_OK) {
-        /* whatever failed, the whole reading says it (or succeeds) */
-        (void)err;
-        (void)errlen;
-        req->fallback = 1;
+        /* whatever else failed, the whole reading says it (or succeeds) */
         ingest_recording_release(rec);
         ingest_range_req_release(req);
         req->fallback = 1;

@@ -90,19 +90,20 @@ shimmy_status ingest_read_range(const char *path, const ingest_read_options *opt
         return st;
     /* ingest_read's steps after the reader: the bases were regularised by
      * the reader (their notes follow the reader's here, as there) */
-    for (size_t i = 0; i < req->n_notes; i++) {
+    for (size_t i = 0; i < req->n_notes; i++)
         ingest_recording_note(rec, "%s", req->notes[i]);
-    }
     char scratch[SHIMMY_ERRLEN];
     st = ingest_recording_regularise(rec, scratch, sizeof scratch); /* no explicit times left */
     if (st == SHIMMY_OK)
         st = ingest_check_time_unit(rec, scratch, sizeof scratch);
-    if (st != SHIMMY_OK || rec->notes_lost) {
+    if (st == SHIMMY_ERR_NOMEM || (st == SHIMMY_OK && rec->notes_lost)) {
+        ingest_recording_release(rec);
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s: out of memory", path);
+    }
+    if (st != SHIMMY_OK) {
         ingest_recording_release(rec);
         ingest_range_req_release(req);
         req->fallback = 1;
     }
-    (void)err;
-    (void)errlen;
     return SHIMMY_OK;
 }

@@ -49,8 +49,9 @@ void ingest_range_req_release(ingest_range_req *q);
  * (req->probe: the time bases), then the steps of ingest_read after a
  * reader, with the regularising notes in their place. SHIMMY_OK with
  * req->fallback = 1 (rec empty, err untouched) when the file cannot be
- * read by range; errors otherwise are out of memory only (any error of the
- * file itself falls back, so the whole reading reports it).
+ * read by range; the only error is SHIMMY_ERR_NOMEM (the whole reading
+ * would need more; any error of the file itself falls back, so that the
+ * whole reading reports it).
  */
 shimmy_status ingest_read_range(const char *path, const ingest_read_options *opt,
                                 ingest_range_req *req, ingest_recording *rec, char *err,

@@ -75,14 +75,19 @@ static shimmy_status load_by_range(const char *rec_path, const char *gear_path,
     if (gear_path != NULL) {
         /* what it finds wrong the whole reading finds too: it says so */
         char scratch[SHIMMY_ERRLEN];
-        if (ingest_gear_apply(gear, rec, scratch, sizeof scratch) != SHIMMY_OK) {
+        st = ingest_gear_apply(gear, rec, scratch, sizeof scratch);
+        if (st == SHIMMY_ERR_NOMEM) {
+            ingest_recording_release(rec);
+            return shimmy_errf(err, errlen, st, "%s", scratch);
+        }
+        if (st != SHIMMY_OK) {
             ingest_recording_release(rec);
             return SHIMMY_OK;
         }
     }
     if (rec->notes_lost) {
         ingest_recording_release(rec);
-        return SHIMMY_OK;
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     }
     *done = 1;
     return SHIMMY_OK;

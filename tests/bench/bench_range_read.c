@@ -5,8 +5,12 @@
  * of each with /usr/bin/time -v:
  *
  *   bench_range_read REC GEAR|- whole|probe|range|crop [FROM_S:TO_S]
+ *   bench_range_read REC GEAR|- segments SEG_S
  *   bench_range_read REC - v73 OUT.mat    (writes REC as MAT v7.3)
  *
+ * segments: what a segmented analysis reads, in one process: the probe,
+ * then every SEG_S-long range of the span in turn (each released before
+ * the next).
  * range: ingest_load_range; crop: ingest_load then ingest_recording_crop
  * (what the range reading must equal). Prints the samples and channels
  * loaded and a checksum of the samples (their sum in order), so that a
@@ -34,6 +38,35 @@ int main(int argc, char **argv)
         if (s != SHIMMY_OK)
             fprintf(stderr, "bench_range_read: %s\n", e);
         return s == SHIMMY_OK ? 0 : 1;
+    }
+    if (argc == 5 && strcmp(mode, "segments") == 0) {
+        const char *gp = strcmp(argv[2], "-") == 0 ? NULL : argv[2];
+        char e[SHIMMY_ERRLEN];
+        double seg = strtod(argv[4], NULL);
+        ingest_span sp;
+        if (!(seg > 0) || ingest_probe_span(argv[1], gp, &sp, e, sizeof e) != SHIMMY_OK) {
+            fprintf(stderr, "bench_range_read: %s\n", seg > 0 ? e : "SEG_S must be > 0");
+            return 1;
+        }
+        size_t n = 0, samples = 0;
+        for (double a = sp.t_first_s; a < sp.t_last_s; a += seg, n++) {
+            ingest_gear g;
+            ingest_recording r;
+            ingest_gear_init(&g);
+            ingest_recording_init(&r);
+            double b = a + seg < sp.t_last_s ? a + seg : sp.t_last_s;
+            shimmy_status s = ingest_load_range(argv[1], gp, a, b, &g, &r, e, sizeof e);
+            for (size_t c = 0; s == SHIMMY_OK && c < r.n_channels; c++)
+                samples += ingest_channel_length(&r, &r.channels[c]);
+            ingest_recording_release(&r);
+            ingest_gear_release(&g);
+            if (s != SHIMMY_OK) {
+                fprintf(stderr, "bench_range_read: %.9g to %.9g s: %s\n", a, b, e);
+                return 1;
+            }
+        }
+        printf("segments: %zu of %g s, %zu samples\n", n, seg, samples);
+        return 0;
     }
     int ranged = strcmp(mode, "range") == 0 || strcmp(mode, "crop") == 0;
     if (argc != 4 + ranged ||

@@ -7,7 +7,9 @@
 # under /usr/bin/time -v (peak resident set, wall and CPU time). The range
 # reading keeps the time base (the time vector is read whole, 59 MB, to be
 # regularised as the whole load regularises it) and the range's rows of
-# every channel, so its peak is the time base's, not the record's. The same
+# every channel, so its peak is the time base's, not the record's; and the
+# reading of a segmented analysis in one process (the probe, then the 30
+# ranges of 120 s in turn). The same
 # record as MAT v7.3 (written once by bench_range_read's v73 mode) and as
 # v7 compressed (once, by SciPy's savemat when PYTHON has it) is measured
 # the same way. Fails when a range's checksum differs from the whole load
@@ -68,6 +70,7 @@ for f in "$rec" "$v73" "$v7"; do
     run "$k range $range s" "$f" "$gear" range "$range"
     run "$k whole" "$f" "$gear" whole
     run "$k whole, cropped to $range s" "$f" "$gear" crop "$range"
+    run "$k probe + 30 ranges of 120 s" "$f" "$gear" segments 120
     sed 's/^/      /' "$dir/range_read_$k probe.out"
     got=$(sed -n 's/^loaded: //p' "$dir/range_read_$k range $range s.out")
     want=$(sed -n 's/^loaded: //p' "$dir/range_read_$k whole, cropped to $range s.out")

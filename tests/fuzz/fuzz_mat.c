@@ -2,7 +2,7 @@
  * v5/v7 and v7.3), the listing of `shimmy info` (ingest_mat_list), and the
  * range reading (ingest_load_range, which reads by rows, and
  * ingest_probe_span) against the whole load cropped: a different status,
- * message, time base or sample aborts. */
+ * message (but for out of memory), time base or sample aborts. */
 #include "tests/fuzz/fuzz_common.h"
 
 #include <math.h>
@@ -35,7 +35,10 @@ static void check_range(const char *path, const uint8_t *data, size_t size)
     if (s1 == SHIMMY_OK)
         s1 = ingest_recording_crop(&r1, from, to, e1, sizeof e1);
     shimmy_status s2 = ingest_load_range(path, NULL, from, to, &g2, &r2, e2, sizeof e2);
-    int same = s1 == s2 && (s1 != SHIMMY_OK ? strcmp(e1, e2) == 0
+    /* out of memory (a claimed size beyond the allocator's limit) may be met
+     * at another allocation by rows than whole: the status must agree */
+    int same = s1 == s2 && (s1 == SHIMMY_ERR_NOMEM ? 1
+                            : s1 != SHIMMY_OK      ? strcmp(e1, e2) == 0
                                             : r1.n_timebases == r2.n_timebases &&
                                                   r1.n_channels == r2.n_channels &&
                                                   r1.n_notes == r2.n_notes);

@@ -18,8 +18,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "common/numeric.h"
+#include "ingest/mat_internal.h"
 #include "ingest/range_internal.h"
 #include "ingest/survey.h"
 #include "tests/ingest/test_mat_util.h"
@@ -475,12 +477,57 @@ static void mat_layouts_by_rows(void **state)
     assert_int_equal(bad, 0);
 }
 
+/* The check of a compressed file is kept while the file is the same: a
+ * second reading of an unchanged file is answered from it (and reads the
+ * same), a file changed in place (one byte of its compressed data, same
+ * size) is checked again and refused; a fresh file is not kept. */
+static void compressed_check_kept_while_unchanged(void **state)
+{
+    (void)state;
+    char *dir = test_support_tmpdir();
+    char path[1024], err[SHIMMY_ERRLEN];
+    snprintf(path, sizeof path, "%s/z.mat", dir);
+    matvar_t *v[] = {ltime("time", 0.0, 0), lvec("A", 0, 0), lvec("B", 1, 0)};
+    lwrite(path, 5, 1, v, 3);
+    ingest_recording r;
+    ingest_recording_init(&r);
+    size_t h0 = ingest_mat_check_hits();
+    assert_int_equal(ingest_read(path, NULL, &r, err, sizeof err), SHIMMY_OK);
+    ingest_recording_release(&r);
+    assert_int_equal(ingest_read(path, NULL, &r, err, sizeof err), SHIMMY_OK);
+    ingest_recording_release(&r);
+    assert_true(ingest_mat_check_hits() == h0); /* fresh: checked each time */
+    sleep(3);
+    assert_int_equal(ingest_read(path, NULL, &r, err, sizeof err), SHIMMY_OK); /* kept */
+    ingest_recording_release(&r);
+    assert_int_equal(check_file(path, NULL), 0); /* answered from it, the same */
+    assert_true(ingest_mat_check_hits() > h0);
+    /* one byte of the last variable's compressed data, in place */
+    long size = tmu_file_size(path);
+    FILE *fp = fopen(path, "r+b");
+    assert_non_null(fp);
+    assert_int_equal(fseek(fp, size - 40, SEEK_SET), 0);
+    int c = fgetc(fp);
+    assert_int_equal(fseek(fp, size - 40, SEEK_SET), 0);
+    fputc(c ^ 0x5a, fp);
+    assert_int_equal(fclose(fp), 0);
+    assert_true(tmu_file_size(path) == size);
+    size_t h1 = ingest_mat_check_hits();
+    shimmy_status st = ingest_read(path, NULL, &r, err, sizeof err);
+    ingest_recording_release(&r);
+    assert_int_equal(st, SHIMMY_ERR_FORMAT);
+    assert_non_null(strstr(err, "compressed"));
+    assert_true(ingest_mat_check_hits() == h1);
+    test_support_rmtree(dir);
+}
+
 int test_ingest_load_range(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(median_interval_is_select_kth),
         cmocka_unit_test(flight_recordings),
         cmocka_unit_test(mat_layouts_by_rows),
+        cmocka_unit_test(compressed_check_kept_while_unchanged),
         cmocka_unit_test(real_mat_files),
         cmocka_unit_test(real_csv_files),
     };
