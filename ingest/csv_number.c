@@ -3,6 +3,7 @@
  * write; missing-value tokens; UTF-8 validation of text cells. */
 #include "ingest/csv_internal.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -23,6 +24,46 @@ static int is_digit(char c)
 {
     return c >= '0' && c <= '9';
 }
+
+/*
+ * The round-trip exports (NumPy, pandas, MATLAB's %.17g: 16-17 significant
+ * digits) miss the exact path above, whose mantissa must stay below 2^53,
+ * and strtod's multi-precision path cost a third of a CSV read. With the
+ * x87 extended format (64-bit significand) they are converted exactly in
+ * most cases: a mantissa below 2^64 and 10^k for k <= 27 (5^27 < 2^64) are
+ * exact there, so q = m / 10^k (or m * 10^k) is the exact quotient rounded
+ * once, within half a unit of its last (64th) bit. Rounding q to double
+ * rounds a second time, which can differ from rounding the exact value only
+ * when a double midpoint (the low 11 of the 64 bits = 0x400) lies between
+ * them: when q's low 11 bits are 2 or more units away from 0x400 the
+ * exact value is on q's side and (double)q is the correctly rounded result,
+ * bit for bit strtod's. The rest (about 3 in 2048) go to strtod. Every
+ * q here is a normal double (1e-27 <= |q| < 2^64 1e27).
+ */
+#if defined(__x86_64__) && LDBL_MANT_DIG == 64
+#define EXTENDED_PATH 1
+#define EXTENDED_MAX_EXP 27
+static const long double pow10_extended[EXTENDED_MAX_EXP + 1] = {
+    1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L,  1e7L,  1e8L,  1e9L,
+    1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L,
+    1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
+
+/* m 10^e10 for m > 0, |e10| <= 27, into *out; 0 when too near a midpoint. */
+static int extended_path(uint64_t m, int e10, double *out)
+{
+    long double q = e10 < 0 ? (long double)m / pow10_extended[-e10]
+                            : (long double)m * pow10_extended[e10];
+    uint64_t significand; /* the x87 format: the 64-bit significand first */
+    memcpy(&significand, &q, sizeof significand);
+    unsigned low = (unsigned)(significand & 0x7FF);
+    if (low >= 0x3FF && low <= 0x401)
+        return 0;
+    *out = (double)q;
+    return 1;
+}
+#else
+#define EXTENDED_PATH 0
+#endif
 
 /* "inf" or "infinity" (any case) after an optional sign already skipped. */
 static int is_infinity_word(const char *p, size_t n)
@@ -132,6 +173,14 @@ int ingest_csv_parse_number(const char *s, size_t n, int decimal_comma, double *
         *out = negative ? -v : v;
         return 1;
     }
+#if EXTENDED_PATH
+    if (exp10 >= -EXTENDED_MAX_EXP && exp10 <= EXTENDED_MAX_EXP &&
+        extended_path(mantissa, (int)exp10, out)) {
+        if (negative)
+            *out = -*out;
+        return 1;
+    }
+#endif
     return slow_path(s, n, decimal_comma, out);
 }
 

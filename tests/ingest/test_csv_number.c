@@ -168,6 +168,32 @@ static void millions_of_logger_numbers_match_strtod(void **state)
     assert_int_equal(checked, 3000000);
 }
 
+/* The extended-precision path's hard cases (csv_number.c): decimals within
+ * 10^-19 of the midpoint between two neighbouring doubles, printed with
+ * 17-20 significant digits (just below, at and above the midpoint as far as
+ * the digits go), where rounding twice would differ from rounding once; and
+ * the neighbours themselves. 600 000 strings, each bit-identical to strtod. */
+static void near_midpoints_match_strtod(void **state)
+{
+    (void)state;
+    static const char *const formats[] = {"%.16e", "%.17e", "%.18e", "%.19e"};
+    char text[128];
+    for (int i = 0; i < 100000; i++) {
+        double u = (double)(next_u64() >> 11) / 9007199254740992.0;
+        double d = (u + 0.5) * pow(10.0, (double)below(40) - 20.0);
+        double up = nextafter(d, INFINITY);
+        long double mid = ((long double)d + (long double)up) / 2.0L;
+        snprintf(text, sizeof text, "%.18Le", mid);
+        check_same_as_strtod(text);
+        snprintf(text, sizeof text, "%.19Le", mid);
+        check_same_as_strtod(text);
+        for (size_t f = 0; f < sizeof formats / sizeof formats[0]; f++) {
+            snprintf(text, sizeof text, formats[f], i % 2 ? d : up);
+            check_same_as_strtod(text);
+        }
+    }
+}
+
 /* Random digit strings: 1-25 digits, a point anywhere or none, leading zeros,
  * trailing zeros, exponents from -350 to 350: crosses every boundary of the
  * fast path (19 digits, 2^53, |e| = 22) and the subnormal and overflow
@@ -255,6 +281,7 @@ int test_ingest_csv_number(void)
         cmocka_unit_test(random_printed_doubles_match_strtod),
         cmocka_unit_test(millions_of_logger_numbers_match_strtod),
         cmocka_unit_test(random_digit_strings_match_strtod),
+        cmocka_unit_test(near_midpoints_match_strtod),
         cmocka_unit_test(nan_tokens),
         cmocka_unit_test(utf8_check),
     };
