@@ -26,6 +26,9 @@ SAN      ?=
 PYTHON   ?= /usr/bin/python3
 
 PKGS           = fftw3 matio zlib inih plplot lapacke jansson cairo pangocairo gsl nettle
+# The plotting libraries: the test programs link them; the shimmy binary loads
+# them with its plotting module (cli/plot_module.c, $(PLOT_MODULE)).
+PLOT_PKGS      = plplot cairo pangocairo
 CSV_CFLAGS    ?=
 CSV_LIBS      ?= -lcsv
 UDUNITS_CFLAGS ?=
@@ -44,16 +47,20 @@ HDF5_LIBDIR := $(patsubst -L%,%,$(filter -L%,$(shell pkg-config --libs matio 2>/
 MAT_ARCHIVES = $(MAT_LIBDIR)/libmatio.a $(firstword $(HDF5_LIBDIR) $(MAT_LIBDIR))/libhdf5.a
 MAT_STATIC ?= $(if $(filter 2,$(words $(wildcard $(MAT_ARCHIVES)))),yes,no)
 ifeq ($(MAT_STATIC),yes)
-PKG_LIBS   := $(shell pkg-config --libs $(filter-out matio,$(PKGS)) 2>/dev/null) \
-              $(MAT_ARCHIVES) -lsz -lz -ldl -lm
+MAT_LIBS   := $(MAT_ARCHIVES) -lsz -lz -ldl -lm
 else
-PKG_LIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null)
+MAT_LIBS   := $(shell pkg-config --libs matio 2>/dev/null)
 endif
+PKG_LIBS   := $(shell pkg-config --libs $(filter-out matio,$(PKGS)) 2>/dev/null) $(MAT_LIBS)
+CORE_PKG_LIBS := $(shell pkg-config --libs $(filter-out matio $(PLOT_PKGS),$(PKGS)) 2>/dev/null) \
+                 $(MAT_LIBS)
+PLOT_PKG_LIBS := $(shell pkg-config --libs $(PLOT_PKGS) 2>/dev/null)
 ALL_CPPFLAGS = -I. -D_DEFAULT_SOURCE $(CPPFLAGS)
 ALL_CFLAGS   = $(OPT) $(WARN) $(WERROR) $(SAN) -pthread $(PKG_CFLAGS) $(CSV_CFLAGS) \
                $(UDUNITS_CFLAGS) $(CFLAGS)
 ALL_LDFLAGS  = $(SAN) -pthread $(LDFLAGS)
 ALL_LDLIBS   = $(PKG_LIBS) $(CSV_LIBS) $(UDUNITS_LIBS) -lm $(LDLIBS)
+CORE_LDLIBS  = $(CORE_PKG_LIBS) $(CSV_LIBS) $(UDUNITS_LIBS) -ldl -lm $(LDLIBS)
 
 # Every library folder is compiled into one archive; cli/ is the command layer.
 LIB_DIRS  = common ingest dsp model identify report campaign testdata
@@ -63,6 +70,14 @@ LIB_OBJS  = $(LIB_SRCS:%.c=$(BUILD)/obj/%.o)
 CLI_OBJS  = $(CLI_SRCS:%.c=$(BUILD)/obj/%.o)
 LIBSHIMMY = $(BUILD)/libshimmy.a
 SHIMMY    = $(BUILD)/shimmy
+# The shimmy binary = cli/ + the library without its plotting part, which is
+# the module $(PLOT_MODULE) beside it (cli/plot_module.c opens it at the first
+# figure). The test programs link $(LIBSHIMMY), plotting included.
+PLOT_SRCS   = $(filter-out report/results.c,$(wildcard report/*.c))
+PLOT_OBJS   = $(PLOT_SRCS:%.c=$(BUILD)/obj/%.o)
+CORE_OBJS   = $(filter-out $(PLOT_OBJS),$(LIB_OBJS))
+LIBCORE     = $(BUILD)/libshimmy-core.a
+PLOT_MODULE = $(BUILD)/shimmy-plot.so
 
 # One cmocka test program per folder: tests/<folder>/*.c -> build/tests/test_<folder>
 # (support/ holds helpers linked into every program).
@@ -88,7 +103,7 @@ FUZZ_PACKAGES = clang libclang-rt-14-dev
 
 .PHONY: all deps deps-browser deps-cluster deps-fuzz check check-asan check-oom check-browser \
         check-cluster demo bench fuzz fuzz-bins clean tests study FORCE print-flags-stamp
-all: $(SHIMMY)
+all: $(SHIMMY) $(PLOT_MODULE)
 
 # Rebuild everything when the flags that change the objects change. -Werror
 # changes no object, so it is left out of the stamp: `make check` (-Werror)
@@ -135,8 +150,24 @@ $(LIBSHIMMY): $(LIB_OBJS)
 	@rm -f $@
 	ar rcs $@ $^
 
-$(SHIMMY): $(CLI_OBJS) $(LIBSHIMMY)
-	$(CC) $(ALL_LDFLAGS) -o $@ $(CLI_OBJS) $(LIBSHIMMY) $(ALL_LDLIBS)
+$(LIBCORE): $(CORE_OBJS)
+	@rm -f $@
+	ar rcs $@ $^
+
+# The whole core archive, its symbols exported: the module calls back into it.
+$(SHIMMY): $(CLI_OBJS) $(LIBCORE) | $(PLOT_MODULE)
+	$(CC) $(ALL_LDFLAGS) -rdynamic -o $@ $(CLI_OBJS) -Wl,--whole-archive $(LIBCORE) \
+	  -Wl,--no-whole-archive $(CORE_LDLIBS)
+
+# report/ objects are position-independent (they also go into the module).
+# (The stamp makes a build folder from before the module recompile them.)
+$(PLOT_OBJS): ALL_CFLAGS += -fPIC
+$(PLOT_OBJS): $(BUILD)/.plot-pic
+$(BUILD)/.plot-pic:
+	@mkdir -p $(BUILD)
+	@touch $@
+$(PLOT_MODULE): $(PLOT_OBJS)
+	$(CC) $(ALL_LDFLAGS) -shared -Wl,-Bsymbolic -o $@ $(PLOT_OBJS) $(PLOT_PKG_LIBS) -lm
 
 .SECONDEXPANSION:
 # Each test file defines its groups as `int test_<name>(void)` at the start of
@@ -155,7 +186,7 @@ $(BUILD)/tests/test_%: $$(call test_objs,$$*) $(BUILD)/tests/%_main.o $(TEST_SUP
 	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIBSHIMMY) -lcmocka $(ALL_LDLIBS)
 
 # tests/cli/ tests the command layer's option parser: its objects, without main.
-$(BUILD)/tests/test_cli: $(filter-out $(BUILD)/obj/cli/main.o,$(CLI_OBJS))
+$(BUILD)/tests/test_cli: $(filter-out $(BUILD)/obj/cli/main.o $(BUILD)/obj/cli/plot_module.o,$(CLI_OBJS))
 
 # Study programs (tests/identify/study/*.c, the measurements behind
 # identify/NOTES.md): built with every `make tests` so that they keep

@@ -11,14 +11,6 @@
 
 #define NOMEM(err, errlen) shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "report: out of memory")
 
-long report_analysis_main_event(const ident_char_result *r)
-{
-    for (size_t e = 0; e < r->n_events; e++)
-        if (r->events[e].verdict == r->verdict)
-            return (long)e;
-    return -1;
-}
-
 /* The events as grey shades; labelled (in the legend) or not. */
 static report_shade *event_shades(ra_arena *a, const ident_char_result *r, size_t extra,
                                   int labelled)

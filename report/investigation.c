@@ -1,5 +1,5 @@
 /* investigation.c - the output directory of an investigation
- * (report.h, report_investigation_write) and the JSON file writer. */
+ * (report.h, report_investigation_write). */
 #include <dirent.h>
 #include <errno.h>
 #include <jansson.h>
@@ -8,28 +8,6 @@
 #include <string.h>
 
 #include "report/report.h"
-
-shimmy_status report_write_json(const struct json_t *root, const char *path, char *err,
-                                size_t errlen)
-{
-    shimmy_afile af;
-    shimmy_status st = shimmy_afile_open(&af, path, err, errlen);
-    if (st != SHIMMY_OK)
-        return st;
-    /* 15 significant digits: every measured quantity is far less precise,
-     * and 0.05 stays 0.05 for the reader. */
-    errno = 0;
-    if (json_dumpf(root, af.fp,
-                   JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(15)) != 0 ||
-        fputc('\n', af.fp) == EOF) {
-        if (errno == ENOMEM) { /* the dump's own allocation, not the file */
-            shimmy_afile_abort(&af);
-            return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-        }
-        return shimmy_afile_fail(&af, err, errlen);
-    }
-    return shimmy_afile_commit(&af, err, errlen);
-}
 
 static int is_figure_name(const char *s)
 {
