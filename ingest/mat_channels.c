@@ -199,18 +199,48 @@ static shimmy_status get_base_range(ingest_mat_reader *r, const ingest_mat_base_
     if (sp == NULL)
         return ingest_mat_nomem(r);
     req->spans = sp;
-    /* the base as the whole reading leaves it */
+    /* the base as the whole reading leaves it: kept from an earlier range
+     * reading of the file, or regularised here */
     ingest_recording tmp;
     ingest_recording_init(&tmp);
     shimmy_status st;
-    if (q->time != NULL) {
+    int lazy_time = q->time != NULL && ingest_mat_is_lazy(q->time), cached = 0, uniform = 0;
+    ingest_range_cached kept;
+    ingest_range_base whole = {0};
+    if (lazy_time && ingest_range_cache_find(&req->file, q->time_name, n, &kept)) {
+        cached = 1;
+        uniform = kept.uniform;
+        whole = kept.whole;
+        st = ingest_recording_add_timebase(&tmp, kept.tb.n, kept.tb.rate_hz, kept.tb.t0_s,
+                                           NULL, kept.tb.source, NULL, r->err, r->errlen);
+        if (st == SHIMMY_OK) {
+            ingest_timebase *tb0 = &tmp.timebases[0];
+            char *src = tb0->source;
+            *tb0 = kept.tb;
+            tb0->source = src;
+            tb0->t_s = NULL;
+        }
+        for (size_t i = 0; st == SHIMMY_OK && i < kept.n_notes; i++)
+            ingest_recording_note(&tmp, "%s", kept.notes[i]);
+        ingest_range_cached_release(&kept);
+    } else if (q->time != NULL) {
         double *t = NULL;
         size_t nt = 0;
-        st = ingest_mat_take_doubles(q->time, &t, &nt, r->path, r->err, r->errlen);
+        if (lazy_time) {
+            nt = ingest_mat_numel(q->time);
+            t = shimmy_alloc_large(nt * sizeof *t);
+            st = t == NULL ? ingest_mat_nomem(r)
+                           : ingest_mat_read_rows(r->file, q->time, 0, 1, nt, t, r->path,
+                                                  r->err, r->errlen);
+            if (st != SHIMMY_OK)
+                free(t);
+        } else {
+            st = ingest_mat_take_doubles(q->time, &t, &nt, r->path, r->err, r->errlen);
+        }
         if (st == SHIMMY_ERR_NOMEM)
             return st;
         if (st != SHIMMY_OK)
-            return fall_back(r, "the time vector is not numeric");
+            return fall_back(r, "the time vector cannot be read");
         for (size_t i = 0; i < nt; i++)
             if (!isfinite(t[i])) {
                 free(t);
@@ -235,19 +265,25 @@ static shimmy_status get_base_range(ingest_mat_reader *r, const ingest_mat_base_
         return fall_back(r, "regularising fails");
     }
     ingest_timebase *tb = &tmp.timebases[0];
-    ingest_range_base whole = {.n = tb->n, .rate_hz = tb->rate_hz, .t_first_s = NAN,
-                               .t_last_s = NAN};
-    if (tb->n > 0) {
-        whole.t_first_s = tb->t_s ? tb->t_s[0] : tb->t0_s;
-        whole.t_last_s = tb->t_s ? tb->t_s[tb->n - 1]
-                         : tb->rate_hz > 0 ? tb->t0_s + (double)(tb->n - 1) / tb->rate_hz
-                                           : (double)(tb->n - 1);
+    if (!cached) {
+        whole = (ingest_range_base){.n = tb->n, .rate_hz = tb->rate_hz, .t_first_s = NAN,
+                                    .t_last_s = NAN};
+        if (tb->n > 0) {
+            whole.t_first_s = tb->t_s ? tb->t_s[0] : tb->t0_s;
+            whole.t_last_s = tb->t_s ? tb->t_s[tb->n - 1]
+                             : tb->rate_hz > 0 ? tb->t0_s + (double)(tb->n - 1) / tb->rate_hz
+                                               : (double)(tb->n - 1);
+        }
+        /* rows of the file are samples of the base: no rows inserted, no
+         * explicit times kept, a time to crop by */
+        uniform = tb->t_s == NULL && tb->n == n && tb->rate_hz > 0.0;
+        if (lazy_time)
+            ingest_range_cache_put(&req->file, q->time_name, n, tb, uniform, &whole,
+                                   tmp.notes, tmp.n_notes);
     }
     size_t w0 = 0, w1 = n < 2 ? n : 2;
     if (!req->probe) {
-        /* rows of the file are samples of the base: no rows inserted, no
-         * explicit times kept, a time to crop by */
-        if (tb->t_s != NULL || tb->n != n || !(tb->rate_hz > 0.0)) {
+        if (!uniform) {
             ingest_recording_release(&tmp);
             return fall_back(r, "explicit times kept, gaps filled or no time");
         }

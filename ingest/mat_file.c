@@ -305,16 +305,12 @@ static shimmy_status read_numeric(mat_t *mat, matvar_t *v, const char *path, cha
 }
 
 /* A variable whose data a lazy opening leaves in the file: a real numeric
- * matrix or vector of at least 2 elements that is not the time. */
-static int lazy_candidate(const matvar_t *v, const ingest_mat_lazy *lazy)
+ * matrix or vector of at least 2 elements. */
+static int lazy_candidate(const matvar_t *v)
 {
     size_t n = ingest_mat_numel(v);
-    if (!numeric_info(v) || v->rank != 2 || n < 2 || n > INT32_MAX || v->isComplex ||
-        ingest_mat_class_data_type(v->class_type) == MAT_T_UNKNOWN)
-        return 0;
-    if (lazy->time_name != NULL)
-        return strcmp(v->name, lazy->time_name) != 0;
-    return lazy->rate_given || !ingest_mat_is_time_key(v->name);
+    return numeric_info(v) && v->rank == 2 && n >= 2 && n <= INT32_MAX && !v->isComplex &&
+           ingest_mat_class_data_type(v->class_type) != MAT_T_UNKNOWN;
 }
 
 shimmy_status ingest_mat_read_rows(ingest_mat_file *f, matvar_t *v, size_t start,
@@ -388,8 +384,8 @@ static shimmy_status read_sequential(mat_t *mat, ingest_mat_file *f, size_t *see
  * as reading by name would then find the wrong variable.
  */
 static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *seen,
-                                     int *used, const ingest_mat_lazy *lazy,
-                                     const char *path, char *err, size_t errlen)
+                                     int *used, int lazy, const char *path, char *err,
+                                     size_t errlen)
 {
     size_t cap = 0;
     *used = 0;
@@ -411,7 +407,7 @@ static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *see
         for (size_t j = 0; j < i; j++)
             repeated |= strcmp(f->vars[i]->name, f->vars[j]->name) == 0;
     }
-    if (st != SHIMMY_OK || (!big && lazy == NULL) || repeated) {
+    if (st != SHIMMY_OK || (!big && !lazy) || repeated) {
         for (size_t i = 0; i < f->n; i++)
             Mat_VarFree(f->vars[i]);
         f->n = 0;
@@ -420,7 +416,7 @@ static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *see
     *used = 1;
     for (size_t i = 0; i < f->n && st == SHIMMY_OK; i++) {
         matvar_t *v = f->vars[i];
-        if (lazy != NULL && lazy_candidate(v, lazy)) {
+        if (lazy && lazy_candidate(v)) {
             v->data = &lazy_marker; /* read later, by rows (ingest_mat_read_rows) */
             v->mem_conserve = 1;    /* Mat_VarFree leaves the marker */
             v->data_type = ingest_mat_class_data_type(v->class_type);
@@ -448,8 +444,8 @@ static shimmy_status read_by_headers(mat_t *mat, ingest_mat_file *f, size_t *see
     return st;
 }
 
-static shimmy_status file_read(const char *path, ingest_mat_file *f,
-                               const ingest_mat_lazy *lazy, char *err, size_t errlen)
+static shimmy_status file_read(const char *path, ingest_mat_file *f, int lazy, char *err,
+                               size_t errlen)
 {
     memset(f, 0, sizeof *f);
     ingest_mat_info info;
@@ -494,7 +490,7 @@ static shimmy_status file_read(const char *path, ingest_mat_file *f,
                          "%s: matio read %zu of %zu variables%s%s", path, seen, info.n_vars,
                          msg ? ": " : "", msg ? msg : "");
     }
-    if (lazy != NULL && used && st == SHIMMY_OK)
+    if (lazy && used && st == SHIMMY_OK)
         f->mat = mat; /* the lazy variables are read from it */
     else
         Mat_Close(mat);
@@ -507,12 +503,11 @@ static shimmy_status file_read(const char *path, ingest_mat_file *f,
 shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *err,
                                    size_t errlen)
 {
-    return file_read(path, f, NULL, err, errlen);
+    return file_read(path, f, 0, err, errlen);
 }
 
-shimmy_status ingest_mat_file_open_lazy(const char *path, ingest_mat_file *f,
-                                        const ingest_mat_lazy *lazy, char *err,
+shimmy_status ingest_mat_file_open_lazy(const char *path, ingest_mat_file *f, char *err,
                                         size_t errlen)
 {
-    return file_read(path, f, lazy, err, errlen);
+    return file_read(path, f, 1, err, errlen);
 }

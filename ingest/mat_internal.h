@@ -111,24 +111,16 @@ shimmy_status ingest_mat_file_read(const char *path, ingest_mat_file *f, char *e
                                    size_t errlen);
 void ingest_mat_file_release(ingest_mat_file *f);
 
-/* Which variables a lazy opening leaves in the file. */
-typedef struct ingest_mat_lazy {
-    const char *time_name; /* the gear file's time variable (read whole), or NULL */
-    int rate_given;        /* 1: the gear file gives a rate: no name is the time */
-} ingest_mat_lazy;
-
 /*
  * As ingest_mat_file_read, but the data of every top-level real numeric
- * vector or matrix of at least 2 elements that is not the time (a variable
- * named like rule 1 of mat_reader.c, or lazy->time_name) stays in the file:
- * such a variable is "lazy" (ingest_mat_is_lazy: it counts as numeric, its
- * data pointer is a marker never to be read through) and its elements are
- * read with ingest_mat_read_rows while f is open. Files matio cannot read by
+ * vector or matrix of at least 2 elements stays in the file: such a
+ * variable is "lazy" (ingest_mat_is_lazy: it counts as numeric, its data
+ * pointer is a marker never to be read through) and its elements are read
+ * with ingest_mat_read_rows while f is open. Files matio cannot read by
  * headers (repeated names, the HDF5 reader of mat_h5.c) are read whole:
  * then no variable is lazy.
  */
-shimmy_status ingest_mat_file_open_lazy(const char *path, ingest_mat_file *f,
-                                        const ingest_mat_lazy *lazy, char *err,
+shimmy_status ingest_mat_file_open_lazy(const char *path, ingest_mat_file *f, char *err,
                                         size_t errlen);
 int ingest_mat_is_lazy(const matvar_t *v);
 

@@ -335,9 +335,7 @@ static shimmy_status read_mat(const char *path, const ingest_read_options *opt,
     ingest_mat_file f;
     shimmy_status st;
     if (req != NULL) {
-        ingest_mat_lazy lazy = {.time_name = opt ? opt->time_name : NULL,
-                                .rate_given = opt != NULL && opt->rate_hz > 0.0};
-        st = ingest_mat_file_open_lazy(path, &f, &lazy, err, errlen);
+        st = ingest_mat_file_open_lazy(path, &f, err, errlen);
     } else {
         st = ingest_mat_file_read(path, &f, err, errlen);
     }

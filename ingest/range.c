@@ -4,6 +4,7 @@
 #include "ingest/range_internal.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,6 +21,126 @@ void ingest_range_req_release(ingest_range_req *q)
     q->spans = NULL;
     q->n_spans = 0;
 }
+
+/* ------------------------------------------------------ identities -- */
+
+#define FILE_AGE_S 2
+
+void ingest_range_file_identify(const char *path, ingest_range_file *id)
+{
+    memset(id, 0, sizeof *id);
+    struct stat sb;
+    time_t now = time(NULL);
+    if (stat(path, &sb) != 0 || !S_ISREG(sb.st_mode) ||
+        !(sb.st_ctim.tv_sec + FILE_AGE_S <= now))
+        return;
+    *id = (ingest_range_file){.valid = 1, .dev = sb.st_dev, .ino = sb.st_ino,
+                              .size = sb.st_size, .mtime = sb.st_mtim, .ctime = sb.st_ctim};
+}
+
+static int same_file(const ingest_range_file *a, const ingest_range_file *b)
+{
+    return a->valid && b->valid && a->dev == b->dev && a->ino == b->ino &&
+           a->size == b->size && a->mtime.tv_sec == b->mtime.tv_sec &&
+           a->mtime.tv_nsec == b->mtime.tv_nsec && a->ctime.tv_sec == b->ctime.tv_sec &&
+           a->ctime.tv_nsec == b->ctime.tv_nsec;
+}
+
+/* ---------------------------------------------------- the base cache -- */
+
+#define CACHED_BASES 8
+
+typedef struct cache_entry {
+    ingest_range_file file;
+    char *var;
+    size_t n;
+    ingest_range_cached c;
+} cache_entry;
+
+static cache_entry cache[CACHED_BASES];
+static size_t cache_next, cache_hits;
+static pthread_mutex_t cache_lock = PTHREAD_MUTEX_INITIALIZER;
+
+void ingest_range_cached_release(ingest_range_cached *c)
+{
+    free(c->tb.source);
+    for (size_t i = 0; i < c->n_notes; i++)
+        free(c->notes[i]);
+    free(c->notes);
+    memset(c, 0, sizeof *c);
+}
+
+/* A copy of c into out; -1 (out released) when out of memory. */
+static int copy_cached(ingest_range_cached *out, const ingest_timebase *tb, int uniform,
+                       const ingest_range_base *whole, char *const *notes, size_t n_notes)
+{
+    memset(out, 0, sizeof *out);
+    out->tb = *tb;
+    out->tb.t_s = NULL;
+    out->tb.source = shimmy_strdup(tb->source ? tb->source : "time");
+    out->uniform = uniform;
+    out->whole = *whole;
+    out->notes = calloc(n_notes ? n_notes : 1, sizeof *out->notes);
+    int bad = out->tb.source == NULL || out->notes == NULL;
+    for (size_t i = 0; !bad && i < n_notes; i++) {
+        out->notes[i] = shimmy_strdup(notes[i]);
+        bad = out->notes[i] == NULL;
+        out->n_notes += !bad;
+    }
+    if (bad)
+        ingest_range_cached_release(out);
+    return bad ? -1 : 0;
+}
+
+int ingest_range_cache_find(const ingest_range_file *id, const char *var, size_t n,
+                            ingest_range_cached *out)
+{
+    memset(out, 0, sizeof *out);
+    if (!id->valid || var == NULL)
+        return 0;
+    int hit = 0;
+    pthread_mutex_lock(&cache_lock);
+    for (size_t i = 0; i < CACHED_BASES && !hit; i++) {
+        cache_entry *e = &cache[i];
+        if (e->var != NULL && e->n == n && strcmp(e->var, var) == 0 && same_file(&e->file, id))
+            hit = copy_cached(out, &e->c.tb, e->c.uniform, &e->c.whole, e->c.notes,
+                              e->c.n_notes) == 0;
+    }
+    cache_hits += (size_t)hit;
+    pthread_mutex_unlock(&cache_lock);
+    return hit;
+}
+
+void ingest_range_cache_put(const ingest_range_file *id, const char *var, size_t n,
+                            const ingest_timebase *tb, int uniform,
+                            const ingest_range_base *whole, char *const *notes,
+                            size_t n_notes)
+{
+    if (!id->valid || var == NULL)
+        return;
+    cache_entry e = {.file = *id, .n = n, .var = shimmy_strdup(var)};
+    if (e.var == NULL || copy_cached(&e.c, tb, uniform, whole, notes, n_notes) != 0) {
+        free(e.var);
+        return;
+    }
+    pthread_mutex_lock(&cache_lock);
+    cache_entry *slot = &cache[cache_next];
+    cache_next = (cache_next + 1) % CACHED_BASES;
+    free(slot->var);
+    ingest_range_cached_release(&slot->c);
+    *slot = e;
+    pthread_mutex_unlock(&cache_lock);
+}
+
+size_t ingest_range_cache_hits(void)
+{
+    pthread_mutex_lock(&cache_lock);
+    size_t n = cache_hits;
+    pthread_mutex_unlock(&cache_lock);
+    return n;
+}
+
+/* --------------------------------------------------------- indices -- */
 
 static double grid_time(double t0, double rate, size_t i)
 {
@@ -85,6 +206,7 @@ shimmy_status ingest_read_range(const char *path, const ingest_read_options *opt
         req->fallback = 1;
         return SHIMMY_OK;
     }
+    ingest_range_file_identify(path, &req->file);
     shimmy_status st = ingest_read_mat_range(path, opt, req, rec, err, errlen);
     if (st != SHIMMY_OK || req->fallback)
         return st;

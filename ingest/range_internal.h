@@ -16,8 +16,28 @@
 #define SHIMMY_INGEST_RANGE_INTERNAL_H
 
 #include <stddef.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <time.h>
 
 #include "ingest/ingest.h"
+
+/* A file as the caches below know it: device, inode, size, modification
+ * and status-change times. valid only for a regular file whose status
+ * changed at least 2 s before it was looked at: the status-change time
+ * cannot be set back (the kernel sets it to the present on every change,
+ * a changed modification time included), so a file changed after that
+ * never has the same identity again, though file times have only the
+ * kernel tick's resolution. */
+typedef struct ingest_range_file {
+    int valid;
+    dev_t dev;
+    ino_t ino;
+    off_t size;
+    struct timespec mtime, ctime;
+} ingest_range_file;
+
+void ingest_range_file_identify(const char *path, ingest_range_file *id);
 
 /* A time base as the whole reading gives it (after regularising). */
 typedef struct ingest_range_base {
@@ -32,6 +52,7 @@ typedef struct ingest_range_req {
     int probe;         /* 1: only the time bases are wanted: every channel
                           keeps at most its first 2 rows (so the gear file's
                           channels can be checked), bases stay whole in spans */
+    ingest_range_file file; /* the file (set by ingest_read_range) */
     /* --- set by the reader --- */
     int fallback;      /* 1: read the file whole and crop instead */
     char **notes;      /* the notes regularising the bases gave, in base
@@ -62,6 +83,33 @@ shimmy_status ingest_read_range(const char *path, const ingest_read_options *opt
 shimmy_status ingest_read_mat_range(const char *path, const ingest_read_options *opt,
                                     ingest_range_req *req, ingest_recording *rec, char *err,
                                     size_t errlen);
+
+/*
+ * Time bases kept between range readings of the same file in a process (a
+ * segmented analysis reads one file once per segment): a time vector's
+ * base as regularised over the whole file, whether it is uniform on the
+ * file's rows (so ranges can be read by rows), its whole span and the notes
+ * regularising gave, by file identity (valid ones only), variable path and
+ * length. The last 8 are kept. ingest_range_cache_find fills out (owned:
+ * ingest_range_cached_release) and returns 1 when found; put copies.
+ */
+typedef struct ingest_range_cached {
+    ingest_timebase tb;      /* t_s NULL, source owned */
+    int uniform;
+    ingest_range_base whole;
+    char **notes;            /* owned */
+    size_t n_notes;
+} ingest_range_cached;
+
+int ingest_range_cache_find(const ingest_range_file *id, const char *var, size_t n,
+                            ingest_range_cached *out);
+void ingest_range_cache_put(const ingest_range_file *id, const char *var, size_t n,
+                            const ingest_timebase *tb, int uniform,
+                            const ingest_range_base *whole, char *const *notes,
+                            size_t n_notes);
+void ingest_range_cached_release(ingest_range_cached *c);
+/* Number of bases found by ingest_range_cache_find so far (for the tests). */
+size_t ingest_range_cache_hits(void);
 
 /* First and one-past-last sample index of a uniform base (n samples at
  * rate_hz from t0_s) with lo <= t <= hi, by ingest_recording_crop's rule

@@ -11,7 +11,8 @@
  * whole reading itself, which the other tests check against SciPy and the
  * truth files. Where the MAT reading must go by rows (the flight
  * recordings), that it did is checked too, so the range path is the one
- * compared.
+ * compared; the time bases kept between readings of one file (fresh files
+ * are not kept) are compared so as well.
  */
 #include <dirent.h>
 #include <math.h>
@@ -257,9 +258,13 @@ static void flight_recordings(void **state)
         {"testdata/flight228.csv", NULL},
     };
     int bad = 0;
+    size_t hits = ingest_range_cache_hits();
     for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++)
         bad += check_file(pairs[i][0], pairs[i][1]);
     assert_int_equal(bad, 0);
+    /* the files of the repository are old enough to be kept: the later
+     * ranges came from the kept time bases (and equalled the whole load) */
+    assert_true(ingest_range_cache_hits() > hits);
     assert_true(read_by_rows("testdata/flight228_v5.mat", "testdata/flight228_v5.gear"));
     assert_true(read_by_rows("testdata/flight228_v73.mat", "testdata/flight228_v73.gear"));
 }
