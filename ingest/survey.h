@@ -40,7 +40,9 @@ shimmy_status ingest_load(const char *rec_path, const char *gear_path, ingest_ge
  * rows: the time base is built over the whole file (a time vector read
  * whole and regularised as ingest_load regularises it), then only the rows
  * of the range of every channel variable are read, so memory is the time
- * vector plus the range, not the record. Read whole and then cropped (the
+ * vector plus the range, not the record; the regularised time base is kept
+ * for later ranges of the same unchanged file in the process (range.c), so
+ * those read their rows only. Read whole and then cropped (the
  * same result, the whole file's memory): CSV and text, standard input,
  * v7.3 files of the HDF5 reader (h5py, hdf5storage), `[recording] files`
  * and channels with `file =`, time bases that the regularising changes
