@@ -266,6 +266,21 @@ static void flight_recordings(void **state)
      * ranges came from the kept time bases (and equalled the whole load) */
     assert_true(ingest_range_cache_hits() > hits);
     assert_true(read_by_rows("testdata/flight228_v5.mat", "testdata/flight228_v5.gear"));
+    /* the gear file giving a rate instead of the time vector (which is
+     * then a channel, read by rows too) */
+    char *dir = test_support_tmpdir();
+    char gp[1024], line[512];
+    snprintf(gp, sizeof gp, "%s/rate.gear", dir);
+    FILE *in = fopen("testdata/flight228_v5.gear", "r"), *out = fopen(gp, "w");
+    assert_non_null(in);
+    assert_non_null(out);
+    while (fgets(line, sizeof line, in) != NULL)
+        fputs(strcmp(line, "time = time\n") == 0 ? "rate = 1024\nstart = 9.5\n" : line, out);
+    fclose(in);
+    assert_int_equal(fclose(out), 0);
+    assert_int_equal(check_file("testdata/flight228_v5.mat", gp), 0);
+    assert_true(read_by_rows("testdata/flight228_v5.mat", gp));
+    test_support_rmtree(dir);
     assert_true(read_by_rows("testdata/flight228_v73.mat", "testdata/flight228_v73.gear"));
 }
 
