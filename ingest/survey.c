@@ -234,8 +234,9 @@ static shimmy_status all_channel_stats(ingest_recording *rec, ingest_survey_resu
                                        char *err, size_t errlen)
 {
     size_t nc = rec->n_channels, samples = 0;
-    for (size_t c = 0; c < nc; c++)
-        samples += ingest_channel_length(rec, &rec->channels[c]);
+    for (size_t c = 0; c < nc; c++) /* a channel on no base fails in its worker */
+        if (rec->channels[c].timebase < rec->n_timebases)
+            samples += ingest_channel_length(rec, &rec->channels[c]);
     long cpus = sysconf(_SC_NPROCESSORS_ONLN);
     size_t threads = cpus > 1 ? (size_t)cpus : 1;
     if (threads > SURVEY_MAX_THREADS)
