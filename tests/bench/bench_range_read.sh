@@ -14,7 +14,9 @@
 # v7 compressed (once, by SciPy's savemat when PYTHON has it) is measured
 # the same way. Fails when a range's checksum differs from the whole load
 # cropped to the same range, or when a range needs more than half the whole
-# load's peak. Environment: BUILD, PYTHON (default /usr/bin/python3).
+# load's peak. Last, `shimmy identify --from 25 --to 145` on the record
+# (the command reads by range). Environment: BUILD, SHIMMY, PYTHON (default
+# /usr/bin/python3).
 set -u
 BUILD=${BUILD:-build}
 dir=$BUILD/bench
@@ -83,6 +85,20 @@ for f in "$rec" "$v73" "$v7"; do
                r / w, 120 * 2048 * 8 * 8 / 1048576
         exit !(r <= 0.5 * w) }' || status=1
 done
+# what it gives a command: shimmy identify on 120 s of the record
+SHIMMY=${SHIMMY:-$BUILD/shimmy}
+if [ -x "$SHIMMY" ]; then
+    /usr/bin/time -v -o "$dir/range_read_identify.time" "$SHIMMY" identify "$rec" --gear "$gear" \
+        --from 25 --to 145 -o "$dir/range_read_identify.csv" >"$dir/range_read_identify.out" 2>&1 ||
+        { echo "FAIL: shimmy identify --from 25 --to 145"; status=1; }
+    t=$dir/range_read_identify.time
+    awk -v kb="$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$t")" \
+        -v w="$(sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$t")" \
+        -v u="$(sed -n 's/.*User time (seconds): //p' "$t")" \
+        -v s="$(sed -n 's/.*System time (seconds): //p' "$t")" 'BEGIN {
+        printf "shimmy identify --from 25 --to 145 on the one-hour record: peak %.0f MB, " \
+               "wall %s, CPU %.2f s\n", kb / 1024, w, u + s }'
+fi
 [ $status -eq 0 ] && { echo "PASS"; exit 0; }
 echo "FAIL"
 exit 1
