@@ -8,6 +8,7 @@
 
 #include "cli/cli.h"
 #include "identify/identify.h"
+#include "identify/segmented.h"
 #include "ingest/survey.h"
 #include "report/report.h"
 #include "common/numeric.h"
@@ -18,6 +19,7 @@ typedef struct identify_args {
     const char *input, *gear, *out, *json;
     char input_buf[4096]; /* the first part, when the parts are the recording */
     ident_analysis_params p;
+    ident_segment_params seg; /* --segment */
     double range[2]; /* --from, --to (s), NAN: open */
 } identify_args;
 
@@ -28,6 +30,10 @@ static const cli_opt options[] = {
     CLI_OPT_STR("json", 0, PATH, 0, identify_args, json, "FILE",
                 "JSON summary: events, verdicts, reasons, settings"),
     CLI_ANALYSIS_OPTS(identify_args, p, range),
+    CLI_OPT_PARAM("segment", DOUBLE, identify_args, seg, ident_segment_params_table,
+                  "segment_s", "S",
+                  "process the recording in segments of S s (0: whole; default: whole\n"
+                  "when shorter than 600 s or its file below 64 MiB, else 300 s)"),
 };
 
 static void print_help(FILE *out, const cli_spec *s, const void *args)
@@ -46,7 +52,10 @@ static void print_help(FILE *out, const cli_spec *s, const void *args)
             "a motion file written by `shimmy motion`. The gear file gives the tyre's a,\n"
             "sigma and t_p (default sigma = 3a, t_p = 0.5a as in section 6.1); without a,\n"
             "a comes per sample from the strut load when the gear file has the tyre data\n"
-            "(README.md, \"The gear file\").\n\n"
+            "(README.md, \"The gear file\").\n"
+            "A long recording is processed in segments (--segment), so that the memory\n"
+            "is that of a segment; the table and the verdicts are those of the whole\n"
+            "record (README.md, \"Long recordings\").\n\n"
             "Options (each at most once):\n");
     cli_print_options(out, s, args);
     fprintf(out,
@@ -62,6 +71,7 @@ static int parse_args(int argc, char **argv, identify_args *a)
 {
     memset(a, 0, sizeof *a);
     ident_analysis_params_init(&a->p);
+    ident_segment_params_init(&a->seg);
     a->range[0] = a->range[1] = NAN;
     cli_args pos;
     int rc = cli_parse(&spec, argc, argv, a, &pos);
@@ -80,6 +90,10 @@ static int parse_args(int argc, char **argv, identify_args *a)
                                     "parameters)");
     if (a->out == NULL)
         return cli_usage_error(CMD, "expected -o CHARACTERISTICS.csv");
+    if (a->seg.segment_s > 0 && a->seg.segment_s < 10)
+        return cli_usage_error(CMD, "--segment: %g s: must be 0 (the whole record) or at "
+                                    "least 10 s",
+                               a->seg.segment_s);
     return cli_check_analysis(CMD, &a->p);
 }
 
@@ -118,12 +132,13 @@ static void print_verdicts(const ident_char_result *r, const ident_motion_settin
 
 static shimmy_status write_json(const ident_analysis *an, const identify_args *a,
                                 const cli_provenance *pv, const ingest_gear *gear,
-                                char *err, size_t errlen)
+                                const ident_segment_info *si, char *err, size_t errlen)
 {
     json_t *root = ident_analysis_summary_json(an, a->input, a->gear);
     if (root == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-    if (cli_provenance_json(root, pv, gear) != 0) {
+    if (cli_provenance_json(root, pv, gear) != 0 ||
+        ident_segment_settings_json(root, si) != 0) {
         json_decref(root);
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     }
@@ -154,14 +169,16 @@ int cli_cmd_identify(int argc, char **argv)
     ingest_gear_init(&gear);
     ingest_recording_init(&rec);
     ident_analysis_init(&an);
-    shimmy_status st = ident_analysis_run_file_range(a.input, a.gear, a.range[0], a.range[1],
-                                                     &a.p, &gear, &rec, &an, err, sizeof err);
+    ident_segment_info si;
+    shimmy_status st = ident_analysis_run_segmented(a.input, a.gear, a.range[0], a.range[1],
+                                                    &a.p, &a.seg, &gear, &rec, &an, &si, err,
+                                                    sizeof err);
     if (st == SHIMMY_OK)
         st = ident_char_write_csv(&an.result, a.out, err, sizeof err);
     if (st == SHIMMY_OK && a.json != NULL)
         st = cli_provenance_hash(&pv, a.input, a.gear, err, sizeof err);
     if (st == SHIMMY_OK && a.json != NULL)
-        st = write_json(&an, &a, &pv, &gear, err, sizeof err);
+        st = write_json(&an, &a, &pv, &gear, &si, err, sizeof err);
     if (st == SHIMMY_OK && strcmp(a.out, "-") != 0 &&
         (a.json == NULL || strcmp(a.json, "-") != 0)) {
         print_verdicts(&an.result, &an.motion.settings);
