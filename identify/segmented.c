@@ -338,7 +338,7 @@ static shimmy_status placeholder_rows(seg_state *S, long K0, long K1, char *err,
         w->t_end_s = w->t_start_s + (double)(S->wn - 1) / S->rate;
         w->t_mid_s = 0.5 * (w->t_start_s + w->t_end_s);
         w->reasons = IDENT_CHAR_LATERAL_INVALID | IDENT_CHAR_YAW_INVALID |
-                     IDENT_CHAR_NONFINITE | IDENT_CHAR_NO_SPEED;
+                     IDENT_CHAR_NONFINITE;
         S->pk[S->nw] = (win_peak){NAN, NAN, NAN, NAN};
         S->nw++;
     }

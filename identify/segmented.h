@@ -51,7 +51,7 @@
  *     released. A segment whose analysis fails for its data (no valid
  *     stretch of motion: a gap, a dropout longer than the segment) gets
  *     its windows of the grid as unusable rows (reasons lateral_invalid +
- *     yaw_invalid + nonfinite, no speed) and a note; when every segment
+ *     yaw_invalid + nonfinite, no fitted numbers, no speed) and a note; when every segment
  *     fails, the first segment's error is returned. Out of memory always
  *     fails.
  *  5. The recording's result from the merged windows: the counts, the

@@ -40,7 +40,12 @@ for a, b in zip(W, S):
         bad.append("window at %s s: starts at %s s in segments" % (a["t_start_s"], b["t_start_s"]))
         break
     for c in COLS_EXACT:
-        if c in a and a[c] != b[c]:
+        x, y = a.get(c), b.get(c)
+        if c == "reason" and a["usable"] == "0":
+            # an unusable window next to a gap: the whole record bridges the
+            # ground speed across it, a segment ends there (no_speed)
+            x, y = (v.replace("+no_speed", "").replace("no_speed+", "") for v in (x, y))
+        if x != y:
             bad.append("window at %s s: %s %r whole, %r in segments" % (a["t_start_s"], c, a[c], b[c]))
     if a.get("event", "") == "":
         continue
