@@ -1,6 +1,8 @@
 /* worker.c - one entry's investigation, in the forked worker process: one
  * ident_investigate (gear file, recording, axle motion, characteristics,
- * events, verdict, channel survey, landing) gives summary.json and
+ * events, verdict, channel survey, landing; without the report,
+ * ident_investigate_segmented: a long recording in segments, its memory
+ * that of a segment, identify/segmented.h) gives summary.json and
  * characteristics.csv; with a model file the gear model's linear stability
  * at each event's median speed joins the summary ("prediction"); with the
  * report, report_investigation_write puts the whole `shimmy analyse` output
@@ -17,6 +19,7 @@
 
 #include "common/adir.h"
 #include "identify/investigation.h"
+#include "identify/segmented.h"
 #include "model/gear.h"
 #include "report/report.h"
 
@@ -275,8 +278,16 @@ void campaign_worker_run(const campaign_entry *e, const campaign_key *k, const c
     ap.chr.threads = 1;
     ident_investigation inv;
     ident_investigation_init(&inv);
-    if (st == SHIMMY_OK)
+    /* without the report a long recording is analysed in segments (the
+     * automatic choice of identify/segmented.h), so that the worker's memory
+     * is that of a segment; the report's figures need the whole motion */
+    ident_segment_info si;
+    ident_segment_info_init(&si);
+    if (st == SHIMMY_OK && p->report)
         st = ident_investigate(e->recording_path, e->gear_path, &ap, &inv, err, sizeof err);
+    else if (st == SHIMMY_OK)
+        st = ident_investigate_segmented(e->recording_path, e->gear_path, &ap, NULL, &inv, &si,
+                                         err, sizeof err);
     command_line(e, p, inv.provenance.command_line, sizeof inv.provenance.command_line);
     copy_hash(inv.provenance.recording_sha256, sizeof inv.provenance.recording_sha256,
               k->recording);
@@ -287,6 +298,10 @@ void campaign_worker_run(const campaign_entry *e, const campaign_key *k, const c
     json_t *root = NULL;
     if (st == SHIMMY_OK) {
         root = ident_investigation_summary_json(&inv);
+        if (root != NULL && ident_segment_settings_json(root, &si) != 0) {
+            json_decref(root);
+            root = NULL;
+        }
         if (root == NULL)
             st = shimmy_errf(err, sizeof err, SHIMMY_ERR_NOMEM, "out of memory");
     }

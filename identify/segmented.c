@@ -376,11 +376,29 @@ static win_peak window_peak(const ident_char_input *in, size_t i0, size_t n)
     return pk;
 }
 
-/* Identical sentences are kept once. */
+/* 1 when a and b are the same sentence up to their numbers (the strut-load
+ * a of each segment: the first segment's is kept). */
+static int same_words(const char *a, const char *b)
+{
+    for (;;) {
+        while (*a != '\0' && (strchr("0123456789.", *a) != NULL))
+            a++;
+        while (*b != '\0' && (strchr("0123456789.", *b) != NULL))
+            b++;
+        if (*a != *b)
+            return 0;
+        if (*a == '\0')
+            return 1;
+        a++;
+        b++;
+    }
+}
+
+/* Sentences are kept once (the same up to their numbers: the first). */
 static void add_analysis_note(ident_analysis *a, const char *text)
 {
     for (size_t i = 0; i < a->n_notes; i++)
-        if (strcmp(a->notes[i], text) == 0)
+        if (same_words(a->notes[i], text))
             return;
     if (a->n_notes < IDENT_ANALYSIS_MAX_NOTES)
         snprintf(a->notes[a->n_notes++], sizeof a->notes[0], "%s", text);

@@ -2,12 +2,16 @@
 recording analysed whole and in segments (`shimmy identify --segment`) gives
 the same result: the same verdict, the same events (count, verdicts, start
 and end within one hop), the same characteristics table (the same windows,
-start times within 1e-6 s, the same usable/present/event columns), and the
-event windows' f, growth, eta, xi equal within the tolerances below (the
-motion in a core equals the whole record's to ~1e-10 of its size: measured
-differences on the 300 s benchmark record with 31 s and 60 s segments are
-below 1e-7 relative, the CSV's 10 significant digits; the tolerances leave
-a factor of 1000). With SEGMENT_S the summary must record segments of that
+start times within 1e-6 s, the same usable/present/event columns), and
+the event windows' f, growth, eta, xi equal within the tolerances below
+(5e-5 relative, 5e-3 deg for xi). Measured: on the 300 s benchmark record
+with 31 s and 60 s segments below 2e-8 relative (the CSV's 10 digits); on
+seven copies of flight228's event end to end with 10 s segments (events
+across boundaries, the lateral channel clipped in every copy) up to 4.8e-6
+(eta), 1.9e-6 (f), 3.9e-4 deg (xi): where a valid stretch of the motion is
+cut by a segment's load boundary its bias and drift are fitted on the part
+loaded, and the difference shows at the stretch's other end too (a pad
+twice as long does not change it). With SEGMENT_S the summary must record segments of that
 length. Exit status 0 when everything holds, 1 otherwise (each failure
 printed)."""
 import csv
@@ -15,8 +19,8 @@ import json
 import math
 import sys
 
-TOL = {"f_hz": 1e-5, "growth_per_s": 1e-4, "eta_m": 1e-5, "xi_deg": 1e-3}  # relative
-# (xi in deg: absolute 1e-3 deg)
+TOL = {"f_hz": 5e-5, "growth_per_s": 5e-5, "eta_m": 5e-5, "xi_deg": 5e-3}  # relative
+# (xi in deg: absolute)
 COLS_EXACT = ["usable", "present", "event", "fit_ok", "reason"]
 
 whole_csv, whole_json, seg_csv, seg_json = sys.argv[1:5]

@@ -15,6 +15,7 @@
  * segment, the automatic choice (whole for a short record), bad segment
  * lengths, and the padding formula.
  */
+#include <jansson.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -256,6 +257,60 @@ static void automatic_and_bad_lengths(void **state)
     test_support_rmtree(dir);
 }
 
+/* the screen worker's call: the investigation in segments has the whole
+ * one's verdict, events and landing (touchdown, contacts, spin-up), and
+ * keeps nothing of the record */
+static void investigation_in_segments(void **state)
+{
+    (void)state;
+    char *dir = test_support_tmpdir();
+    assert_non_null(dir);
+    char rec[512], gear[512], err[SHIMMY_ERRLEN];
+    make_record(dir, "inv", 150.0, 25.0, 0, 0, rec, gear, sizeof rec);
+    ident_investigation w, s;
+    ident_investigation_init(&w);
+    ident_investigation_init(&s);
+    assert_int_equal(ident_investigate(rec, gear, NULL, &w, err, sizeof err), SHIMMY_OK);
+    ident_segment_params sp = {40.0};
+    ident_segment_info info;
+    shimmy_status st = ident_investigate_segmented(rec, gear, NULL, &sp, &s, &info, err,
+                                                   sizeof err);
+    if (st != SHIMMY_OK)
+        print_error("%s\n", err);
+    assert_int_equal(st, SHIMMY_OK);
+    assert_int_equal(info.segmented, 1);
+    assert_int_equal(info.n_segments, 4);
+    assert_int_equal(s.rec.n_channels, 0);
+    assert_int_equal(s.an.result.verdict, w.an.result.verdict);
+    assert_int_equal(s.an.result.n_events, w.an.result.n_events);
+    assert_int_equal(s.an.result.n_windows, w.an.result.n_windows);
+    const ident_landing *a = &w.landing, *b = &s.landing;
+    assert_true(isfinite(a->t_touchdown_s));
+    assert_near(b->t_touchdown_s, a->t_touchdown_s, 1e-9);
+    assert_string_equal(b->touchdown_by, a->touchdown_by);
+    assert_int_equal(b->on_ground_at_start, a->on_ground_at_start);
+    assert_int_equal(b->n_contacts, a->n_contacts);
+    for (size_t k = 0; k < a->n_contacts; k++) {
+        assert_true(isnan(a->t_contact_s[k]) == isnan(b->t_contact_s[k]));
+        if (isfinite(a->t_contact_s[k]))
+            assert_near(b->t_contact_s[k], a->t_contact_s[k], 1e-9);
+        assert_true(isnan(a->t_liftoff_s[k]) == isnan(b->t_liftoff_s[k]));
+    }
+    assert_int_equal(b->n_wheels, a->n_wheels);
+    for (size_t k = 0; k < a->n_wheels; k++)
+        assert_near(b->t_spinup_s[k], a->t_spinup_s[k], 1e-9);
+    json_t *sum = ident_investigation_summary_json(&s);
+    assert_non_null(sum);
+    assert_int_equal(ident_segment_settings_json(sum, &info), 0);
+    json_t *sg = json_object_get(json_object_get(sum, "settings"), "segments");
+    assert_true(json_is_true(json_object_get(sg, "segmented")));
+    assert_int_equal(json_integer_value(json_object_get(sg, "n_segments")), 4);
+    json_decref(sum);
+    ident_investigation_release(&w);
+    ident_investigation_release(&s);
+    test_support_rmtree(dir);
+}
+
 /* pad = ln(1e12) / (2 pi f_hp sin(pi / 2N)) + unreliable_s + window_cycles /
  * band_lo at the defaults: 4.60 + 0.1 + 0.8 s */
 static void pad_formula(void **state)
@@ -281,6 +336,7 @@ int test_identify_segmented(void)
         cmocka_unit_test(event_straddles_a_boundary),
         cmocka_unit_test(segments_without_samples),
         cmocka_unit_test(barely_longer_than_a_segment),
+        cmocka_unit_test(investigation_in_segments),
     };
     return cmocka_run_group_tests_name("identify: segmented analysis", tests, NULL, NULL);
 }
