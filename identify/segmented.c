@@ -806,6 +806,13 @@ static shimmy_status finalise(seg_state *S, const ingest_gear *gear, char *err,
                                  "marked unusable"
                                : "");
     add_analysis_note(out, note);
+    if (S->info->n_misaligned > 0) {
+        snprintf(note, sizeof note,
+                 "the motion of %zu segment(s) did not start on the window grid (channels "
+                 "starting at different times): their windows are on a grid shifted by a "
+                 "fraction of a hop", S->info->n_misaligned);
+        add_analysis_note(out, note);
+    }
     return SHIMMY_OK;
 }
 

@@ -80,9 +80,10 @@
  *     medians; each window and event uses its own a as for a whole record),
  *     the motion's counts in the settings (valid stretches and bridged
  *     gaps summed over the segments, the worst condition number). Notes
- *     are kept once each (identical sentences merged).
+ *     are kept once each (sentences the same up to their numbers: the
+ *     first segment's).
  * Memory: one segment's recording, motion and re-run at a time, plus the
- * record's window table (about 0.5 kB per hop, 24 MB for an hour at 11 Hz
+ * record's window table (about 0.4 kB per hop, 15 MB for an hour at 10.6 Hz
  * against the segment's ~100 MB). ingest_load_range and
  * ingest_probe_span read only the range where the format allows it; where
  * they load the whole file and crop it, the peak is the whole recording's.

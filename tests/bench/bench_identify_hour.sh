@@ -1,50 +1,70 @@
 #!/bin/sh
-# bench_identify_hour.sh - peak memory and time of `shimmy identify` on a
-# one-hour record at 2048 Hz with 8 channels (MAT v5, about 530 MB, written
-# once by build/bench/gen_identify OUT.mat 3600: the identify benchmark's
-# roll-out, the braking ending at 55 s, then quiet roll at 20 m/s), from
-# /usr/bin/time -v. Prints the peak resident set beside the size of the
-# loaded channels (samples x channels x 8 bytes), and the bytes per sample
-# of the record: the recording is read whole and the motion of the analysis
-# is kept whole (and that of its axis-sensitivity re-run while it runs), so
-# the peak grows with the record; the integration works in pieces
-# (identify/motion.h, piece_s). Fails when the run fails or the verdict is
-# not shimmy. Environment: BUILD, SHIMMY.
+# bench_identify_hour.sh - peak memory and time of `shimmy identify` on long
+# records at 2048 Hz with 8 channels (MAT v5), processed in segments
+# (identify/segmented.h, the default for records of 600 s and more: cores of
+# 300 s, pad 5.5 s at each side): a 600 s and a 3600 s record (about 90 and
+# 530 MB, written once by build/bench/gen_identify OUT.mat DURATION: the
+# identify benchmark's roll-out, the braking ending at 55 s, then quiet roll
+# at 20 m/s), from /usr/bin/time -v. Prints for each the peak resident set,
+# the bytes per sample of the record and the number of segments, then the
+# ratio of the two peaks: in segments the working set is one segment's
+# recording, motion and axis re-run plus the record's window table (about
+# 0.4 kB per 0.09 s hop), so the peak should not grow with the record once
+# ingest_load_range reads only the range (where it loads the whole file and
+# crops it, the peak is that of the whole recording read, about 0.5 of the
+# whole analysis'). BENCH_WHOLE=1 also runs the 3600 s record whole
+# (--segment 0: 1745 MiB before segments). Fails when a run fails or a
+# verdict is not shimmy. Environment: BUILD, SHIMMY, BENCH_WHOLE.
 set -u
 BUILD=${BUILD:-build}
 SHIMMY=${SHIMMY:-$BUILD/shimmy}
 dir=$BUILD/bench
-rec=$dir/identify_hour.mat
-gear=$dir/identify_hour.gear
 gen=$dir/gen_identify
+status=0
 
 if [ ! -x "$gen" ] || [ ! -x "$SHIMMY" ]; then
     echo "bench_identify_hour: $gen or $SHIMMY missing (run make bench)"; exit 1
 fi
-if [ ! -f "$rec" ] || [ ! -f "$gear" ]; then
-    echo "bench_identify_hour: generating $rec (once, about a minute)"
-    "$gen" "$rec" 3600 || exit 1
+
+# run NAME DURATION_S [ARGS...]: prints one record's figures; sets peak_kb
+run() {
+    name=$1 dur=$2
+    shift 2
+    rec=$dir/$name.mat gear=$dir/$name.gear
+    if [ ! -f "$rec" ] || [ ! -f "$gear" ]; then
+        echo "bench_identify_hour: generating $rec (once)"
+        "$gen" "$rec" "$dur" || exit 1
+    fi
+    cat "$rec" >/dev/null # into the page cache
+    /usr/bin/time -v -o "$dir/$name.time" "$SHIMMY" identify "$rec" --gear "$gear" \
+        -o "$dir/$name.char.csv" --json "$dir/$name.json" "$@" >"$dir/$name.out" 2>&1 ||
+        { echo "FAIL: shimmy identify did not run on $rec"; cat "$dir/$name.out"; status=1; return; }
+    peak_kb=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir/$name.time")
+    wall=$(sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$dir/$name.time")
+    user=$(sed -n 's/.*User time (seconds): //p' "$dir/$name.time")
+    sys=$(sed -n 's/.*System time (seconds): //p' "$dir/$name.time")
+    verdict=$(sed -n 's/^verdict: //p' "$dir/$name.out")
+    segs=$(sed -n 's/.*"n_segments": \([0-9]*\).*/\1/p' "$dir/$name.json" | head -1)
+    args="$*"
+    echo "shimmy identify ${args:-(automatic segments)}, ${dur} s x 2048 Hz x 8 channels (MAT $(du -m "$rec" | cut -f1) MB," \
+         "${segs:-?} segment(s); load average $(cut -d' ' -f1-3 /proc/loadavg)):"
+    awk -v kb="$peak_kb" -v n="$((dur * 2048 + 1))" -v w="$wall" -v u="$user" -v s="$sys" 'BEGIN {
+        printf "  peak resident set %.0f MB (%.0f bytes per sample of the record); the " \
+               "record'"'"'s channels alone %.0f MB\n", kb / 1024, kb * 1024 / n, n * 64 / 1048576
+        printf "  wall %s, CPU %.1f s (user %s, system %s)\n", w, u + s, u, s
+    }'
+    echo "  verdict: $verdict"
+    [ "$verdict" = shimmy ] || { echo "FAIL: verdict $verdict, expected shimmy"; status=1; }
+}
+
+run identify_600s 600
+peak600=${peak_kb:-0}
+run identify_hour 3600
+peak3600=${peak_kb:-0}
+awk -v a="$peak600" -v b="$peak3600" 'BEGIN {
+    if (a > 0) printf "peak 3600 s / peak 600 s: %.2f (the record is 6x longer)\n", b / a }'
+if [ "${BENCH_WHOLE:-0}" = 1 ]; then
+    run identify_hour 3600 --segment 0
 fi
-cat "$rec" >/dev/null # into the page cache
-/usr/bin/time -v -o "$dir/identify_hour.time" "$SHIMMY" identify "$rec" --gear "$gear" \
-    -o "$dir/identify_hour.char.csv" --json "$dir/identify_hour.json" \
-    >"$dir/identify_hour.out" 2>&1 ||
-    { echo "FAIL: shimmy identify did not run"; cat "$dir/identify_hour.out"; exit 1; }
-rss_kb=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir/identify_hour.time")
-wall=$(sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$dir/identify_hour.time")
-user=$(sed -n 's/.*User time (seconds): //p' "$dir/identify_hour.time")
-sys=$(sed -n 's/.*System time (seconds): //p' "$dir/identify_hour.time")
-verdict=$(sed -n 's/^verdict: //p' "$dir/identify_hour.out")
-n=$((3600 * 2048 + 1))
-echo "shimmy identify, 3600 s x 2048 Hz x 8 channels (MAT $(du -m "$rec" | cut -f1) MB)" \
-     "(load average $(cut -d' ' -f1-3 /proc/loadavg)):"
-awk -v kb="$rss_kb" -v n="$n" -v w="$wall" -v u="$user" -v s="$sys" 'BEGIN {
-    rec = n * 8 * 8 / 1048576
-    printf "  peak resident set %.0f MB (%.0f bytes per sample of the record); the loaded " \
-           "channels alone %.0f MB\n", kb / 1024, kb * 1024 / n, rec
-    printf "  wall %s, CPU %.1f s (user %s, system %s)\n", w, u + s, u, s
-}'
-echo "  verdict: $verdict"
-[ "$verdict" = shimmy ] && { echo "PASS"; exit 0; }
-echo "FAIL"
-exit 1
+[ "$status" -eq 0 ] && echo "PASS" || echo "FAIL"
+exit $status
