@@ -165,5 +165,10 @@ shimmy_status shimmy_sha256_file(const char *path, char hex[SHIMMY_SHA256_HEX], 
  */
 void shimmy_progress(const char *what, double fraction);
 void shimmy_progress_done(const char *what);
+/* While an outer stage runs inner ones (the segments of a long record,
+ * each a whole analysis), only the lines whose `what` starts with prefix
+ * are shown; NULL shows every line again. Not thread-safe: set it on the
+ * main thread around the work. */
+void shimmy_progress_only(const char *prefix);
 
 #endif /* SHIMMY_COMMON_H */

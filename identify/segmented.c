@@ -222,8 +222,7 @@ static void fdom_release(fdom_acc *A)
 static void progress(const char *pass, size_t done, size_t n)
 {
     char what[96];
-    snprintf(what, sizeof what, "identify: %s, segment %zu of %zu", pass,
-             done < n ? done + 1 : n, n);
+    snprintf(what, sizeof what, "identify: %s, %zu of %zu segments done", pass, done, n);
     shimmy_progress(what, (double)done / (double)n);
 }
 
@@ -1001,11 +1000,14 @@ static shimmy_status run_segmented(const char *input, const char *gear_path, dou
     info->span_s[1] = pl.hi;
     if ((st = ingest_gear_read(gear_path, gear, err, errlen)) != SHIMMY_OK)
         return st;
+    shimmy_progress_only("identify: "); /* the segments, not each one's stages */
     ident_analysis_params sp2 = *p;
     double f_dom = p->chr.f_dom_hz;
     if (!(f_dom > 0)) {
-        if ((st = pass_fdom(&pl, input, gear_path, p, &f_dom, err, errlen)) != SHIMMY_OK)
+        if ((st = pass_fdom(&pl, input, gear_path, p, &f_dom, err, errlen)) != SHIMMY_OK) {
+            shimmy_progress_only(NULL);
             return st;
+        }
         info->f_dom_pass = 1;
     }
     sp2.chr.f_dom_hz = f_dom;
@@ -1047,6 +1049,7 @@ static shimmy_status run_segmented(const char *input, const char *gear_path, dou
         progress("segments", pl.n, pl.n);
         shimmy_progress_done("identify: segments");
     }
+    shimmy_progress_only(NULL);
     if (st == SHIMMY_OK && S.n_analysed == 0)
         st = shimmy_errf(err, errlen, S.first_st ? S.first_st : SHIMMY_ERR_INVALID, "%s",
                          S.first_err);
