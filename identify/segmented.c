@@ -776,6 +776,8 @@ static shimmy_status finalise(seg_state *S, const ingest_gear *gear, char *err,
     for (size_t j = 0; j < pl->n && S->pl->n > 1; j++) {
         if (strcmp(pl->items[j].check, "position") == 0)
             continue; /* the gear file's: the same in every segment */
+        if (pl->items[j].level == IDENT_PLAUS_NOTE && S->plaus_count[j] == S->n_analysed)
+            continue; /* a note every segment has */
         double c0, c1;
         core_of(S->pl, S->plaus_seg[j], &c0, &c1);
         size_t len = strlen(pl->items[j].text);

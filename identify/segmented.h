@@ -64,7 +64,8 @@
  *  6. Plausibility: one finding per check and channel: the highest level
  *     over the segments wins (error > warning > note; the first segment's
  *     sentence among equals), with "(segment k of n, from T s; in m of n
- *     segments)" appended when more than one segment has it. The roll
+ *     segments)" appended to a warning or error, and to a note that not
+ *     every segment has. The roll
  *     bound is recomputed for the recording's decisive event. Axis
  *     sensitivity: each re-run's verdict over the record is the first of
  *     shimmy > other > forced > damped > none among its segments (the rule
