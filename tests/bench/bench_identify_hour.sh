@@ -12,7 +12,10 @@
 # 0.4 kB per 0.09 s hop), so the peak should not grow with the record once
 # ingest_load_range reads only the range (where it loads the whole file and
 # crops it, the peak is that of the whole recording read, about 0.5 of the
-# whole analysis'). BENCH_WHOLE=1 also runs the 3600 s record whole
+# whole analysis'). Measured (2 cores, load average 5-7): whole-file loads
+# 291 and 699 MB (ratio 2.4); with the range reading of MAT files 195 and
+# 218 MB (ratio 1.12: the window table), CPU 3.7 and 18.6 s; the 3600 s
+# record whole 1740 MB, 57.8 s CPU. BENCH_WHOLE=1 also runs the 3600 s record whole
 # (--segment 0: 1745 MiB before segments). Fails when a run fails or a
 # verdict is not shimmy. Environment: BUILD, SHIMMY, BENCH_WHOLE.
 set -u
@@ -46,7 +49,7 @@ run() {
     verdict=$(sed -n 's/^verdict: //p' "$dir/$name.out")
     segs=$(sed -n 's/.*"n_segments": \([0-9]*\).*/\1/p' "$dir/$name.json" | head -1)
     args="$*"
-    echo "shimmy identify ${args:-(automatic segments)}, ${dur} s x 2048 Hz x 8 channels (MAT $(du -m "$rec" | cut -f1) MB," \
+    echo "shimmy identify ${args:-(automatic segments)}, ${dur} s x 2048 Hz x 8 channels (MAT $(du -mL "$rec" | cut -f1) MB," \
          "${segs:-?} segment(s); load average $(cut -d' ' -f1-3 /proc/loadavg)):"
     awk -v kb="$peak_kb" -v n="$((dur * 2048 + 1))" -v w="$wall" -v u="$user" -v s="$sys" 'BEGIN {
         printf "  peak resident set %.0f MB (%.0f bytes per sample of the record); the " \
