@@ -18,6 +18,7 @@
 void ident_segment_params_init(ident_segment_params *p)
 {
     p->segment_s = NAN;
+    p->quiet_boundaries = 1;
 }
 
 const shimmy_param ident_segment_params_table[] = {
@@ -67,12 +68,14 @@ typedef struct seg_plan {
     double from, to;    /* the range given (NAN: open) */
     double S, pad;
     size_t n;           /* segments */
+    double *b;          /* n + 1 core boundaries (owned): b[0] = lo, b[n] = inf;
+                           lo + k S until moved to a quiet second */
 } seg_plan;
 
 static void core_of(const seg_plan *pl, size_t k, double *c0, double *c1)
 {
-    *c0 = pl->lo + (double)k * pl->S;
-    *c1 = k + 1 == pl->n ? INFINITY : pl->lo + (double)(k + 1) * pl->S;
+    *c0 = pl->b[k];
+    *c1 = pl->b[k + 1];
 }
 
 /* The range segment k loads, given a load start (NAN: core start - pad). */
@@ -799,9 +802,9 @@ static shimmy_status finalise(seg_state *S, const ingest_gear *gear, char *err,
     }
     char note[IDENT_MOTION_TEXT];
     snprintf(note, sizeof note,
-             "processed in %zu segments of %g s (pad %.2f s at each side; dominant frequency "
-             "%.3f Hz %s)%s",
-             S->pl->n, S->pl->S, S->pl->pad, r->f_dom_hz,
+             "processed in %zu segments of %g s (pad %.2f s at each side; %zu boundaries "
+             "moved to a quiet second; dominant frequency %.3f Hz %s)%s",
+             S->pl->n, S->pl->S, S->pl->pad, S->info->n_moved, r->f_dom_hz,
              S->info->f_dom_pass ? "from a first pass over the segments" : "as given",
              S->info->n_failed ? "; segments without a valid motion have their windows "
                                  "marked unusable"
@@ -853,10 +856,78 @@ static shimmy_status one_segment(seg_state *S, const char *input, const char *ge
     return st;
 }
 
-/* Pass 1: the dominant frequency over the segments' cores. */
+/* The yaw's mean square per second of the record (pass 1), for placing
+ * the boundaries where no oscillation is: usable samples only (a second
+ * without any counts as quiet: nothing there to split). */
+#define QUIET_BIN_S 1.0
+typedef struct quiet_bins {
+    size_t n;
+    double *ss; /* sum of psi^2 per bin */
+    size_t *count;
+} quiet_bins;
+
+static void quiet_add(quiet_bins *Q, const seg_plan *pl, const ident_char_input *in,
+                      size_t i0, size_t i1)
+{
+    for (size_t i = i0; i < i1 && i < in->n; i++) {
+        if (!usable_at(in, i))
+            continue;
+        double t = in->t0_s + (double)i / in->rate_hz;
+        double j = floor((t - pl->lo) / QUIET_BIN_S);
+        if (j < 0 || j >= (double)Q->n)
+            continue;
+        Q->ss[(size_t)j] += in->psi[i] * in->psi[i];
+        Q->count[(size_t)j]++;
+    }
+}
+
+static double quiet_rms(const quiet_bins *Q, size_t j)
+{
+    return Q->count[j] ? sqrt(Q->ss[j] / (double)Q->count[j]) : 0.0;
+}
+
+/*
+ * Moves each boundary whose second is not quiet (yaw RMS at or above
+ * thr_rad, where a window could hold an oscillation of the presence
+ * amplitude) to the quietest second within S/4 of it (ties: the nearest),
+ * inside the span; so the cores are 0.5 to 1.5 S long and an event is cut
+ * only when it is longer than S/2. Returns the number moved.
+ */
+static size_t quiet_boundaries(seg_plan *pl, const quiet_bins *Q, double thr_rad)
+{
+    size_t moved = 0;
+    for (size_t k = 1; k < pl->n; k++) {
+        double B = pl->lo + (double)k * pl->S;
+        size_t jB = (size_t)floor((B - pl->lo) / QUIET_BIN_S);
+        if (jB >= Q->n || quiet_rms(Q, jB) < thr_rad)
+            continue;
+        double lo = fmax(B - pl->S / 4, pl->b[k - 1] + pl->S / 4);
+        double hi = fmin(B + pl->S / 4, pl->hi - QUIET_BIN_S);
+        long j0 = (long)ceil((lo - pl->lo) / QUIET_BIN_S);
+        long j1 = (long)floor((hi - pl->lo) / QUIET_BIN_S);
+        long best = -1;
+        for (long j = j0; j <= j1; j++) {
+            if (j < 0 || (size_t)j >= Q->n)
+                continue;
+            double r = quiet_rms(Q, (size_t)j);
+            if (best < 0 || r < quiet_rms(Q, (size_t)best) ||
+                (r == quiet_rms(Q, (size_t)best) &&
+                 fabs((double)j - (double)jB) < fabs((double)best - (double)jB)))
+                best = j;
+        }
+        if (best < 0 || !(quiet_rms(Q, (size_t)best) < quiet_rms(Q, jB)))
+            continue;
+        pl->b[k] = pl->lo + ((double)best + 0.5) * QUIET_BIN_S;
+        moved++;
+    }
+    return moved;
+}
+
+/* Pass 1: the dominant frequency over the segments' cores, and the quiet
+ * seconds (Q, NULL: not wanted). */
 static shimmy_status pass_fdom(const seg_plan *pl, const char *input, const char *gear_path,
-                               const ident_analysis_params *p, double *f_dom, char *err,
-                               size_t errlen)
+                               const ident_analysis_params *p, double *f_dom, quiet_bins *Q,
+                               char *err, size_t errlen)
 {
     fdom_acc A;
     memset(&A, 0, sizeof A);
@@ -906,6 +977,8 @@ static shimmy_status pass_fdom(const seg_plan *pl, const char *input, const char
                 size_t i0 = c0 > m.t_s[0] ? (size_t)ceil((c0 - m.t_s[0]) * rate - 1e-6) : 0;
                 size_t i1 = isinf(c1) ? m.n : (size_t)ceil((c1 - m.t_s[0]) * rate - 1e-6);
                 st = fdom_add(&A, &in, g0, i0, i1, err, errlen);
+                if (Q != NULL)
+                    quiet_add(Q, pl, &in, i0, i1);
             }
             free(reason);
         }
@@ -958,7 +1031,17 @@ static int plan(const char *input, const char *gear_path, double from_s, double 
     pl->n = (size_t)ceil(len / S - 1e-9);
     if (pl->n < 1)
         pl->n = 1;
-    return pl->n > 1;
+    if (pl->n < 2)
+        return 0;
+    pl->b = malloc((pl->n + 1) * sizeof *pl->b);
+    if (pl->b == NULL) {
+        *st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        return 0;
+    }
+    for (size_t k = 0; k < pl->n; k++)
+        pl->b[k] = pl->lo + (double)k * S;
+    pl->b[pl->n] = INFINITY;
+    return 1;
 }
 
 static shimmy_status run_segmented(const char *input, const char *gear_path, double from_s,
@@ -1000,14 +1083,34 @@ static shimmy_status run_segmented(const char *input, const char *gear_path, dou
     info->n_segments = pl.n;
     info->span_s[0] = pl.lo;
     info->span_s[1] = pl.hi;
-    if ((st = ingest_gear_read(gear_path, gear, err, errlen)) != SHIMMY_OK)
+    if ((st = ingest_gear_read(gear_path, gear, err, errlen)) != SHIMMY_OK) {
+        free(pl.b);
         return st;
+    }
     shimmy_progress_only("identify: "); /* the segments, not each one's stages */
     ident_analysis_params sp2 = *p;
     double f_dom = p->chr.f_dom_hz;
     if (!(f_dom > 0)) {
-        if ((st = pass_fdom(&pl, input, gear_path, p, &f_dom, err, errlen)) != SHIMMY_OK) {
+        quiet_bins Q = {0, NULL, NULL};
+        if (sp->quiet_boundaries) {
+            Q.n = (size_t)ceil((pl.hi - pl.lo) / QUIET_BIN_S) + 1;
+            Q.ss = calloc(Q.n, sizeof *Q.ss);
+            Q.count = calloc(Q.n, sizeof *Q.count);
+            if (Q.ss == NULL || Q.count == NULL)
+                st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+        }
+        if (st == SHIMMY_OK)
+            st = pass_fdom(&pl, input, gear_path, p, &f_dom, sp->quiet_boundaries ? &Q : NULL,
+                           err, errlen);
+        if (st == SHIMMY_OK && sp->quiet_boundaries) {
+            double K = p->chr.gate_factor > 0 ? p->chr.gate_factor : 4.0;
+            info->n_moved = quiet_boundaries(&pl, &Q, p->chr.min_amp_psi_rad / (M_SQRT2 * K));
+        }
+        free(Q.ss);
+        free(Q.count);
+        if (st != SHIMMY_OK) {
             shimmy_progress_only(NULL);
+            free(pl.b);
             return st;
         }
         info->f_dom_pass = 1;
@@ -1062,6 +1165,7 @@ static shimmy_status run_segmented(const char *input, const char *gear_path, dou
     free(S.pk);
     free(S.pending);
     free(S.a_med);
+    free(pl.b);
     if (st != SHIMMY_OK)
         ident_analysis_release(out);
     return st;
@@ -1099,6 +1203,8 @@ int ident_segment_settings_json(json_t *summary, const ident_segment_info *info)
                                json_integer((json_int_t)(info->segmented ? info->n_segments
                                                                          : 1)));
     bad |= json_object_set_new(o, "n_failed", json_integer((json_int_t)info->n_failed));
+    bad |= json_object_set_new(o, "n_boundaries_moved",
+                               json_integer((json_int_t)info->n_moved));
     bad |= json_object_set_new(o, "f_dom_from",
                                json_string(!info->segmented ? "record"
                                            : info->f_dom_pass ? "first_pass"

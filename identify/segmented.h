@@ -12,9 +12,17 @@
  *     (cut to --from/--to). Cores of segment_s seconds tile it from its
  *     start: [t0 + k S, t0 + (k + 1) S), the last one running to the end
  *     (it may be short: a record barely longer than one segment has a
- *     second core of a few samples). Segment k loads
+ *     second core of a few seconds). Segment k loads
  *     [core_start - pad, core_end + pad] (clipped to the span) with
  *     ingest_load_range.
+ * 1a. Quiet boundaries (quiet_boundaries, with the first pass of step 3):
+ *     the yaw RMS of every second of the record is kept (usable samples;
+ *     a second without any is quiet), and a boundary whose second has a
+ *     yaw RMS at or above the spectral gate's min_amp_psi / (sqrt 2 K)
+ *     (a window there could hold an oscillation) is moved to the quietest
+ *     second within S/4 of it (inside the span, cores at least S/4): cores
+ *     of 0.5 to 1.5 S, so that an event shorter than S/2 is never cut, and
+ *     the axis re-runs (step 6) see it whole.
  *  2. Pad (ident_segment_pad_s), so that the motion in the core equals the
  *     whole record's within noise and every window starting in the core
  *     lies in the loaded range:
@@ -72,9 +80,10 @@
  *     of the recording's verdict), eta and xi from the segment that gave
  *     it, ok when it ran in every analysed segment; the sentences are those
  *     of a whole record. Approximated: a re-run judges each segment on its
- *     own, so an event that runs more than pad past a segment boundary on
- *     both sides is seen in two parts by the re-runs (the main analysis
- *     merges it).
+ *     own, so an event that a boundary still cuts (one longer than S/2,
+ *     or with quiet_boundaries 0 or a given f_dom, where step 1a does not
+ *     run) and that runs more than pad past it on both sides is seen in
+ *     two parts by the re-runs (the main analysis merges it).
  *  7. Also per segment and approximated: the clipping and plateau checks
  *     of the motion (their channel range and median are the segment's),
  *     the strut-load a's nominal value (the median of the segments'
@@ -111,6 +120,8 @@ typedef struct ident_segment_params {
                          file below IDENT_SEGMENT_AUTO_MIN_BYTES), else
                          segments of IDENT_SEGMENT_DEFAULT_S; else at least
                          10 s (range in the table) */
+    int quiet_boundaries; /* 1 (default): boundaries moved to quiet seconds
+                             (step 1a); 0: at lo + k S (not a table row) */
 } ident_segment_params;
 
 void ident_segment_params_init(ident_segment_params *p);
@@ -131,6 +142,7 @@ typedef struct ident_segment_info {
     size_t n_segments;  /* segments planned */
     size_t n_failed;    /* segments without an analysis (their windows
                            marked unusable) */
+    size_t n_moved;     /* boundaries moved to a quiet second (step 1a) */
     size_t n_misaligned;/* segments whose motion did not start on the
                            window grid (windows kept, grid shifted) */
     double f_dom_hz;    /* the dominant frequency all segments used */
@@ -161,7 +173,7 @@ shimmy_status ident_analysis_run_segmented(const char *input, const char *gear_p
                                            size_t errlen);
 
 /* Adds settings.segments {segmented, segment_s, pad_s, n_segments,
- * n_failed, f_dom_hz, f_dom_from} to a summary. Returns 0, -1 when out of
+ * n_failed, n_boundaries_moved, f_dom_from} to a summary. Returns 0, -1 when out of
  * memory or when the summary has no settings. */
 struct json_t;
 int ident_segment_settings_json(struct json_t *summary, const ident_segment_info *info);

@@ -6,12 +6,13 @@ start times within 1e-6 s, the same usable/present/event columns), and
 the event windows' f, growth, eta, xi equal within the tolerances below
 (5e-5 relative, 5e-3 deg for xi). Measured: on the 300 s benchmark record
 with 31 s and 60 s segments below 2e-8 relative (the CSV's 10 digits); on
-seven copies of flight228's event end to end with 10 s segments (events
-across boundaries, the lateral channel clipped in every copy) up to 4.8e-6
-(eta), 1.9e-6 (f), 3.9e-4 deg (xi): where a valid stretch of the motion is
-cut by a segment's load boundary its bias and drift are fitted on the part
-loaded, and the difference shows at the stretch's other end too (a pad
-twice as long does not change it). With SEGMENT_S the summary must record segments of that
+seven copies of flight228's event end to end with 10 s segments (the
+lateral channel clipped in every copy) up to 4.6e-7 (eta), 9.4e-7 (growth),
+5.7e-5 deg (xi), and with the boundaries through three events (not moved to
+quiet seconds) up to 4.8e-6 (eta), 1.9e-6 (f), 3.9e-4 deg (xi): where a
+valid stretch of the motion is cut by a segment's load boundary its bias
+and drift are fitted on the part loaded, and the difference shows at the
+stretch's other end too (a pad twice as long does not change it). With SEGMENT_S the summary must record segments of that
 length. Exit status 0 when everything holds, 1 otherwise (each failure
 printed)."""
 import csv

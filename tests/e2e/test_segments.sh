@@ -3,11 +3,12 @@
 # and characteristics table (tests/e2e/check_segments.py states what is
 # compared and the tolerances, with the differences measured): flight228 as
 # CSV and MAT v5 in 10 s segments, with --from/--to, and seven copies of its
-# event end to end (45.5 s, events straddling the boundaries at 24.5, 44.5
-# and 54.5 s); the summary records the segments; bad --segment values are
+# event end to end (45.5 s: the boundaries at 24.5, 44.5 and 54.5 s run
+# through events and are moved to quiet seconds); the summary records the
+# segments; bad --segment values are
 # usage errors with the option table's message. The several-minute synthetic
-# records, gaps and a record barely longer than one segment are in
-# tests/identify/test_segmented.c.
+# records, an event merged across a boundary, gaps and a record barely
+# longer than one segment are in tests/identify/test_segmented.c.
 . tests/e2e/lib.sh
 
 T=$E2E_TMP
@@ -67,11 +68,10 @@ sg = s["settings"]["segments"]
 assert sg["segmented"] and sg["n_segments"] == 5 and sg["f_dom_from"] == "first_pass", sg
 assert 5 < sg["pad_s"] < 6, sg
 assert len(s["events"]) == 7, len(s["events"])
-# events across the boundaries at 24.5, 44.5 and 54.5 s are one event each
-for b in (24.5, 44.5, 54.5):
-    assert any(e["t_start_s"] < b < e["t_end_s"] for e in s["events"]), b
+# the boundaries at 24.5, 44.5 and 54.5 s run through events: moved to quiet seconds
+assert sg["n_boundaries_moved"] == 3, sg
 PY
-then ok "7 copies: 5 segments in the summary, events across 3 boundaries"
+then ok "7 copies: 5 segments in the summary, 3 boundaries moved out of events"
 else fail "7 copies: the summary's segments and events"; fi
 
 # the automatic choice: a short record is analysed whole

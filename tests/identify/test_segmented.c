@@ -10,7 +10,8 @@
  * the whole record's to ~1e-10 (the pad, ident_segment_pad_s), so what is
  * left is rounding (measured: 2e-8 at most, tests/e2e/check_segments.py on
  * the 300 s benchmark record). Cases: the event inside a core, an event
- * straddling a segment boundary, a gap of every channel longer than two
+ * straddling a segment boundary (boundaries fixed; and by default moved to a
+ * quiet second), a gap of every channel longer than two
  * cores (segments without a valid motion), a record barely longer than one
  * segment, the automatic choice (whole for a short record), bad segment
  * lengths, and the padding formula.
@@ -75,7 +76,7 @@ typedef struct run {
     ident_segment_info info;
 } run;
 
-static void analyse(const char *rec, const char *gear, double segment_s, run *r)
+static void analyse_q(const char *rec, const char *gear, double segment_s, int quiet, run *r)
 {
     ingest_gear_init(&r->gear);
     ingest_recording_init(&r->rec);
@@ -85,6 +86,7 @@ static void analyse(const char *rec, const char *gear, double segment_s, run *r)
     ident_segment_params sp;
     ident_segment_params_init(&sp);
     sp.segment_s = segment_s;
+    sp.quiet_boundaries = quiet;
     char err[SHIMMY_ERRLEN];
     shimmy_status st = ident_analysis_run_segmented(rec, gear, NAN, NAN, &p, &sp, &r->gear,
                                                     &r->rec, &r->an, &r->info, err,
@@ -92,6 +94,11 @@ static void analyse(const char *rec, const char *gear, double segment_s, run *r)
     if (st != SHIMMY_OK)
         print_error("%s\n", err);
     assert_int_equal(st, SHIMMY_OK);
+}
+
+static void analyse(const char *rec, const char *gear, double segment_s, run *r)
+{
+    analyse_q(rec, gear, segment_s, 1, r);
 }
 
 static void release(run *r)
@@ -155,7 +162,7 @@ static void same_result(const run *w, const run *s)
 }
 
 static void compare_case(const char *name, double duration, double shift, double gap0,
-                         double gap1, double segment_s, ident_verdict want)
+                         double gap1, double segment_s, int quiet, ident_verdict want)
 {
     char *dir = test_support_tmpdir();
     assert_non_null(dir);
@@ -163,14 +170,16 @@ static void compare_case(const char *name, double duration, double shift, double
     make_record(dir, name, duration, shift, gap0, gap1, rec, gear, sizeof rec);
     run w, s;
     analyse(rec, gear, 0.0, &w);
-    analyse(rec, gear, segment_s, &s);
+    analyse_q(rec, gear, segment_s, quiet, &s);
     assert_int_equal(w.an.result.verdict, want);
     assert_true(w.an.result.n_events >= 1);
     same_result(&w, &s);
     /* one event, whole, however the boundaries cut it */
     const ident_char_event *ev = &s.an.result.events[0];
-    if (shift > 50)
+    if (shift > 50 && !quiet)
         assert_true(ev->t_start_s < segment_s && ev->t_end_s > segment_s);
+    /* quiet boundaries: the one through the event is moved out of it */
+    assert_int_equal(s.info.n_moved, quiet && shift > 50 ? 1 : 0);
     assert_near(s.info.segment_s, segment_s, 0);
     release(&w);
     release(&s);
@@ -181,15 +190,18 @@ static void compare_case(const char *name, double duration, double shift, double
 static void event_inside_a_core(void **state)
 {
     (void)state;
-    compare_case("inside", 180.0, 25.0, 0, 0, 60.0, IDENT_VERDICT_SHIMMY);
+    compare_case("inside", 180.0, 25.0, 0, 0, 60.0, 1, IDENT_VERDICT_SHIMMY);
 }
 
-/* the event moved to 59.4-64.0 s: the boundary at 60 s runs through it
- * (after the braking, at 20 m/s: lambda 24a, outside the circle) */
+/* the event moved to 59.4-64.0 s (after the braking, at 20 m/s: lambda
+ * 24a, outside the circle): with the boundaries fixed, the one at 60 s
+ * runs through it and the event is merged from two segments; by default
+ * the boundary moves to a quiet second */
 static void event_straddles_a_boundary(void **state)
 {
     (void)state;
-    compare_case("straddle", 180.0, 55.0, 0, 0, 60.0, IDENT_VERDICT_OTHER);
+    compare_case("straddle", 180.0, 55.0, 0, 0, 60.0, 0, IDENT_VERDICT_OTHER);
+    compare_case("moved", 180.0, 55.0, 0, 0, 60.0, 1, IDENT_VERDICT_OTHER);
 }
 
 /* every channel NaN over 95-170 s: the core 120-150 s has no valid motion
@@ -222,7 +234,7 @@ static void segments_without_samples(void **state)
 static void barely_longer_than_a_segment(void **state)
 {
     (void)state;
-    compare_case("barely", 62.0, 25.0, 0, 0, 60.0, IDENT_VERDICT_SHIMMY);
+    compare_case("barely", 62.0, 25.0, 0, 0, 60.0, 1, IDENT_VERDICT_SHIMMY);
 }
 
 /* automatic: a short record (and a small file) is analysed whole; segment
@@ -245,7 +257,7 @@ static void automatic_and_bad_lengths(void **state)
         ingest_gear_init(&r.gear);
         ingest_recording_init(&r.rec);
         ident_analysis_init(&r.an);
-        ident_segment_params sp = {bad[i]};
+        ident_segment_params sp = {bad[i], 1};
         char err[SHIMMY_ERRLEN];
         shimmy_status st = ident_analysis_run_segmented(rec, gear, NAN, NAN, NULL, &sp,
                                                         &r.gear, &r.rec, &r.an, &r.info,
@@ -271,7 +283,7 @@ static void investigation_in_segments(void **state)
     ident_investigation_init(&w);
     ident_investigation_init(&s);
     assert_int_equal(ident_investigate(rec, gear, NULL, &w, err, sizeof err), SHIMMY_OK);
-    ident_segment_params sp = {40.0};
+    ident_segment_params sp = {40.0, 1};
     ident_segment_info info;
     shimmy_status st = ident_investigate_segmented(rec, gear, NULL, &sp, &s, &info, err,
                                                    sizeof err);
