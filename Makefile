@@ -268,7 +268,12 @@ OOM_BIN  = $(BUILD)/tests/check_oom
 $(OOM_BIN): $(OOM_SRCS:%.c=$(BUILD)/obj/%.o) $(TEST_SUPPORT_OBJS) $(LIBSHIMMY)
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_LDFLAGS) -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc -o $@ \
-	  $(filter %.o,$^) $(LIBSHIMMY) -lcmocka $(ALL_LDLIBS)
+	  $(filter %.o,$^) $(LIBSHIMMY) -lcmocka $(OOM_LDLIBS)
+# matio and HDF5 shared here: linked from their archives, their own allocations
+# would be wrapped too, and HDF5's failure paths are not shimmy's to walk (it
+# reads freed memory when its allocations fail).
+OOM_LDLIBS = $(shell pkg-config --libs $(PKGS) 2>/dev/null) $(CSV_LIBS) $(UDUNITS_LIBS) -lm \
+             $(LDLIBS)
 check-oom: deps
 	$(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" WERROR=-Werror \
 	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" build-asan/tests/check_oom

@@ -162,6 +162,8 @@ static void order_by_units(ingest_mat_scope *s)
         return;
     unsigned nf = Mat_VarGetNumberOfFields(s->units_struct);
     char *const *fields = Mat_VarGetStructFieldnames(s->units_struct);
+    if (fields == NULL) /* matio could not allocate the names: no order to take */
+        return;
     size_t placed = 0;
     for (unsigned f = 0; f < nf; f++)
         for (size_t i = placed; i < s->n; i++)

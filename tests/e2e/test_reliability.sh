@@ -199,7 +199,9 @@ disk_full "analyse -o DIR (report folder)" "$FULL" \
     fail "full disk: motion -o - on a full stdout (status $rc)"
 
 # Every input a fuzz target ever failed on: never a crash, hang or sanitizer
-# report; status 0 (read) or 1 (refused with a message naming the file).
+# error (ASan's warning that it failed an allocation, with allocator_may_return_null,
+# is the NULL the release build gets); status 0 (read) or 1 (refused with a message
+# naming the file).
 for f in tests/data/fuzz/*/*; do
     [ -f "$f" ] || continue
     case "$f" in
@@ -209,7 +211,7 @@ for f in tests/data/fuzz/*/*; do
     *) bounded info "$f" ;;
     esac
     if { [ "$rc" -eq 0 ] || { [ "$rc" -eq 1 ] && grep -q "$f" "$E2E_TMP/err"; }; } &&
-        ! grep -q "Sanitizer" "$E2E_TMP/err"; then
+        ! grep -Eq "ERROR: [A-Za-z]*Sanitizer|runtime error:" "$E2E_TMP/err"; then
         ok "fuzz regression $f"
     else
         fail "fuzz regression $f (status $rc)"

@@ -38,5 +38,9 @@ int main(int argc, char **argv)
         testdata_motion m; testdata_motion_eval(&s, t, &m);
         printf("%.10g,%.10g,%.10g,%.10g,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.17g\n", t, u[1], u[5], u[3], fl, m.y_axle.v, m.y_c.v, m.psi.v, m.phi.v, m.y_aircraft.v, jdy->samples[i]);
     }
+    /* released, so that the sanitizer runs of test_study.sh see no leak */
+    ident_layout_release(&L);
+    ingest_recording_release(&rec);
+    ingest_gear_release(&gear);
     return 0;
 }
