@@ -273,6 +273,7 @@ void campaign_worker_run(const campaign_entry *e, const campaign_key *k, const c
     ident_analysis_params ap = p->analysis;
     ap.motion.threads = 1;
     ap.chr.threads = 1;
+    ap.plaus.threads = 1; /* the axis-sensitivity re-runs one after another */
     ident_investigation inv;
     ident_investigation_init(&inv);
     if (st == SHIMMY_OK)

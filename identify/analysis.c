@@ -263,28 +263,34 @@ static shimmy_status tyre_from_gear(const ingest_gear *gear, ident_analysis *out
     return SHIMMY_OK;
 }
 
-/* data: the file the motion comes from (recording or motion file), named
- * in the message of a fault of the data; the gear file's faults name the
- * gear file themselves (tyre_from_gear). */
-static shimmy_status characterise(const ingest_gear *gear, const ident_analysis_params *p,
-                                  const char *data, ident_analysis *out, char *err,
-                                  size_t errlen)
+/* The characteristics of out->motion with the tyre parameters already in
+ * out->params (tyre_from_gear). data: the file the motion comes from
+ * (recording or motion file), named in the message of a fault of the data;
+ * the gear file's faults name the gear file themselves (tyre_from_gear). */
+static shimmy_status char_stage(const char *data, ident_analysis *out, char *err,
+                                size_t errlen)
 {
-    shimmy_status st = tyre_from_gear(gear, out, err, errlen);
-    if (st != SHIMMY_OK)
-        return st;
     unsigned char *reason = malloc(out->motion.n > 0 ? out->motion.n : 1);
     if (reason == NULL)
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     ident_char_input in;
     ident_motion_char_input(&out->motion, reason, &in);
     in.a_m = out->a_m; /* tyre load: NULL when a is constant */
-    st = ident_char_analyse(&in, &out->params, &out->result, err, errlen);
+    shimmy_status st = ident_char_analyse(&in, &out->params, &out->result, err, errlen);
     free(reason);
     if (st != SHIMMY_OK && data != NULL && data[0] != '\0')
         shimmy_err_prefix(err, errlen, "%s", data);
-    (void)p;
     return st;
+}
+
+/* tyre_from_gear, then char_stage. */
+static shimmy_status characterise(const ingest_gear *gear, const char *data,
+                                  ident_analysis *out, char *err, size_t errlen)
+{
+    shimmy_status st = tyre_from_gear(gear, out, err, errlen);
+    if (st != SHIMMY_OK)
+        return st;
+    return char_stage(data, out, err, errlen);
 }
 
 /* The gear file's own checks (positions); an error among them stops the
@@ -353,14 +359,25 @@ shimmy_status ident_analysis_run_reuse(const ingest_recording *rec, const ingest
     if (st == SHIMMY_OK)
         st = copy_marks(rec, out, err, errlen);
     if (st == SHIMMY_OK)
-        st = characterise(gear, p, rec->source_path, out, err, errlen);
+        st = tyre_from_gear(gear, out, err, errlen);
+    /* the axis-sensitivity re-runs need the motion and the tyre parameters
+     * only: they start now, beside this analysis' characteristics, and are
+     * collected after its roll bound (the sentences in the same order) */
+    ident_plaus_axis_work *axis = NULL;
+    if (st == SHIMMY_OK && p->checks && p->plaus.axis_sensitivity)
+        st = ident_plaus_axis_start(rec, gear, p, out, reuse == &own ? &own : NULL, &axis,
+                                    err, errlen);
+    if (st == SHIMMY_OK)
+        st = char_stage(rec->source_path, out, err, errlen);
     if (st == SHIMMY_OK && p->checks &&
         ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus) != SHIMMY_OK)
         st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-    if (st == SHIMMY_OK && p->checks) {
-        if (p->plaus.axis_sensitivity)
-            st = ident_plaus_axis_run(rec, gear, p, out, reuse == &own ? &own : NULL, err,
-                                      errlen);
+    if (axis != NULL) {
+        /* joined in every case (a failure above: the re-runs left are not run) */
+        shimmy_status ast = ident_plaus_axis_finish(axis, st == SHIMMY_OK ? out : NULL, err,
+                                                    errlen);
+        if (st == SHIMMY_OK)
+            st = ast;
     }
     ident_motion_reuse_release(&own);
     if (st != SHIMMY_OK)
@@ -385,7 +402,7 @@ shimmy_status ident_analysis_run_motion(const ingest_gear *gear,
     out->from_motion_file = 1;
     shimmy_status st = gear_checks(gear, p, out, err, errlen);
     if (st == SHIMMY_OK)
-        st = characterise(gear, p, out->motion.file, out, err, errlen);
+        st = characterise(gear, out->motion.file, out, err, errlen);
     if (st == SHIMMY_OK && p->checks &&
         ident_plaus_roll_bound(out, gear, &p->plaus, &out->plaus) != SHIMMY_OK)
         st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");

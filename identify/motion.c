@@ -710,9 +710,16 @@ shimmy_status ident_motion_compute_reuse(const ingest_recording *rec,
             goto done;
         }
         memcpy(r->gear_channel, L.gear_channel, L.n_sensors * sizeof *L.gear_channel);
-        /* kept unless large (then every re-run builds them again) */
-        if (in.n * in.ns * (sizeof *in.x + 1) <= IDENT_MOTION_REUSE_MAX_BYTES &&
-            (r->input = malloc(sizeof in)) != NULL) {
+        /* kept unless large (then every re-run builds them again); the
+         * holder failing is out of memory like any other allocation (not a
+         * silent fallback: the fault injection counts on every failure
+         * being reported) */
+        if (in.n * in.ns * (sizeof *in.x + 1) <= IDENT_MOTION_REUSE_MAX_BYTES) {
+            r->input = malloc(sizeof in);
+            if (r->input == NULL) {
+                st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+                goto done;
+            }
             memcpy(r->input, &in, sizeof in);
             mo_input_init(&in);
             inp = r->input;

@@ -27,6 +27,7 @@ void ident_plaus_params_init(ident_plaus_params *p)
     p->roll_ratio = 0.5;
     p->axis_sensitivity = 1;
     p->axis_reuse = 1;
+    p->threads = 0;
 }
 
 void ident_plaus_init(ident_plaus *pl)

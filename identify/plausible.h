@@ -88,6 +88,20 @@ typedef struct ident_plaus_params {
                                 grid and the operating data from the analysis
                                 (ident_motion_reuse: the same results, bit for
                                 bit; default); 0: each re-run computes them */
+    size_t threads;          /* re-runs computed at once, each on its own
+                                thread (the caller's included), the first
+                                already while the caller characterises the
+                                analysis itself (ident_plaus_axis_start);
+                                0 = one per online CPU (default), 1 = one
+                                after another on the caller's thread. The
+                                results do not depend on it, bit for bit.
+                                With more than one, each re-run's own motion
+                                and fit threads are 1 (they would only
+                                oversubscribe the cores); memory: up to
+                                `threads` re-run results (motion and windows
+                                of the record) are held at once, beside the
+                                analysis'. `shimmy screen` sets 1 (one worker
+                                per core). Not a settings row. */
 } ident_plaus_params;
 
 void ident_plaus_params_init(ident_plaus_params *p);
@@ -171,5 +185,32 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
                                    const struct ident_analysis_params *p,
                                    struct ident_analysis *a, struct ident_motion_reuse *reuse,
                                    char *err, size_t errlen);
+
+/*
+ * ident_plaus_axis_run in two halves, so that the re-runs overlap the
+ * analysis' own characteristics (ident_analysis_run does so):
+ *  - _start, once a's motion and tyre parameters (a->params.tyre, from
+ *    tyre_from_gear) are known: makes the re-runs' gear copies and starts
+ *    p->plaus.threads - 1 helper threads, which begin taking re-runs. From
+ *    then until _finish, rec, gear, the reuse and a->motion must not change
+ *    (the helpers read them); a->result and a->plaus may (they are read by
+ *    _finish only). *out: the work (NULL on failure; owned until _finish).
+ *    Fails only when out of memory (nothing started then).
+ *  - _finish: the caller takes the re-runs left, the helpers are joined,
+ *    and a->plaus.axis, mirror_y and the sentences are written in the
+ *    re-runs' order, against a->result.verdict, as ident_plaus_axis_run
+ *    writes them. a == NULL: the analysis failed; the re-runs not begun are
+ *    not run, the helpers are joined and the work freed. Frees w (NULL: no
+ *    work, SHIMMY_OK). SHIMMY_ERR_NOMEM when a re-run ran out of memory
+ *    (the first in order; a->plaus.n_axis is then 0), else SHIMMY_OK.
+ */
+typedef struct ident_plaus_axis_work ident_plaus_axis_work;
+shimmy_status ident_plaus_axis_start(const ingest_recording *rec, const ingest_gear *gear,
+                                     const struct ident_analysis_params *p,
+                                     const struct ident_analysis *a,
+                                     struct ident_motion_reuse *reuse,
+                                     ident_plaus_axis_work **out, char *err, size_t errlen);
+shimmy_status ident_plaus_axis_finish(ident_plaus_axis_work *w, struct ident_analysis *a,
+                                      char *err, size_t errlen);
 
 #endif /* SHIMMY_IDENTIFY_PLAUSIBLE_H */

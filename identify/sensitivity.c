@@ -2,11 +2,24 @@
  * with each layout sensor's axis reversed in turn (identify.h, section
  * "plausibility"). What an investigator would otherwise do by hand: a
  * reversed axis is the commonest gear-file slip, and a verdict that flips
- * with one sensor's sign says which mounting to check. */
+ * with one sensor's sign says which mounting to check.
+ *
+ * The re-runs are independent of each other (each has its own gear copy
+ * and its own result; the reuse and the analysis' motion are only read), so
+ * they run on ident_plaus_params.threads threads at once, and the first of
+ * them already while the caller characterises the analysis itself
+ * (ident_plaus_axis_start .. ident_plaus_axis_finish). Each re-run's result
+ * is computed by the same code on the same inputs whichever thread takes
+ * it, and the verdicts and sentences are written in the re-runs' order
+ * afterwards: the same, bit for bit, as one after another
+ * (tests/identify/test_axis_reuse.c). */
 #include <math.h>
+#include <pthread.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "identify/identify.h"
 
@@ -39,122 +52,287 @@ static void decisive(const ident_char_result *r, double *eta, double *xi)
         }
 }
 
-/* Re-runs the analysis on a shallow copy of the gear file whose channel
- * array has one axis negated. */
-shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gear *gear,
-                                   const ident_analysis_params *p, ident_analysis *a,
-                                   ident_motion_reuse *reuse, char *err, size_t errlen)
+#define MIRROR_Y SIZE_MAX /* axis_job.channel of the re-run with y negated */
+
+/* One re-run: its gear (a shallow copy of the analysis' whose channel array
+ * is its own, with one axis negated or every y position), and what the
+ * verdict and the sentence need of its result. */
+typedef struct axis_job {
+    ingest_gear gear;
+    size_t channel;          /* gear channel reversed, MIRROR_Y */
+    int done;                /* 1: run (st, verdict, eta, xi set) */
+    shimmy_status st;
+    ident_verdict verdict;
+    double eta_m, xi_deg;
+    char err[SHIMMY_ERRLEN];
+} axis_job;
+
+struct ident_plaus_axis_work {
+    const ingest_recording *rec;
+    ident_analysis_params rp;     /* checks off, the analysis' tyre */
+    ident_motion_reuse *reuse;    /* filled, only read; NULL: none */
+    size_t n_jobs;
+    axis_job *jobs;               /* n_jobs */
+    ingest_gear_channel *channels;/* n_jobs x gear->n_channels (the copies) */
+    ident_analysis *results;      /* n_threads: each thread's re-run result */
+    size_t n_threads;             /* threads taking jobs, the caller's included */
+    pthread_t *tid;               /* n_threads - 1 helpers */
+    struct axis_arg *args;        /* n_threads: each helper's argument */
+    size_t started;               /* helpers started */
+    pthread_mutex_t mu;           /* next and stop */
+    size_t next;                  /* next job to take */
+    int stop;                     /* 1: take no more (out of memory, or
+                                     the analysis itself failed) */
+};
+
+typedef struct axis_arg {
+    ident_plaus_axis_work *w;
+    size_t t; /* thread: 0 the caller, 1.. the helpers */
+} axis_arg;
+
+/* Takes jobs in order until none is left (or stop): thread t's loop. */
+static void axis_take(ident_plaus_axis_work *w, size_t t)
 {
-    if (reuse != NULL && !reuse->filled)
-        reuse = NULL; /* a re-run must not fill it: its motion is released by the next */
-    ident_plaus *out = &a->plaus;
-    out->n_axis = 0;
+    ident_analysis *re = &w->results[t];
+    for (;;) {
+        pthread_mutex_lock(&w->mu);
+        size_t k = w->stop ? w->n_jobs : w->next;
+        if (k < w->n_jobs)
+            w->next++;
+        pthread_mutex_unlock(&w->mu);
+        if (k >= w->n_jobs)
+            break;
+        axis_job *j = &w->jobs[k];
+        j->st = ident_analysis_run_reuse(w->rec, &j->gear, &w->rp, w->reuse, re, j->err,
+                                         sizeof j->err);
+        j->eta_m = j->xi_deg = NAN;
+        if (j->st == SHIMMY_OK) {
+            j->verdict = re->result.verdict;
+            decisive(&re->result, &j->eta_m, &j->xi_deg);
+        }
+        /* its motion and windows are not needed any more: only n_threads
+         * results are held at once */
+        ident_analysis_release(re);
+        j->done = 1;
+        if (j->st == SHIMMY_ERR_NOMEM) {
+            /* as one after another: the first failure ends the re-runs
+             * (the later ones are not reported) */
+            pthread_mutex_lock(&w->mu);
+            w->stop = 1;
+            pthread_mutex_unlock(&w->mu);
+        }
+    }
+}
+
+static void *axis_thread(void *arg)
+{
+    axis_arg *a = arg;
+    axis_take(a->w, a->t);
+    return NULL;
+}
+
+static void work_free(ident_plaus_axis_work *w)
+{
+    if (w == NULL)
+        return;
+    for (size_t t = 0; w->results != NULL && t < w->n_threads; t++)
+        ident_analysis_release(&w->results[t]);
+    free(w->results);
+    free(w->tid);
+    free(w->args);
+    free(w->jobs);
+    free(w->channels);
+    free(w);
+}
+
+static size_t axis_threads(const ident_plaus_params *p, size_t n_jobs)
+{
+    size_t nt = p->threads;
+    if (nt == 0) {
+        long c = sysconf(_SC_NPROCESSORS_ONLN);
+        nt = c > 0 ? (size_t)c : 1;
+    }
+    return nt < n_jobs ? nt : (n_jobs > 0 ? n_jobs : 1);
+}
+
+shimmy_status ident_plaus_axis_start(const ingest_recording *rec, const ingest_gear *gear,
+                                     const ident_analysis_params *p,
+                                     const ident_analysis *a, ident_motion_reuse *reuse,
+                                     ident_plaus_axis_work **out, char *err, size_t errlen)
+{
+    *out = NULL;
+    ident_plaus_axis_work *w = calloc(1, sizeof *w);
+    if (w == NULL)
+        return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
+    w->rec = rec;
+    /* a re-run must not fill the reuse: its motion is released by the next */
+    w->reuse = reuse != NULL && reuse->filled ? reuse : NULL;
+    w->rp = *p;
+    w->rp.checks = 0;
+    w->rp.chr.tyre = a->params.tyre; /* the same a, sigma, t_p as the analysis */
+    /* the re-runs: each used sensor's axis reversed (at most
+     * IDENT_PLAUS_MAX), then every y position negated when there is one */
     int integrated = a->motion.settings.integrated;
-    ingest_gear copy = *gear;
-    copy.channels = malloc((gear->n_channels ? gear->n_channels : 1) * sizeof *copy.channels);
-    ident_analysis *re = malloc(sizeof *re);
-    ident_analysis_params *rp = malloc(sizeof *rp);
-    if (copy.channels == NULL || re == NULL || rp == NULL) {
-        free(copy.channels);
-        free(re);
-        free(rp);
+    size_t nc = gear->n_channels, n_axis = 0, any_y = 0;
+    for (size_t i = 0; i < nc; i++) {
+        const ingest_gear_channel *gc = &gear->channels[i];
+        int used = integrated ? gc->role == INGEST_ROLE_ACCELERATION
+                              : gc->role == INGEST_ROLE_DISPLACEMENT ||
+                                    gc->role == INGEST_ROLE_ANGLE;
+        if (used && gc->has_axis && n_axis < IDENT_PLAUS_MAX)
+            n_axis++;
+        any_y |= gc->has_position && gc->position_m[1] != 0.0;
+    }
+    w->n_jobs = n_axis + (any_y ? 1 : 0);
+    w->n_threads = axis_threads(&p->plaus, w->n_jobs);
+    w->jobs = calloc(w->n_jobs ? w->n_jobs : 1, sizeof *w->jobs);
+    w->channels = malloc((w->n_jobs && nc ? w->n_jobs * nc : 1) * sizeof *w->channels);
+    w->results = malloc(w->n_threads * sizeof *w->results);
+    w->tid = calloc(w->n_threads, sizeof *w->tid);
+    w->args = calloc(w->n_threads, sizeof *w->args);
+    if (w->jobs == NULL || w->channels == NULL || w->results == NULL || w->tid == NULL ||
+        w->args == NULL) {
+        free(w->results);
+        w->results = NULL;
+        work_free(w);
         return shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
     }
-    memcpy(copy.channels, gear->channels, gear->n_channels * sizeof *copy.channels);
-    *rp = *p;
-    rp->checks = 0;
-    rp->chr.tyre = a->params.tyre; /* the same a, sigma, t_p as the analysis */
-    ident_analysis_init(re);
-    shimmy_status status = SHIMMY_OK;
-    size_t changed = 0;
-    for (size_t i = 0; i < gear->n_channels && out->n_axis < IDENT_PLAUS_MAX; i++) {
-        ingest_gear_channel *gc = &copy.channels[i];
+    for (size_t t = 0; t < w->n_threads; t++)
+        ident_analysis_init(&w->results[t]);
+    size_t k = 0;
+    for (size_t i = 0; i < nc && k < n_axis; i++) {
+        const ingest_gear_channel *gc = &gear->channels[i];
         int used = integrated ? gc->role == INGEST_ROLE_ACCELERATION
                               : gc->role == INGEST_ROLE_DISPLACEMENT ||
                                     gc->role == INGEST_ROLE_ANGLE;
         if (!used || !gc->has_axis)
             continue;
-        for (int k = 0; k < 3; k++)
-            gc->axis[k] = -gc->axis[k];
-        ident_plaus_axis *ax = &out->axis[out->n_axis++];
-        memset(ax, 0, sizeof *ax);
-        snprintf(ax->channel, sizeof ax->channel, "%s", gc->name);
-        char e2[SHIMMY_ERRLEN];
-        shimmy_status st = ident_analysis_run_reuse(rec, &copy, rp, reuse, re, e2, sizeof e2);
-        if (st == SHIMMY_ERR_NOMEM) {
-            out->n_axis = 0;
-            status = shimmy_errf(err, errlen, st, "%s", e2);
-            goto done;
-        }
-        ax->ok = st == SHIMMY_OK;
-        ax->eta_m = ax->xi_deg = NAN;
-        if (ax->ok) {
-            ax->verdict = re->result.verdict;
-            decisive(&re->result, &ax->eta_m, &ax->xi_deg);
-            ax->changed = ax->verdict != a->result.verdict;
-        }
-        gc->axis[0] = gear->channels[i].axis[0];
-        gc->axis[1] = gear->channels[i].axis[1];
-        gc->axis[2] = gear->channels[i].axis[2];
-        if (ax->changed && out->n < IDENT_PLAUS_MAX) {
-            ident_plaus_item *it = &out->items[out->n++];
-            it->level = IDENT_PLAUS_NOTE;
-            snprintf(it->check, sizeof it->check, "axis");
-            snprintf(it->channel, sizeof it->channel, "%s", gc->name);
-            char nums[96] = "";
-            if (isfinite(ax->eta_m))
-                snprintf(nums, sizeof nums, ": eta %.3f m, xi %.0f deg", ax->eta_m,
-                         ax->xi_deg);
-            snprintf(it->text, sizeof it->text,
-                     "with %s reversed %s (verdict %s instead of %s%s): check its mounting",
-                     gc->name, verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
-                     ident_verdict_name(a->result.verdict), nums);
-            changed++;
-        }
-    }
-    /* the sides swapped: every position's y negated */
-    ident_plaus_axis *mx = &out->mirror_y;
-    memset(mx, 0, sizeof *mx);
-    mx->eta_m = mx->xi_deg = NAN;
-    int any_y = 0;
-    for (size_t i = 0; i < gear->n_channels; i++) {
-        ingest_gear_channel *gc = &copy.channels[i];
-        if (gc->has_position && gc->position_m[1] != 0.0) {
-            gc->position_m[1] = -gc->position_m[1];
-            any_y = 1;
-        }
+        axis_job *j = &w->jobs[k];
+        j->gear = *gear;
+        j->gear.channels = w->channels + k * nc;
+        memcpy(j->gear.channels, gear->channels, nc * sizeof *gear->channels);
+        for (int c = 0; c < 3; c++)
+            j->gear.channels[i].axis[c] = -gc->axis[c];
+        j->channel = i;
+        k++;
     }
     if (any_y) {
-        char e2[SHIMMY_ERRLEN];
-        shimmy_status st = ident_analysis_run_reuse(rec, &copy, rp, reuse, re, e2, sizeof e2);
-        if (st == SHIMMY_ERR_NOMEM) {
-            out->n_axis = 0;
-            memset(mx, 0, sizeof *mx);
-            status = shimmy_errf(err, errlen, st, "%s", e2);
-            goto done;
+        axis_job *j = &w->jobs[k];
+        j->gear = *gear;
+        j->gear.channels = w->channels + k * nc;
+        memcpy(j->gear.channels, gear->channels, nc * sizeof *gear->channels);
+        for (size_t i = 0; i < nc; i++) {
+            ingest_gear_channel *gc = &j->gear.channels[i];
+            if (gc->has_position && gc->position_m[1] != 0.0)
+                gc->position_m[1] = -gc->position_m[1];
         }
-        mx->ok = st == SHIMMY_OK;
-        if (mx->ok) {
-            mx->verdict = re->result.verdict;
-            decisive(&re->result, &mx->eta_m, &mx->xi_deg);
-            mx->changed = mx->verdict != a->result.verdict;
+        j->channel = MIRROR_Y;
+    }
+    /* Threads share the cores with each other: a re-run's own filter and
+     * fit threads would only oversubscribe them (the results do not depend
+     * on those counts). */
+    if (w->n_threads > 1) {
+        w->rp.motion.threads = 1;
+        w->rp.chr.threads = 1;
+    }
+    pthread_mutex_init(&w->mu, NULL);
+    /* the helpers start now; the caller takes jobs in ident_plaus_axis_finish
+     * (a helper that cannot be started leaves its share to the others) */
+    for (size_t t = 1; t < w->n_threads; t++) {
+        w->args[t].w = w;
+        w->args[t].t = t;
+        if (pthread_create(&w->tid[t - 1], NULL, axis_thread, &w->args[t]) != 0)
+            break;
+        w->started = t;
+    }
+    *out = w;
+    return SHIMMY_OK;
+}
+
+/* The sentence of a changed verdict: with one axis reversed (channel) or
+ * with the sides swapped (channel NULL). */
+static void changed_item(ident_plaus *out, const ident_plaus_axis *ax, const char *channel,
+                         ident_verdict was)
+{
+    if (out->n >= IDENT_PLAUS_MAX)
+        return;
+    ident_plaus_item *it = &out->items[out->n++];
+    it->level = IDENT_PLAUS_NOTE;
+    char nums[96] = "";
+    if (isfinite(ax->eta_m))
+        snprintf(nums, sizeof nums, ": eta %.3f m, xi %.0f deg", ax->eta_m, ax->xi_deg);
+    if (channel != NULL) {
+        snprintf(it->check, sizeof it->check, "axis");
+        snprintf(it->channel, sizeof it->channel, "%s", channel);
+        snprintf(it->text, sizeof it->text,
+                 "with %s reversed %s (verdict %s instead of %s%s): check its mounting",
+                 channel, verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
+                 ident_verdict_name(was), nums);
+    } else {
+        snprintf(it->check, sizeof it->check, "frame");
+        it->channel[0] = '\0';
+        snprintf(it->text, sizeof it->text,
+                 "with every sensor's y position negated (the inboard and outboard sides "
+                 "swapped, as a gear file in aircraft body axes, y to the right, has "
+                 "them) %s (verdict %s instead of %s%s): check that the gear file uses "
+                 "the gear frame, y to the left",
+                 verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
+                 ident_verdict_name(was), nums);
+    }
+}
+
+shimmy_status ident_plaus_axis_finish(ident_plaus_axis_work *w, ident_analysis *a,
+                                      char *err, size_t errlen)
+{
+    if (w == NULL)
+        return SHIMMY_OK;
+    if (a == NULL) { /* the analysis failed: the re-runs are not wanted */
+        pthread_mutex_lock(&w->mu);
+        w->stop = 1;
+        pthread_mutex_unlock(&w->mu);
+    } else
+        axis_take(w, 0); /* the caller's share */
+    for (size_t t = 1; t <= w->started; t++)
+        pthread_join(w->tid[t - 1], NULL);
+    pthread_mutex_destroy(&w->mu);
+    if (a == NULL) {
+        work_free(w);
+        return SHIMMY_OK;
+    }
+    ident_plaus *out = &a->plaus;
+    ident_plaus_axis *mx = &out->mirror_y;
+    out->n_axis = 0;
+    memset(mx, 0, sizeof *mx);
+    mx->eta_m = mx->xi_deg = NAN;
+    /* the first failure for want of memory, in the re-runs' order (every
+     * re-run before it was run: they are taken in order) */
+    for (size_t k = 0; k < w->n_jobs; k++) {
+        if (w->jobs[k].done && w->jobs[k].st != SHIMMY_ERR_NOMEM)
+            continue;
+        shimmy_status st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "%s",
+                                       w->jobs[k].done ? w->jobs[k].err : "out of memory");
+        work_free(w);
+        return st;
+    }
+    ident_verdict was = a->result.verdict;
+    size_t changed = 0;
+    for (size_t k = 0; k < w->n_jobs; k++) {
+        const axis_job *j = &w->jobs[k];
+        int mirror = j->channel == MIRROR_Y;
+        ident_plaus_axis *ax = mirror ? mx : &out->axis[out->n_axis++];
+        memset(ax, 0, sizeof *ax);
+        if (!mirror)
+            snprintf(ax->channel, sizeof ax->channel, "%s", j->gear.channels[j->channel].name);
+        ax->ok = j->st == SHIMMY_OK;
+        ax->eta_m = j->eta_m;
+        ax->xi_deg = j->xi_deg;
+        if (ax->ok) {
+            ax->verdict = j->verdict;
+            ax->changed = ax->verdict != was;
         }
-        if (mx->changed && out->n < IDENT_PLAUS_MAX) {
-            ident_plaus_item *it = &out->items[out->n++];
-            it->level = IDENT_PLAUS_NOTE;
-            snprintf(it->check, sizeof it->check, "frame");
-            it->channel[0] = '\0';
-            char nums[96] = "";
-            if (isfinite(mx->eta_m))
-                snprintf(nums, sizeof nums, ": eta %.3f m, xi %.0f deg", mx->eta_m,
-                         mx->xi_deg);
-            snprintf(it->text, sizeof it->text,
-                     "with every sensor's y position negated (the inboard and outboard sides "
-                     "swapped, as a gear file in aircraft body axes, y to the right, has "
-                     "them) %s (verdict %s instead of %s%s): check that the gear file uses "
-                     "the gear frame, y to the left",
-                     verdict_phrase(mx->verdict), ident_verdict_name(mx->verdict),
-                     ident_verdict_name(a->result.verdict), nums);
+        if (ax->changed) {
+            changed_item(out, ax, mirror ? NULL : ax->channel, was);
+            changed += !mirror;
         }
     }
     if (changed == 0 && out->n_axis > 0 && out->n < IDENT_PLAUS_MAX) {
@@ -165,12 +343,19 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
         snprintf(it->text, sizeof it->text,
                  "the verdict (%s) does not depend on the sign of any single sensor's axis "
                  "(%zu re-runs, each with one axis reversed)",
-                 ident_verdict_name(a->result.verdict), out->n_axis);
+                 ident_verdict_name(was), out->n_axis);
     }
-done:
-    ident_analysis_release(re);
-    free(re);
-    free(rp);
-    free(copy.channels);
-    return status;
+    work_free(w);
+    return SHIMMY_OK;
+}
+
+shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gear *gear,
+                                   const ident_analysis_params *p, ident_analysis *a,
+                                   ident_motion_reuse *reuse, char *err, size_t errlen)
+{
+    ident_plaus_axis_work *w = NULL;
+    shimmy_status st = ident_plaus_axis_start(rec, gear, p, a, reuse, &w, err, errlen);
+    if (st == SHIMMY_OK)
+        st = ident_plaus_axis_finish(w, a, err, errlen);
+    return st;
 }

@@ -11,6 +11,11 @@
  *    the reuse is that of ident_motion_compute bit for bit (every array,
  *    the settings, the notes), and the reuse really was taken (the readings
  *    kept, the same sensors).
+ *  - the re-runs computed at once (ident_plaus_params.threads 3: more
+ *    threads than re-runs on some layouts, and than cores here, the first
+ *    re-runs beside the analysis' own characteristics) against one after
+ *    another (threads 1): every re-run's verdict, eta and xi, the mirrored
+ *    re-run and every sentence, bit for bit.
  * Over every synthetic scenario and the committed flight228 recording.
  */
 #include <math.h>
@@ -23,11 +28,12 @@
 #include "tests/support/test_support.h"
 
 static void run(const ingest_recording *rec, const ingest_gear *gear, int reuse,
-                ident_analysis *a)
+                size_t threads, ident_analysis *a)
 {
     ident_analysis_params p;
     ident_analysis_params_init(&p);
     p.plaus.axis_reuse = reuse;
+    p.plaus.threads = threads;
     char err[SHIMMY_ERRLEN];
     ident_analysis_init(a);
     shimmy_status st = ident_analysis_run(rec, gear, &p, a, err, sizeof err);
@@ -132,13 +138,11 @@ static void motions_equal(const char *name, const ingest_recording *rec,
     ident_motion_release(&main_m);
 }
 
-static void check_recording(const char *name, const ingest_recording *rec,
-                            const ingest_gear *gear)
+/* b's plausibility results and analysis are a's, bit for bit. */
+static void same_analysis(const char *name, const ident_analysis *full,
+                          const ident_analysis *cheap)
 {
-    ident_analysis full, cheap;
-    run(rec, gear, 0, &full);
-    run(rec, gear, 1, &cheap);
-    const ident_plaus *a = &full.plaus, *b = &cheap.plaus;
+    const ident_plaus *a = &full->plaus, *b = &cheap->plaus;
     assert_true(a->n_axis > 0);
     assert_int_equal(a->n, b->n);
     for (size_t i = 0; i < a->n; i++) {
@@ -152,18 +156,32 @@ static void check_recording(const char *name, const ingest_recording *rec,
     assert_memory_equal(&a->mirror_y, &b->mirror_y, sizeof a->mirror_y);
     assert_memory_equal(&a->roll, &b->roll, sizeof a->roll);
     /* the analysis itself */
-    assert_int_equal(full.result.verdict, cheap.result.verdict);
-    assert_int_equal(full.result.n_events, cheap.result.n_events);
-    if (full.result.n_events > 0)
-        assert_memory_equal(full.result.events, cheap.result.events,
-                            full.result.n_events * sizeof *full.result.events);
-    same_motion(name, &full.motion, &cheap.motion);
+    assert_int_equal(full->result.verdict, cheap->result.verdict);
+    assert_int_equal(full->result.n_events, cheap->result.n_events);
+    if (full->result.n_events > 0)
+        assert_memory_equal(full->result.events, cheap->result.events,
+                            full->result.n_events * sizeof *full->result.events);
+    same_motion(name, &full->motion, &cheap->motion);
+}
+
+static void check_recording(const char *name, const ingest_recording *rec,
+                            const ingest_gear *gear)
+{
+    /* each re-run computes everything, one after another: the reference */
+    ident_analysis full, cheap, conc;
+    run(rec, gear, 0, 1, &full);
+    run(rec, gear, 1, 1, &cheap);
+    run(rec, gear, 1, 3, &conc);
+    same_analysis(name, &full, &cheap);
+    same_analysis(name, &full, &conc);
+    const ident_plaus *b = &conc.plaus;
     if (getenv("SHIMMY_REUSE_REPORT") != NULL)
         for (size_t i = 0; i < b->n; i++)
             if (strcmp(b->items[i].check, "axis") == 0 || strcmp(b->items[i].check, "frame") == 0)
                 fprintf(stderr, "%-20s %s\n", name, b->items[i].text);
     ident_analysis_release(&full);
     ident_analysis_release(&cheap);
+    ident_analysis_release(&conc);
     motions_equal(name, rec, gear);
 }
 

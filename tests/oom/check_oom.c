@@ -3,7 +3,8 @@
  * k-th allocation of shimmy's code fails (tests/oom/failalloc.c, linker
  * --wrap) on a short synthetic landing, path by path: CSV read, MAT v5 and
  * v7.3 read, axle motion, identification, the plausibility checks, the axis
- * sensitivity re-runs, the investigation, the report into an output
+ * sensitivity re-runs (on their own, and within the analysis, concurrent
+ * with its characteristics), the investigation, the report into an output
  * directory, the comparison of two analyses with its report, the gear
  * model's stability (sweep, threshold, open loop, figure) and the two
  * simulations (synthetic scenario; gear model with its elements); and the
@@ -322,6 +323,21 @@ static shimmy_status step_sensitivity(char *err, size_t errlen)
     return st;
 }
 
+/* The whole analysis as `shimmy identify` runs it: the checks, and the
+ * axis re-runs from the reuse on two threads, begun beside the analysis'
+ * own characteristics (a failure there leaves re-runs in flight). */
+static shimmy_status step_identify_axis(char *err, size_t errlen)
+{
+    ident_analysis_params p = checked;
+    p.plaus.axis_sensitivity = 1;
+    p.plaus.threads = 2;
+    ident_analysis a;
+    ident_analysis_init(&a);
+    shimmy_status st = ident_analysis_run(&rec, &gear, &p, &a, err, errlen);
+    ident_analysis_release(&a);
+    return st;
+}
+
 /* What `shimmy analyse` computes: load, survey, analysis, landing. */
 static shimmy_status step_investigate(char *err, size_t errlen)
 {
@@ -608,6 +624,7 @@ PATH_TEST(identify,       "identify",                     step_identify,       2
 PATH_TEST(summary,        "identify summary (JSON)",      step_summary,        24, 120, 1)
 PATH_TEST(plausible,      "plausibility checks",          step_plausible,      24, 120, 1)
 PATH_TEST(sensitivity,    "axis sensitivity re-runs",     step_sensitivity,    24, 40,  0)
+PATH_TEST(identify_axis,  "identify with the axis re-runs", step_identify_axis, 24, 40,  0)
 PATH_TEST(investigate,    "investigation",                step_investigate,    8, 40,   0)
 PATH_TEST(inv_summary,    "investigation summary (JSON)", step_inv_summary,    24, 120, 1)
 PATH_TEST(report,         "report (output directory)",    step_report,         3, 10,   0)
@@ -624,6 +641,7 @@ int test_oom(void)
         cmocka_unit_test(mat73_read),  cmocka_unit_test(motion),
         cmocka_unit_test(identify),    cmocka_unit_test(summary),
         cmocka_unit_test(plausible),   cmocka_unit_test(sensitivity),
+        cmocka_unit_test(identify_axis),
         cmocka_unit_test(investigate), cmocka_unit_test(inv_summary),
         cmocka_unit_test(report),      cmocka_unit_test(compare),
         cmocka_unit_test(compare_json),
