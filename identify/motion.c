@@ -76,18 +76,24 @@ void ident_motion_release(ident_motion *m)
 {
     if (m == NULL)
         return;
-    free(m->t_s);
-    free(m->y_axle_m);
-    free(m->y_c_m);
-    free(m->psi_rad);
-    free(m->phi_rad);
-    free(m->v_mps);
-    free(m->strut_m);
-    free(m->strut_pa); /* tyre load */
-    for (size_t k = 0; k < IDENT_MOTION_MAX_WHEELS; k++)
-        free(m->wheel_hz[k]);
-    free(m->valid);
-    free(m->psi_acc_rad_s2);
+    if (m->block != NULL) { /* computed: the per-sample arrays in one block */
+        free(m->block);
+    } else {
+        free(m->t_s);
+        free(m->y_axle_m);
+        free(m->y_c_m);
+        free(m->psi_rad);
+        free(m->phi_rad);
+        free(m->v_mps);
+        free(m->valid);
+        free(m->psi_acc_rad_s2);
+    }
+    if (!m->borrowed) { /* else the reuse's first motion's */
+        free(m->strut_m);
+        free(m->strut_pa); /* tyre load */
+        for (size_t k = 0; k < IDENT_MOTION_MAX_WHEELS; k++)
+            free(m->wheel_hz[k]);
+    }
     for (size_t i = 0; i < m->n_notes; i++)
         free(m->notes[i]);
     free(m->notes);
@@ -329,14 +335,14 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
         size_t nch = 0, N = u[k].len + 2 * L;
         for (int c = 0; c < MO_NCOMP; c++)
             nch += (u[k].mask >> c) & 1u;
-        double *buf = malloc(2 * nch * N * sizeof *buf);
-        double *seg = malloc(u[k].len * sizeof *seg);
-        if (buf == NULL || seg == NULL) {
-            free(buf);
-            free(seg);
+        /* padded input, output and the detrended segment in one block
+         * (huge pages when large, as the motion's arrays) */
+        double *buf = shimmy_alloc_large((2 * nch * N + u[k].len) * sizeof *buf);
+        if (buf == NULL) {
             st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
             break;
         }
+        double *seg = buf + 2 * nch * N;
         size_t q = 0;
         for (int c = 0; c < MO_NCOMP; c++) {
             if (!((u[k].mask >> c) & 1u))
@@ -361,7 +367,6 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
         }
         dsp_dblint_destroy(h);
         free(buf);
-        free(seg);
     }
     if (n_pieced > 0)
         mo_note(m, "%zu segment(s) longer than %g s integrated in pieces of %g s with an "
@@ -603,6 +608,22 @@ static shimmy_status operating_from(ident_motion *m, const ident_motion_reuse *r
     return SHIMMY_OK;
 }
 
+/* Step 8 borrowed from src (a lean reuse: m->borrowed, t_s and v_mps
+ * already src's): the same arrays, not copies. */
+static void operating_borrow(ident_motion *m, const ident_motion_reuse *r)
+{
+    const ident_motion *src = r->src;
+    for (size_t k = 0; k < src->n_wheels; k++)
+        m->wheel_hz[k] = src->wheel_hz[k];
+    m->n_wheels = src->n_wheels;
+    m->strut_m = src->strut_m;
+    m->strut_pa = src->strut_pa;
+    memcpy(m->settings.speed, src->settings.speed, sizeof m->settings.speed);
+    memcpy(m->settings.wheels, src->settings.wheels, sizeof m->settings.wheels);
+    memcpy(m->settings.strut, src->settings.strut, sizeof m->settings.strut);
+    replay_notes(m, src, r->operating_notes);
+}
+
 shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gear *gear,
                                    const ident_motion_params *p, ident_motion *out,
                                    char *err, size_t errlen)
@@ -735,26 +756,62 @@ shimmy_status ident_motion_compute_reuse(const ingest_recording *rec,
     }
     m->n = n;
     m->rate_hz = fs;
-    m->t_s = malloc(n * sizeof *m->t_s);
-    m->y_axle_m = malloc(n * sizeof *m->y_axle_m);
-    m->y_c_m = malloc(n * sizeof *m->y_c_m);
-    m->psi_rad = malloc(n * sizeof *m->psi_rad);
-    m->phi_rad = malloc(n * sizeof *m->phi_rad);
-    m->v_mps = malloc(n * sizeof *m->v_mps);
-    m->valid = calloc(n, 1);
-    int oom = !m->t_s || !m->y_axle_m || !m->y_c_m || !m->psi_rad || !m->phi_rad ||
-              !m->v_mps || !m->valid;
+    /* A lean reuse's re-run borrows what is the first motion's bit for bit:
+     * its time axis (t0 + i / fs from the same t0 and rate) and step 8's
+     * operating data; and keeps no psi_acc_rad_s2 (the report's, not the
+     * verdict's). */
+    int lean = reuse && r->lean;
+    int borrow = lean && r->src->n == n && r->src->rate_hz == fs &&
+                 r->src->t_s[0] == inp->t0 + 0.0 / fs;
+    int keep_acc = integrated && !lean;
+    /* Every per-sample array of the result in one block (on huge pages when
+     * large: shimmy_alloc_large): on this machine class a first-touched 4 KiB
+     * page costs microseconds in the kernel, and a motion's dozen fresh
+     * arrays were a large part of each (re-)run's time. The components are
+     * solved, bridged and integrated in place in y_axle, psi and phi. */
+    size_t nd = 4 + (borrow ? 0 : 2) + (keep_acc ? 1 : 0);
+    double *blk = shimmy_alloc_large(nd * n * sizeof *blk + n);
+    m->block = blk;
+    int oom = blk == NULL;
+    if (!oom) {
+        m->y_axle_m = blk;
+        m->y_c_m = blk + n;
+        m->psi_rad = blk + 2 * n;
+        m->phi_rad = blk + 3 * n;
+        blk += 4 * n;
+        if (borrow) {
+            /* never written through: a borrowed array is only read */
+            m->t_s = (double *)r->src->t_s;
+            m->v_mps = (double *)r->src->v_mps;
+            m->borrowed = 1;
+        } else {
+            m->t_s = blk;
+            m->v_mps = blk + n;
+            blk += 2 * n;
+        }
+        if (keep_acc) {
+            m->psi_acc_rad_s2 = blk;
+            blk += n;
+        }
+        m->valid = (unsigned char *)blk;
+        memset(m->valid, 0, n);
+        comp[MO_LAT] = m->y_axle_m;
+        comp[MO_YAW] = m->psi_rad;
+        comp[MO_ROLL] = roll ? m->phi_rad : NULL; /* not solved: phi NaN */
+    }
     for (int c = 0; c < MO_NCOMP && !oom; c++) {
-        comp[c] = malloc(n * sizeof *comp[c]);
+        if (!used[c])
+            continue;
         rel[c] = calloc(n, 1);
-        oom |= comp[c] == NULL || rel[c] == NULL;
+        oom |= rel[c] == NULL;
     }
     if (oom) {
         st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
         goto done;
     }
-    for (size_t i = 0; i < n; i++)
-        m->t_s[i] = inp->t0 + (double)i / fs;
+    if (!borrow)
+        for (size_t i = 0; i < n; i++)
+            m->t_s[i] = inp->t0 + (double)i / fs;
 
     mo_kin_stats ks;
     st = mo_kin_solve(&L, inp, p->layout.max_condition, comp, &ks, err, errlen);
@@ -828,24 +885,19 @@ shimmy_status ident_motion_compute_reuse(const ingest_recording *rec,
     if (integrated) {
         /* Kept for the report's spectrogram: the solved yaw acceleration is
          * what the sensors measured, before the high-pass and the edges. */
-        m->psi_acc_rad_s2 = malloc(n * sizeof *m->psi_acc_rad_s2);
-        if (m->psi_acc_rad_s2 == NULL) {
-            st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
-            goto done;
-        }
-        memcpy(m->psi_acc_rad_s2, comp[MO_YAW], n * sizeof *m->psi_acc_rad_s2);
+        if (keep_acc)
+            memcpy(m->psi_acc_rad_s2, comp[MO_YAW], n * sizeof *m->psi_acc_rad_s2);
         st = integrate(comp, g, used, fs, p, m, err, errlen);
         if (st != SHIMMY_OK)
             goto done;
     }
 
-    /* Assemble (step 7). */
+    /* Assemble (step 7): y_axle, psi and phi are the components already. */
     double R = roll ? gear->loaded_radius_m : 0.0;
     for (size_t i = 0; i < n; i++) {
         unsigned char v = m->valid[i];
-        m->y_axle_m[i] = comp[MO_LAT][i];
-        m->psi_rad[i] = comp[MO_YAW][i];
-        m->phi_rad[i] = roll ? comp[MO_ROLL][i] : NAN;
+        if (!roll)
+            m->phi_rad[i] = NAN;
         int contact = (v & IDENT_MOTION_LATERAL) && (!roll || (v & IDENT_MOTION_ROLL));
         if (contact) {
             m->valid[i] |= IDENT_MOTION_CONTACT;
@@ -861,13 +913,13 @@ shimmy_status ident_motion_compute_reuse(const ingest_recording *rec,
     if (roll)
         note_invalid(m, IDENT_MOTION_ROLL, "roll (phi)");
     for (int c = 0; c < MO_NCOMP; c++) { /* done with: before the operating data */
-        free(comp[c]);
         free(rel[c]);
-        comp[c] = NULL;
         rel[c] = NULL;
     }
     note0 = m->n_notes;
-    if (reuse && r->src->n == n && r->src->rate_hz == fs && r->src->t_s[0] == m->t_s[0])
+    if (borrow)
+        operating_borrow(m, r);
+    else if (reuse && r->src->n == n && r->src->rate_hz == fs && r->src->t_s[0] == m->t_s[0])
         st = operating_from(m, r, err, errlen);
     else
         st = operating(rec, gear, m, t0_in, fs, &named, err, errlen);
@@ -888,8 +940,7 @@ done:
     if (st != SHIMMY_OK && !named && rec->source_path != NULL && rec->source_path[0])
         shimmy_err_prefix(err, errlen, "%s", rec->source_path);
     for (int c = 0; c < MO_NCOMP; c++) {
-        free(comp[c]);
-        free(rel[c]);
+        free(rel[c]); /* comp[c] are the result's arrays */
         dsp_gaps_release(&g[c]);
     }
     mo_input_release(&in);

@@ -239,6 +239,15 @@ typedef struct ident_motion {
     int notes_lost;      /* 1: a note could not be kept (out of memory); the
                             computation or read then fails with
                             SHIMMY_ERR_NOMEM */
+    /* ownership (ident_motion_release): */
+    void *block;         /* computed: t_s .. psi_acc_rad_s2 and valid are
+                            parts of this one allocation (owned; the arrays
+                            are not freed on their own), NULL: each is its
+                            own allocation (read from a file, or made by
+                            hand) */
+    int borrowed;        /* 1: t_s, v_mps, wheel_hz, strut_m and strut_pa are
+                            the arrays of a lean reuse's first motion (not
+                            owned, never written: ident_motion_reuse.lean) */
 } ident_motion;
 
 void ident_motion_init(ident_motion *m);
@@ -268,7 +277,8 @@ shimmy_status ident_motion_compute(const ingest_recording *rec, const ingest_gea
  * *out for the operating data (step 8); later calls take them from there
  * when the recording and the set of layout sensors are the same, else
  * they compute everything (never a different result). Every call's result
- * is bit for bit that of ident_motion_compute.
+ * is bit for bit that of ident_motion_compute (with r->lean: every array
+ * but psi_acc_rad_s2, which is NULL, some of them borrowed).
  * Ownership: the reuse holds the readings (n x sensors x 9 bytes; not kept
  * above IDENT_MOTION_REUSE_MAX_BYTES, where every call rebuilds them: the
  * readings kept beside a long record's motions would raise its peak) and
@@ -286,6 +296,17 @@ typedef struct ident_motion_reuse {
     const ident_motion *src;            /* the first call's motion (borrowed) */
     size_t build_notes[2];              /* src->notes[a, b) of steps 2-3 */
     size_t operating_notes[2];          /* src->notes[a, b) of step 8 */
+    int lean;                           /* 0 (init); 1, set by the caller after
+                                           the first call: later calls' motions
+                                           borrow src's time axis and operating
+                                           data (ident_motion.borrowed) instead
+                                           of copying them, and keep no
+                                           psi_acc_rad_s2 (NULL: the report's,
+                                           not the verdict's); every other
+                                           array as ident_motion_compute's bit
+                                           for bit. They must be released before
+                                           src. The axis re-runs are (their
+                                           verdict is all that is kept). */
 } ident_motion_reuse;
 
 void ident_motion_reuse_init(ident_motion_reuse *r);

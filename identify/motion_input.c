@@ -350,7 +350,7 @@ shimmy_status mo_input_build(const ingest_recording *rec, const ingest_gear *gea
             n = (size_t)floor(span + MO_SHIFT_TOL) + 1;
     }
     if (st == SHIMMY_OK) {
-        in->x = malloc(ns * n * sizeof *in->x);
+        in->x = shimmy_alloc_large(ns * n * sizeof *in->x); /* huge pages: motion.c */
         in->bad = malloc(ns * n);
         if (in->x == NULL || in->bad == NULL)
             st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");

@@ -190,7 +190,9 @@ shimmy_status ident_plaus_axis_run(const ingest_recording *rec, const ingest_gea
  * ident_plaus_axis_run in two halves, so that the re-runs overlap the
  * analysis' own characteristics (ident_analysis_run does so):
  *  - _start, once a's motion and tyre parameters (a->params.tyre, from
- *    tyre_from_gear) are known: makes the re-runs' gear copies and starts
+ *    tyre_from_gear) are known: sets reuse->lean (the re-runs' motions
+ *    borrow a's operating data: ident_motion_reuse), makes the re-runs'
+ *    gear copies and starts
  *    p->plaus.threads - 1 helper threads, which begin taking re-runs. From
  *    then until _finish, rec, gear, the reuse and a->motion must not change
  *    (the helpers read them); a->result and a->plaus may (they are read by

@@ -167,6 +167,10 @@ shimmy_status ident_plaus_axis_start(const ingest_recording *rec, const ingest_g
     w->rec = rec;
     /* a re-run must not fill the reuse: its motion is released by the next */
     w->reuse = reuse != NULL && reuse->filled ? reuse : NULL;
+    /* each re-run's motion is released as soon as its verdict is taken
+     * (axis_take), long before the analysis' motion: it may borrow from it */
+    if (w->reuse != NULL)
+        w->reuse->lean = 1;
     w->rp = *p;
     w->rp.checks = 0;
     w->rp.chr.tyre = a->params.tyre; /* the same a, sigma, t_p as the analysis */

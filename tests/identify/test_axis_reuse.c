@@ -76,22 +76,40 @@ static void same_motion(const char *name, const ident_motion *a, const ident_mot
         assert_string_equal(a->notes[i], b->notes[i]);
 }
 
-/* The motion of gear copy g: computed whole, and from the reuse r. */
+/* The motion of gear copy g: computed whole, and from the reuse r, plain
+ * and lean (r->lean: borrowed time axis and operating data, no yaw
+ * acceleration kept; every other array the same). */
 static void motion_both_ways(const char *name, const ingest_recording *rec,
                              const ingest_gear *g, const ident_motion_params *mp,
                              ident_motion_reuse *r)
 {
-    ident_motion whole, cheap;
+    ident_motion whole, cheap, lean;
     ident_motion_init(&whole);
     ident_motion_init(&cheap);
+    ident_motion_init(&lean);
     char err[SHIMMY_ERRLEN];
     shimmy_status s1 = ident_motion_compute(rec, g, mp, &whole, err, sizeof err);
     shimmy_status s2 = ident_motion_compute_reuse(rec, g, mp, r, &cheap, err, sizeof err);
+    r->lean = 1;
+    shimmy_status s3 = ident_motion_compute_reuse(rec, g, mp, r, &lean, err, sizeof err);
+    r->lean = 0;
     assert_int_equal(s1, s2);
-    if (s1 == SHIMMY_OK)
+    assert_int_equal(s1, s3);
+    if (s1 == SHIMMY_OK) {
         same_motion(name, &whole, &cheap);
+        assert_int_equal(cheap.borrowed, 0);
+        /* lean: borrowed from the reuse's first motion, and the yaw
+         * acceleration not kept */
+        assert_int_equal(lean.borrowed, 1);
+        assert_ptr_equal(lean.v_mps, r->src->v_mps);
+        assert_null(lean.psi_acc_rad_s2);
+        lean.psi_acc_rad_s2 = whole.psi_acc_rad_s2;
+        same_motion(name, &whole, &lean);
+        lean.psi_acc_rad_s2 = NULL;
+    }
     ident_motion_release(&whole);
     ident_motion_release(&cheap);
+    ident_motion_release(&lean);
 }
 
 /* Every re-run's motion, as ident_plaus_axis_run makes them. */
