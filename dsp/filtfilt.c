@@ -8,7 +8,13 @@
  * across channels. Channels are taken BLOCK at a time and interleaved
  * (sample-major, channel-minor) in a small chunk buffer; the innermost loop
  * over the BLOCK channels has no dependence between iterations and the
- * compiler vectorises it. Blocks are shared among worker threads.
+ * compiler vectorises it. Blocks are shared among worker threads. With
+ * fewer channels than BLOCK per worker (the axle motion's two or three
+ * components), a block holds fewer channels (its other lanes repeat its
+ * first one): the recurrence is latency-bound, so a block of one channel
+ * costs about what a full block does, and the workers share the channels
+ * instead of one worker taking them all. A lane's arithmetic is the same
+ * whatever the other lanes hold, so the result does not depend on it.
  *
  * Memory per worker: a chunk buffer of CHUNK x BLOCK samples, the padlen x
  * BLOCK right extension and the filter state; the forward pass writes
@@ -34,6 +40,7 @@ typedef struct ff_scratch {
 
 struct dsp_sosfiltfilt {
     size_t nsec, n, nch, padlen, nblocks;
+    size_t per;        /* channels per block, 1 .. BLOCK */
     double *co;        /* nsec * 5: b0 b1 b2 a1 a2 */
     double *zi;        /* nsec * 2: sosfilt_zi */
     ff_scratch *scr;   /* one per worker */
@@ -74,13 +81,13 @@ static void set_state(const dsp_sosfiltfilt *h, double *st, const double *v0)
         }
 }
 
-/* Filters channels [b * BLOCK, min(nch, (b + 1) * BLOCK)). Missing lanes of
- * the last block repeat its first channel and are never written back. */
+/* Filters channels [b * per, min(nch, (b + 1) * per)). Lanes beyond them
+ * repeat the block's first channel and are never written back. */
 static void filter_block(const dsp_sosfiltfilt *h, ff_scratch *sc, size_t b)
 {
     const size_t n = h->n, pad = h->padlen, nsec = h->nsec;
-    const size_t c0 = b * BLOCK;
-    const size_t nc = h->nch - c0 < BLOCK ? h->nch - c0 : BLOCK;
+    const size_t c0 = b * h->per;
+    const size_t nc = h->nch - c0 < h->per ? h->nch - c0 : h->per;
     const double *xp[BLOCK];
     double *yp[BLOCK];
     for (size_t c = 0; c < BLOCK; c++) {
@@ -213,8 +220,11 @@ shimmy_status dsp_sosfiltfilt_create(const double *sos, size_t nsec, size_t n_sa
     h->n = n_samples;
     h->nch = n_channels;
     h->padlen = padlen;
-    h->nblocks = (n_channels + BLOCK - 1) / BLOCK;
     size_t nw = threads == 0 ? dsp_ncpu() : threads;
+    h->per = BLOCK;
+    if (nw > 1 && n_channels < BLOCK * nw) /* share the channels among the workers */
+        h->per = (n_channels + nw - 1) / nw;
+    h->nblocks = (n_channels + h->per - 1) / h->per;
     if (nw > h->nblocks)
         nw = h->nblocks;
     h->co = malloc(nsec * 5 * sizeof *h->co);

@@ -150,28 +150,54 @@ shimmy_status mo_kin_solve(const ident_layout *L, const mo_input *in, double max
     }
     shimmy_status status = SHIMMY_OK;
     size_t hint = 0;
-    for (size_t i = 0; i < n && status == SHIMMY_OK; i++) {
-        uint64_t mask = 0;
-        for (size_t s = 0; s < ns; s++)
-            if (!in->bad[s * n + i])
-                mask |= (uint64_t)1 << s;
-        status = find_pattern(&c, mask, &hint, err, errlen);
-        if (status != SHIMMY_OK)
-            break;
-        const pattern *pt = &c.p[hint];
-        for (int q = 0; q < MO_NCOMP; q++) {
-            if (comp[q] == NULL)
-                continue;
-            if (!pt->estimable[q]) {
-                comp[q][i] = NAN;
-                continue;
+    /* Chunk by chunk: each sample's availability mask, then runs of samples
+     * with the same mask solved sensor by sensor over the run. Each sample's
+     * sum is formed in the same order as one sample at a time (0, then
+     * + row[s] x[s] for the available s ascending), so the result is the
+     * same bit for bit; the loops over the run have no dependence and are
+     * vectorised. */
+    enum { KCHUNK = 1024 };
+    uint64_t mk[KCHUNK];
+    for (size_t c0 = 0; c0 < n && status == SHIMMY_OK; c0 += KCHUNK) {
+        size_t len = n - c0 < KCHUNK ? n - c0 : KCHUNK;
+        memset(mk, 0, len * sizeof *mk);
+        for (size_t s = 0; s < ns; s++) {
+            const unsigned char *bad = in->bad + s * n + c0;
+            for (size_t i = 0; i < len; i++)
+                mk[i] |= (uint64_t)(bad[i] == 0) << s;
+        }
+        for (size_t r0 = 0; r0 < len && status == SHIMMY_OK;) {
+            uint64_t mask = mk[r0];
+            size_t r1 = r0 + 1;
+            while (r1 < len && mk[r1] == mask)
+                r1++;
+            status = find_pattern(&c, mask, &hint, err, errlen);
+            if (status != SHIMMY_OK)
+                break;
+            const pattern *pt = &c.p[hint];
+            const size_t i0 = c0 + r0, m = r1 - r0;
+            for (int q = 0; q < MO_NCOMP; q++) {
+                if (comp[q] == NULL)
+                    continue;
+                double *o = comp[q] + i0;
+                if (!pt->estimable[q]) {
+                    for (size_t i = 0; i < m; i++)
+                        o[i] = NAN;
+                    continue;
+                }
+                const double *row = pt->solve + (size_t)q * ns;
+                for (size_t i = 0; i < m; i++)
+                    o[i] = 0.0;
+                for (size_t s = 0; s < ns; s++) {
+                    if (!(mask >> s & 1u))
+                        continue;
+                    const double rs = row[s];
+                    const double *x = in->x + s * n + i0;
+                    for (size_t i = 0; i < m; i++)
+                        o[i] += rs * x[i];
+                }
             }
-            const double *row = pt->solve + (size_t)q * ns;
-            double acc = 0.0;
-            for (size_t s = 0; s < ns; s++)
-                if (mask >> s & 1u)
-                    acc += row[s] * in->x[s * n + i];
-            comp[q][i] = acc;
+            r0 = r1;
         }
     }
     if (status == SHIMMY_OK) {

@@ -216,11 +216,56 @@ static void bad_filter_parameters_are_refused(void **state)
     dsp_sosfiltfilt_destroy(NULL);
 }
 
+/* The channels shared among more workers than full blocks (2 channels on
+ * 2 threads: a block each) give the same result bit for bit as one thread,
+ * in and out of place: a lane's arithmetic does not depend on the others. */
+static void sosfiltfilt_threads_change_no_bit(void **state)
+{
+    (void)state;
+    golden *g = golden_load("sosfiltfilt.bin");
+    assert_non_null(g);
+    size_t nch, n, nsec;
+    const double *x = golden_get(g, "x", &nch, &n);
+    const double *sos = golden_get(g, "hp4_sos", &nsec, NULL);
+    assert_true(x != NULL && sos != NULL && nch >= 3);
+    double *ref = malloc(nch * n * sizeof *ref), *y = malloc(nch * n * sizeof *y);
+    assert_true(ref != NULL && y != NULL);
+    char err[SHIMMY_ERRLEN];
+    for (size_t m = 1; m <= nch; m++) {
+        dsp_sosfiltfilt *h = NULL;
+        assert_int_equal(dsp_sosfiltfilt_create(sos, nsec, n, m, 1, DSP_PADLEN_DEFAULT, &h,
+                                                err, sizeof err),
+                         SHIMMY_OK);
+        dsp_sosfiltfilt_execute(h, x, ref);
+        dsp_sosfiltfilt_destroy(h);
+        for (size_t t = 2; t <= 5; t++) {
+            assert_int_equal(dsp_sosfiltfilt_create(sos, nsec, n, m, t, DSP_PADLEN_DEFAULT,
+                                                    &h, err, sizeof err),
+                             SHIMMY_OK);
+            /* the channels are shared: ceil(m / t) per block (fewer than
+             * the 4 lanes), a worker per block */
+            size_t per = (m + t - 1) / t, nb = (m + per - 1) / per;
+            assert_int_equal(dsp_sosfiltfilt_get_threads(h), nb < t ? nb : t);
+            assert_true(m == 1 || dsp_sosfiltfilt_get_threads(h) > 1);
+            dsp_sosfiltfilt_execute(h, x, y);
+            assert_memory_equal(y, ref, m * n * sizeof *y);
+            memcpy(y, x, m * n * sizeof *y);
+            dsp_sosfiltfilt_execute(h, y, y);
+            assert_memory_equal(y, ref, m * n * sizeof *y);
+            dsp_sosfiltfilt_destroy(h);
+        }
+    }
+    free(ref);
+    free(y);
+    golden_free(g);
+}
+
 int test_dsp_filter(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(sosfilt_matches_scipy),
         cmocka_unit_test(sosfiltfilt_matches_scipy),
+        cmocka_unit_test(sosfiltfilt_threads_change_no_bit),
         cmocka_unit_test(zero_phase_has_no_phase_shift),
         cmocka_unit_test(bad_filter_parameters_are_refused),
     };
