@@ -452,6 +452,15 @@ shimmy_status dsp_arpad_create(const dsp_arpad_params *p, dsp_arpad **out, char 
  * was replaced by zeros.
  */
 int dsp_arpad_execute(dsp_arpad *h, const double *x, size_t n, double *y);
+/*
+ * dsp_arpad_execute of nch channels of the same length n (x[c] -> y[c],
+ * each as above), the same result bit for bit; faster: the ends of two
+ * channels are fitted and predicted in one loop, so that the serial sums of
+ * Burg's recursion and of the prediction overlap (about 2-3x on the motion's
+ * order-512 padding). Returns the ends replaced by zeros over all channels.
+ */
+int dsp_arpad_execute_multi(dsp_arpad *h, const double *const *x, size_t n, size_t nch,
+                            double *const *y);
 void dsp_arpad_destroy(dsp_arpad *h);
 
 #endif /* SHIMMY_DSP_H */

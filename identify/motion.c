@@ -231,7 +231,7 @@ static shimmy_status integrate_pieces(double *comp[MO_NCOMP], const useg *u, siz
     }
     size_t span_max = piece + 2 * overlap, Nmax = span_max + 2 * ext;
     double *buf = malloc(2 * nch * Nmax * sizeof *buf);
-    double *seg = malloc(span_max * sizeof *seg);
+    double *seg = malloc(nch * span_max * sizeof *seg);
     double *prev = malloc(nch * piece * sizeof *prev);
     shimmy_status st = SHIMMY_OK;
     if (buf == NULL || seg == NULL || prev == NULL)
@@ -242,12 +242,17 @@ static shimmy_status integrate_pieces(double *comp[MO_NCOMP], const useg *u, siz
         size_t e0 = c0 > overlap ? c0 - overlap : 0;
         size_t e1 = c1 + overlap < len ? c1 + overlap : len;
         size_t ne = e1 - e0, N = ne + 2 * ext;
+        const double *segs[MO_NCOMP];
+        double *padded[MO_NCOMP];
         for (size_t q = 0; q < nch; q++) {
             const double *x = comp[chan[q]] + u->start;
+            double *sq = seg + q * span_max;
             for (size_t i = e0; i < e1; i++)
-                seg[i - e0] = x[i] - (mean[q] + slope[q] * ((double)i - tc));
-            *fallbacks += dsp_arpad_execute(pad, seg, ne, buf + q * N);
+                sq[i - e0] = x[i] - (mean[q] + slope[q] * ((double)i - tc));
+            segs[q] = sq;
+            padded[q] = buf + q * N;
         }
+        *fallbacks += dsp_arpad_execute_multi(pad, segs, ne, nch, padded);
         /* the previous piece's output, now that its input is no longer read */
         for (size_t q = 0; q < nch; q++)
             memcpy(comp[chan[q]] + u->start + prev_c0, prev + q * piece,
@@ -335,23 +340,29 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
         size_t nch = 0, N = u[k].len + 2 * L;
         for (int c = 0; c < MO_NCOMP; c++)
             nch += (u[k].mask >> c) & 1u;
-        /* padded input, output and the detrended segment in one block
+        /* padded input, output and the detrended segments in one block
          * (huge pages when large, as the motion's arrays) */
-        double *buf = shimmy_alloc_large((2 * nch * N + u[k].len) * sizeof *buf);
+        double *buf = shimmy_alloc_large((2 * nch * N + nch * u[k].len) * sizeof *buf);
         if (buf == NULL) {
             st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
             break;
         }
         double *seg = buf + 2 * nch * N;
+        const double *segs[MO_NCOMP];
+        double *padded[MO_NCOMP];
         size_t q = 0;
         for (int c = 0; c < MO_NCOMP; c++) {
             if (!((u[k].mask >> c) & 1u))
                 continue;
-            memcpy(seg, comp[c] + u[k].start, u[k].len * sizeof *seg);
-            dsp_detrend_apply(seg, u[k].len, DSP_DETREND_LINEAR);
-            fallbacks += dsp_arpad_execute(pad, seg, u[k].len, buf + q * N);
+            double *sq = seg + q * u[k].len;
+            memcpy(sq, comp[c] + u[k].start, u[k].len * sizeof *sq);
+            dsp_detrend_apply(sq, u[k].len, DSP_DETREND_LINEAR);
+            segs[q] = sq;
+            padded[q] = buf + q * N;
             q++;
         }
+        /* the components' ends padded together (the same as one by one) */
+        fallbacks += dsp_arpad_execute_multi(pad, segs, u[k].len, nch, padded);
         dsp_dblint *h = NULL;
         st = dsp_dblint_create(&dp, fs, N, nch, p->threads, &h, err, errlen);
         if (st == SHIMMY_OK) {

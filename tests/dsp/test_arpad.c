@@ -163,6 +163,51 @@ static void arpad_bad_parameters(void **state)
     assert_non_null(strstr(err, "taper 11"));
 }
 
+/* Several channels padded together equal each padded alone, bit for bit:
+ * 1 to 5 channels (two per lockstep group, a group with one), one of them
+ * all zeros (Burg stops at the first step: zero error energy), one whose
+ * prediction grows past the double range (replaced by zeros, counted), and
+ * a signal no longer than the order (zeros). */
+static void arpad_multi_equals_single(void **state)
+{
+    (void)state;
+    dsp_arpad_params p = {.order = 24, .fit_n = 200, .ext_n = 150, .taper_n = 60};
+    dsp_arpad *h = NULL;
+    char err[SHIMMY_ERRLEN];
+    assert_int_equal(dsp_arpad_create(&p, &h, err, sizeof err), SHIMMY_OK);
+    enum { NCH = 5, N = 700 };
+    static double x[NCH][N], y1[NCH][N + 300], y2[NCH][N + 300];
+    unsigned seed = 7;
+    for (size_t c = 0; c < NCH; c++)
+        for (size_t i = 0; i < N; i++) {
+            seed = seed * 1103515245u + 12345u;
+            double r = (double)(seed >> 8) / 16777216.0 - 0.5;
+            x[c][i] = c == 1 ? 0.0 : sin(0.07 * (double)(c + 1) * (double)i) + 0.2 * r;
+        }
+    for (size_t i = 0; i < N; i++) /* overflows when continued */
+        x[3][i] = i < 2 ? 1.0 : 1e300 * (double)i;
+    for (size_t n = 10; n <= N; n += N - 10) {
+        for (size_t nch = 1; nch <= NCH; nch++) {
+            int bad1 = 0;
+            for (size_t c = 0; c < nch; c++)
+                bad1 += dsp_arpad_execute(h, x[c], n, y1[c]);
+            const double *xs[NCH];
+            double *ys[NCH];
+            for (size_t c = 0; c < nch; c++) {
+                xs[c] = x[c];
+                ys[c] = y2[c];
+            }
+            int bad2 = dsp_arpad_execute_multi(h, xs, n, nch, ys);
+            assert_int_equal(bad1, bad2);
+            if (nch >= 4 && n > p.order)
+                assert_true(bad1 > 0); /* the overflowing channel's ends */
+            for (size_t c = 0; c < nch; c++)
+                assert_memory_equal(y1[c], y2[c], (n + 2 * p.ext_n) * sizeof(double));
+        }
+    }
+    dsp_arpad_destroy(h);
+}
+
 int test_dsp_arpad(void)
 {
     const struct CMUnitTest tests[] = {
@@ -171,6 +216,7 @@ int test_dsp_arpad(void)
         cmocka_unit_test(prediction_with_exact_model),
         cmocka_unit_test(prediction_of_noise_is_bounded),
         cmocka_unit_test(arpad_both_ends),
+        cmocka_unit_test(arpad_multi_equals_single),
         cmocka_unit_test(arpad_bad_parameters),
     };
     return cmocka_run_group_tests_name("dsp/arpad", tests, NULL, NULL);
