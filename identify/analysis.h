@@ -94,6 +94,11 @@ void ident_analysis_release(ident_analysis *a);
  * ident_motion_compute and ident_char_analyse, a gear file without
  * [tyre] half_contact_length (nor the strut load data), and a gear file with neither a ground_speed
  * nor a wheel_speed channel (no wavelength, no energy judgement).
+ * Threads: with the checks, the axis-sensitivity re-runs run on
+ * p->plaus.threads threads, the first beside this analysis' own
+ * characteristics (ident_plaus_axis_start/_finish), which run on
+ * p->chr.threads; the filters on p->motion.threads. No result depends on
+ * any of them; all three 1: everything on the caller's thread.
  */
 shimmy_status ident_analysis_run(const ingest_recording *rec, const ingest_gear *gear,
                                  const ident_analysis_params *p, ident_analysis *out,

@@ -100,9 +100,25 @@ typedef struct ident_plaus_params {
                                 oversubscribe the cores); memory: up to
                                 `threads` re-run results (motion and windows
                                 of the record) are held at once, beside the
-                                analysis'. `shimmy screen` sets 1 (one worker
-                                per core). Not a settings row. */
+                                analysis', and only as many as keep the
+                                extra ones within
+                                IDENT_PLAUS_AXIS_PARALLEL_BYTES (a long
+                                record's re-runs run one after another, so
+                                that its peak does not grow). `shimmy
+                                screen` sets 1 (one worker per core). Not a
+                                settings row. */
 } ident_plaus_params;
+
+/* The memory bound of the concurrent re-runs: a re-run in flight holds about
+ * IDENT_PLAUS_AXIS_SAMPLE_BYTES per motion sample (its motion block, 4
+ * doubles and the valid bits, the integration's padded input and output of
+ * two components and their detrended copies, the characteristics'
+ * scratch: 10 doubles, rounded up); the re-runs beside the first may hold
+ * IDENT_PLAUS_AXIS_PARALLEL_BYTES together. 256 MiB / 80 B: a second
+ * re-run at once up to 3.3 M samples (27 minutes at 2048 Hz), one after
+ * another beyond. */
+#define IDENT_PLAUS_AXIS_SAMPLE_BYTES ((size_t)80)
+#define IDENT_PLAUS_AXIS_PARALLEL_BYTES ((size_t)256 * 1024 * 1024)
 
 void ident_plaus_params_init(ident_plaus_params *p);
 

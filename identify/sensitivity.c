@@ -145,13 +145,20 @@ static void work_free(ident_plaus_axis_work *w)
     free(w);
 }
 
-static size_t axis_threads(const ident_plaus_params *p, size_t n_jobs)
+/* Re-runs at once: p->threads (0: the online CPUs), at most one per re-run,
+ * and no more than the memory bound allows beside the first (a re-run in
+ * flight holds about IDENT_PLAUS_AXIS_SAMPLE_BYTES per sample of n). */
+static size_t axis_threads(const ident_plaus_params *p, size_t n_jobs, size_t n)
 {
     size_t nt = p->threads;
     if (nt == 0) {
         long c = sysconf(_SC_NPROCESSORS_ONLN);
         nt = c > 0 ? (size_t)c : 1;
     }
+    size_t per = (n > 0 ? n : 1) * IDENT_PLAUS_AXIS_SAMPLE_BYTES;
+    size_t most = 1 + IDENT_PLAUS_AXIS_PARALLEL_BYTES / per;
+    if (nt > most)
+        nt = most;
     return nt < n_jobs ? nt : (n_jobs > 0 ? n_jobs : 1);
 }
 
@@ -188,7 +195,7 @@ shimmy_status ident_plaus_axis_start(const ingest_recording *rec, const ingest_g
         any_y |= gc->has_position && gc->position_m[1] != 0.0;
     }
     w->n_jobs = n_axis + (any_y ? 1 : 0);
-    w->n_threads = axis_threads(&p->plaus, w->n_jobs);
+    w->n_threads = axis_threads(&p->plaus, w->n_jobs, a->motion.n);
     w->jobs = calloc(w->n_jobs ? w->n_jobs : 1, sizeof *w->jobs);
     w->channels = malloc((w->n_jobs && nc ? w->n_jobs * nc : 1) * sizeof *w->channels);
     w->results = malloc(w->n_threads * sizeof *w->results);
