@@ -13,6 +13,8 @@
 #include "dsp/dsp.h"
 #include "identify/motion_internal.h"
 
+static void *work_take(ident_motion_scratch *s, int slot, size_t bytes);
+
 #define ROW(key, unit, type, field, lo, hi, flags, help)                                  \
     {key, unit, SHIMMY_P_##type, offsetof(ident_motion_params, field), lo, hi, flags, 0, help}
 
@@ -63,6 +65,7 @@ void ident_motion_params_init(ident_motion_params *p)
     ident_layout_params_init(&p->layout);
     ingest_clip_params_init(&p->clip);
     p->threads = 0;
+    p->scratch = NULL;
 }
 
 void ident_motion_init(ident_motion *m)
@@ -77,7 +80,8 @@ void ident_motion_release(ident_motion *m)
     if (m == NULL)
         return;
     if (m->block != NULL) { /* computed: the per-sample arrays in one block */
-        free(m->block);
+        if (!m->block_lent)
+            free(m->block);
     } else {
         free(m->t_s);
         free(m->y_axle_m);
@@ -342,7 +346,7 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
             nch += (u[k].mask >> c) & 1u;
         /* padded input, output and the detrended segments in one block
          * (huge pages when large, as the motion's arrays) */
-        double *buf = shimmy_alloc_large((2 * nch * N + nch * u[k].len) * sizeof *buf);
+        double *buf = work_take(p->scratch, 1, (2 * nch * N + nch * u[k].len) * sizeof *buf);
         if (buf == NULL) {
             st = shimmy_errf(err, errlen, SHIMMY_ERR_NOMEM, "out of memory");
             break;
@@ -377,7 +381,8 @@ static shimmy_status integrate(double *comp[MO_NCOMP], const dsp_gaps g[MO_NCOMP
             }
         }
         dsp_dblint_destroy(h);
-        free(buf);
+        if (p->scratch == NULL)
+            free(buf);
     }
     if (n_pieced > 0)
         mo_note(m, "%zu segment(s) longer than %g s integrated in pieces of %g s with an "
@@ -543,6 +548,35 @@ static void describe_sensors(const ident_layout *L, const ingest_gear *gear, cha
     for (size_t s = 0; s < L->n_sensors && used < len; s++)
         used += (size_t)snprintf(buf + used, len - used, "%s%s", s ? ", " : "",
                                  gear->channels[L->gear_channel[s]].name);
+}
+
+void ident_motion_scratch_init(ident_motion_scratch *s) { memset(s, 0, sizeof *s); }
+
+void ident_motion_scratch_release(ident_motion_scratch *s)
+{
+    if (s == NULL)
+        return;
+    free(s->p[0]);
+    free(s->p[1]);
+    ident_motion_scratch_init(s);
+}
+
+/* bytes of working memory: from the scratch's slot when there is one (grown
+ * when too small: its contents are not kept), else allocated (the caller
+ * frees it); NULL when out of memory. */
+static void *work_take(ident_motion_scratch *s, int slot, size_t bytes)
+{
+    if (s == NULL)
+        return shimmy_alloc_large(bytes);
+    if (s->bytes[slot] < bytes) {
+        free(s->p[slot]);
+        s->bytes[slot] = 0;
+        s->p[slot] = shimmy_alloc_large(bytes);
+        if (s->p[slot] == NULL)
+            return NULL;
+        s->bytes[slot] = bytes;
+    }
+    return s->p[slot];
 }
 
 void ident_motion_reuse_init(ident_motion_reuse *r) { memset(r, 0, sizeof *r); }
@@ -781,8 +815,9 @@ shimmy_status ident_motion_compute_reuse(const ingest_recording *rec,
      * arrays were a large part of each (re-)run's time. The components are
      * solved, bridged and integrated in place in y_axle, psi and phi. */
     size_t nd = 4 + (borrow ? 0 : 2) + (keep_acc ? 1 : 0);
-    double *blk = shimmy_alloc_large(nd * n * sizeof *blk + n);
+    double *blk = work_take(p->scratch, 0, nd * n * sizeof *blk + n);
     m->block = blk;
+    m->block_lent = p->scratch != NULL;
     int oom = blk == NULL;
     if (!oom) {
         m->y_axle_m = blk;

@@ -152,7 +152,31 @@ typedef struct ident_motion_params {
                                ident_motion_overlap_n samples on both sides,
                                the segment's trend and end padding as whole;
                                >= 0, 0 = whole segments; default 120 */
+    struct ident_motion_scratch *scratch; /* NULL (default): every call
+                               allocates its working memory afresh; else the
+                               caller's (ident_motion_scratch, below). Not a
+                               settings row. */
 } ident_motion_params;
+
+/*
+ * Working memory lent by the caller to a series of ident_motion_compute_reuse
+ * calls made one after another on one thread (each axis re-run worker has
+ * one): the result's per-sample block and the integration's buffers are
+ * taken from it (grown when too small) instead of being allocated afresh,
+ * so that a call writes memory already mapped rather than pages the kernel
+ * must clear and map again (identify/motion.c: the largest cost of a
+ * re-run after the filters and the fits). A motion computed with it does
+ * not own its block (ident_motion.block_lent): it must be released before
+ * the next call with the same scratch and before
+ * ident_motion_scratch_release. Results are the same bit for bit.
+ */
+typedef struct ident_motion_scratch {
+    void *p[2];      /* 0: the motion's block, 1: the integration's */
+    size_t bytes[2]; /* their sizes */
+} ident_motion_scratch;
+
+void ident_motion_scratch_init(ident_motion_scratch *s);
+void ident_motion_scratch_release(ident_motion_scratch *s);
 
 /* The overlap of the pieces (samples at fs): the decay of the slowest pole
  * of the high-pass, 2 pi highpass_hz sin(pi / (2 highpass_order)) (1/s), to
@@ -245,6 +269,8 @@ typedef struct ident_motion {
                             are not freed on their own), NULL: each is its
                             own allocation (read from a file, or made by
                             hand) */
+    int block_lent;      /* 1: block is an ident_motion_scratch's (not owned,
+                            not freed: ident_motion_params.scratch) */
     int borrowed;        /* 1: t_s, v_mps, wheel_hz, strut_m and strut_pa are
                             the arrays of a lean reuse's first motion (not
                             owned, never written: ident_motion_reuse.lean) */

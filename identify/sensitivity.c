@@ -94,6 +94,13 @@ typedef struct axis_arg {
 static void axis_take(ident_plaus_axis_work *w, size_t t)
 {
     ident_analysis *re = &w->results[t];
+    /* this thread's re-runs, one after another, write the same working
+     * memory (ident_motion_scratch): each re-run's motion is released
+     * before the next begins */
+    ident_motion_scratch scratch;
+    ident_motion_scratch_init(&scratch);
+    ident_analysis_params rp = w->rp;
+    rp.motion.scratch = &scratch;
     for (;;) {
         pthread_mutex_lock(&w->mu);
         size_t k = w->stop ? w->n_jobs : w->next;
@@ -103,7 +110,7 @@ static void axis_take(ident_plaus_axis_work *w, size_t t)
         if (k >= w->n_jobs)
             break;
         axis_job *j = &w->jobs[k];
-        j->st = ident_analysis_run_reuse(w->rec, &j->gear, &w->rp, w->reuse, re, j->err,
+        j->st = ident_analysis_run_reuse(w->rec, &j->gear, &rp, w->reuse, re, j->err,
                                          sizeof j->err);
         j->eta_m = j->xi_deg = NAN;
         if (j->st == SHIMMY_OK) {
@@ -122,6 +129,7 @@ static void axis_take(ident_plaus_axis_work *w, size_t t)
             pthread_mutex_unlock(&w->mu);
         }
     }
+    ident_motion_scratch_release(&scratch);
 }
 
 static void *axis_thread(void *arg)

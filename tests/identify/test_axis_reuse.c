@@ -78,11 +78,15 @@ static void same_motion(const char *name, const ident_motion *a, const ident_mot
 
 /* The motion of gear copy g: computed whole, and from the reuse r, plain
  * and lean (r->lean: borrowed time axis and operating data, no yaw
- * acceleration kept; every other array the same). */
+ * acceleration kept; every other array the same), the lean one in the
+ * working memory scr that the previous re-runs' motions used (their values
+ * left in it must not matter). */
 static void motion_both_ways(const char *name, const ingest_recording *rec,
                              const ingest_gear *g, const ident_motion_params *mp,
-                             ident_motion_reuse *r)
+                             ident_motion_reuse *r, ident_motion_scratch *scr)
 {
+    ident_motion_params lp = *mp;
+    lp.scratch = scr;
     ident_motion whole, cheap, lean;
     ident_motion_init(&whole);
     ident_motion_init(&cheap);
@@ -91,7 +95,7 @@ static void motion_both_ways(const char *name, const ingest_recording *rec,
     shimmy_status s1 = ident_motion_compute(rec, g, mp, &whole, err, sizeof err);
     shimmy_status s2 = ident_motion_compute_reuse(rec, g, mp, r, &cheap, err, sizeof err);
     r->lean = 1;
-    shimmy_status s3 = ident_motion_compute_reuse(rec, g, mp, r, &lean, err, sizeof err);
+    shimmy_status s3 = ident_motion_compute_reuse(rec, g, &lp, r, &lean, err, sizeof err);
     r->lean = 0;
     assert_int_equal(s1, s2);
     assert_int_equal(s1, s3);
@@ -101,6 +105,8 @@ static void motion_both_ways(const char *name, const ingest_recording *rec,
         /* lean: borrowed from the reuse's first motion, and the yaw
          * acceleration not kept */
         assert_int_equal(lean.borrowed, 1);
+        assert_int_equal(lean.block_lent, 1);
+        assert_ptr_equal(lean.block, scr->p[0]);
         assert_ptr_equal(lean.v_mps, r->src->v_mps);
         assert_null(lean.psi_acc_rad_s2);
         lean.psi_acc_rad_s2 = whole.psi_acc_rad_s2;
@@ -120,6 +126,8 @@ static void motions_equal(const char *name, const ingest_recording *rec,
     ident_motion_params_init(&mp);
     ident_motion_reuse r;
     ident_motion_reuse_init(&r);
+    ident_motion_scratch scr;
+    ident_motion_scratch_init(&scr);
     ident_motion main_m;
     ident_motion_init(&main_m);
     char err[SHIMMY_ERRLEN];
@@ -142,7 +150,7 @@ static void motions_equal(const char *name, const ingest_recording *rec,
             continue;
         for (int k = 0; k < 3; k++)
             gc->axis[k] = -gc->axis[k];
-        motion_both_ways(name, rec, &copy, &mp, &r);
+        motion_both_ways(name, rec, &copy, &mp, &r, &scr);
         copy.channels[i] = gear->channels[i];
         reversed++;
     }
@@ -150,7 +158,8 @@ static void motions_equal(const char *name, const ingest_recording *rec,
     for (size_t i = 0; i < gear->n_channels; i++)
         if (copy.channels[i].has_position)
             copy.channels[i].position_m[1] = -copy.channels[i].position_m[1];
-    motion_both_ways(name, rec, &copy, &mp, &r);
+    motion_both_ways(name, rec, &copy, &mp, &r, &scr);
+    ident_motion_scratch_release(&scr);
     free(copy.channels);
     ident_motion_reuse_release(&r);
     ident_motion_release(&main_m);
