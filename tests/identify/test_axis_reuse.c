@@ -11,6 +11,11 @@
  *    the reuse is that of ident_motion_compute bit for bit (every array,
  *    the settings, the notes), and the reuse really was taken (the readings
  *    kept, the same sensors).
+ *  - the re-runs computed at once (ident_plaus_params.threads 3: more
+ *    threads than re-runs on some layouts, and than cores here, the first
+ *    re-runs beside the analysis' own characteristics) against one after
+ *    another (threads 1): every re-run's verdict, eta and xi, the mirrored
+ *    re-run and every sentence, bit for bit.
  * Over every synthetic scenario and the committed flight228 recording.
  */
 #include <math.h>
@@ -23,11 +28,12 @@
 #include "tests/support/test_support.h"
 
 static void run(const ingest_recording *rec, const ingest_gear *gear, int reuse,
-                ident_analysis *a)
+                size_t threads, ident_analysis *a)
 {
     ident_analysis_params p;
     ident_analysis_params_init(&p);
     p.plaus.axis_reuse = reuse;
+    p.plaus.threads = threads;
     char err[SHIMMY_ERRLEN];
     ident_analysis_init(a);
     shimmy_status st = ident_analysis_run(rec, gear, &p, a, err, sizeof err);
@@ -70,22 +76,46 @@ static void same_motion(const char *name, const ident_motion *a, const ident_mot
         assert_string_equal(a->notes[i], b->notes[i]);
 }
 
-/* The motion of gear copy g: computed whole, and from the reuse r. */
+/* The motion of gear copy g: computed whole, and from the reuse r, plain
+ * and lean (r->lean: borrowed time axis and operating data, no yaw
+ * acceleration kept; every other array the same), the lean one in the
+ * working memory scr that the previous re-runs' motions used (their values
+ * left in it must not matter). */
 static void motion_both_ways(const char *name, const ingest_recording *rec,
                              const ingest_gear *g, const ident_motion_params *mp,
-                             ident_motion_reuse *r)
+                             ident_motion_reuse *r, ident_motion_scratch *scr)
 {
-    ident_motion whole, cheap;
+    ident_motion_params lp = *mp;
+    lp.scratch = scr;
+    ident_motion whole, cheap, lean;
     ident_motion_init(&whole);
     ident_motion_init(&cheap);
+    ident_motion_init(&lean);
     char err[SHIMMY_ERRLEN];
     shimmy_status s1 = ident_motion_compute(rec, g, mp, &whole, err, sizeof err);
     shimmy_status s2 = ident_motion_compute_reuse(rec, g, mp, r, &cheap, err, sizeof err);
+    r->lean = 1;
+    shimmy_status s3 = ident_motion_compute_reuse(rec, g, &lp, r, &lean, err, sizeof err);
+    r->lean = 0;
     assert_int_equal(s1, s2);
-    if (s1 == SHIMMY_OK)
+    assert_int_equal(s1, s3);
+    if (s1 == SHIMMY_OK) {
         same_motion(name, &whole, &cheap);
+        assert_int_equal(cheap.borrowed, 0);
+        /* lean: borrowed from the reuse's first motion, and the yaw
+         * acceleration not kept */
+        assert_int_equal(lean.borrowed, 1);
+        assert_int_equal(lean.block_lent, 1);
+        assert_ptr_equal(lean.block, scr->p[0]);
+        assert_ptr_equal(lean.v_mps, r->src->v_mps);
+        assert_null(lean.psi_acc_rad_s2);
+        lean.psi_acc_rad_s2 = whole.psi_acc_rad_s2;
+        same_motion(name, &whole, &lean);
+        lean.psi_acc_rad_s2 = NULL;
+    }
     ident_motion_release(&whole);
     ident_motion_release(&cheap);
+    ident_motion_release(&lean);
 }
 
 /* Every re-run's motion, as ident_plaus_axis_run makes them. */
@@ -96,6 +126,8 @@ static void motions_equal(const char *name, const ingest_recording *rec,
     ident_motion_params_init(&mp);
     ident_motion_reuse r;
     ident_motion_reuse_init(&r);
+    ident_motion_scratch scr;
+    ident_motion_scratch_init(&scr);
     ident_motion main_m;
     ident_motion_init(&main_m);
     char err[SHIMMY_ERRLEN];
@@ -118,7 +150,7 @@ static void motions_equal(const char *name, const ingest_recording *rec,
             continue;
         for (int k = 0; k < 3; k++)
             gc->axis[k] = -gc->axis[k];
-        motion_both_ways(name, rec, &copy, &mp, &r);
+        motion_both_ways(name, rec, &copy, &mp, &r, &scr);
         copy.channels[i] = gear->channels[i];
         reversed++;
     }
@@ -126,19 +158,18 @@ static void motions_equal(const char *name, const ingest_recording *rec,
     for (size_t i = 0; i < gear->n_channels; i++)
         if (copy.channels[i].has_position)
             copy.channels[i].position_m[1] = -copy.channels[i].position_m[1];
-    motion_both_ways(name, rec, &copy, &mp, &r);
+    motion_both_ways(name, rec, &copy, &mp, &r, &scr);
+    ident_motion_scratch_release(&scr);
     free(copy.channels);
     ident_motion_reuse_release(&r);
     ident_motion_release(&main_m);
 }
 
-static void check_recording(const char *name, const ingest_recording *rec,
-                            const ingest_gear *gear)
+/* b's plausibility results and analysis are a's, bit for bit. */
+static void same_analysis(const char *name, const ident_analysis *full,
+                          const ident_analysis *cheap)
 {
-    ident_analysis full, cheap;
-    run(rec, gear, 0, &full);
-    run(rec, gear, 1, &cheap);
-    const ident_plaus *a = &full.plaus, *b = &cheap.plaus;
+    const ident_plaus *a = &full->plaus, *b = &cheap->plaus;
     assert_true(a->n_axis > 0);
     assert_int_equal(a->n, b->n);
     for (size_t i = 0; i < a->n; i++) {
@@ -152,18 +183,32 @@ static void check_recording(const char *name, const ingest_recording *rec,
     assert_memory_equal(&a->mirror_y, &b->mirror_y, sizeof a->mirror_y);
     assert_memory_equal(&a->roll, &b->roll, sizeof a->roll);
     /* the analysis itself */
-    assert_int_equal(full.result.verdict, cheap.result.verdict);
-    assert_int_equal(full.result.n_events, cheap.result.n_events);
-    if (full.result.n_events > 0)
-        assert_memory_equal(full.result.events, cheap.result.events,
-                            full.result.n_events * sizeof *full.result.events);
-    same_motion(name, &full.motion, &cheap.motion);
+    assert_int_equal(full->result.verdict, cheap->result.verdict);
+    assert_int_equal(full->result.n_events, cheap->result.n_events);
+    if (full->result.n_events > 0)
+        assert_memory_equal(full->result.events, cheap->result.events,
+                            full->result.n_events * sizeof *full->result.events);
+    same_motion(name, &full->motion, &cheap->motion);
+}
+
+static void check_recording(const char *name, const ingest_recording *rec,
+                            const ingest_gear *gear)
+{
+    /* each re-run computes everything, one after another: the reference */
+    ident_analysis full, cheap, conc;
+    run(rec, gear, 0, 1, &full);
+    run(rec, gear, 1, 1, &cheap);
+    run(rec, gear, 1, 3, &conc);
+    same_analysis(name, &full, &cheap);
+    same_analysis(name, &full, &conc);
+    const ident_plaus *b = &conc.plaus;
     if (getenv("SHIMMY_REUSE_REPORT") != NULL)
         for (size_t i = 0; i < b->n; i++)
             if (strcmp(b->items[i].check, "axis") == 0 || strcmp(b->items[i].check, "frame") == 0)
                 fprintf(stderr, "%-20s %s\n", name, b->items[i].text);
     ident_analysis_release(&full);
     ident_analysis_release(&cheap);
+    ident_analysis_release(&conc);
     motions_equal(name, rec, gear);
 }
 
