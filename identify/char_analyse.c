@@ -384,19 +384,8 @@ static void event_peaks(ident_char_result *r, const ident_char_input *in,
             }
         }
         /* the decay of the previous event rather than a new occurrence */
-        if (e > 0) {
-            const ident_char_event *pv = &r->events[e - 1];
-            double gap = ev->t_start_s - pv->t_end_s;
-            if (gap <= r->window_s && fabs(ev->f_hz.median / pv->f_hz.median - 1.0) <= 0.1 &&
-                ev->growth_per_s <= p->growth_threshold_per_s) {
-                ev->decay_of = (long)e - 1;
-                if (ev->n_reasons < IDENT_CHAR_MAX_REASONS)
-                    snprintf(ev->reasons[ev->n_reasons++], IDENT_CHAR_REASON_LEN,
-                             "the decay of event %zu, not a new occurrence: it starts %.2f s "
-                             "after event %zu ends, at %.2f Hz against %.2f Hz",
-                             e, gap, e, ev->f_hz.median, pv->f_hz.median);
-            }
-        }
+        if (e > 0)
+            char_mark_decay(r, p, e);
     }
 }
 

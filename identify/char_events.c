@@ -5,6 +5,7 @@
  * growth rate of the envelope.
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -289,4 +290,20 @@ shimmy_status char_find_events(ident_char_result *r, const ident_char_params *p,
     r->max_amp_psi_quiet_rad = quiet;
     free(buf);
     return SHIMMY_OK;
+}
+
+void char_mark_decay(ident_char_result *r, const ident_char_params *p, size_t e)
+{
+    ident_char_event *ev = &r->events[e];
+    const ident_char_event *pv = &r->events[e - 1];
+    double gap = ev->t_start_s - pv->t_end_s;
+    if (gap <= r->window_s && fabs(ev->f_hz.median / pv->f_hz.median - 1.0) <= 0.1 &&
+        ev->growth_per_s <= p->growth_threshold_per_s) {
+        ev->decay_of = (long)e - 1;
+        if (ev->n_reasons < IDENT_CHAR_MAX_REASONS)
+            snprintf(ev->reasons[ev->n_reasons++], IDENT_CHAR_REASON_LEN,
+                     "the decay of event %zu, not a new occurrence: it starts %.2f s "
+                     "after event %zu ends, at %.2f Hz against %.2f Hz",
+                     e, gap, e, ev->f_hz.median, pv->f_hz.median);
+    }
 }

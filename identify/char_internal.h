@@ -15,6 +15,13 @@ void char_reason_add(char (*reasons)[IDENT_CHAR_REASON_LEN], size_t *n, const ch
 shimmy_status char_find_events(ident_char_result *r, const ident_char_params *p,
                                char *err, size_t errlen);
 
+/* The decay of event e-1 rather than a new occurrence (event e > 0 of
+ * r->events): it starts within one window length after e-1 ends, at the
+ * same frequency within 10 %, and does not grow (growth at most
+ * p->growth_threshold_per_s): sets decay_of and adds the reason. Used by
+ * ident_char_analyse and the segmented analysis' merge alike. */
+void char_mark_decay(ident_char_result *r, const ident_char_params *p, size_t e);
+
 /* Forced check, energy and verdict of every event and of the recording
  * (steps 5-7). have_wheels: wheel data were given. */
 shimmy_status char_judge(ident_char_result *r, const ident_char_params *p, int have_wheels,

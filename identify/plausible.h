@@ -72,6 +72,10 @@ typedef enum ident_plaus_level {
 /* "note", "warning", "error". */
 const char *ident_plaus_level_name(ident_plaus_level level);
 
+/* What a re-run's verdict would mean, for the axis sentences ("the event
+ * would be inside the circle", ...; static strings). */
+const char *ident_plaus_verdict_phrase(ident_verdict v);
+
 typedef struct ident_plaus_params {
     double position_warn_m;  /* > 0; default 3 m */
     double position_error_m; /* > position_warn_m; default 20 m */

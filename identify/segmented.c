@@ -623,23 +623,6 @@ static shimmy_status take_segment(seg_state *S, const ident_analysis *seg, size_
 
 /* ------------------------------------------------------------- finalise -- */
 
-static const char *verdict_phrase(ident_verdict v)
-{
-    switch (v) {
-    case IDENT_VERDICT_SHIMMY:
-        return "the event would be inside the circle";
-    case IDENT_VERDICT_OTHER:
-        return "the event would be outside the circle";
-    case IDENT_VERDICT_DAMPED:
-        return "the oscillation would decay";
-    case IDENT_VERDICT_FORCED:
-        return "the oscillation would be locked to the wheel rotation";
-    case IDENT_VERDICT_NONE:
-        break;
-    }
-    return "no oscillation would be found";
-}
-
 static void plaus_add(ident_plaus *pl, const char *check, const char *channel,
                       const char *fmt, ...) SHIMMY_PRINTF(4, 5);
 static void plaus_add(ident_plaus *pl, const char *check, const char *channel,
@@ -675,8 +658,8 @@ static void axis_sentences(seg_state *S)
             snprintf(nums, sizeof nums, ": eta %.3f m, xi %.0f deg", ax->eta_m, ax->xi_deg);
         plaus_add(pl, "axis", ax->channel,
                   "with %s reversed %s (verdict %s instead of %s%s): check its mounting",
-                  ax->channel, verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
-                  ident_verdict_name(v), nums);
+                  ax->channel, ident_plaus_verdict_phrase(ax->verdict),
+                  ident_verdict_name(ax->verdict), ident_verdict_name(v), nums);
         changed++;
     }
     pl->mirror_y = S->mirror;
@@ -691,7 +674,7 @@ static void axis_sentences(seg_state *S)
                   "swapped, as a gear file in aircraft body axes, y to the right, has them) "
                   "%s (verdict %s instead of %s%s): check that the gear file uses the gear "
                   "frame, y to the left",
-                  verdict_phrase(mx->verdict), ident_verdict_name(mx->verdict),
+                  ident_plaus_verdict_phrase(mx->verdict), ident_verdict_name(mx->verdict),
                   ident_verdict_name(v), nums);
     }
     if (changed == 0 && S->n_axis > 0)
@@ -760,19 +743,8 @@ static shimmy_status finalise(seg_state *S, const ingest_gear *gear, char *err,
                 ev->t_peak_y_c_s = pk->t_y;
             }
         }
-        if (e > 0) {
-            const ident_char_event *pv = &r->events[e - 1];
-            double gap = ev->t_start_s - pv->t_end_s;
-            if (gap <= r->window_s && fabs(ev->f_hz.median / pv->f_hz.median - 1.0) <= 0.1 &&
-                ev->growth_per_s <= p->growth_threshold_per_s) {
-                ev->decay_of = (long)e - 1;
-                if (ev->n_reasons < IDENT_CHAR_MAX_REASONS)
-                    snprintf(ev->reasons[ev->n_reasons++], IDENT_CHAR_REASON_LEN,
-                             "the decay of event %zu, not a new occurrence: it starts %.2f s "
-                             "after event %zu ends, at %.2f Hz against %.2f Hz",
-                             e, gap, e, ev->f_hz.median, pv->f_hz.median);
-            }
-        }
+        if (e > 0)
+            char_mark_decay(r, p, e);
     }
     /* plausibility: where a finding came from */
     ident_plaus *pl = &out->plaus;

@@ -23,8 +23,7 @@
 
 #include "identify/identify.h"
 
-/* What the verdict would mean, for the sentence. */
-static const char *verdict_phrase(ident_verdict v)
+const char *ident_plaus_verdict_phrase(ident_verdict v)
 {
     switch (v) {
     case IDENT_VERDICT_SHIMMY:
@@ -285,7 +284,7 @@ static void changed_item(ident_plaus *out, const ident_plaus_axis *ax, const cha
         snprintf(it->channel, sizeof it->channel, "%s", channel);
         snprintf(it->text, sizeof it->text,
                  "with %s reversed %s (verdict %s instead of %s%s): check its mounting",
-                 channel, verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
+                 channel, ident_plaus_verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
                  ident_verdict_name(was), nums);
     } else {
         snprintf(it->check, sizeof it->check, "frame");
@@ -295,7 +294,7 @@ static void changed_item(ident_plaus *out, const ident_plaus_axis *ax, const cha
                  "swapped, as a gear file in aircraft body axes, y to the right, has "
                  "them) %s (verdict %s instead of %s%s): check that the gear file uses "
                  "the gear frame, y to the left",
-                 verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
+                 ident_plaus_verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
                  ident_verdict_name(was), nums);
     }
 }
