@@ -241,16 +241,7 @@ static int extend_one(dsp_arpad *h, const double *seg, size_t m, double *y)
     const dsp_arpad_params *p = &h->p;
     dsp_burg(seg, m, p->order, h->a, h->work);
     dsp_ar_predict(h->a, p->order, seg, m, p->ext_n, y);
-    int bad = 0;
-    for (size_t j = 0; j < p->ext_n; j++)
-        bad |= !isfinite(y[j]);
-    if (bad) {
-        memset(y, 0, p->ext_n * sizeof *y);
-        return 1;
-    }
-    for (size_t i = 0; i < p->taper_n; i++)
-        y[p->ext_n - p->taper_n + i] *= h->taper[i];
-    return 0;
+    return finish_one(h, y);
 }
 
 int dsp_arpad_execute(dsp_arpad *h, const double *x, size_t n, double *y)

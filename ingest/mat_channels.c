@@ -88,6 +88,19 @@ static double rate_from_times(const double *t, size_t n)
     return med > 0.0 && isfinite(med) ? 1.0 / med : 0.0;
 }
 
+/* The time base already made for request q with n samples, or NULL. */
+static const ingest_mat_base_key *find_base(const ingest_mat_reader *r,
+                                            const ingest_mat_base_req *q, size_t n)
+{
+    double rate = q->time ? 0.0 : q->rate, start = q->time ? 0.0 : q->start;
+    for (size_t i = 0; i < r->n_bases; i++) {
+        const ingest_mat_base_key *b = &r->bases[i];
+        if (b->time == q->time && b->rate == rate && b->start == start && b->n == n)
+            return b;
+    }
+    return NULL;
+}
+
 static shimmy_status get_base_range(ingest_mat_reader *r, const ingest_mat_base_req *q,
                                     size_t n, const ingest_mat_base_key **key);
 
@@ -102,12 +115,10 @@ static shimmy_status get_base(ingest_mat_reader *r, const ingest_mat_base_req *q
         return st;
     }
     double rate = q->time ? 0.0 : q->rate, start = q->time ? 0.0 : q->start;
-    for (size_t i = 0; i < r->n_bases; i++) {
-        const ingest_mat_base_key *b = &r->bases[i];
-        if (b->time == q->time && b->rate == rate && b->start == start && b->n == n) {
-            *index = b->index;
-            return SHIMMY_OK;
-        }
+    const ingest_mat_base_key *known = find_base(r, q, n);
+    if (known != NULL) {
+        *index = known->index;
+        return SHIMMY_OK;
     }
     ingest_mat_base_key *nb = realloc(r->bases, (r->n_bases + 1) * sizeof *nb);
     if (nb == NULL)
@@ -183,13 +194,8 @@ static shimmy_status get_base_range(ingest_mat_reader *r, const ingest_mat_base_
                                     size_t n, const ingest_mat_base_key **key)
 {
     double rate = q->time ? 0.0 : q->rate, start = q->time ? 0.0 : q->start;
-    for (size_t i = 0; i < r->n_bases; i++) {
-        const ingest_mat_base_key *b = &r->bases[i];
-        if (b->time == q->time && b->rate == rate && b->start == start && b->n == n) {
-            *key = b;
-            return SHIMMY_OK;
-        }
-    }
+    if ((*key = find_base(r, q, n)) != NULL)
+        return SHIMMY_OK;
     ingest_mat_base_key *nb = realloc(r->bases, (r->n_bases + 1) * sizeof *nb);
     if (nb == NULL)
         return ingest_mat_nomem(r);
