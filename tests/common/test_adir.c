@@ -295,6 +295,13 @@ static void signals_leave_no_temporary_and_kill_is_cleaned_later(void **state)
 
 int test_common_adir(void)
 {
+    /* SIGINT and SIGTERM at their default action before the first OUTDIR
+     * is opened (adir.c installs its clean-up once per process, and leaves a
+     * signal the process inherited as ignored ignored, rightly): a shell
+     * starts a background job with SIGINT ignored, and the signal test
+     * needs the handler */
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(absent_outdir_appears_on_commit_only),
         cmocka_unit_test(empty_outdir_is_filled),
