@@ -584,28 +584,7 @@ shimmy_status ident_char_analyse(const ident_char_input *in, const ident_char_pa
         ident_char_result_release(out);
         return st;
     }
-    out->gate_rms_psi_rad =
-        p->gate_factor > 0 ? p->min_amp_psi_rad / (M_SQRT2 * p->gate_factor) : NAN;
-    for (size_t k = 0; k < nw; k++) {
-        const ident_char_window *w = &out->windows[k];
-        if (!w->gated)
-            continue;
-        out->n_gated++;
-        if (w->usable) {
-            double b = M_SQRT2 * p->gate_factor * w->rms_psi_rad;
-            out->max_amp_psi_gated_rad =
-                isnan(out->max_amp_psi_gated_rad) ? b : fmax(out->max_amp_psi_gated_rad, b);
-        }
-    }
-    for (size_t k = 0; k < nw; k++) {
-        const ident_char_window *w = &out->windows[k];
-        if (w->usable)
-            out->n_usable++;
-        else
-            out->unusable_reasons |= w->reasons;
-        if (w->usable && w->present)
-            out->n_present++;
-    }
+    char_tally_windows(out, p);
     if ((st = char_find_events(out, p, err, errlen)) ||
         (st = char_judge(out, p, in->n_wheels > 0, err, errlen))) {
         ident_char_result_release(out);

@@ -307,3 +307,27 @@ void char_mark_decay(ident_char_result *r, const ident_char_params *p, size_t e)
                      e, gap, e, ev->f_hz.median, pv->f_hz.median);
     }
 }
+
+void char_tally_windows(ident_char_result *r, const ident_char_params *p)
+{
+    r->gate_rms_psi_rad =
+        p->gate_factor > 0 ? p->min_amp_psi_rad / (M_SQRT2 * p->gate_factor) : NAN;
+    for (size_t k = 0; k < r->n_windows; k++) {
+        const ident_char_window *w = &r->windows[k];
+        if (w->usable)
+            r->n_usable++;
+        else
+            r->unusable_reasons |= w->reasons;
+        if (w->usable && w->present)
+            r->n_present++;
+        if (!w->gated)
+            continue;
+        r->n_gated++;
+        if (w->usable) {
+            /* the largest amplitude a skipped window could have held */
+            double b = M_SQRT2 * p->gate_factor * w->rms_psi_rad;
+            r->max_amp_psi_gated_rad =
+                isnan(r->max_amp_psi_gated_rad) ? b : fmax(r->max_amp_psi_gated_rad, b);
+        }
+    }
+}

@@ -15,6 +15,12 @@ void char_reason_add(char (*reasons)[IDENT_CHAR_REASON_LEN], size_t *n, const ch
 shimmy_status char_find_events(ident_char_result *r, const ident_char_params *p,
                                char *err, size_t errlen);
 
+/* The gate's bound and the window counts of r->windows: gate_rms_psi_rad,
+ * and added to the counters (zero in a fresh result) n_usable,
+ * unusable_reasons, n_present, n_gated and max_amp_psi_gated_rad (NAN in a
+ * fresh result). Used by ident_char_analyse and the segmented merge. */
+void char_tally_windows(ident_char_result *r, const ident_char_params *p);
+
 /* The decay of event e-1 rather than a new occurrence (event e > 0 of
  * r->events): it starts within one window length after e-1 ends, at the
  * same frequency within 10 %, and does not grow (growth at most

@@ -5,7 +5,7 @@
  *
  * Contents: ident_plaus_params, ident_plaus (plain struct, no memory),
  * ident_plaus_gear, ident_plaus_recording, ident_plaus_roll_bound,
- * ident_plaus_axis_run, ident_plaus_json.
+ * ident_plaus_axis_run, ident_plaus_changed_item, ident_plaus_json.
  */
 #ifndef SHIMMY_IDENTIFY_PLAUSIBLE_H
 #define SHIMMY_IDENTIFY_PLAUSIBLE_H
@@ -71,10 +71,6 @@ typedef enum ident_plaus_level {
 
 /* "note", "warning", "error". */
 const char *ident_plaus_level_name(ident_plaus_level level);
-
-/* What a re-run's verdict would mean, for the axis sentences ("the event
- * would be inside the circle", ...; static strings). */
-const char *ident_plaus_verdict_phrase(ident_verdict v);
 
 typedef struct ident_plaus_params {
     double position_warn_m;  /* > 0; default 3 m */
@@ -172,6 +168,13 @@ typedef struct ident_plaus {
     ident_plaus_axis mirror_y;
     ident_plaus_roll roll;
 } ident_plaus;
+
+/* Appends (as a note, when there is room) the sentence of a re-run whose
+ * verdict differs from was: with one axis reversed (check "axis", channel)
+ * or with the sides swapped (check "frame", channel NULL), with ax's eta and
+ * xi when known. Used by the whole-record and the segmented analysis. */
+void ident_plaus_changed_item(ident_plaus *out, const ident_plaus_axis *ax,
+                              const char *channel, ident_verdict was);
 
 void ident_plaus_init(ident_plaus *pl);
 /* Highest level among the items, -1 when there are none. */

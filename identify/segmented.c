@@ -653,30 +653,14 @@ static void axis_sentences(seg_state *S)
         ax->changed = ax->ok && ax->verdict != v;
         if (!ax->changed)
             continue;
-        char nums[96] = "";
-        if (isfinite(ax->eta_m))
-            snprintf(nums, sizeof nums, ": eta %.3f m, xi %.0f deg", ax->eta_m, ax->xi_deg);
-        plaus_add(pl, "axis", ax->channel,
-                  "with %s reversed %s (verdict %s instead of %s%s): check its mounting",
-                  ax->channel, ident_plaus_verdict_phrase(ax->verdict),
-                  ident_verdict_name(ax->verdict), ident_verdict_name(v), nums);
+        ident_plaus_changed_item(pl, ax, ax->channel, v);
         changed++;
     }
     pl->mirror_y = S->mirror;
     ident_plaus_axis *mx = &pl->mirror_y;
     mx->changed = mx->ok && mx->verdict != v;
-    if (mx->changed) {
-        char nums[96] = "";
-        if (isfinite(mx->eta_m))
-            snprintf(nums, sizeof nums, ": eta %.3f m, xi %.0f deg", mx->eta_m, mx->xi_deg);
-        plaus_add(pl, "frame", "",
-                  "with every sensor's y position negated (the inboard and outboard sides "
-                  "swapped, as a gear file in aircraft body axes, y to the right, has them) "
-                  "%s (verdict %s instead of %s%s): check that the gear file uses the gear "
-                  "frame, y to the left",
-                  ident_plaus_verdict_phrase(mx->verdict), ident_verdict_name(mx->verdict),
-                  ident_verdict_name(v), nums);
-    }
+    if (mx->changed)
+        ident_plaus_changed_item(pl, mx, NULL, v);
     if (changed == 0 && S->n_axis > 0)
         plaus_add(pl, "axis", "",
                   "the verdict (%s) does not depend on the sign of any single sensor's axis "
@@ -704,25 +688,7 @@ static shimmy_status finalise(seg_state *S, const ingest_gear *gear, char *err,
     r->n_windows = S->nw;
     S->w = NULL;
     S->nw = S->cap = 0;
-    r->gate_rms_psi_rad =
-        p->gate_factor > 0 ? p->min_amp_psi_rad / (M_SQRT2 * p->gate_factor) : NAN;
-    for (size_t k = 0; k < r->n_windows; k++) {
-        const ident_char_window *w = &r->windows[k];
-        if (w->usable)
-            r->n_usable++;
-        else
-            r->unusable_reasons |= w->reasons;
-        if (w->usable && w->present)
-            r->n_present++;
-        if (!w->gated)
-            continue;
-        r->n_gated++;
-        if (w->usable) {
-            double b = M_SQRT2 * p->gate_factor * w->rms_psi_rad;
-            r->max_amp_psi_gated_rad =
-                isnan(r->max_amp_psi_gated_rad) ? b : fmax(r->max_amp_psi_gated_rad, b);
-        }
-    }
+    char_tally_windows(r, p);
     shimmy_status st = char_find_events(r, p, err, errlen);
     if (st == SHIMMY_OK)
         st = char_judge(r, p, r->n_wheels > 0, err, errlen);

@@ -23,7 +23,8 @@
 
 #include "identify/identify.h"
 
-const char *ident_plaus_verdict_phrase(ident_verdict v)
+/* What the verdict would mean, for the sentence. */
+static const char *verdict_phrase(ident_verdict v)
 {
     switch (v) {
     case IDENT_VERDICT_SHIMMY:
@@ -267,10 +268,8 @@ shimmy_status ident_plaus_axis_start(const ingest_recording *rec, const ingest_g
     return SHIMMY_OK;
 }
 
-/* The sentence of a changed verdict: with one axis reversed (channel) or
- * with the sides swapped (channel NULL). */
-static void changed_item(ident_plaus *out, const ident_plaus_axis *ax, const char *channel,
-                         ident_verdict was)
+void ident_plaus_changed_item(ident_plaus *out, const ident_plaus_axis *ax,
+                              const char *channel, ident_verdict was)
 {
     if (out->n >= IDENT_PLAUS_MAX)
         return;
@@ -284,7 +283,7 @@ static void changed_item(ident_plaus *out, const ident_plaus_axis *ax, const cha
         snprintf(it->channel, sizeof it->channel, "%s", channel);
         snprintf(it->text, sizeof it->text,
                  "with %s reversed %s (verdict %s instead of %s%s): check its mounting",
-                 channel, ident_plaus_verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
+                 channel, verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
                  ident_verdict_name(was), nums);
     } else {
         snprintf(it->check, sizeof it->check, "frame");
@@ -294,7 +293,7 @@ static void changed_item(ident_plaus *out, const ident_plaus_axis *ax, const cha
                  "swapped, as a gear file in aircraft body axes, y to the right, has "
                  "them) %s (verdict %s instead of %s%s): check that the gear file uses "
                  "the gear frame, y to the left",
-                 ident_plaus_verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
+                 verdict_phrase(ax->verdict), ident_verdict_name(ax->verdict),
                  ident_verdict_name(was), nums);
     }
 }
@@ -349,7 +348,7 @@ shimmy_status ident_plaus_axis_finish(ident_plaus_axis_work *w, ident_analysis *
             ax->changed = ax->verdict != was;
         }
         if (ax->changed) {
-            changed_item(out, ax, mirror ? NULL : ax->channel, was);
+            ident_plaus_changed_item(out, ax, mirror ? NULL : ax->channel, was);
             changed += !mirror;
         }
     }
